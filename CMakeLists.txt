@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's config looks for MPI::MPI_C.
+project(vgr-operator VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/packaging/cmake)
+include(VgrWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+# Qt6 before PCL: PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets would
+# otherwise clash with Qt6's.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Charts Test LinguistTools)
+include(VgrPcl)   # PCL without the Qt5 VTK link it drags in
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(core)
+add_subdirectory(drivers)
+add_subdirectory(ui)
+add_subdirectory(app)
+add_subdirectory(tests)

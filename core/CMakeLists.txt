@@ -1,0 +1,20 @@
+# vgr::core: algorithms and data types. No Qt here, by design (DESIGN.md, the dependency rule).
+add_library(vgr_core STATIC)
+add_library(vgr::core ALIAS vgr_core)
+vgr_set_warnings(vgr_core)
+target_include_directories(vgr_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vgr_core
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
+
+target_sources(vgr_core PRIVATE
+  common/Status.h
+  camera/Frame.h
+  geometry/Pose.h geometry/Pose.cpp
+  robot/RobotTypes.h robot/RobotTypes.cpp
+  runtime/Mailbox.h)
+
+# Each area lists its own sources, so that work in one never edits another's list.
+add_subdirectory(perception)
+add_subdirectory(control)
+add_subdirectory(recording)

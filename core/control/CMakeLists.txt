@@ -1,0 +1,1 @@
+# Sources of core/control, added to vgr::core.

@@ -1,0 +1,1 @@
+# Sources of core/perception, added to vgr::core.

@@ -1,0 +1,1 @@
+# Sources of core/recording, added to vgr::core.

@@ -1,0 +1,32 @@
+#pragma once
+// A robot driver: reports its state and takes absolute tool-pose targets (EGM style).
+// Implementations never throw across this interface.
+
+#include "core/common/Status.h"
+#include "core/robot/RobotTypes.h"
+
+#include <functional>
+#include <string>
+
+namespace vgr {
+
+class Robot {
+public:
+    virtual ~Robot() = default;
+
+    virtual Status connect() = 0;
+    virtual void disconnect() = 0;  // bounded stop-and-wait of the driver's I/O
+    // Motion is accepted only while enabled. Disabling holds the current pose.
+    virtual Status setEnabled(bool enabled) = 0;
+    // Non-blocking: hands the newest command to the driver's I/O. Rejected while disabled,
+    // faulted or disconnected, and when the pose is not finite.
+    virtual Status send(const RobotCommand& command) = 0;
+    // Immediate stop: the robot decelerates to rest at its limits, drops any pending command
+    // and disables itself. Safe to call from any thread, at any time.
+    virtual void stopNow() = 0;
+    virtual RobotState state() const = 0;  // the newest state
+    virtual std::string describe() const = 0;
+    virtual void setErrorHandler(std::function<void(const std::string&)> handler) = 0;
+};
+
+}  // namespace vgr

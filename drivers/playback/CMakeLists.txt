@@ -1,0 +1,1 @@
+# Sources of drivers/playback, added to vgr::drivers.

@@ -1,0 +1,1 @@
+# Sources of drivers/sim, added to vgr::drivers.

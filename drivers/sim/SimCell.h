@@ -1,0 +1,77 @@
+#pragma once
+// The simulated cell: a scene, a simulated stereo camera on the flange of a simulated robot, and
+// the clock that drives them. The camera renders from the robot's current tool pose, so a
+// controller that moves the robot really closes the loop.
+//
+// Two ways to run it:
+//  - lockstep: the owner calls advanceTo(t) on its own thread; robot dynamics step at 1 kHz and
+//    frames are rendered when due. Same scene and seed give the same frames bit for bit.
+//  - real time: startRealtime() runs the robot and the camera on their own threads against the
+//    steady clock (for the GUI); stopRealtime() joins them with a bounded wait.
+// Ground truth (true object and camera poses) is exposed here only, never in a Frame.
+
+#include "core/geometry/Pose.h"
+#include "drivers/Camera.h"
+#include "drivers/Robot.h"
+#include "drivers/sim/Scene.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vgr::sim {
+
+struct ObjectTruth {
+    std::string name;
+    Pose poseInBase = Pose::Identity();  // top face centre, x along the object's length
+    Eigen::Vector3d sizeMm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();
+};
+
+struct CellTruth {
+    double timeS = 0.0;
+    std::uint64_t frameSequence = 0;  // the frame this truth belongs to (0 = not a frame)
+    Pose cameraInBase = Pose::Identity();  // true left-camera pose at capture
+    std::vector<ObjectTruth> objects;
+    const ObjectTruth* find(const std::string& name) const;
+};
+
+class SimCell {
+public:
+    SimCell(Scene scene, std::uint64_t seed);
+    ~SimCell();
+    SimCell(const SimCell&) = delete;
+    SimCell& operator=(const SimCell&) = delete;
+
+    const Scene& scene() const;
+    std::shared_ptr<Camera> camera();  // facade; shares this cell
+    std::shared_ptr<Robot> robot();    // facade; shares this cell
+
+    // Lockstep: advances the simulated clock to `timeS` (never backwards). Returns the frames
+    // completed (delivered) on the way, oldest first; the newest is also in camera()->frames().
+    std::vector<std::shared_ptr<const Frame>> advanceTo(double timeS);
+    double now() const;
+
+    // Real time.
+    Status startRealtime();
+    void stopRealtime();
+    bool realtimeRunning() const;
+
+    // Truth at an arbitrary time (object poses from their motion, camera from the robot's
+    // actual pose if `timeS` is now, else the last recorded one), and truth of a given frame.
+    CellTruth truthAt(double timeS) const;
+    std::optional<CellTruth> truthOfFrame(std::uint64_t sequence) const;  // recent frames only
+
+    // The hand-moved target: the operator drags it; while set, this pose replaces its motion.
+    void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);
+
+    // Projects a base-frame point into the current left image (pixels), for tests and defaults.
+    std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vgr::sim

@@ -1,0 +1,1 @@
+// vgr::ui sources are added by the GUI work.
