@@ -12,7 +12,8 @@ target_sources(vgr_core PRIVATE
   camera/Frame.h
   geometry/Pose.h geometry/Pose.cpp
   robot/RobotTypes.h robot/RobotTypes.cpp
-  runtime/Mailbox.h)
+  runtime/Mailbox.h
+  runtime/OperatorSession.h)
 
 # Each area lists its own sources, so that work in one never edits another's list.
 add_subdirectory(perception)

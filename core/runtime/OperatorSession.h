@@ -1,0 +1,107 @@
+#pragma once
+// What the GUI sees of the running cell, and the actions an operator can take. The GUI reads
+// the newest snapshot on its own timer and sends actions as messages: every call here returns
+// at once and never waits for a worker (the workers pick the actions up on their own threads).
+
+#include "core/camera/Frame.h"
+#include "core/control/Axis.h"
+#include "core/control/PidGains.h"
+#include "core/control/StepMetrics.h"
+#include "core/robot/RobotTypes.h"
+
+#include <opencv2/core/types.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vgr {
+
+struct TargetObservation;  // core/perception/TargetObservation.h
+
+enum class OperatorMode {
+    Idle,
+    Tracking,
+    TargetLost,
+    ContourApproach,  // moving over the start point, aligned with the path
+    ContourRunning,
+    StepTest,
+    AutoTune,
+    Fault,
+};
+const char* toString(OperatorMode mode);
+
+struct LoopStats {
+    double cameraFps = 0.0;
+    double perceptionMs = 0.0;
+    double controlRateHz = 0.0;
+    double controlJitterMs = 0.0;
+    double cameraToCommandLatencyMs = 0.0;
+};
+
+struct StepRun {
+    int id = 0;
+    Axis axis = Axis::X;
+    double amplitude = 0.0;  // mm or rad
+    double durationS = 0.0;
+    bool complete = false;
+    std::vector<ResponseSample> samples;
+    StepMetrics metrics;
+};
+
+struct AutotuneRun {
+    Axis axis = Axis::X;
+    double progress = 0.0;  // 0..1
+    bool complete = false;
+    std::string message;  // why it failed, when it did
+    PidGains proposed;
+    double ultimateGain = 0.0;
+    double ultimatePeriodS = 0.0;
+    std::vector<ResponseSample> predictedStep;  // the proposed gains on the identified model
+};
+
+struct ContourPoints {
+    cv::Point2i startPx;
+    cv::Point2i endPx;
+    bool hasEnd = false;
+};
+
+struct SessionSnapshot {
+    OperatorMode mode = OperatorMode::Idle;
+    std::string statusText;  // reason when lost or faulted; else a short description
+    std::shared_ptr<const Frame> frame;
+    Intrinsics intrinsics;
+    std::shared_ptr<const TargetObservation> observation;
+    RobotState robot;
+    LoopStats stats;
+    std::optional<ContourPoints> contour;
+    std::shared_ptr<const StepRun> stepRun;           // the running or last step test
+    std::shared_ptr<const AutotuneRun> autotuneRun;   // the running or last auto-tune
+    std::uint64_t clampedCommands = 0;
+    std::uint64_t watchdogHolds = 0;
+};
+
+class OperatorSession {
+public:
+    virtual ~OperatorSession() = default;
+
+    virtual std::shared_ptr<const SessionSnapshot> snapshot() const = 0;
+
+    virtual void selectTarget(cv::Point2i pixel) = 0;   // track mode; starts per settings
+    virtual void startTracking() = 0;                   // when selection does not start it
+    virtual void setContourPoints(const ContourPoints& points) = 0;
+    virtual void startContour() = 0;
+    virtual void startStepTest(Axis axis, double amplitude, double durationS) = 0;
+    virtual void startAutotune(Axis axis) = 0;
+    virtual void stop() = 0;  // operator stop: reaches the robot within one control period
+
+    virtual GainProfile gains() const = 0;
+    virtual void setGains(const GainProfile& profile) = 0;
+
+    // The simulated cell's hand-moved target (the paper's Perspex plate), dragged to a pixel.
+    virtual bool canDragHandTarget() const = 0;
+    virtual void dragHandTarget(cv::Point2i pixel) = 0;
+};
+
+}  // namespace vgr
