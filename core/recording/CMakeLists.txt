@@ -1,1 +1,5 @@
-# Sources of core/recording, added to vgr::core.
+# Recording formats: organized PCD, PNG images, JSON lines.
+target_sources(vgr_core PRIVATE
+  PcdFile.h PcdFile.cpp
+  RecordingWriter.h RecordingWriter.cpp)
+target_link_libraries(vgr_core PRIVATE opencv_imgcodecs)

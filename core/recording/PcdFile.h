@@ -1,0 +1,19 @@
+#pragma once
+// Organized point clouds as PCD files (binary, FIELDS x y z, float), the format PCL and
+// CloudCompare read. Points are written exactly as the camera delivered them, so a replayed
+// recording is the same input the tracker saw live.
+
+#include "core/common/Status.h"
+
+#include <opencv2/core/mat.hpp>
+
+#include <string>
+
+namespace vgr {
+
+// `cloud` is CV_32FC3, width x height.
+Status writeOrganizedPcd(const std::string& path, const cv::Mat& cloud);
+// Reads an organized PCD with float x y z fields (binary or ascii) into CV_32FC3.
+Result<cv::Mat> readOrganizedPcd(const std::string& path);
+
+}  // namespace vgr
