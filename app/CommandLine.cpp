@@ -1,0 +1,164 @@
+#include "app/CommandLine.h"
+
+#include <QCommandLineParser>
+#include <QRegularExpression>
+
+#include <cmath>
+
+namespace vgr::app {
+
+const char* toString(RunMode mode) {
+    switch (mode) {
+        case RunMode::Watch: return "watch";
+        case RunMode::Track: return "track";
+        case RunMode::Contour: return "contour";
+        case RunMode::Step: return "step";
+    }
+    return "?";
+}
+
+namespace {
+
+ParseOutcome fail(const QString& message) {
+    return ParseOutcome{std::nullopt, 2,
+                        ("vgr-operator: " + message + "\nTry 'vgr-operator --help'.").toStdString()};
+}
+
+std::optional<double> toNumber(const QString& text) {
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+std::optional<std::pair<int, int>> toPixel(const QString& text) {
+    static const QRegularExpression re(QStringLiteral("^\\s*(\\d+)\\s*,\\s*(\\d+)\\s*$"));
+    const auto m = re.match(text);
+    if (!m.hasMatch()) return std::nullopt;
+    return std::pair{m.captured(1).toInt(), m.captured(2).toInt()};
+}
+
+}  // namespace
+
+ParseOutcome parseCommandLine(const QStringList& arguments) {
+    QCommandLineParser p;
+    p.setApplicationDescription(
+        "Operator application for a vision-guided robot: a stereo camera on the flange of a "
+        "6-axis arm tracks a clicked target or follows a surface contour.\n"
+        "Without options it opens the operator window on the simulated cell.");
+    p.addHelpOption();
+    p.addVersionOption();
+    const QCommandLineOption headless("headless", "Run without a window, on the simulated cell.");
+    const QCommandLineOption listScenes("list-scenes", "Print the built-in scene names and exit.");
+    const QCommandLineOption scenario("scenario", "Built-in scene name or scene JSON file.",
+                                      "NAME_OR_FILE");
+    const QCommandLineOption driver("driver", "Driver URI: sim, sim:SCENE, playback:DIR.", "URI");
+    const QCommandLineOption mode("mode", "Headless mode: track, contour, step or watch.", "MODE");
+    const QCommandLineOption duration("duration", "Simulated seconds to run (headless).", "S");
+    const QCommandLineOption seed("seed", "Random seed of the simulated cell.", "N");
+    const QCommandLineOption targetSpeed("target-speed", "Speed of the scene's moving target.",
+                                         "MM_PER_S");
+    const QCommandLineOption gains("gains", "Gain profile: built-in name or JSON file.",
+                                   "PROFILE");
+    const QCommandLineOption report("report", "Write the run's JSON report to FILE.", "FILE");
+    const QCommandLineOption record("record", "Record the frames seen into a new folder DIR.",
+                                    "DIR");
+    const QCommandLineOption target("target", "Track this scene object instead of the default.",
+                                    "NAME");
+    const QCommandLineOption stepAxis("step-axis", "Step test axis: x y z roll pitch yaw.",
+                                      "AXIS");
+    const QCommandLineOption stepAmplitude("step-amplitude",
+                                           "Step amplitude, mm (x y z) or degrees.", "A");
+    const QCommandLineOption standoff("standoff", "Set distance camera to target, mm.", "MM");
+    const QCommandLineOption realtime("realtime", "Headless on the wall clock, not lockstep.");
+    const QCommandLineOption select("select", "GUI: click the image at pixel X,Y.", "X,Y");
+    const QCommandLineOption contour("contour", "Contour start and end pixels.", "X1,Y1:X2,Y2");
+    const QCommandLineOption screenshot("screenshot", "GUI: save the window to FILE.", "FILE");
+    const QCommandLineOption quitAfter("quit-after", "GUI: quit after S seconds.", "S");
+    p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed,
+                  gains, report, record, target, stepAxis, stepAmplitude, standoff, realtime,
+                  select, contour, screenshot, quitAfter});
+
+    if (!p.parse(arguments)) return fail(p.errorText());
+    if (p.isSet("help")) return ParseOutcome{std::nullopt, 0, p.helpText().toStdString()};
+    if (p.isSet("version"))
+        return ParseOutcome{std::nullopt, 0, "vgr-operator " VGR_VERSION};
+    if (!p.positionalArguments().isEmpty())
+        return fail("unexpected argument '" + p.positionalArguments().first() + "'");
+
+    AppOptions o;
+    o.headless = p.isSet(headless);
+    o.listScenes = p.isSet(listScenes);
+    o.scenario = p.value(scenario).toStdString();
+    o.driver = p.value(driver).toStdString();
+    o.realtime = p.isSet(realtime);
+    if (p.isSet(mode)) {
+        const QString m = p.value(mode);
+        o.modeGiven = true;
+        if (m == "track") o.mode = RunMode::Track;
+        else if (m == "contour") o.mode = RunMode::Contour;
+        else if (m == "step") o.mode = RunMode::Step;
+        else if (m == "watch") o.mode = RunMode::Watch;
+        else return fail("--mode '" + m + "': expected track, contour, step or watch");
+    }
+    auto positive = [&](const QCommandLineOption& opt, double max,
+                        std::optional<double>& out) -> std::optional<ParseOutcome> {
+        if (!p.isSet(opt)) return std::nullopt;
+        const auto v = toNumber(p.value(opt));
+        if (!v || *v <= 0.0 || *v > max)
+            return fail("--" + opt.names().first() + " '" + p.value(opt) +
+                        "': expected a number above 0 and at most " + QString::number(max));
+        out = v;
+        return std::nullopt;
+    };
+    std::optional<double> d;
+    if (auto f = positive(duration, 3600.0, d)) return *f;
+    if (d) o.durationS = *d;
+    if (auto f = positive(targetSpeed, 2000.0, o.targetSpeedMmS)) return *f;
+    if (auto f = positive(standoff, 2000.0, o.standoffMm)) return *f;
+    if (auto f = positive(quitAfter, 3600.0, o.quitAfterS)) return *f;
+    if (p.isSet(stepAmplitude)) {
+        const auto v = toNumber(p.value(stepAmplitude));
+        if (!v || *v == 0.0 || std::abs(*v) > 300.0)
+            return fail("--step-amplitude '" + p.value(stepAmplitude) +
+                        "': expected a non-zero number within ±300");
+        o.stepAmplitude = v;
+    }
+    if (p.isSet(seed)) {
+        bool ok = false;
+        o.seed = p.value(seed).toULongLong(&ok);
+        if (!ok) return fail("--seed '" + p.value(seed) + "': expected a whole number ≥ 0");
+    }
+    if (p.isSet(gains)) o.gains = p.value(gains).toStdString();
+    o.reportPath = p.value(report).toStdString();
+    o.recordDir = p.value(record).toStdString();
+    o.targetName = p.value(target).toStdString();
+    if (p.isSet(stepAxis)) {
+        const QString a = p.value(stepAxis);
+        static const QStringList axes{"x", "y", "z", "roll", "pitch", "yaw"};
+        if (!axes.contains(a)) return fail("--step-axis '" + a + "': expected one of " +
+                                           axes.join(", "));
+        o.stepAxis = a.toStdString();
+    }
+    if (p.isSet(select)) {
+        o.selectPx = toPixel(p.value(select));
+        if (!o.selectPx) return fail("--select '" + p.value(select) + "': expected X,Y in pixels");
+    }
+    if (p.isSet(contour)) {
+        const QStringList parts = p.value(contour).split(':');
+        const auto a = parts.size() == 2 ? toPixel(parts[0]) : std::nullopt;
+        const auto b = parts.size() == 2 ? toPixel(parts[1]) : std::nullopt;
+        if (!a || !b)
+            return fail("--contour '" + p.value(contour) + "': expected X1,Y1:X2,Y2 in pixels");
+        o.contourPx = PixelPair{a->first, a->second, b->first, b->second};
+    }
+    o.screenshotPath = p.value(screenshot).toStdString();
+
+    if (o.headless && (!o.screenshotPath.empty() || o.selectPx))
+        return fail("--screenshot and --select need the window; drop --headless");
+    if (!o.headless && (!o.reportPath.empty() || o.modeGiven))
+        return fail("--report and --mode are for --headless runs");
+    return ParseOutcome{std::move(o), 0, {}};
+}
+
+}  // namespace vgr::app

@@ -1,0 +1,10 @@
+#pragma once
+// The operator window. Returns the process exit code.
+
+#include "app/CommandLine.h"
+
+namespace vgr::app {
+
+int runGui(const AppOptions& options);
+
+}  // namespace vgr::app

@@ -1,0 +1,125 @@
+#include "app/HeadlessRunner.h"
+
+#include "app/ScenarioSetup.h"
+#include "core/recording/RecordingWriter.h"
+#include "drivers/sim/SimCell.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace vgr::app {
+
+namespace {
+
+using nlohmann::json;
+
+json poseJson(const Pose& p) {
+    const Vector6d v = poseToVector(p);
+    return json{{"x_mm", v[0]},
+                {"y_mm", v[1]},
+                {"z_mm", v[2]},
+                {"roll_deg", v[3] * 180.0 / M_PI},
+                {"pitch_deg", v[4] * 180.0 / M_PI},
+                {"yaw_deg", v[5] * 180.0 / M_PI}};
+}
+
+json sessionJson(const AppOptions& o, const sim::Scene& scene, int frames, bool complete) {
+    const auto& c = scene.camera;
+    return json{{"application", "vgr-operator " VGR_VERSION},
+                {"scenario", scene.name},
+                {"scene_source", scene.source},
+                {"mode", toString(o.mode)},
+                {"seed", o.seed},
+                {"duration_s", o.durationS},
+                {"clock", "lockstep"},
+                {"camera",
+                 {{"width", c.width},
+                  {"height", c.height},
+                  {"fx", c.focalPx},
+                  {"fy", c.focalPx},
+                  {"cx", (c.width - 1) / 2.0},
+                  {"cy", (c.height - 1) / 2.0},
+                  {"baseline_mm", c.baselineMm},
+                  {"fps", c.fps}}},
+                {"frames", frames},
+                {"complete", complete}};
+}
+
+json truthJson(const sim::CellTruth& truth) {
+    json objects = json::array();
+    for (const auto& o : truth.objects)
+        objects.push_back({{"name", o.name}, {"pose", poseJson(o.poseInBase)}});
+    return json{{"camera_in_base", poseJson(truth.cameraInBase)}, {"objects", objects}};
+}
+
+}  // namespace
+
+int runHeadless(const AppOptions& options) {
+    auto scene = loadScenario(options);
+    if (!scene) {
+        std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
+        return 2;
+    }
+    sim::SimCell cell(scene.value(), options.seed);
+    std::shared_ptr<Camera> camera = cell.camera();
+    std::shared_ptr<Robot> robot = cell.robot();
+    if (Status s = robot->connect(); !s) {
+        std::fprintf(stderr, "vgr-operator: robot: %s\n", s.message().c_str());
+        return 3;
+    }
+    if (Status s = camera->start(); !s) {
+        std::fprintf(stderr, "vgr-operator: camera: %s\n", s.message().c_str());
+        return 3;
+    }
+
+    std::optional<RecordingWriter> recorder;
+    if (!options.recordDir.empty()) {
+        recorder.emplace();
+        const Status s = recorder->open(options.recordDir,
+                                        sessionJson(options, cell.scene(), 0, false).dump(2));
+        if (!s) {
+            std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
+            return 2;
+        }
+    }
+
+    constexpr double kTickS = 0.01;
+    const auto ticks = static_cast<long>(std::llround(options.durationS / kTickS));
+    int frames = 0;
+    for (long i = 1; i <= ticks; ++i) {
+        for (const auto& frame : cell.advanceTo(static_cast<double>(i) * kTickS)) {
+            ++frames;
+            if (!recorder) continue;
+            Status s = recorder->writeFrame(*frame);
+            if (s) {
+                json line{{"type", "frame"}, {"sequence", frame->sequence},
+                          {"t_s", frame->timestampS}};
+                if (auto truth = cell.truthOfFrame(frame->sequence))
+                    line["truth"] = truthJson(*truth);
+                s = recorder->appendTelemetry(line.dump());
+            }
+            if (!s) {
+                std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
+                return 4;
+            }
+        }
+    }
+    camera->stop();
+    robot->disconnect();
+    if (recorder) {
+        if (Status s = recorder->close(sessionJson(options, cell.scene(), frames, true).dump(2));
+            !s) {
+            std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
+            return 4;
+        }
+    }
+    std::printf("%s: %d frames in %.1f s simulated%s%s\n", cell.scene().name.c_str(), frames,
+                options.durationS, recorder ? ", recorded to " : "",
+                recorder ? options.recordDir.c_str() : "");
+    return 0;
+}
+
+}  // namespace vgr::app
