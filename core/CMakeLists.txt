@@ -13,7 +13,9 @@ target_sources(vgr_core PRIVATE
   geometry/Pose.h geometry/Pose.cpp
   robot/RobotTypes.h robot/RobotTypes.cpp
   runtime/Mailbox.h
-  runtime/OperatorSession.h)
+  runtime/OperatorSession.h runtime/OperatorSession.cpp
+  runtime/PoseHistory.h runtime/PoseHistory.cpp
+  runtime/RunStatistics.h runtime/RunStatistics.cpp)
 
 # Each area lists its own sources, so that work in one never edits another's list.
 add_subdirectory(perception)
