@@ -12,4 +12,4 @@ target_sources(vgr_drivers PRIVATE
   DriverFactory.h DriverFactory.cpp)
 
 add_subdirectory(sim)
-# add_subdirectory(playback)
+add_subdirectory(playback)

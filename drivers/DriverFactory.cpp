@@ -1,9 +1,60 @@
 #include "drivers/DriverFactory.h"
 
+#include "drivers/playback/PlaybackCamera.h"
+#include "drivers/sim/SimCell.h"
+
 namespace vgr {
 
-Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions&) {
-    return Result<DriverSet>::failure("driver '" + uri + "': not available yet");
+namespace {
+
+// The robot side of a camera-only source (a playback): it never moves, and says why.
+class NoRobot final : public Robot {
+public:
+    explicit NoRobot(std::string why) : why_(std::move(why)) {}
+    Status connect() override { return Status::failure(why_); }
+    void disconnect() override {}
+    Status setEnabled(bool) override { return Status::failure(why_); }
+    Status send(const RobotCommand&) override { return Status::failure(why_); }
+    void stopNow() override {}
+    RobotState state() const override { return RobotState{}; }
+    std::string describe() const override { return "no robot (" + why_ + ")"; }
+    void setErrorHandler(std::function<void(const std::string&)>) override {}
+
+private:
+    std::string why_;
+};
+
+}  // namespace
+
+Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& options) {
+    using R = Result<DriverSet>;
+    const auto colon = uri.find(':');
+    const std::string scheme = uri.substr(0, colon);
+    const std::string rest = colon == std::string::npos ? "" : uri.substr(colon + 1);
+
+    if (scheme == "sim") {
+        auto scene = sim::loadScene(rest.empty() ? "paper-tracking" : rest);
+        if (!scene) return R::failure("driver '" + uri + "': " + scene.error());
+        DriverSet set;
+        set.cell = std::make_shared<sim::SimCell>(std::move(scene).value(), options.seed);
+        set.camera = set.cell->camera();
+        set.robot = set.cell->robot();
+        return set;
+    }
+    if (scheme == "playback") {
+        if (rest.empty()) return R::failure("driver '" + uri + "': give the folder, playback:DIR");
+        auto camera = PlaybackCamera::open(rest);
+        if (!camera) return R::failure("driver '" + uri + "': " + camera.error());
+        DriverSet set;
+        set.camera = camera.value();
+        set.robot = std::make_shared<NoRobot>("a playback has no robot");
+        return set;
+    }
+    if (scheme == "egm" || scheme == "stereo")
+        return R::failure("driver '" + uri + "': the " + scheme +
+                          " driver is not part of this version; use sim or playback:DIR");
+    return R::failure("driver '" + uri + "': unknown scheme '" + scheme +
+                      "' (expected sim, sim:SCENE, playback:DIR)");
 }
 
 }  // namespace vgr

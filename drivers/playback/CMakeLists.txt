@@ -1,1 +1,3 @@
-# Sources of drivers/playback, added to vgr::drivers.
+# Replay of recordings as a camera.
+target_sources(vgr_drivers PRIVATE
+  PlaybackCamera.h PlaybackCamera.cpp)

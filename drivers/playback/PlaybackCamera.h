@@ -1,0 +1,50 @@
+#pragma once
+// Replays a recording folder written by --record (frames/NNNNNN.pcd + .png, session.json) as a
+// camera, at the recorded frame rate, looping. Frames are read on the driver's own thread.
+
+#include "drivers/Camera.h"
+
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace vgr {
+
+class PlaybackCamera final : public Camera {
+public:
+    // Reads session.json and lists the frames; fails with a message naming what is missing.
+    static Result<std::shared_ptr<PlaybackCamera>> open(const std::string& dir);
+    ~PlaybackCamera() override;
+
+    Status start() override;
+    void stop() override;
+    bool running() const override { return running_; }
+    Intrinsics intrinsics() const override { return intrinsics_; }
+    FrameMailbox& frames() override { return frames_; }
+    std::string describe() const override;
+    void setErrorHandler(ErrorHandler handler) override;
+
+    std::size_t frameCount() const { return framePaths_.size(); }
+    // Reads frame `index` (0-based) from disk; used by the playback thread and by tests.
+    Result<Frame> readFrame(std::size_t index) const;
+
+private:
+    PlaybackCamera() = default;
+    void run();
+    void reportError(const std::string& message);
+
+    std::string dir_;
+    Intrinsics intrinsics_;
+    double fps_ = 30.0;
+    std::vector<std::string> framePaths_;  // without extension
+    FrameMailbox frames_;
+    std::atomic<bool> running_{false};
+    std::atomic<bool> stopRequested_{false};
+    std::thread thread_;
+    std::mutex handlerMutex_;
+    ErrorHandler errorHandler_;
+};
+
+}  // namespace vgr
