@@ -4,6 +4,9 @@ add_executable(vgr-operator
   CommandLine.h CommandLine.cpp
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
+  CellConfiguration.h CellConfiguration.cpp
+  ClosedLoopRunner.h ClosedLoopRunner.cpp
+  RunReport.h RunReport.cpp
   GuiMain.h GuiMain.cpp)
 vgr_set_warnings(vgr-operator)
 target_compile_definitions(vgr-operator PRIVATE VGR_VERSION="${PROJECT_VERSION}")

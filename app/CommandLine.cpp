@@ -70,13 +70,12 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption stepAmplitude("step-amplitude",
                                            "Step amplitude, mm (x y z) or degrees.", "A");
     const QCommandLineOption standoff("standoff", "Set distance camera to target, mm.", "MM");
-    const QCommandLineOption realtime("realtime", "Headless on the wall clock, not lockstep.");
     const QCommandLineOption select("select", "GUI: click the image at pixel X,Y.", "X,Y");
     const QCommandLineOption contour("contour", "Contour start and end pixels.", "X1,Y1:X2,Y2");
     const QCommandLineOption screenshot("screenshot", "GUI: save the window to FILE.", "FILE");
     const QCommandLineOption quitAfter("quit-after", "GUI: quit after S seconds.", "S");
     p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed,
-                  gains, report, record, target, stepAxis, stepAmplitude, standoff, realtime,
+                  gains, report, record, target, stepAxis, stepAmplitude, standoff,
                   select, contour, screenshot, quitAfter});
 
     if (!p.parse(arguments)) return fail(p.errorText());
@@ -91,7 +90,6 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     o.listScenes = p.isSet(listScenes);
     o.scenario = p.value(scenario).toStdString();
     o.driver = p.value(driver).toStdString();
-    o.realtime = p.isSet(realtime);
     if (p.isSet(mode)) {
         const QString m = p.value(mode);
         o.modeGiven = true;

@@ -31,7 +31,6 @@ struct AppOptions {
     std::string stepAxis = "x";
     std::optional<double> stepAmplitude;  // mm or degrees
     std::optional<double> standoffMm;
-    bool realtime = false;         // headless on the wall clock instead of lockstep
     // GUI testability
     std::optional<std::pair<int, int>> selectPx;
     std::optional<PixelPair> contourPx;

@@ -1,5 +1,7 @@
 #include "app/HeadlessRunner.h"
 
+#include "app/CellConfiguration.h"
+#include "app/ClosedLoopRunner.h"
 #include "app/ScenarioSetup.h"
 #include "core/recording/RecordingWriter.h"
 #include "drivers/sim/SimCell.h"
@@ -27,7 +29,6 @@ json poseJson(const Pose& p) {
 }
 
 json sessionJson(const AppOptions& o, const sim::Scene& scene, int frames, bool complete) {
-    const auto& c = scene.camera;
     return json{{"application", "vgr-operator " VGR_VERSION},
                 {"scenario", scene.name},
                 {"scene_source", scene.source},
@@ -35,15 +36,7 @@ json sessionJson(const AppOptions& o, const sim::Scene& scene, int frames, bool 
                 {"seed", o.seed},
                 {"duration_s", o.durationS},
                 {"clock", "lockstep"},
-                {"camera",
-                 {{"width", c.width},
-                  {"height", c.height},
-                  {"fx", c.focalPx},
-                  {"fy", c.focalPx},
-                  {"cx", (c.width - 1) / 2.0},
-                  {"cy", (c.height - 1) / 2.0},
-                  {"baseline_mm", c.baselineMm},
-                  {"fps", c.fps}}},
+                {"camera", cameraJson(scene)},
                 {"frames", frames},
                 {"complete", complete}};
 }
@@ -57,13 +50,9 @@ json truthJson(const sim::CellTruth& truth) {
 
 }  // namespace
 
-int runHeadless(const AppOptions& options) {
-    auto scene = loadScenario(options);
-    if (!scene) {
-        std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
-        return 2;
-    }
-    sim::SimCell cell(scene.value(), options.seed);
+// The camera watches and the robot stays where it is: for recording a scene.
+static int runWatch(const AppOptions& options, const sim::Scene& scene) {
+    sim::SimCell cell(scene, options.seed);
     std::shared_ptr<Camera> camera = cell.camera();
     std::shared_ptr<Robot> robot = cell.robot();
     if (Status s = robot->connect(); !s) {
@@ -120,6 +109,16 @@ int runHeadless(const AppOptions& options) {
                 options.durationS, recorder ? ", recorded to " : "",
                 recorder ? options.recordDir.c_str() : "");
     return 0;
+}
+
+int runHeadless(const AppOptions& options) {
+    auto scene = loadScenario(options);
+    if (!scene) {
+        std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
+        return 2;
+    }
+    if (options.mode == RunMode::Watch) return runWatch(options, scene.value());
+    return runClosedLoop(options, scene.value());
 }
 
 }  // namespace vgr::app

@@ -15,7 +15,10 @@ target_sources(vgr_core PRIVATE
   runtime/Mailbox.h
   runtime/OperatorSession.h runtime/OperatorSession.cpp
   runtime/PoseHistory.h runtime/PoseHistory.cpp
-  runtime/RunStatistics.h runtime/RunStatistics.cpp)
+  runtime/RunStatistics.h runtime/RunStatistics.cpp
+  runtime/TrackingStage.h runtime/TrackingStage.cpp
+  runtime/ContourGuide.h runtime/ContourGuide.cpp
+  runtime/ControlStage.h runtime/ControlStage.cpp)
 
 # Each area lists its own sources, so that work in one never edits another's list.
 add_subdirectory(perception)

@@ -7,6 +7,7 @@ namespace vgr {
 PoseHistory::PoseHistory(std::size_t capacity) : ring_(capacity < 2 ? 2 : capacity) {}
 
 void PoseHistory::push(double timeS, const Pose& pose) {
+    std::lock_guard lock(mutex_);
     if (count_ > 0 && timeS < fromNewest(0).timeS) return;
     ring_[head_] = Sample{timeS, pose};
     head_ = (head_ + 1) % ring_.size();
@@ -18,6 +19,7 @@ const PoseHistory::Sample& PoseHistory::fromNewest(std::size_t k) const {
 }
 
 std::optional<Pose> PoseHistory::at(double timeS) const {
+    std::lock_guard lock(mutex_);
     if (count_ == 0) return std::nullopt;
     const Sample& newest = fromNewest(0);
     if (timeS >= newest.timeS) return newest.pose;
@@ -36,7 +38,13 @@ std::optional<Pose> PoseHistory::at(double timeS) const {
     return std::nullopt;
 }
 
+bool PoseHistory::empty() const {
+    std::lock_guard lock(mutex_);
+    return count_ == 0;
+}
+
 void PoseHistory::clear() {
+    std::lock_guard lock(mutex_);
     head_ = 0;
     count_ = 0;
 }

@@ -1,0 +1,29 @@
+#pragma once
+// Everything the runtime is configured with for one cell: gains, safety limits, perception and
+// control settings, derived from the command line and the scene.
+
+#include "app/CommandLine.h"
+#include "core/control/PidGains.h"
+#include "core/control/SafetyLimits.h"
+#include "core/perception/PerceptionConfig.h"
+#include "core/runtime/ControlStage.h"
+#include "drivers/sim/Scene.h"
+
+#include <nlohmann/json.hpp>
+
+namespace vgr::app {
+
+struct CellConfiguration {
+    GainProfile gains;
+    SafetyLimits limits;
+    PerceptionConfig perception;
+    ControlSettings control;
+    double settleS = 1.0;  // reports summarize errors from this long after tracking starts
+};
+
+inline constexpr double kDefaultStandoffMm = 600.0;
+
+Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const sim::Scene& scene);
+nlohmann::json cameraJson(const sim::Scene& scene);
+
+}  // namespace vgr::app

@@ -1,0 +1,255 @@
+#include "app/ClosedLoopRunner.h"
+
+#include "app/CellConfiguration.h"
+#include "app/RunReport.h"
+#include "core/recording/RecordingWriter.h"
+#include "core/runtime/ControlStage.h"
+#include "core/runtime/TrackingStage.h"
+#include "drivers/sim/SimCell.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <optional>
+
+namespace vgr::app {
+
+namespace {
+
+using nlohmann::json;
+
+int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "vgr-operator: %s\n", message.c_str());
+    return code;
+}
+
+std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector3d& p) {
+    const auto px = cell.project(p);
+    if (!px) return std::nullopt;
+    return cv::Point2i(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y())));
+}
+
+json telemetryLine(double t, const RobotState& robot, const ControlStage& control,
+                   const ControlOutput& out) {
+    const Vector6d pose = poseToVector(robot.toolInBase);
+    json line{{"type", "tick"},
+              {"t_s", t},
+              {"mode", toString(control.mode())},
+              {"tool", {pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]}},
+              {"stop", out.stopRobot}};
+    if (out.command) {
+        const Vector6d c = poseToVector(out.command->targetToolInBase);
+        line["command"] = {c[0], c[1], c[2], c[3], c[4], c[5]};
+    }
+    return line;
+}
+
+}  // namespace
+
+int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
+    auto config = makeCellConfiguration(options, scene);
+    if (!config) return fail(2, config.error());
+    const CellConfiguration& cfg = config.value();
+
+    sim::SimCell cell(scene, options.seed);
+    auto camera = cell.camera();
+    auto robot = cell.robot();
+    if (Status s = robot->connect(); !s) return fail(3, "robot: " + s.message());
+    if (Status s = robot->setEnabled(true); !s) return fail(3, "robot: " + s.message());
+    if (Status s = camera->start(); !s) return fail(3, "camera: " + s.message());
+
+    PoseHistory cameraPoses;
+    TrackingStage tracking(cfg.perception, cameraPoses);
+    ControlStage control(cfg.gains, cfg.limits, cfg.control, cameraPoses);
+
+    const bool contourMode = options.mode == RunMode::Contour;
+    const bool stepMode = options.mode == RunMode::Step;
+    const std::string targetName = stepMode ? scene.defaults.stepTarget : scene.defaults.trackTarget;
+    if (!contourMode && cell.truthAt(0.0).find(targetName) == nullptr)
+        return fail(2, "scene '" + scene.name + "' names no " +
+                           (stepMode ? "step_target" : "track_target") + " to run on");
+    if (contourMode && !scene.defaults.hasContour && !options.contourPx)
+        return fail(2, "scene '" + scene.name +
+                           "' has no default contour points: give --contour X1,Y1:X2,Y2");
+
+    std::optional<RecordingWriter> recorder;
+    if (!options.recordDir.empty()) {
+        recorder.emplace();
+        json session{{"application", "vgr-operator " VGR_VERSION}, {"scenario", scene.name},
+                     {"mode", toString(options.mode)}, {"seed", options.seed},
+                     {"camera", cameraJson(scene)}};
+        if (Status s = recorder->open(options.recordDir, session.dump(2)); !s)
+            return fail(2, "--record: " + s.message());
+    }
+
+    RunReport report(RunReportInput{scene.name, toString(options.mode), options.gains, options.seed,
+                                    cfg.control.standoffMm, cfg.settleS});
+    const double tickS = 1.0 / cfg.control.rateHz;
+    const Axis stepAxis = axisFromName(options.stepAxis).value_or(Axis::X);
+    const bool stepRotational = !isLinear(stepAxis);
+    const double stepAmplitudeUser = options.stepAmplitude.value_or(stepRotational ? 5.0 : 70.0);
+    const double stepAmplitude =
+        stepRotational ? stepAmplitudeUser * std::numbers::pi / 180.0 : stepAmplitudeUser;
+    constexpr double kStepRecordS = 3.0;
+    const double durationS =
+        stepMode ? std::max(options.durationS, 2.0 + cfg.control.stepSettleS + kStepRecordS)
+                 : options.durationS;
+
+    bool selected = false, started = false, stepStarted = false, contourRequested = false;
+    int selectAttempts = 0;
+    double startedAtS = 0.0;
+    std::string lastProblem;
+    std::shared_ptr<const TargetObservation> observation;
+    std::optional<ContourPath> contourPath;
+    std::vector<ResponseSample> stepTruth;
+    double stepT0 = -1.0;
+    int frames = 0;
+    const auto ticks = static_cast<long>(std::llround(durationS / tickS));
+
+    for (long k = 1; k <= ticks; ++k) {
+        const double now = static_cast<double>(k) * tickS;
+        const auto delivered = cell.advanceTo(now);
+        const RobotState state = robot->state();
+        cameraPoses.push(state.timestampS, state.toolInBase);
+
+        for (const auto& frame : delivered) {
+            ++frames;
+            const auto truth = cell.truthOfFrame(frame->sequence);
+            if (!selected && !contourMode && truth) {
+                const sim::ObjectTruth* t = truth->find(targetName);
+                if (auto px = t ? pixelOf(cell, t->poseInBase.translation()) : std::nullopt) {
+                    tracking.requestSelect(*px);
+                    selected = true;
+                    ++selectAttempts;
+                }
+            }
+            if (contourMode && !contourRequested) {
+                ContourPoints points;
+                points.hasEnd = true;
+                if (options.contourPx) {
+                    points.startPx = {options.contourPx->x1, options.contourPx->y1};
+                    points.endPx = {options.contourPx->x2, options.contourPx->y2};
+                } else {
+                    const auto a = pixelOf(cell, scene.defaults.contourStartMm);
+                    const auto b = pixelOf(cell, scene.defaults.contourEndMm);
+                    if (!a || !b)
+                        return fail(2, "scene '" + scene.name +
+                                           "': the contour start or end is not in view at start");
+                    points.startPx = *a;
+                    points.endPx = *b;
+                }
+                tracking.requestContour(points);
+                contourRequested = true;
+            }
+
+            TrackingResult result = tracking.process(*frame);
+            observation = result.observation;
+            if (!result.problem.empty()) lastProblem = result.problem;
+            if (result.contourPath) {
+                contourPath = result.contourPath;
+                control.startContour(*contourPath, state, now);
+                started = true;
+                startedAtS = now;
+            }
+            if (!started && !contourMode && selected) {
+                if (observation->status == TargetStatus::Locked) {
+                    control.startTracking(state, now);
+                    started = true;
+                    startedAtS = now;
+                } else if (selectAttempts < 5) {
+                    selected = false;  // try the selection again on the next frame
+                } else {
+                    return fail(5, "could not select '" + targetName + "': " + lastProblem);
+                }
+            }
+            if (contourMode && contourRequested && !started && !result.contourPath)
+                return fail(5, lastProblem.empty() ? "contour points could not be measured"
+                                                   : lastProblem);
+
+            if (started && truth) {
+                const bool pastSettle = now - startedAtS >= cfg.settleS;
+                if (contourMode) {
+                    if (control.mode() == OperatorMode::ContourRunning) {
+                        const auto surface = cell.trueSurfaceOnAxis(frame->sequence);
+                        report.addContourFrame(*truth, contourPath->startMm, contourPath->endMm,
+                                               state.toolVelocity.head<3>().norm(),
+                                               surface ? std::optional(surface->rangeMm) : std::nullopt,
+                                               surface ? std::optional(surface->tiltRad) : std::nullopt);
+                    }
+                } else {
+                    report.addFrame(*observation, *truth, targetName, result.perceptionMs,
+                                    pastSettle && !stepMode);
+                }
+                if (stepMode && stepT0 >= 0.0) {
+                    const sim::ObjectTruth* t = truth->find(targetName);
+                    const Pose inCamera = truth->cameraInBase.inverse() * t->poseInBase;
+                    double measured = 0.0;
+                    if (stepRotational) {
+                        measured = rpyFromRotation(inCamera.linear())[static_cast<int>(stepAxis) - 3];
+                    } else {
+                        measured = inCamera.translation()[static_cast<int>(stepAxis)];
+                        if (stepAxis == Axis::Z) measured -= cfg.control.standoffMm;
+                    }
+                    stepTruth.push_back({frame->timestampS - stepT0, stepAmplitude, measured});
+                }
+            }
+            if (recorder) {
+                Status s = recorder->writeFrame(*frame);
+                if (s) {
+                    json line{{"type", "frame"}, {"sequence", frame->sequence},
+                              {"t_s", frame->timestampS},
+                              {"status", toString(observation->status)},
+                              {"reason", observation->reason}};
+                    s = recorder->appendTelemetry(line.dump());
+                }
+                if (!s) return fail(4, "--record: " + s.message());
+            }
+        }
+
+        if (stepMode && started && !stepStarted && now - startedAtS >= 1.0) {
+            control.startStepTest(stepAxis, stepAmplitude, kStepRecordS, state, now);
+            stepStarted = true;
+        }
+
+        const ControlOutput out = control.tick(now, state, observation);
+        if (stepT0 < 0.0 && control.stepStartTime()) stepT0 = *control.stepStartTime();
+        if (out.stopRobot) robot->stopNow();
+        if (out.command) robot->send(*out.command);
+        control.refreshSnapshots(now);
+        if (recorder) {
+            if (Status s = recorder->appendTelemetry(telemetryLine(now, state, control, out).dump());
+                !s)
+                return fail(4, "--record: " + s.message());
+        }
+        if (contourMode && started && control.mode() == OperatorMode::Idle) break;
+        if (stepMode && stepStarted && control.stepRun() && control.stepRun()->complete) break;
+    }
+
+    report.setDuration(cell.now(), frames);
+    report.setSafety(control.clampedCommands(), control.watchdogHolds(), robot->state().clampedCommands);
+    report.setFinalStatus(control.statusText());
+    if (contourMode) report.setPathEnd(control.lastGuidance().reachedEnd);
+    if (stepMode) {
+        const auto run = control.stepRun();
+        if (!run || !run->complete) return fail(5, "the step test did not complete: " + control.statusText());
+        report.setStep(options.stepAxis, stepAmplitudeUser,
+                       computeStepMetrics(stepTruth, 0.0, stepAmplitude), run->metrics);
+    }
+    robot->stopNow();
+    camera->stop();
+    if (recorder) recorder->close(json{{"scenario", scene.name}, {"frames", frames},
+                                       {"camera", cameraJson(scene)}, {"complete", true}}.dump(2));
+
+    const std::string text = report.toJson();
+    if (!options.reportPath.empty()) {
+        const Status s = writeFileAtomically(options.reportPath, text + "\n");
+        if (!s) return fail(4, "--report: " + s.message());
+    }
+    std::printf("%s\n", text.c_str());
+    return 0;
+}
+
+}  // namespace vgr::app

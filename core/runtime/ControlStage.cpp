@@ -1,0 +1,333 @@
+#include "core/runtime/ControlStage.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vgr {
+
+namespace {
+
+bool rotational(Axis a) { return !isLinear(a); }
+
+}  // namespace
+
+ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
+                           const ControlSettings& settings, const PoseHistory& cameraPoses)
+    : settings_(settings),
+      cameraPoses_(cameraPoses),
+      servo_(gains, settings.servo),
+      limiter_(limits),
+      watchdog_(limits),
+      lossPolicy_(limits) {}
+
+Vector6d ControlStage::defaultSetpoints() const {
+    Vector6d s = Vector6d::Zero();
+    s[2] = settings_.standoffMm;
+    return s;
+}
+
+void ControlStage::begin(OperatorMode mode, const RobotState& robot, double nowS,
+                         const char* status) {
+    mode_ = mode;
+    status_ = status;
+    modeStartS_ = nowS;
+    lastTickS_ = nowS;
+    approachGoodSinceS_ = -1.0;
+    servo_.reset();
+    servo_.setSetpoints(defaultSetpoints());
+    // Bumpless: the limiter continues from where the robot is and how it moves.
+    limiter_.clearStop();
+    limiter_.reset(robot.toolInBase, robot.toolVelocity);
+    watchdog_.reset();
+    lossPolicy_.reset();
+    step_.reset();
+    autotuner_.reset();
+}
+
+void ControlStage::startTracking(const RobotState& robot, double nowS) {
+    begin(OperatorMode::Tracking, robot, nowS, "tracking");
+}
+
+void ControlStage::startContour(const ContourPath& path, const RobotState& robot, double nowS) {
+    begin(OperatorMode::ContourApproach, robot, nowS, "contour: moving over the start point");
+    contour_.start(path, settings_.contourSpeedMmS);
+}
+
+void ControlStage::startStepTest(Axis axis, double amplitude, double durationS,
+                                 const RobotState& robot, double nowS) {
+    begin(OperatorMode::StepTest, robot, nowS, "step test: settling before the step");
+    step_.emplace(axis, amplitude, durationS, settings_.rateHz);
+    ++stepRunId_;
+    stepSnapshot_.reset();
+}
+
+void ControlStage::startAutotune(Axis axis, const RobotState& robot, double nowS) {
+    begin(OperatorMode::AutoTune, robot, nowS, "auto-tune: settling before the relay");
+    RelayAutotuneConfig config;
+    const PidGains& current = servo_.gains()[axis];
+    config.outputLimit = current.outputLimit;
+    config.rateLimit = current.rateLimit;
+    if (rotational(axis)) {
+        config.relayAmplitude = 0.15;   // rad/s
+        config.hysteresis = 0.004;      // rad
+        config.maxExcursion = 0.35;
+    }
+    autotuner_.emplace(config);
+    autotuneAxis_ = axis;
+    autotuneStartS_ = nowS + settings_.stepSettleS;
+    autotuneSnapshot_.reset();
+}
+
+void ControlStage::operatorStop(const std::string& why) {
+    limiter_.engageStop();
+    mode_ = OperatorMode::Idle;
+    status_ = why;
+    step_.reset();
+    autotuner_.reset();
+}
+
+void ControlStage::fault(const std::string& why) {
+    limiter_.engageStop();
+    mode_ = OperatorMode::Fault;
+    status_ = why;
+}
+
+void ControlStage::setGains(const GainProfile& gains) { servo_.setGains(gains); }
+
+double ControlStage::dtSince(double nowS) {
+    const double nominal = 1.0 / settings_.rateHz;
+    const double dt = lastTickS_ < 0.0 ? nominal : nowS - lastTickS_;
+    lastTickS_ = nowS;
+    return std::isfinite(dt) && dt > 0.0 ? std::min(dt, 10.0 * nominal) : nominal;
+}
+
+ControlOutput ControlStage::stopNow(OperatorMode mode, const std::string& why) {
+    limiter_.engageStop();
+    mode_ = mode;
+    status_ = why;
+    step_.reset();
+    autotuner_.reset();
+    ControlOutput out;
+    out.stopRobot = true;
+    return out;
+}
+
+ControlOutput ControlStage::holdOrStop(double nowS, double dt, WatchdogVerdict verdict) {
+    if (verdict == WatchdogVerdict::Stop) {
+        const bool robotCause = watchdog_.cause() == StaleSource::RobotState;
+        return stopNow(OperatorMode::Fault, robotCause
+                                                ? "stopped: no fresh robot state"
+                                                : "stopped: no fresh observation from the camera");
+    }
+    ControlOutput out;
+    out.command = limiter_.brake(nowS, dt);
+    return out;
+}
+
+bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
+                                   const TargetObservation& obs, ServoInput& in) {
+    in = ServoInput{};
+    in.timestampS = nowS;
+    in.hasObservation = obs.measured();
+    in.targetInCamera = obs.pose;
+    in.targetVelocityInCamera.head<3>() = obs.velocityMmS;
+    in.velocityValid = obs.status == TargetStatus::Locked && obs.velocityMmS.allFinite();
+    for (int i = 0; i < kAxisCount; ++i) in.trusted[i] = obs.quality.trusted[i];
+    in.observationAgeS = nowS - obs.timestampS;
+    in.robotLatencyS = settings_.robotLatencyS;
+    if (auto pose = cameraPoses_.at(obs.timestampS)) {
+        in.toolAtImageKnown = true;
+        in.toolInBaseAtImage = *pose;
+        in.toolVelocityAtImage = robot.toolVelocity;
+    }
+    in.commandedToolInBase = limiter_.lastSent().targetToolInBase;
+    in.measuredToolInBase = robot.toolInBase;
+    in.toolVelocityInBase = robot.toolVelocity;
+    return in.hasObservation;
+}
+
+void ControlStage::recordStep(double nowS, const TargetObservation& obs, bool newObservation) {
+    if (!step_) return;
+    if (!step_->started()) {
+        if (nowS - modeStartS_ >= settings_.stepSettleS) {
+            step_->start(defaultSetpoints(), nowS);
+            stepStartS_ = nowS;
+            status_ = "step test: recording";
+        }
+        return;
+    }
+    servo_.setSetpoints(step_->setpoints());
+    if (newObservation && obs.measured())
+        step_->record(nowS, servo_.measured()[static_cast<int>(step_->axis())]);
+}
+
+void ControlStage::advanceAutotune(double nowS, double dt) {
+    if (!autotuner_) return;
+    const Axis a = autotuneAxis_;
+    if (nowS < autotuneStartS_) return;
+    if (!autotuner_->running() && !autotuner_->done()) {
+        autotuner_->start(servo_.loopSetpoint(a));
+        status_ = "auto-tune: relay running";
+    }
+    if (autotuner_->running()) {
+        servo_.setAxisOverride(a, autotuner_->update(servo_.loopMeasurement(a), dt));
+    }
+    if (autotuner_->done()) {
+        servo_.clearAxisOverride(a);
+        mode_ = OperatorMode::Tracking;
+        status_ = autotuner_->result().ok ? "auto-tune finished: review the proposed gains"
+                                          : "auto-tune failed: " + autotuner_->result().message;
+    }
+}
+
+void ControlStage::advanceContour(double nowS, const TargetObservation& obs, ServoInput& in) {
+    const Pose camera = in.toolAtImageKnown ? in.toolInBaseAtImage : in.measuredToolInBase;
+    if (mode_ == OperatorMode::ContourApproach) {
+        guidance_ = contour_.approach(camera);
+        in.targetInCamera = guidance_.targetInCamera;
+        in.hasObservation = true;
+        in.trusted.fill(true);
+        in.velocityValid = false;
+        const Vector6d& m = servo_.measured();
+        const Vector6d sp = servo_.setpoints();
+        const bool good = std::hypot(m[0] - sp[0], m[1] - sp[1]) < settings_.approachLateralMm &&
+                          std::abs(m[2] - sp[2]) < settings_.approachStandoffMm &&
+                          (m.tail<3>() - sp.tail<3>()).norm() < settings_.approachAngleRad;
+        if (!good) {
+            approachGoodSinceS_ = -1.0;
+        } else if (approachGoodSinceS_ < 0.0) {
+            approachGoodSinceS_ = nowS;
+        } else if (nowS - approachGoodSinceS_ >= settings_.approachDwellS) {
+            mode_ = OperatorMode::ContourRunning;
+            status_ = "contour running";
+        }
+        return;
+    }
+    // Running: follow the surface under the image centre.
+    guidance_ = contour_.follow(obs.pose, camera);
+    in.targetInCamera = guidance_.targetInCamera;
+    in.velocityValid = false;
+    in.trusted[0] = in.trusted[1] = true;
+    in.trusted[5] = true;
+}
+
+ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
+                                 const std::shared_ptr<const TargetObservation>& observation) {
+    const double dt = dtSince(nowS);
+    if (mode_ == OperatorMode::Idle || mode_ == OperatorMode::Fault) {
+        // An engaged stop keeps braking until the robot is at rest; otherwise nothing is sent.
+        return {};
+    }
+    if (robot.mode == RobotMode::Fault || robot.mode == RobotMode::Disconnected)
+        return stopNow(OperatorMode::Fault,
+                       std::string("stopped: robot is ") + toString(robot.mode));
+
+    const bool haveObs = observation != nullptr;
+    const bool newObs = haveObs && observation->frameSequence != lastObservationSeq_;
+    if (haveObs) lastObservationSeq_ = observation->frameSequence;
+    const bool measured = haveObs && observation->measured() &&
+                          observation->status == TargetStatus::Locked;
+
+    // Ages: of the last real measurement, and of the robot state.
+    double obsAge = 1e9;
+    if (haveObs && observation->hasPose())
+        obsAge = nowS - observation->timestampS + (measured ? 0.0 : observation->secondsSinceMeasured);
+    if (haveObs && !observation->hasPose()) obsAge = 1e9;
+    // Approaching a contour start needs no camera: the start point is known in the base frame.
+    if (mode_ == OperatorMode::ContourApproach) obsAge = 0.0;
+    const WatchdogVerdict verdict = watchdog_.evaluate(obsAge, nowS - robot.timestampS);
+
+    // Target loss: only a measurement the tracker is sure of counts as seen.
+    const bool needsTarget = mode_ != OperatorMode::ContourApproach;
+    if (needsTarget) {
+        const TargetLossState loss = lossPolicy_.update(measured, nowS);
+        if (loss == TargetLossState::Stopped)
+            return stopNow(OperatorMode::TargetLost,
+                           "target lost: " + (haveObs ? observation->reason : std::string("no observation")));
+        if (loss == TargetLossState::Lost) {
+            mode_ = OperatorMode::TargetLost;
+            if (haveObs) status_ = "target lost: " + observation->reason;
+        } else if (loss == TargetLossState::Tracking && mode_ == OperatorMode::TargetLost) {
+            mode_ = step_ ? OperatorMode::StepTest : OperatorMode::Tracking;
+            status_ = "tracking";
+        }
+    }
+    if (verdict != WatchdogVerdict::Run) return holdOrStop(nowS, dt, verdict);
+    if (needsTarget && !measured) return holdOrStop(nowS, dt, WatchdogVerdict::Hold);
+
+    ServoInput in;
+    const TargetObservation empty;
+    buildServoInput(nowS, robot, haveObs ? *observation : empty, in);
+    switch (mode_) {
+        case OperatorMode::StepTest:
+            recordStep(nowS, *observation, newObs);
+            break;
+        case OperatorMode::AutoTune:
+            advanceAutotune(nowS, dt);
+            break;
+        case OperatorMode::ContourApproach:
+        case OperatorMode::ContourRunning:
+            advanceContour(nowS, haveObs ? *observation : empty, in);
+            if (mode_ == OperatorMode::ContourRunning && guidance_.reachedEnd) {
+                mode_ = OperatorMode::Idle;
+                status_ = "contour finished: reached the end point";
+                ControlOutput out;
+                out.command = limiter_.brake(nowS, dt);
+                limiter_.engageStop();
+                return out;
+            }
+            break;
+        default:
+            break;
+    }
+
+    RobotCommand desired = servo_.update(in, dt);
+    if (mode_ == OperatorMode::ContourRunning) {
+        desired.targetToolInBase.translation() += guidance_.alongPathVelocity * dt;
+        desired.velocityFeedForward.head<3>() += guidance_.alongPathVelocity;
+    }
+    ControlOutput out;
+    out.command = limiter_.limit(desired, dt);
+    if (step_ && step_->finished(nowS)) {
+        mode_ = OperatorMode::Tracking;
+        status_ = "step test finished";
+    }
+    return out;
+}
+
+void ControlStage::refreshSnapshots(double nowS) {
+    if (step_ && step_->started()) {
+        auto run = std::make_shared<StepRun>();
+        run->id = stepRunId_;
+        run->axis = step_->axis();
+        run->amplitude = step_->amplitude();
+        run->durationS = step_->durationS();
+        run->complete = step_->finished(nowS);
+        run->samples = step_->samples();
+        if (run->complete) run->metrics = step_->metrics();
+        stepSnapshot_ = std::move(run);
+        if (stepSnapshot_->complete) step_.reset();
+    }
+    if (autotuner_) {
+        auto run = std::make_shared<AutotuneRun>();
+        run->axis = autotuneAxis_;
+        run->progress = autotuner_->progress();
+        run->complete = autotuner_->done();
+        const RelayAutotuneResult& r = autotuner_->result();
+        if (run->complete) {
+            if (r.ok) {
+                run->proposed = r.proposed;
+                run->ultimateGain = r.ultimateGain;
+                run->ultimatePeriodS = r.ultimatePeriodS;
+                const double amplitude = isLinear(autotuneAxis_) ? 70.0 : 0.17;
+                run->predictedStep = predictStep(r.proposed, r.model, amplitude, 2.5, settings_.rateHz);
+            } else {
+                run->message = r.message;
+            }
+        }
+        autotuneSnapshot_ = std::move(run);
+        if (autotuneSnapshot_->complete) autotuner_.reset();
+    }
+}
+
+}  // namespace vgr

@@ -1,0 +1,117 @@
+#pragma once
+// The control side of the runtime: one call per control tick. It runs the operator's mode
+// (track, contour, step test, relay auto-tune) on the newest observation and robot state, and
+// returns at most one command, which has always passed the SafetyLimiter. Stale data holds or
+// stops (StalenessWatchdog), a lost target holds and then stops (TargetLossPolicy), and an
+// operator stop reaches the robot on the next tick. No allocation, I/O or logging in tick().
+
+#include "core/control/PoseServo.h"
+#include "core/control/RelayAutotuner.h"
+#include "core/control/SafetyLimiter.h"
+#include "core/control/StalenessWatchdog.h"
+#include "core/control/StepTest.h"
+#include "core/control/TargetLossPolicy.h"
+#include "core/perception/TargetObservation.h"
+#include "core/runtime/ContourGuide.h"
+#include "core/runtime/OperatorSession.h"
+#include "core/runtime/PoseHistory.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace vgr {
+
+struct ControlSettings {
+    double rateHz = 100.0;
+    double standoffMm = 600.0;       // set distance from the lens to the target surface
+    double contourSpeedMmS = 50.0;
+    double robotLatencyS = 0.030;    // command to motion, as the robot reports or is configured
+    double stepSettleS = 1.0;        // held before a step, so the step starts from rest
+    double approachLateralMm = 2.0;  // contour approach done within these errors...
+    double approachStandoffMm = 3.0;
+    double approachAngleRad = 0.035;
+    double approachDwellS = 0.3;     // ...held this long
+    ServoOptions servo;
+};
+
+struct ControlOutput {
+    std::optional<RobotCommand> command;
+    bool stopRobot = false;  // call Robot::stopNow()
+};
+
+class ControlStage {
+public:
+    ControlStage(const GainProfile& gains, const SafetyLimits& limits,
+                 const ControlSettings& settings, const PoseHistory& cameraPoses);
+
+    // Mode changes; called on the control thread (the runtime forwards operator messages).
+    void startTracking(const RobotState& robot, double nowS);
+    void startContour(const ContourPath& path, const RobotState& robot, double nowS);
+    void startStepTest(Axis axis, double amplitude, double durationS, const RobotState& robot,
+                       double nowS);
+    void startAutotune(Axis axis, const RobotState& robot, double nowS);
+    void operatorStop(const std::string& why = "stopped by the operator");
+    void fault(const std::string& why);
+    void setGains(const GainProfile& gains);
+    const GainProfile& gains() const { return servo_.gains(); }
+
+    ControlOutput tick(double nowS, const RobotState& robot,
+                       const std::shared_ptr<const TargetObservation>& observation);
+
+    OperatorMode mode() const { return mode_; }
+    const std::string& statusText() const { return status_; }
+    const ControlSettings& settings() const { return settings_; }
+    // Builds the step-test and auto-tune snapshots (allocates): call after the command has been
+    // sent, at the GUI's rate, never inside tick().
+    void refreshSnapshots(double nowS);
+    // Shared snapshots for the GUI and reports; replaced (never mutated) when they change.
+    std::shared_ptr<const StepRun> stepRun() const { return stepSnapshot_; }
+    std::shared_ptr<const AutotuneRun> autotuneRun() const { return autotuneSnapshot_; }
+    // When the running step test applied its step (on the control clock).
+    std::optional<double> stepStartTime() const {
+        return step_ && step_->started() ? std::optional(stepStartS_) : std::nullopt;
+    }
+    std::uint64_t clampedCommands() const { return limiter_.clampedCommands(); }
+    std::uint64_t watchdogHolds() const { return watchdog_.holdTicks(); }
+    const PoseServo& servo() const { return servo_; }
+    const ContourGuide& contour() const { return contour_; }
+    const ContourGuidance& lastGuidance() const { return guidance_; }
+
+private:
+    void begin(OperatorMode mode, const RobotState& robot, double nowS, const char* status);
+    ControlOutput holdOrStop(double nowS, double dt, WatchdogVerdict verdict);
+    ControlOutput stopNow(OperatorMode mode, const std::string& why);
+    bool buildServoInput(double nowS, const RobotState& robot, const TargetObservation& obs,
+                         ServoInput& in);
+    void recordStep(double nowS, const TargetObservation& obs, bool newObservation);
+    void advanceAutotune(double nowS, double dt);
+    void advanceContour(double nowS, const TargetObservation& obs, ServoInput& in);
+    Vector6d defaultSetpoints() const;
+    double dtSince(double nowS);
+
+    ControlSettings settings_;
+    const PoseHistory& cameraPoses_;
+    PoseServo servo_;
+    SafetyLimiter limiter_;
+    StalenessWatchdog watchdog_;
+    TargetLossPolicy lossPolicy_;
+    ContourGuide contour_;
+    ContourGuidance guidance_;
+    std::optional<StepTest> step_;
+    std::optional<RelayAutotuner> autotuner_;
+    Axis autotuneAxis_ = Axis::X;
+    double autotuneStartS_ = 0.0;
+    OperatorMode mode_ = OperatorMode::Idle;
+    std::string status_ = "idle: select a target";
+    double lastTickS_ = -1.0;
+    double modeStartS_ = 0.0;
+    double approachGoodSinceS_ = -1.0;
+    std::uint64_t lastObservationSeq_ = 0;
+    int stepRunId_ = 0;
+    double stepStartS_ = 0.0;
+    std::shared_ptr<const StepRun> stepSnapshot_;
+    std::shared_ptr<const AutotuneRun> autotuneSnapshot_;
+};
+
+}  // namespace vgr
