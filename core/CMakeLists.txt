@@ -18,7 +18,8 @@ target_sources(vgr_core PRIVATE
   runtime/RunStatistics.h runtime/RunStatistics.cpp
   runtime/TrackingStage.h runtime/TrackingStage.cpp
   runtime/ContourGuide.h runtime/ContourGuide.cpp
-  runtime/ControlStage.h runtime/ControlStage.cpp)
+  runtime/ControlStage.h runtime/ControlStage.cpp
+  runtime/RealtimeRuntime.h runtime/RealtimeRuntime.cpp)
 
 # Each area lists its own sources, so that work in one never edits another's list.
 add_subdirectory(perception)

@@ -1,0 +1,248 @@
+#include "core/runtime/RealtimeRuntime.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace vgr {
+
+namespace {
+
+constexpr auto kWakeUp = std::chrono::milliseconds(50);
+
+template <class... Ts>
+struct Overloaded : Ts... {
+    using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+}  // namespace
+
+RealtimeRuntime::RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, RobotPort robot,
+                                 RuntimeSettings settings)
+    : frames_(frames),
+      intrinsics_(intrinsics),
+      robot_(std::move(robot)),
+      settings_(std::move(settings)),
+      tracking_(settings_.perception, cameraPoses_),
+      control_(settings_.gains, settings_.limits, settings_.control, cameraPoses_),
+      gainsCopy_(settings_.gains),
+      startOnSelect_(settings_.startTrackingOnSelect) {
+    actions_.reserve(16);
+    snapshots_.publish(std::make_shared<const SessionSnapshot>());
+}
+
+RealtimeRuntime::~RealtimeRuntime() { shutdown(); }
+
+void RealtimeRuntime::start() {
+    if (trackerThread_.joinable()) return;
+    quit_ = false;
+    trackerThread_ = std::thread([this] { trackerLoop(); });
+    controlThread_ = std::thread([this] { controlLoop(); });
+}
+
+void RealtimeRuntime::shutdown() {
+    if (!trackerThread_.joinable() && !controlThread_.joinable()) return;
+    if (robot_.stopNow) robot_.stopNow();
+    quit_ = true;  // both loops wake within kWakeUp or one control period
+    if (trackerThread_.joinable()) trackerThread_.join();
+    if (controlThread_.joinable()) controlThread_.join();
+}
+
+std::shared_ptr<const SessionSnapshot> RealtimeRuntime::snapshot() const {
+    return snapshots_.latest();
+}
+
+void RealtimeRuntime::post(Action action) {
+    std::lock_guard lock(actionMutex_);
+    actions_.push_back(std::move(action));
+}
+
+void RealtimeRuntime::selectTarget(cv::Point2i pixel) {
+    {
+        std::lock_guard lock(contourMutex_);
+        contourPoints_.reset();
+        contourPath_.reset();
+        trackerProblem_.clear();
+    }
+    tracking_.requestSelect(pixel);
+    pendingStartOnLock_ = startOnSelect_.load();
+}
+
+void RealtimeRuntime::startTracking() { post(StartTracking{}); }
+
+void RealtimeRuntime::setContourPoints(const ContourPoints& points) {
+    {
+        std::lock_guard lock(contourMutex_);
+        contourPoints_ = points;
+        contourPath_.reset();
+        trackerProblem_.clear();
+    }
+    if (points.hasEnd) tracking_.requestContour(points);
+}
+
+void RealtimeRuntime::startContour() {
+    std::optional<ContourPath> path;
+    {
+        std::lock_guard lock(contourMutex_);
+        path = contourPath_;
+    }
+    if (path)
+        post(StartContour{*path});
+    else
+        post(FaultRequest{"contour: pick a start and an end point with depth first"});
+}
+
+void RealtimeRuntime::startStepTest(Axis axis, double amplitude, double durationS) {
+    post(StepRequest{axis, amplitude, durationS});
+}
+
+void RealtimeRuntime::startAutotune(Axis axis) { post(AutotuneRequest{axis}); }
+
+void RealtimeRuntime::stop() {
+    // Straight to the robot from the caller's thread, and the controller stops on its next tick.
+    if (robot_.stopNow) robot_.stopNow();
+    stopRequested_ = true;
+    pendingStartOnLock_ = false;
+}
+
+GainProfile RealtimeRuntime::gains() const {
+    std::lock_guard lock(gainsMutex_);
+    return gainsCopy_;
+}
+
+void RealtimeRuntime::setGains(const GainProfile& profile) {
+    {
+        std::lock_guard lock(gainsMutex_);
+        gainsCopy_ = profile;
+    }
+    post(GainsRequest{profile});
+}
+
+void RealtimeRuntime::dragHandTarget(cv::Point2i pixel) {
+    if (handTargetDragger_) handTargetDragger_(pixel);
+}
+
+void RealtimeRuntime::trackerLoop() {
+    std::uint64_t seen = 0;
+    double lastFrameS = -1.0;
+    while (!quit_) {
+        auto [frame, version] = frames_.waitNewer(seen, kWakeUp);
+        if (quit_) break;
+        if (!frame || version == seen) continue;
+        seen = version;
+        TrackingResult result = tracking_.process(*frame);
+        observations_.publish(result.observation);
+        // Smoothed figures for the status bar.
+        if (lastFrameS >= 0.0 && frame->timestampS > lastFrameS) {
+            const double fps = 1.0 / (frame->timestampS - lastFrameS);
+            cameraFps_ = 0.9 * cameraFps_.load() + 0.1 * fps;
+        }
+        lastFrameS = frame->timestampS;
+        perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * result.perceptionMs;
+        if (result.contourPath || !result.problem.empty()) {
+            std::lock_guard lock(contourMutex_);
+            if (result.contourPath) contourPath_ = result.contourPath;
+            trackerProblem_ = result.problem;
+        }
+        if (pendingStartOnLock_ && result.observation->status == TargetStatus::Locked) {
+            pendingStartOnLock_ = false;
+            post(StartTracking{});
+        }
+    }
+}
+
+void RealtimeRuntime::apply(const Action& action, const RobotState& robot, double nowS) {
+    std::visit(Overloaded{
+                   [&](const StartTracking&) { control_.startTracking(robot, nowS); },
+                   [&](const StartContour& a) { control_.startContour(a.path, robot, nowS); },
+                   [&](const StepRequest& a) {
+                       control_.startStepTest(a.axis, a.amplitude, a.durationS, robot, nowS);
+                   },
+                   [&](const AutotuneRequest& a) { control_.startAutotune(a.axis, robot, nowS); },
+                   [&](const GainsRequest& a) { control_.setGains(a.gains); },
+                   [&](const FaultRequest& a) { control_.operatorStop(a.why); },
+               },
+               action);
+}
+
+void RealtimeRuntime::controlLoop() {
+    using Clock = std::chrono::steady_clock;
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / settings_.control.rateHz));
+    auto next = Clock::now();
+    std::vector<Action> pending;
+    pending.reserve(16);
+    double lastTickWall = -1.0, rateHz = 0.0, jitterMs = 0.0, lastSnapshotS = -1.0;
+    double latencyMs = 0.0;
+    const auto wallEpoch = Clock::now();
+
+    while (!quit_) {
+        const double nowS = robot_.clock();
+        const RobotState robot = robot_.state();
+        cameraPoses_.push(robot.timestampS, robot.toolInBase);
+
+        if (stopRequested_.exchange(false)) control_.operatorStop();
+        {
+            std::lock_guard lock(actionMutex_);
+            pending.swap(actions_);
+        }
+        for (const Action& a : pending) apply(a, robot, nowS);
+        pending.clear();
+
+        const auto observation = observations_.latest();
+        const ControlOutput out = control_.tick(nowS, robot, observation);
+        if (out.stopRobot) robot_.stopNow();
+        if (out.command) {
+            robot_.send(*out.command);
+            if (observation) latencyMs = 0.9 * latencyMs + 0.1 * 1000.0 * (nowS - observation->timestampS);
+        }
+
+        // Loop figures on the wall clock.
+        const double wall = std::chrono::duration<double>(Clock::now() - wallEpoch).count();
+        if (lastTickWall >= 0.0) {
+            const double dt = wall - lastTickWall;
+            rateHz = 0.95 * rateHz + 0.05 * (dt > 0 ? 1.0 / dt : 0.0);
+            jitterMs = 0.95 * jitterMs + 0.05 * std::abs(dt - 1.0 / settings_.control.rateHz) * 1000.0;
+        }
+        lastTickWall = wall;
+
+        // After the command: the snapshot for the GUI, at its rate.
+        if (lastSnapshotS < 0.0 || nowS - lastSnapshotS >= 1.0 / settings_.snapshotRateHz) {
+            lastSnapshotS = nowS;
+            control_.refreshSnapshots(nowS);
+            LoopStats stats;
+            stats.cameraFps = cameraFps_;
+            stats.perceptionMs = perceptionMs_;
+            stats.controlRateHz = rateHz;
+            stats.controlJitterMs = jitterMs;
+            stats.cameraToCommandLatencyMs = latencyMs;
+            auto snap = std::make_shared<SessionSnapshot>();
+            snap->mode = control_.mode();
+            snap->statusText = control_.statusText();
+            snap->frame = frames_.latest();
+            snap->intrinsics = intrinsics_;
+            snap->observation = observation;
+            snap->robot = robot;
+            snap->stats = stats;
+            {
+                std::lock_guard lock(contourMutex_);
+                snap->contour = contourPoints_;
+                if (snap->mode == OperatorMode::Idle && !trackerProblem_.empty())
+                    snap->statusText = trackerProblem_;
+            }
+            snap->stepRun = control_.stepRun();
+            snap->autotuneRun = control_.autotuneRun();
+            snap->clampedCommands = control_.clampedCommands() + robot.clampedCommands;
+            snap->watchdogHolds = control_.watchdogHolds();
+            snapshots_.publish(std::move(snap));
+        }
+
+        next += period;
+        const auto nowWall = Clock::now();
+        if (next < nowWall - 5 * period) next = nowWall;  // fell far behind: do not burst
+        std::this_thread::sleep_until(next);
+    }
+}
+
+}  // namespace vgr
