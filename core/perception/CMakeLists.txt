@@ -1,1 +1,11 @@
 # Sources of core/perception, added to vgr::core.
+target_sources(vgr_core PRIVATE
+  PerceptionConfig.h PerceptionConfig.cpp
+  TargetObservation.h TargetObservation.cpp
+  CloudPreprocessor.h CloudPreprocessor.cpp
+  BlobAnalyzer.h BlobAnalyzer.cpp
+  SurfaceSampler.h SurfaceSampler.cpp
+  SurfaceMeasurer.h SurfaceMeasurer.cpp
+  ConstantVelocityFilter.h ConstantVelocityFilter.cpp
+  TargetAssociator.h TargetAssociator.cpp
+  TargetTracker.h TargetTracker.cpp)

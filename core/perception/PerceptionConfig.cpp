@@ -1,0 +1,61 @@
+#include "core/perception/PerceptionConfig.h"
+
+#include <cmath>
+#include <string>
+
+namespace vgr {
+
+const char* toString(OrientationMethod method) {
+    switch (method) {
+    case OrientationMethod::PlaneFit: return "plane-fit";
+    case OrientationMethod::PaperWindows: return "paper-windows";
+    }
+    return "unknown";
+}
+
+namespace {
+
+Status outOfRange(const char* field, double value, const char* allowed) {
+    return Status::failure(std::string("perception config: ") + field + " = " + std::to_string(value) +
+                           " is out of range (" + allowed + ")");
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+Status PerceptionConfig::validate() const {
+    if (!positive(zMaxMm)) return outOfRange("zMaxMm", zMaxMm, "> 0");
+    if (!positive(bandHalfWidthMm)) return outOfRange("bandHalfWidthMm", bandHalfWidthMm, "> 0");
+    if (minBlobAreaPx < 1) return outOfRange("minBlobAreaPx", minBlobAreaPx, ">= 1");
+    if (holeFillPx < 0) return outOfRange("holeFillPx", holeFillPx, ">= 0");
+    if (windowSizePx < 1 || windowSizePx % 2 == 0 || windowSizePx > 51)
+        return outOfRange("windowSizePx", windowSizePx, "odd, 1..51");
+    if (maxWindowGrowthPx < 0 || maxWindowGrowthPx > 200)
+        return outOfRange("maxWindowGrowthPx", maxWindowGrowthPx, "0..200");
+    if (!(sizeGateRatio > 0.05 && sizeGateRatio <= 1.0))
+        return outOfRange("sizeGateRatio", sizeGateRatio, "0.05 < r <= 1");
+    if (planeFit.maxPoints < 3) return outOfRange("planeFit.maxPoints", planeFit.maxPoints, ">= 3");
+    if (planeFit.minPoints < 3) return outOfRange("planeFit.minPoints", planeFit.minPoints, ">= 3");
+    if (planeFit.iterations < 0 || planeFit.iterations > 20)
+        return outOfRange("planeFit.iterations", planeFit.iterations, "0..20");
+    if (!positive(planeFit.minOutlierThresholdMm))
+        return outOfRange("planeFit.minOutlierThresholdMm", planeFit.minOutlierThresholdMm, "> 0");
+    if (!positive(gates.positionMm)) return outOfRange("gates.positionMm", gates.positionMm, "> 0");
+    if (!positive(gates.heightMm)) return outOfRange("gates.heightMm", gates.heightMm, "> 0");
+    if (!(gates.minVisibleAreaRatio >= 0.0 && gates.minVisibleAreaRatio < 1.0))
+        return outOfRange("gates.minVisibleAreaRatio", gates.minVisibleAreaRatio, "0..1");
+    if (!(gates.minIdentityShare > 0.0 && gates.minIdentityShare <= 1.0))
+        return outOfRange("gates.minIdentityShare", gates.minIdentityShare, "0 < s <= 1");
+    if (!(gates.maxCoastS >= 0.0 && gates.maxCoastS <= 60.0))
+        return outOfRange("gates.maxCoastS", gates.maxCoastS, "0..60");
+    if (!positive(filter.accelerationNoiseMmS2))
+        return outOfRange("filter.accelerationNoiseMmS2", filter.accelerationNoiseMmS2, "> 0");
+    if (!positive(filter.measurementNoiseMm))
+        return outOfRange("filter.measurementNoiseMm", filter.measurementNoiseMm, "> 0");
+    if (!positive(filter.initialVelocitySigmaMmS))
+        return outOfRange("filter.initialVelocitySigmaMmS", filter.initialVelocitySigmaMmS, "> 0");
+    return Status::success();
+}
+
+}  // namespace vgr

@@ -1,0 +1,68 @@
+#pragma once
+// Settings of the perception step, as a value struct. Units: millimetres, pixels, seconds.
+// Defaults suit the paper's cell (plates of about 110 mm seen from 400 to 800 mm, 640x480).
+
+#include "core/common/Status.h"
+
+namespace vgr {
+
+// How pitch and roll are measured. PlaneFit is the default; PaperWindows is the method of the
+// paper (two 5x5 windows adjacent to the centroid window along each image axis).
+enum class OrientationMethod { PlaneFit, PaperWindows };
+const char* toString(OrientationMethod method);
+
+struct PlaneFitSettings {
+    int maxPoints = 2500;             // the blob is subsampled evenly down to this many points
+    int minPoints = 30;               // fewer valid points and the fit is not attempted
+    int iterations = 3;               // refits after rejecting outliers
+    double minOutlierThresholdMm = 1.5;  // outliers: beyond max(this, 3 robust sigmas)
+    double maxTrustedResidualMm = 4.0;   // RMS residual above which pitch/roll are not trusted
+};
+
+struct AssociationGates {
+    // Radius around the predicted position within which a blob can be the target. It grows with
+    // the filter's uncertainty, but never by more than the target's own half diagonal, so an
+    // identical neighbour one object away stays outside while the target is hidden.
+    double positionMm = 35.0;
+    double heightMm = 30.0;             // |z(candidate) - z(predicted)|
+    double minVisibleAreaRatio = 0.12;  // smaller than this share of the target: not the target
+    // Ambiguous when the best candidate's share of the summed candidate likelihoods is below
+    // this (another candidate explains the measurement nearly as well).
+    double minIdentityShare = 0.8;
+    double maxCoastS = 1.0;  // hidden longer than this: Lost
+};
+
+struct TrustThresholds {
+    double minVisibleForPosition = 0.95;    // x, y: a partly hidden blob's centroid is biased
+    double minVisibleForYaw = 0.85;         // the major axis changes with the visible shape
+    double minElongationForYaw = 1.08;      // major/minor axis length; below: axis undefined
+    double minVisibleForOrientation = 0.35; // pitch, roll from the plane fit
+    double minSpanMm = 15.0;                // the fitted points must span this much both ways
+};
+
+struct TrackingFilterSettings {
+    double accelerationNoiseMmS2 = 800.0;  // white-noise acceleration of the target (1 sigma)
+    double measurementNoiseMm = 1.5;       // position measurement noise (1 sigma)
+    double initialVelocitySigmaMmS = 150.0;
+};
+
+struct PerceptionConfig {
+    double zMaxMm = 2000.0;          // deeper points are false correspondences: NaN
+    double bandHalfWidthMm = 30.0;   // band-pass on z: height +- this
+    int minBlobAreaPx = 150;         // blobs smaller than this are removed
+    int holeFillPx = 2000;           // holes up to this area inside a blob are filled
+    int windowSizePx = 5;            // the paper's sampling window (odd)
+    int maxWindowGrowthPx = 25;      // a window grows by one pixel each side up to this
+    double sizeGateRatio = 0.6;      // the paper's size gate: area within [r, 1/r] x reference
+    OrientationMethod orientation = OrientationMethod::PlaneFit;
+    PlaneFitSettings planeFit;
+    AssociationGates gates;
+    TrustThresholds trust;
+    TrackingFilterSettings filter;
+    bool keepMaskInExplanation = true;  // copies the band-pass mask into each observation
+
+    // Names the first field out of range.
+    Status validate() const;
+};
+
+}  // namespace vgr

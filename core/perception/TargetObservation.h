@@ -1,0 +1,100 @@
+#pragma once
+// What perception tells control and the GUI about the target in one frame. The contract: every
+// number is finite whenever the status says the target was measured (Locked, Ambiguous) or
+// predicted (Occluded); `quality.trusted` says which of the six axes a controller may act on.
+
+#include "core/geometry/Pose.h"
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vgr {
+
+enum class TargetStatus {
+    Locked,     // measured, and it is the tracked object
+    Ambiguous,  // measured, but another candidate fits nearly as well: do not act on it blindly
+    Occluded,   // not seen this frame; pose and velocity are the filter's prediction
+    Lost,       // not seen for longer than the coast time; the operator must select again
+    NoTarget,   // nothing selected, or the input could not be used (see reason)
+};
+const char* toString(TargetStatus status);
+
+// Index into TargetQuality::trusted, in the order of Vector6d.
+enum class PoseAxis { X = 0, Y, Z, Roll, Pitch, Yaw };
+
+struct TargetQuality {
+    int validPoints = 0;            // valid points of the blob used for the measurement
+    double planeResidualMm = 0.0;   // RMS distance of the inliers to the fitted plane
+    int planeInliers = 0;
+    double visibleAreaRatio = 0.0;  // blob area / the target's expected area at this depth
+    double identityConfidence = 0.0;  // 0..1: how sure we are that this is the selected object
+    int windowGrowthPx = 0;         // how far the 5x5 position window had to grow
+    std::array<bool, 6> trusted{};  // x, y, z, roll, pitch, yaw
+    bool isTrusted(PoseAxis axis) const { return trusted[static_cast<int>(axis)]; }
+};
+
+struct CandidateExplanation {
+    int id = 0;                        // blob label, ordered bottom-left to top-right from 1
+    cv::Rect bbox;
+    cv::Point2d centroidPx;
+    double areaPx = 0.0;
+    Eigen::Vector3d positionMm = Eigen::Vector3d::Zero();  // 5x5 window at the centroid
+    bool hasPosition = false;
+    double areaRatio = 0.0;            // area / expected area of the target at this depth
+    double distanceMm = 0.0;           // to the prediction (tracking) ...
+    double distancePx = 0.0;           // ... or to the click (selection)
+    double gateRadiusMm = 0.0;
+    bool passedSize = false;
+    bool passedPosition = false;
+    bool passedHeight = false;
+    double cost = 0.0;                 // smaller is better; only meaningful when all gates pass
+    double likelihoodShare = 0.0;      // share of the summed likelihoods of gated candidates
+    bool chosen = false;
+    std::string reason;                // why it won or what excluded it
+};
+
+struct TargetExplanation {
+    cv::Mat bandPassMask;              // CV_8UC1, 255 inside the band (empty when not kept)
+    double bandCentreMm = 0.0;
+    double bandHalfWidthMm = 0.0;
+    std::vector<CandidateExplanation> candidates;
+    std::string decision;              // one sentence: what was chosen and why
+};
+
+struct TargetObservation {
+    TargetStatus status = TargetStatus::NoTarget;
+    std::string reason;  // why this status; always set for anything but Locked
+    std::uint64_t frameSequence = 0;
+    double timestampS = 0.0;
+
+    // Target frame in the camera frame: origin = measured centroid point (mm), z = outward surface
+    // normal (toward the camera), x = the blob's major axis on the surface. An axis that is not
+    // trusted holds the filter's estimate (x, y) or the last trusted value (roll, pitch, yaw).
+    Pose pose = Pose::Identity();
+    cv::Point2d centroidPx;
+    // Relative to the camera: yaw = angle of the major axis in the image, from +x toward +y
+    // (image y points down); pitch = atan(dz/dx), roll = atan(dz/dy): the surface's slant along
+    // the camera's x and y axes, positive when it recedes from the camera toward +x / +y.
+    double rollRad = 0.0;
+    double pitchRad = 0.0;
+    double yawRad = 0.0;
+    Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();  // camera frame, from the filter
+    double heightMm = 0.0;  // camera z of the target: the band-pass centre for the next frame
+    double secondsSinceMeasured = 0.0;
+
+    TargetQuality quality;
+    TargetExplanation explanation;
+
+    bool measured() const {
+        return status == TargetStatus::Locked || status == TargetStatus::Ambiguous;
+    }
+    bool hasPose() const { return measured() || status == TargetStatus::Occluded; }
+};
+
+}  // namespace vgr

@@ -1,0 +1,344 @@
+#include "core/perception/TargetTracker.h"
+
+#include "core/perception/CloudPreprocessor.h"
+#include "core/perception/SurfaceSampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+namespace vgr {
+
+namespace {
+
+std::string frameName(const Frame& frame) { return "frame " + std::to_string(frame.sequence); }
+
+std::string secondsText(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f s", s);
+    return buf;
+}
+
+// Target frame from its surface normal (toward the camera) and the image angle of its major axis.
+Eigen::Matrix3d orientationFrom(double pitchRad, double rollRad, double yawRad) {
+    const double sx = std::tan(pitchRad), sy = std::tan(rollRad);
+    const Eigen::Vector3d z = Eigen::Vector3d(sx, sy, -1.0).normalized();
+    // The major axis on the surface: along (cos, sin) in the image, rising with the slant.
+    const double c = std::cos(yawRad), s = std::sin(yawRad);
+    Eigen::Vector3d x(c, s, sx * c + sy * s);
+    x = (x - x.dot(z) * z).normalized();
+    const Eigen::Vector3d y = z.cross(x);
+    Eigen::Matrix3d r;
+    r.col(0) = x;
+    r.col(1) = y;
+    r.col(2) = z;
+    return r;
+}
+
+}  // namespace
+
+TargetTracker::TargetTracker(const PerceptionConfig& config) {
+    if (!configure(config)) configure(PerceptionConfig{});
+}
+
+Status TargetTracker::configure(const PerceptionConfig& config) {
+    if (Status s = config.validate(); !s) return s;
+    config_ = config;
+    filter_.configure(config.filter.accelerationNoiseMmS2, config.filter.measurementNoiseMm,
+                      config.filter.initialVelocitySigmaMmS);
+    return Status::success();
+}
+
+void TargetTracker::reset() {
+    state_ = TrackState::Idle;
+    reference_ = TrackPrediction{};
+    filter_ = ConstantVelocityFilter{};
+    filter_.configure(config_.filter.accelerationNoiseMmS2, config_.filter.measurementNoiseMm,
+                      config_.filter.initialVelocitySigmaMmS);
+    lastPose_ = Pose::Identity();
+    lastRollRad_ = lastPitchRad_ = lastYawRad_ = 0.0;
+    haveYaw_ = false;
+    lastMeasuredS_ = 0.0;
+}
+
+TargetObservation TargetTracker::baseObservation(const Frame& frame) const {
+    TargetObservation obs;
+    obs.frameSequence = frame.sequence;
+    obs.timestampS = std::isfinite(frame.timestampS) ? frame.timestampS : 0.0;
+    obs.explanation.bandHalfWidthMm = config_.bandHalfWidthMm;
+    return obs;
+}
+
+void TargetTracker::findCandidates(const Frame& frame, double bandCentreMm, TargetObservation& obs) {
+    bandPassMask(frame.cloud, config_.zMaxMm, bandCentreMm, config_.bandHalfWidthMm, mask_);
+    obs.explanation.bandCentreMm = bandCentreMm;
+    if (config_.keepMaskInExplanation) obs.explanation.bandPassMask = mask_.clone();
+    blobAnalyzer_.analyze(mask_, BlobSettings{config_.minBlobAreaPx, config_.holeFillPx}, blobs_);
+    candidates_.clear();
+    const SampleFilter inBand{config_.zMaxMm, &mask_};
+    for (const Blob& b : blobs_) {
+        BlobCandidate c;
+        c.blob = b;
+        const cv::Point2i px(static_cast<int>(std::lround(b.centroidPx.x)),
+                             static_cast<int>(std::lround(b.centroidPx.y)));
+        const auto w = growingWindowAverage(frame.cloud, px, config_.windowSizePx,
+                                            config_.maxWindowGrowthPx, inBand);
+        c.hasPosition = w.ok();
+        if (w) c.positionMm = w->meanMm;
+        candidates_.push_back(c);
+    }
+}
+
+double TargetTracker::continuousYaw(double axisRad) const {
+    if (!haveYaw_) return axisRad;
+    // An axis has no sign: of axis and axis + pi, take the one nearer the last yaw.
+    const double a = wrapAngle(axisRad), b = wrapAngle(axisRad + std::numbers::pi);
+    return std::abs(wrapAngle(a - lastYawRad_)) <= std::abs(wrapAngle(b - lastYawRad_)) ? a : b;
+}
+
+bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chosen, double areaRatio,
+                                  TargetObservation& obs) {
+    const auto m = measurer_.onBlob(frame.cloud, mask_, blobAnalyzer_.labels(), chosen.blob, config_);
+    if (!m) {
+        obs.reason = m.error();
+        return false;
+    }
+    const auto& t = config_.trust;
+    const Blob& b = chosen.blob;
+    TargetQuality& q = obs.quality;
+    q.validPoints = static_cast<int>(b.areaPx) - b.filledHolePx;
+    q.planeResidualMm = m->planeValid ? m->planeResidualMm : 0.0;
+    q.planeInliers = m->planeInliers;
+    q.visibleAreaRatio = areaRatio;
+    q.windowGrowthPx = m->windowGrowthPx;
+
+    const bool positionTrusted = areaRatio >= t.minVisibleForPosition && m->windowGrowthPx >= 0;
+    const bool yawTrusted = areaRatio >= t.minVisibleForYaw && b.elongation() >= t.minElongationForYaw;
+    bool slantTrusted = m->slantValid && areaRatio >= t.minVisibleForOrientation;
+    if (m->planeValid)
+        slantTrusted = slantTrusted && m->planeResidualMm <= config_.planeFit.maxTrustedResidualMm &&
+                       m->minorSpanMm >= t.minSpanMm;
+    else
+        slantTrusted = false;
+
+    double yaw = haveYaw_ ? lastYawRad_ : b.majorAxisRad;
+    if (yawTrusted) {
+        yaw = continuousYaw(b.majorAxisRad);
+        lastYawRad_ = yaw;
+        haveYaw_ = true;
+    }
+    double pitch = lastPitchRad_, roll = lastRollRad_;
+    if (slantTrusted || (state_ != TrackState::Tracking && m->slantValid)) {
+        pitch = m->pitchRad;
+        roll = m->rollRad;
+    }
+    if (slantTrusted) {
+        lastPitchRad_ = pitch;
+        lastRollRad_ = roll;
+    }
+    q.trusted = {positionTrusted, positionTrusted, true, slantTrusted, slantTrusted, yawTrusted};
+
+    obs.pose.linear() = orientationFrom(pitch, roll, yaw);
+    obs.pose.translation() = m->positionMm;
+    obs.pitchRad = pitch;
+    obs.rollRad = roll;
+    obs.yawRad = yaw;
+    obs.centroidPx = b.centroidPx;
+    obs.heightMm = m->positionMm.z();
+    if (m->planeValid && areaRatio >= 0.9) {
+        const double halfDiagonal = 0.5 * std::hypot(m->majorSpanMm, m->minorSpanMm);
+        reference_.halfDiagonalMm = state_ == TrackState::Tracking
+                                        ? 0.9 * reference_.halfDiagonalMm + 0.1 * halfDiagonal
+                                        : halfDiagonal;
+    }
+    return true;
+}
+
+void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
+    obs.pose = lastPose_;
+    obs.pose.translation() = filter_.position();
+    obs.velocityMmS = filter_.velocity();
+    obs.rollRad = lastRollRad_;
+    obs.pitchRad = lastPitchRad_;
+    obs.yawRad = lastYawRad_;
+    obs.centroidPx = lastCentroidPx_;
+    obs.heightMm = filter_.position().z();
+    obs.secondsSinceMeasured = std::max(timeS - lastMeasuredS_, 0.0);
+    obs.quality.trusted = {};
+}
+
+TargetObservation TargetTracker::finish(TargetObservation obs) const {
+    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() && std::isfinite(obs.rollRad) &&
+                        std::isfinite(obs.pitchRad) && std::isfinite(obs.yawRad) &&
+                        std::isfinite(obs.centroidPx.x) && std::isfinite(obs.centroidPx.y);
+    if (!finite) {
+        // The contract is never a NaN pose: say so instead.
+        obs.status = TargetStatus::NoTarget;
+        obs.reason = "frame " + std::to_string(obs.frameSequence) +
+                     ": the measurement was not finite and was discarded";
+        obs.pose = Pose::Identity();
+        obs.velocityMmS.setZero();
+        obs.rollRad = obs.pitchRad = obs.yawRad = 0.0;
+        obs.centroidPx = {};
+        obs.quality.trusted = {};
+    }
+    return obs;
+}
+
+TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
+    reset();
+    TargetObservation obs = baseObservation(frame);
+    if (Status s = checkCloud(frame.cloud, frame.left, frameName(frame)); !s) {
+        obs.reason = s.message();
+        return obs;
+    }
+    if (click.x < 0 || click.y < 0 || click.x >= frame.cloud.cols || click.y >= frame.cloud.rows) {
+        obs.reason = frameName(frame) + ": the click (" + std::to_string(click.x) + ", " +
+                     std::to_string(click.y) + ") is outside the " + std::to_string(frame.cloud.cols) +
+                     "x" + std::to_string(frame.cloud.rows) + " image";
+        return obs;
+    }
+    const auto height = growingWindowAverage(frame.cloud, click, config_.windowSizePx,
+                                             config_.maxWindowGrowthPx, SampleFilter{config_.zMaxMm, nullptr});
+    if (!height) {
+        obs.reason = frameName(frame) + ": " + height.error() + " (the click)";
+        return obs;
+    }
+    findCandidates(frame, height->meanMm.z(), obs);
+    const AssociationResult a = associateByClick(candidates_, click, blobAnalyzer_.labels(),
+                                                 obs.explanation.candidates);
+    obs.explanation.decision = a.decision;
+    if (a.chosen < 0) {
+        obs.reason = frameName(frame) + ": " + a.decision;
+        return obs;
+    }
+    if (!measureChosen(frame, candidates_[a.chosen], 1.0, obs)) {
+        obs = baseObservation(frame);
+        obs.reason = frameName(frame) + ": the chosen blob could not be measured: " + obs.reason;
+        return obs;
+    }
+    obs.quality.identityConfidence = a.identityConfidence;
+    if (a.ambiguous) {
+        obs.status = TargetStatus::Ambiguous;
+        obs.reason = a.decision;
+        return finish(obs);
+    }
+    const BlobCandidate& c = candidates_[a.chosen];
+    reference_.referenceAreaPx = c.blob.areaPx;
+    reference_.referenceDepthMm = obs.pose.translation().z();
+    filter_.initialize(obs.pose.translation(), obs.timestampS);
+    lastPose_ = obs.pose;
+    lastCentroidPx_ = obs.centroidPx;
+    lastMeasuredS_ = obs.timestampS;
+    state_ = TrackState::Tracking;
+    obs.status = TargetStatus::Locked;
+    obs.reason = a.decision;
+    return finish(obs);
+}
+
+TargetObservation TargetTracker::update(const Frame& frame) { return step(frame, nullptr); }
+
+TargetObservation TargetTracker::update(const Frame& frame, const Pose& cameraMotionSinceLastFrame) {
+    return step(frame, &cameraMotionSinceLastFrame);
+}
+
+TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMotion) {
+    TargetObservation obs = baseObservation(frame);
+    if (state_ == TrackState::Idle) {
+        obs.reason = "no target selected";
+        return obs;
+    }
+    if (state_ == TrackState::Lost) {
+        obs.status = TargetStatus::Lost;
+        fillPredicted(obs, obs.timestampS);
+        obs.reason = "the target was lost; select it again";
+        return finish(obs);
+    }
+    if (Status s = checkCloud(frame.cloud, frame.left, frameName(frame)); !s) {
+        obs.reason = s.message();  // the track is kept: one bad frame does not lose the target
+        return obs;
+    }
+    if (cameraMotion != nullptr && isFinite(*cameraMotion)) {
+        filter_.applyCameraMotion(*cameraMotion);
+        lastPose_ = cameraMotion->inverse() * lastPose_;
+    }
+    reference_.positionMm = filter_.predict(obs.timestampS);
+    reference_.sigmaMm = filter_.positionSigmaMm();
+    reference_.lastCentroidPx = lastCentroidPx_;
+
+    findCandidates(frame, reference_.positionMm.z(), obs);
+    const AssociationResult a = associateByPrediction(candidates_, reference_, config_,
+                                                      blobAnalyzer_.labels(), obs.explanation.candidates);
+    obs.explanation.decision = a.decision;
+    const double sinceMeasured = obs.timestampS - lastMeasuredS_;
+
+    if (a.chosen >= 0 && measureChosen(frame, candidates_[a.chosen], a.areaRatio, obs)) {
+        obs.quality.identityConfidence = a.identityConfidence;
+        obs.reason = a.decision;
+        if (a.ambiguous) {
+            // A best guess, not fed to the filter: a wrong one would carry the track away.
+            obs.status = sinceMeasured > config_.gates.maxCoastS ? TargetStatus::Lost : TargetStatus::Ambiguous;
+            obs.velocityMmS = filter_.velocity();
+            obs.secondsSinceMeasured = sinceMeasured;
+            if (obs.status == TargetStatus::Lost) {
+                state_ = TrackState::Lost;
+                obs.reason = "identity uncertain for " + secondsText(sinceMeasured) + ": " + a.decision;
+                fillPredicted(obs, obs.timestampS);
+            }
+            return finish(obs);
+        }
+        // A partly hidden target's centroid moves toward its visible part: its x and y would drag
+        // the filter (and its velocity) along, so the filter coasts in x, y and the observation
+        // reports the filter's x, y, flagged untrusted. Its height is unbiased.
+        // Just above the trust threshold the bias is small but it grows every frame, which a
+        // filter would read as velocity: the measurement noise grows with the hidden share.
+        const bool xyMeasured = obs.quality.isTrusted(PoseAxis::X);
+        const double sigma = config_.filter.measurementNoiseMm;
+        const double hiddenShare = std::clamp(1.0 - a.areaRatio, 0.0, 1.0);
+        const double sigmaXy = xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
+        filter_.update(obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma));
+        if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
+        obs.velocityMmS = filter_.velocity();
+        obs.status = TargetStatus::Locked;
+        const double maxRatio = 1.0 / config_.sizeGateRatio;
+        if (a.areaRatio >= 0.9 && a.areaRatio <= maxRatio) {
+            // Follow slow changes of the visible size (tilt, a new reference after a partial view).
+            const double z = obs.pose.translation().z();
+            const double areaAtReference = candidates_[a.chosen].blob.areaPx *
+                                           (z / reference_.referenceDepthMm) * (z / reference_.referenceDepthMm);
+            reference_.referenceAreaPx = 0.9 * reference_.referenceAreaPx + 0.1 * areaAtReference;
+        }
+        lastPose_ = obs.pose;
+        lastCentroidPx_ = obs.centroidPx;
+        lastMeasuredS_ = obs.timestampS;
+        return finish(obs);
+    }
+
+    obs.quality = TargetQuality{};
+    if (sinceMeasured <= config_.gates.maxCoastS) {
+        obs.status = TargetStatus::Occluded;
+        fillPredicted(obs, obs.timestampS);
+        obs.reason = "not seen for " + secondsText(sinceMeasured) + " (" + a.decision +
+                     "); reporting the prediction";
+    } else {
+        obs.status = TargetStatus::Lost;
+        state_ = TrackState::Lost;
+        fillPredicted(obs, obs.timestampS);
+        obs.reason = "not seen for " + secondsText(sinceMeasured) + ", longer than " +
+                     secondsText(config_.gates.maxCoastS) + " (" + a.decision + ")";
+    }
+    return finish(obs);
+}
+
+Result<SurfaceMeasurement> TargetTracker::measureAtPixel(const Frame& frame, cv::Point2i pixel,
+                                                         int patchHalfPx) {
+    if (Status s = checkCloud(frame.cloud, frame.left, frameName(frame)); !s)
+        return Result<SurfaceMeasurement>::failure(s.message());
+    auto m = measurer_.atPixel(frame.cloud, pixel, config_, std::max(patchHalfPx, 2));
+    if (!m) return Result<SurfaceMeasurement>::failure(frameName(frame) + ": " + m.error());
+    return m;
+}
+
+}  // namespace vgr

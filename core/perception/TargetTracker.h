@@ -1,0 +1,81 @@
+#pragma once
+// The perception step of the paper, frame by frame: select a target by a click, then follow it
+// from organized point clouds, with a constant-velocity filter that carries its identity through
+// identical neighbours and occlusion. Pure: no threads, no I/O; the runtime calls it from its
+// tracker thread. Buffers are kept between frames, so a frame allocates nothing new beyond the
+// observation it returns.
+
+#include "core/camera/Frame.h"
+#include "core/common/Status.h"
+#include "core/geometry/Pose.h"
+#include "core/perception/BlobAnalyzer.h"
+#include "core/perception/ConstantVelocityFilter.h"
+#include "core/perception/PerceptionConfig.h"
+#include "core/perception/SurfaceMeasurer.h"
+#include "core/perception/TargetAssociator.h"
+#include "core/perception/TargetObservation.h"
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <vector>
+
+namespace vgr {
+
+class TargetTracker {
+public:
+    explicit TargetTracker(const PerceptionConfig& config = {});
+
+    // Fails, and keeps the previous settings, when a field is out of range.
+    Status configure(const PerceptionConfig& config);
+    const PerceptionConfig& config() const { return config_; }
+
+    // The paper's selection: the height under the click (5x5 window, grown until valid), the
+    // band-pass around it, and the blob under the click or nearest to it. Locked starts tracking;
+    // anything else leaves the tracker without a target.
+    TargetObservation select(const Frame& frame, cv::Point2i click);
+
+    // One tracking step. The second form first moves the track into the current camera frame:
+    // `cameraMotionSinceLastFrame` is the pose of this frame's camera in the previous frame's.
+    TargetObservation update(const Frame& frame);
+    TargetObservation update(const Frame& frame, const Pose& cameraMotionSinceLastFrame);
+
+    void reset();
+    bool hasTarget() const { return state_ == TrackState::Tracking; }
+
+    // No blob: position, slant and plane at a pixel (contour following: the height of the centre
+    // pixel and the slant along x and y there). The slant patch is (2 * patchHalfPx + 1)^2.
+    Result<SurfaceMeasurement> measureAtPixel(const Frame& frame, cv::Point2i pixel,
+                                              int patchHalfPx = 15);
+
+private:
+    enum class TrackState { Idle, Tracking, Lost };
+
+    TargetObservation step(const Frame& frame, const Pose* cameraMotion);
+    TargetObservation baseObservation(const Frame& frame) const;
+    void findCandidates(const Frame& frame, double bandCentreMm, TargetObservation& obs);
+    bool measureChosen(const Frame& frame, const BlobCandidate& chosen, double areaRatio,
+                       TargetObservation& obs);
+    void fillPredicted(TargetObservation& obs, double timeS) const;
+    double continuousYaw(double axisRad) const;
+    TargetObservation finish(TargetObservation obs) const;
+
+    PerceptionConfig config_;
+    BlobAnalyzer blobAnalyzer_;
+    SurfaceMeasurer measurer_;
+    ConstantVelocityFilter filter_;
+
+    cv::Mat mask_;
+    std::vector<Blob> blobs_;
+    std::vector<BlobCandidate> candidates_;
+
+    TrackState state_ = TrackState::Idle;
+    TrackPrediction reference_;       // size, depth, last position of the target
+    double lastMeasuredS_ = 0.0;
+    Pose lastPose_ = Pose::Identity();  // camera frame of the last frame
+    double lastRollRad_ = 0.0, lastPitchRad_ = 0.0, lastYawRad_ = 0.0;
+    bool haveYaw_ = false;
+    cv::Point2d lastCentroidPx_;
+};
+
+}  // namespace vgr

@@ -1,0 +1,14 @@
+# perception tests: synthetic organized clouds with known truth, and the simulated paper scene.
+add_library(vgr_perception_test_scene STATIC SyntheticScene.h SyntheticScene.cpp)
+vgr_set_warnings(vgr_perception_test_scene)
+target_link_libraries(vgr_perception_test_scene PUBLIC vgr::core)
+
+set(_vgr_perception_unit_tests PreprocessAndBlobsTest SurfaceAndFilterTest TargetTrackerTest)
+foreach(_test IN LISTS _vgr_perception_unit_tests)
+  add_executable(perception_${_test} ${_test}.cpp)
+  set_target_properties(perception_${_test} PROPERTIES AUTOMOC ON)
+  vgr_set_warnings(perception_${_test})
+  target_link_libraries(perception_${_test} PRIVATE vgr_perception_test_scene vgr::core Qt6::Test)
+  add_test(NAME perception_${_test} COMMAND perception_${_test})
+  set_tests_properties(perception_${_test} PROPERTIES LABELS unit)
+endforeach()

@@ -1,0 +1,153 @@
+// Surface measurement (windows, plane fit) and the constant-velocity filter, against known truth.
+
+#include "core/perception/ConstantVelocityFilter.h"
+#include "core/perception/SurfaceMeasurer.h"
+#include "core/perception/SurfaceSampler.h"
+#include "tests/perception/SyntheticScene.h"
+
+#include <QtTest>
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <random>
+
+using namespace vgr;
+using namespace vgr::test;
+
+namespace {
+constexpr double kDeg = CV_PI / 180.0;
+
+SyntheticScene tiltedPlate(double pitchDeg, double rollDeg, double noiseMm = 0.0) {
+    SyntheticScene s;
+    Plate p;
+    p.centreMm = {10.0, -5.0, 600.0};
+    p.pitchRad = pitchDeg * kDeg;
+    p.rollRad = rollDeg * kDeg;
+    p.lengthMm = 200.0;
+    p.widthMm = 200.0;
+    s.plates.push_back(p);
+    s.depthNoiseMm = noiseMm;
+    return s;
+}
+}  // namespace
+
+class SurfaceAndFilterTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void growingWindowFindsTheNearestDepth() {
+        SyntheticScene s = tiltedPlate(0, 0);
+        RenderedScene r = render(s);
+        const cv::Point2i centre = cv::Point2i(project(s.camera, s.plates[0].centreMm));
+        cv::circle(r.frame.cloud, centre, 6, cv::Scalar::all(0), cv::FILLED);
+        const auto w = growingWindowAverage(r.frame.cloud, centre, 5, 25, SampleFilter{2000.0, nullptr});
+        QVERIFY(w.ok());
+        QVERIFY(w->halfSizePx > 2);  // had to grow
+        QVERIFY(std::abs(w->meanMm.z() - 600.0) < 0.01);
+        const auto none = growingWindowAverage(r.frame.cloud, centre, 5, 2, SampleFilter{2000.0, nullptr});
+        QVERIFY(!none.ok());
+        QVERIFY(QString::fromStdString(none.error()).contains("no valid depth"));
+        QVERIFY(!growingWindowAverage(r.frame.cloud, {-1, 3}, 5, 2, SampleFilter{}).ok());
+    }
+
+    void planeFitAndWindowsRecoverTiltsUpTo30Degrees_data() {
+        QTest::addColumn<double>("pitchDeg");
+        QTest::addColumn<double>("rollDeg");
+        QTest::newRow("flat") << 0.0 << 0.0;
+        QTest::newRow("pitch 10") << 10.0 << 0.0;
+        QTest::newRow("roll -20") << 0.0 << -20.0;
+        QTest::newRow("pitch 30") << 30.0 << 0.0;
+        QTest::newRow("roll 30") << 0.0 << 30.0;
+        QTest::newRow("both 25/-25") << 25.0 << -25.0;
+        QTest::newRow("both -30/30") << -30.0 << 30.0;
+    }
+    void planeFitAndWindowsRecoverTiltsUpTo30Degrees() {
+        QFETCH(double, pitchDeg);
+        QFETCH(double, rollDeg);
+        const SyntheticScene s = tiltedPlate(pitchDeg, rollDeg);
+        const RenderedScene r = render(s);
+        const cv::Point2i centre = cv::Point2i(project(s.camera, s.plates[0].centreMm));
+        PerceptionConfig config;
+        SurfaceMeasurer measurer;
+        for (auto method : {OrientationMethod::PlaneFit, OrientationMethod::PaperWindows}) {
+            config.orientation = method;
+            const auto m = measurer.atPixel(r.frame.cloud, centre, config, 40);
+            QVERIFY2(m.ok(), m.ok() ? "" : m.error().c_str());
+            QVERIFY(m->slantValid);
+            QVERIFY2(std::abs(m->pitchRad / kDeg - pitchDeg) < 0.5,
+                     qPrintable(QString("%1: pitch %2").arg(toString(method)).arg(m->pitchRad / kDeg)));
+            QVERIFY2(std::abs(m->rollRad / kDeg - rollDeg) < 0.5,
+                     qPrintable(QString("%1: roll %2").arg(toString(method)).arg(m->rollRad / kDeg)));
+            // Position: the ray through the pixel on the plate, within 1 mm.
+            const Eigen::Vector3d truth = rayOnPlate(s.camera, s.plates[0], cv::Point2d(centre));
+            QVERIFY((m->positionMm - truth).norm() < 1.0);
+        }
+    }
+
+    // With 1 mm depth noise and 5 % wild outliers the robust fit stays within 0.5 degrees.
+    void planeFitRejectsOutliers() {
+        SyntheticScene s = tiltedPlate(20.0, -12.0, 1.0);
+        s.outlierRate = 0.05;
+        const RenderedScene r = render(s);
+        const cv::Point2i centre = cv::Point2i(project(s.camera, s.plates[0].centreMm));
+        PlaneFitter fitter;
+        const auto fit = fitter.fit(r.frame.cloud, cv::Rect(centre.x - 60, centre.y - 60, 121, 121), nullptr, 0,
+                                    SampleFilter{2000.0, nullptr}, PlaneFitOptions{});
+        QVERIFY2(fit.ok(), fit.ok() ? "" : fit.error().c_str());
+        QVERIFY2(std::abs(fit->pitchRad / kDeg - 20.0) < 0.5, qPrintable(QString::number(fit->pitchRad / kDeg)));
+        QVERIFY2(std::abs(fit->rollRad / kDeg + 12.0) < 0.5, qPrintable(QString::number(fit->rollRad / kDeg)));
+        QVERIFY(fit->inliers < fit->points);           // the outliers were found
+        QVERIFY(fit->inliers > 0.85 * fit->points);    // and only they
+        QVERIFY(fit->residualMm > 0.5 && fit->residualMm < 2.0);
+        QVERIFY(fit->normal.z() < 0.0);
+    }
+
+    void slantFailsClearlyWithoutDepth() {
+        cv::Mat cloud(100, 100, CV_32FC3, cv::Scalar::all(0));
+        const auto slant = windowSlant(cloud, {50, 50}, 5, SampleFilter{});
+        QVERIFY(!slant.ok());
+        PlaneFitter fitter;
+        const auto fit = fitter.fit(cloud, cv::Rect(0, 0, 100, 100), nullptr, 0, SampleFilter{}, PlaneFitOptions{});
+        QVERIFY(!fit.ok());
+        QVERIFY(QString::fromStdString(fit.error()).contains("valid points"));
+    }
+
+    void filterEstimatesConstantVelocity() {
+        ConstantVelocityFilter f;
+        f.configure(200.0, 1.0, 300.0);
+        const Eigen::Vector3d v(80.0, -40.0, 10.0);
+        const Eigen::Vector3d p0(0.0, 0.0, 600.0);
+        std::mt19937 rng(3);
+        std::normal_distribution<double> n(0.0, 1.0);
+        f.initialize(p0, 0.0);
+        for (int i = 1; i <= 90; ++i) {
+            const double t = i / 30.0;
+            f.predict(t);
+            QVERIFY(f.update(p0 + v * t + Eigen::Vector3d(n(rng), n(rng), n(rng))));
+        }
+        QVERIFY2((f.velocity() - v).norm() < 10.0, qPrintable(QString::number((f.velocity() - v).norm())));
+        // Coasting 0.5 s follows the motion.
+        const Eigen::Vector3d predicted = f.predict(3.5);
+        QVERIFY((predicted - (p0 + v * 3.5)).norm() < 8.0);
+        QVERIFY(!f.update(Eigen::Vector3d(NAN, 0, 0)));
+        QVERIFY(f.position().allFinite());
+    }
+
+    void filterFollowsTheCameraMotion() {
+        ConstantVelocityFilter f;
+        f.configure(200.0, 1.0, 100.0);
+        f.initialize(Eigen::Vector3d(0.0, 0.0, 600.0), 0.0);
+        // The camera moves 50 mm toward the target and 20 mm along x, turning 10 degrees about z.
+        Pose motion = Pose::Identity();
+        motion.translation() = Eigen::Vector3d(20.0, 0.0, 50.0);
+        motion.linear() = Eigen::AngleAxisd(10.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        f.applyCameraMotion(motion);
+        const Eigen::Vector3d expected = motion.inverse() * Eigen::Vector3d(0.0, 0.0, 600.0);
+        QVERIFY((f.position() - expected).norm() < 1e-9);
+        QVERIFY(std::abs(f.position().z() - 550.0) < 1e-9);
+    }
+};
+
+QTEST_GUILESS_MAIN(SurfaceAndFilterTest)
+#include "SurfaceAndFilterTest.moc"
