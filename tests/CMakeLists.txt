@@ -1,4 +1,7 @@
-# Test executables, one folder per area. Labels: unit, integration, gui.
+# Test executables, one folder per area. Labels: unit, integration, gui, threads (run by the
+# tsan preset).
+set(CMAKE_AUTOMOC ON)
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(control)
 add_subdirectory(perception)

@@ -1,0 +1,60 @@
+#pragma once
+// One PID loop for one axis. The output is a velocity command (mm/s or rad/s) and the gains are
+// per unit error per second (kp 1/s, ki 1/s^2, kd dimensionless), so the same gains hold at any
+// control rate; dt is passed to every update.
+//
+// - Derivative acts on the low-pass-filtered measurement, not on the error, so a set-point step
+//   gives no derivative kick.
+// - Anti-windup by conditional integration: while the output is limited (magnitude or rate) the
+//   integrator does not grow in the direction that drives it further into the limit.
+// - enable(currentOutput) makes the next output equal currentOutput (bumpless): the integrator
+//   absorbs the difference. With ki = 0 that offset bleeds away over kBumplessBleedS.
+// - hold(): output zero, integrator frozen (an axis whose measurement is not trusted).
+// - An optional compute rate makes the loop compute only every 1/rate seconds and hold its
+//   output in between, as a sampled loop at that rate (used for per-sample gain profiles).
+// No allocation, no I/O: safe to call in the control tick.
+
+#include "core/control/PidGains.h"
+
+namespace vgr {
+
+class AxisController {
+public:
+    static constexpr double kBumplessBleedS = 0.5;
+
+    explicit AxisController(const PidGains& gains = {}, double computeRateHz = 0.0);
+
+    // Keeps the loop state; call enable(output()) afterwards for a bumpless gain change.
+    void setGains(const PidGains& gains) { gains_ = gains; }
+    const PidGains& gains() const { return gains_; }
+    // 0 (or anything not finite and positive) = compute on every update.
+    void setComputeRate(double hz);
+
+    double update(double setpoint, double measurement, double dt);
+    double hold();
+    void enable(double currentOutput);
+    void reset();
+
+    double output() const { return output_; }
+    double integral() const { return integral_; }
+    // True when the last computed output was limited (magnitude or rate).
+    bool limited() const { return limited_; }
+    // Updates refused because an input was not finite (they held the axis instead).
+    unsigned long rejectedInputs() const { return rejectedInputs_; }
+
+private:
+    double compute(double setpoint, double measurement, double dt);
+
+    PidGains gains_;
+    double computePeriodS_ = 0.0;
+    double pendingS_ = 0.0;
+    double integral_ = 0.0;
+    double filtered_ = 0.0;
+    double output_ = 0.0;
+    bool primed_ = false;          // filtered_ holds a measurement
+    bool bumplessPending_ = false; // next compute aligns the output to output_
+    bool limited_ = false;
+    unsigned long rejectedInputs_ = 0;
+};
+
+}  // namespace vgr
