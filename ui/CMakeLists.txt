@@ -1,9 +1,40 @@
 # vgr::ui: widgets. Uses core, Qt and VTK; never a concrete driver.
+# VTK's Qt module on Debian is built for Qt5, so the cloud view renders VTK off screen and
+# paints the pixels itself: only the Qt-free VTK modules below are linked.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonTransforms FiltersSources RenderingCore RenderingOpenGL2
+  InteractionStyle RenderingAnnotation RenderingFreeType)
+
 add_library(vgr_ui STATIC)
 add_library(vgr::ui ALIAS vgr_ui)
 vgr_set_warnings(vgr_ui)
 set_target_properties(vgr_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(vgr_ui
-  PUBLIC vgr::core Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts)
+  PUBLIC vgr::core Qt6::Widgets Qt6::Charts
+  PRIVATE
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
+    VTK::RenderingFreeType)
 target_sources(vgr_ui PRIVATE
-  UiPlaceholder.cpp)
+  Theme.h Theme.cpp
+  UiSettings.h UiSettings.cpp
+  ImageOverlay.h ImageOverlay.cpp
+  ImageView.h ImageView.cpp
+  CloudScene.h CloudScene.cpp
+  CloudRenderer.h CloudRenderer.cpp
+  CloudView.h CloudView.cpp
+  ModeBar.h ModeBar.cpp
+  StopKeyFilter.h StopKeyFilter.cpp
+  LoopStatusBar.h LoopStatusBar.cpp
+  GainTable.h GainTable.cpp
+  StepChart.h StepChart.cpp
+  StepRunCsv.h StepRunCsv.cpp
+  StepTestPanel.h StepTestPanel.cpp
+  AutotunePanel.h AutotunePanel.cpp
+  TuningPanel.h TuningPanel.cpp
+  DriverDialog.h DriverDialog.cpp
+  ObservationView.h ObservationView.cpp
+  MainWindow.h MainWindow.cpp)
+# VTK's object factories (the OpenGL2 render window, FreeType text) register at start-up.
+vtk_module_autoinit(TARGETS vgr_ui MODULES
+  VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

@@ -1,0 +1,23 @@
+# GUI tests: real widgets on a real X server (Xvfb, Mesa llvmpipe for VTK), label gui.
+add_library(vgr_ui_test_support STATIC FakeOperatorSession.h FakeOperatorSession.cpp)
+vgr_set_warnings(vgr_ui_test_support)
+target_link_libraries(vgr_ui_test_support PUBLIC vgr::core)
+
+find_program(VGR_XVFB_RUN xvfb-run REQUIRED)
+
+# vgr_add_gui_test(name source...): a QtTest executable run under its own Xvfb display.
+function(vgr_add_gui_test name)
+  add_executable(${name} ${ARGN})
+  vgr_set_warnings(${name})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE vgr::ui vgr_ui_test_support Qt6::Test)
+  add_test(NAME ${name}
+    COMMAND ${VGR_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 60
+    ENVIRONMENT "VGR_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+endfunction()
+
+vgr_add_gui_test(tst_image_view tst_image_view.cpp)
+vgr_add_gui_test(tst_cloud_view tst_cloud_view.cpp)
+vgr_add_gui_test(tst_tuning_panel tst_tuning_panel.cpp)
+vgr_add_gui_test(tst_main_window tst_main_window.cpp)

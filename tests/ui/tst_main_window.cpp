@@ -1,0 +1,221 @@
+// The main window against a fake session: clicks become the right session calls under zoom
+// and pan, STOP works from the button, Esc and Space (even with a text field focused, and
+// from a dialog), the state and loop figures are shown, settings are remembered.
+#include "FakeOperatorSession.h"
+#include "ScreenshotDir.h"
+#include "ui/CloudView.h"
+#include "ui/ImageView.h"
+#include "ui/LoopStatusBar.h"
+#include "ui/MainWindow.h"
+#include "ui/ModeBar.h"
+#include "ui/StepTestPanel.h"
+#include "ui/Theme.h"
+#include "ui/TuningPanel.h"
+
+#include <QApplication>
+#include <QDialog>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QToolButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+using namespace vgr;
+using vgr::ui::ImageView;
+using vgr::ui::MainWindow;
+using vgr::ui::PickMode;
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+private:
+    QTemporaryDir dir;
+    std::unique_ptr<QSettings> store;
+    std::unique_ptr<test::FakeOperatorSession> session;
+    std::unique_ptr<MainWindow> window;
+
+    // The widget position that shows the centre of image pixel `px`.
+    QPoint widgetPosOf(QPoint px) const {
+        const QPointF w = window->imageView()->imageToWidget(QPointF(px) + QPointF(0.5, 0.5));
+        return QPoint(int(std::floor(w.x())), int(std::floor(w.y())));
+    }
+
+private slots:
+    void initTestCase() { ui::applyOperatorTheme(*qApp); }
+
+    void init() {
+        store = std::make_unique<QSettings>(dir.filePath("ui.ini"), QSettings::IniFormat);
+        session = std::make_unique<test::FakeOperatorSession>();
+        window = std::make_unique<MainWindow>(*session, *store,
+                                              QStringList{"sim:paper-tracking", "sim:contour-car"});
+        window->resize(1560, 960);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+        window->refresh();
+    }
+    void cleanup() {
+        window.reset();
+        session.reset();
+        store.reset();
+    }
+
+    void trackClickSelectsThePixelUnderZoomAndPan() {
+        ImageView* view = window->imageView();
+        QCOMPARE(view->image().size(), QSize(640, 480));
+        view->setView(3.0, QPointF(400.0, 300.0));
+        // At zoom 3 around (400, 300), pixel (410, 290) lies 30 widget px right, 30 up.
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({410, 290}));
+        QCOMPARE(session->selections.size(), size_t(1));
+        QCOMPARE(session->selections[0], cv::Point2i(410, 290));
+        QCOMPARE(session->startTrackingCalls, 1);  // starts at once: the paper's behaviour
+        // Independently of the view's own mapping: the widget centre shows the view centre.
+        QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(view->width() / 2, view->height() / 2));
+        QCOMPARE(session->selections[1], cv::Point2i(400, 300));
+        // Start on click off: a click selects only, Start begins tracking.
+        window->modeBar()->setStartOnSelect(false);
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({200, 100}));
+        QCOMPARE(session->startTrackingCalls, 2);
+        QTest::mouseClick(window->modeBar()->startButton(), Qt::LeftButton);
+        QCOMPARE(session->startTrackingCalls, 3);
+        QCOMPARE(store->value("track/startOnSelect").toBool(), false);
+    }
+
+    void contourTwoClicksSetStartAndEnd() {
+        window->modeBar()->setPickMode(PickMode::Contour);
+        ImageView* view = window->imageView();
+        view->setView(2.0, QPointF(320.0, 240.0));
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({250, 200}));
+        QCOMPARE(session->contourCalls.size(), size_t(1));
+        QCOMPARE(session->contourCalls[0].startPx, cv::Point2i(250, 200));
+        QVERIFY(!session->contourCalls[0].hasEnd);
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({390, 280}));
+        QCOMPARE(session->contourCalls.size(), size_t(2));
+        QCOMPARE(session->contourCalls[1].startPx, cv::Point2i(250, 200));
+        QCOMPARE(session->contourCalls[1].endPx, cv::Point2i(390, 280));
+        QVERIFY(session->contourCalls[1].hasEnd);
+        // Re-pick before starting: a click near the end moves the end.
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({380, 270}));
+        QCOMPARE(session->contourCalls.back().endPx, cv::Point2i(380, 270));
+        QCOMPARE(session->contourCalls.back().startPx, cv::Point2i(250, 200));
+        QCOMPARE(session->selections.size(), size_t(0));
+        QTest::mouseClick(window->modeBar()->startButton(), Qt::LeftButton);
+        QCOMPARE(session->startContourCalls, 1);
+        window->refresh();
+        view->resetView();
+        window->grab().save(test::screenshotPath("main_window_contour.png"));
+    }
+
+    void stopFromButtonEscAndSpace() {
+        QTest::mouseClick(window->modeBar()->stopButton(), Qt::LeftButton);
+        QCOMPARE(session->stopCalls, 1);
+        QTest::keyClick(window.get(), Qt::Key_Escape);
+        QCOMPARE(session->stopCalls, 2);
+        QTest::keyClick(window->imageView(), Qt::Key_Space);
+        QCOMPARE(session->stopCalls, 3);
+        // Space on a focused Start button stops and does not start.
+        window->modeBar()->startButton()->setFocus();
+        QTest::keyClick(window->modeBar()->startButton(), Qt::Key_Space);
+        QCOMPARE(session->stopCalls, 4);
+        QCOMPARE(session->startTrackingCalls, 0);
+        // Esc stops from a text field too; Space there types.
+        QLineEdit* edit = new QLineEdit(window.get());
+        edit->show();
+        QTest::keyClick(edit, Qt::Key_Escape);
+        QCOMPARE(session->stopCalls, 5);
+        QTest::keyClick(edit, Qt::Key_Space);
+        QCOMPARE(session->stopCalls, 5);
+        QCOMPARE(edit->text(), QString(" "));
+        // And from an open modal dialog.
+        QTimer::singleShot(50, [this] {
+            QWidget* dialog = QApplication::activeModalWidget();
+            if (dialog) QTest::keyClick(dialog, Qt::Key_Space);
+            if (dialog) static_cast<QDialog*>(dialog)->accept();
+        });
+        QDialog dialog(window.get());
+        dialog.exec();
+        QCOMPARE(session->stopCalls, 6);
+    }
+
+    void stateAndLoopFiguresAreShown() {
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->mode = OperatorMode::TargetLost;
+        s->statusText = "not seen for 1.2 s (occluded)";
+        s->stats = LoopStats{29.7, 11.2, 99.8, 0.42, 57.0};
+        s->robot.mode = RobotMode::Moving;
+        s->robot.linkHealthy = true;
+        s->clampedCommands = 3;
+        session->publish(s);
+        window->refresh();
+        const QString summary = window->loopStatus()->summary();
+        QVERIFY2(summary.contains("29.7 fps"), qPrintable(summary));
+        QVERIFY(summary.contains("11.2 ms"));
+        QVERIFY(summary.contains("99.8 Hz ± 0.42 ms"));
+        QVERIFY(summary.contains("57 ms"));
+        QVERIFY(summary.contains("link OK, moving"));
+        QVERIFY(summary.contains("Clamped 3"));
+        window->grab().save(test::screenshotPath("main_window_target_lost.png"));
+    }
+
+    void stepModeStartRunsTheStepTest() {
+        window->modeBar()->setPickMode(PickMode::Step);
+        QTest::mouseClick(window->modeBar()->startButton(), Qt::LeftButton);
+        QCOMPARE(session->stepRequests.size(), size_t(1));
+        QCOMPARE(session->stepRequests[0].axis, Axis::X);
+        QCOMPARE(session->stepRequests[0].amplitude, 70.0);
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->mode = OperatorMode::StepTest;
+        s->statusText = "x +70 mm";
+        s->stepRun = test::makeStepRun(1, Axis::X, 70.0, 0.5);
+        session->publish(s);
+        window->refresh();
+        auto s2 = std::make_shared<SessionSnapshot>(*s);
+        s2->stepRun = test::makeStepRun(2, Axis::X, 70.0, 0.75);
+        session->publish(s2);
+        window->refresh();
+        window->cloudView()->renderNow();
+        window->grab().save(test::screenshotPath("main_window_step.png"));
+    }
+
+    void snapshotsAreReadOnTheTimerAtMost30Hz() {
+        QCOMPARE(MainWindow::kRefreshIntervalMs >= 33, true);
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->frame = test::makePlateFrame(s->intrinsics, {800.0, 650.0, 110.0, 60.0, -30.0}, 2);
+        session->publish(s);
+        QTRY_VERIFY_WITH_TIMEOUT(window->imageView()->image().pixel(320 + 86, 240 - 43) !=
+                                     qRgb(90, 90, 90), 1000);
+    }
+
+    void handTargetDragInTheSimulatedCell() {
+        window->modeBar()->movePlateButton()->setChecked(true);
+        ImageView* view = window->imageView();
+        // Magnified, so that every image pixel has a widget pixel of its own.
+        view->setView(2.0, QPointF(320.0, 240.0));
+        QTest::mousePress(view, Qt::LeftButton, {}, widgetPosOf({300, 200}));
+        QMouseEvent move(QEvent::MouseMove, QPointF(widgetPosOf({320, 210})),
+                         view->mapToGlobal(QPointF(widgetPosOf({320, 210}))), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(view, &move);
+        QTest::mouseRelease(view, Qt::LeftButton, {}, widgetPosOf({320, 210}));
+        QCOMPARE(session->drags.size(), size_t(2));
+        QCOMPARE(session->drags[0], cv::Point2i(300, 200));
+        QCOMPARE(session->drags[1], cv::Point2i(320, 210));
+        QCOMPARE(session->selections.size(), size_t(0));  // dragging is not selecting
+    }
+
+    void overviewScreenshot() {
+        QTest::mouseClick(window->imageView(), Qt::LeftButton, {}, widgetPosOf({320, 240}));
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->mode = OperatorMode::Tracking;
+        s->statusText = "locked, identity 0.97";
+        s->robot.mode = RobotMode::Moving;
+        session->publish(s);
+        window->refresh();
+        window->cloudView()->renderNow();
+        QTest::qWait(100);
+        window->grab().save(test::screenshotPath("main_window_tracking.png"));
+    }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "tst_main_window.moc"

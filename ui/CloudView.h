@@ -1,0 +1,64 @@
+#pragma once
+// The point-cloud view: a CloudRenderer's off-screen picture painted by a plain QWidget.
+// Left drag rotates, right drag or the wheel zooms, middle drag (or Shift + left) pans.
+// Renders on demand and coalesced: at most once per kMinRenderIntervalMs, and only when the
+// scene or the view changed, so a burst of frames or mouse moves costs one render.
+
+#include "ui/CloudScene.h"
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QTimer>
+#include <QWidget>
+
+#include <memory>
+
+class QToolButton;
+
+namespace vgr::ui {
+
+class CloudRenderer;
+
+class CloudView : public QWidget {
+    Q_OBJECT
+public:
+    static constexpr int kMinRenderIntervalMs = 50;  // ≤ 20 renders a second
+
+    explicit CloudView(QWidget* parent = nullptr);
+    ~CloudView() override;
+
+    void setScene(const CloudScene& scene);
+    void resetView();
+    // Renders now if something changed (tests and screenshots; the timer does it otherwise).
+    void renderNow();
+    const QImage& lastRender() const { return lastRender_; }
+    int renderCount() const { return renderCount_; }
+    CloudRenderer& renderer() { return *renderer_; }
+
+    QSize sizeHint() const override { return {560, 480}; }
+    QSize minimumSizeHint() const override { return {240, 200}; }
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    void scheduleRender();
+
+    std::unique_ptr<CloudRenderer> renderer_;
+    QImage lastRender_;
+    QTimer renderTimer_;
+    QElapsedTimer sinceLastRender_;
+    QToolButton* resetButton_ = nullptr;
+    bool dirty_ = true;
+    bool hasPoints_ = false;
+    int renderCount_ = 0;
+    QPoint lastPos_;
+    Qt::MouseButtons buttons_;
+};
+
+}  // namespace vgr::ui

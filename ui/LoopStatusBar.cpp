@@ -1,0 +1,67 @@
+#include "ui/LoopStatusBar.h"
+
+#include <QLabel>
+#include <QStatusBar>
+
+namespace vgr::ui {
+namespace {
+
+const char* kNormal = "";
+const char* kWarn = "color: #ffb74d; font-weight: bold;";
+const char* kBad = "color: #ff6b6b; font-weight: bold;";
+
+QString robotModeLabel(RobotMode mode) {
+    switch (mode) {
+        case RobotMode::Disconnected: return LoopStatusBar::tr("disconnected");
+        case RobotMode::Idle: return LoopStatusBar::tr("idle");
+        case RobotMode::Moving: return LoopStatusBar::tr("moving");
+        case RobotMode::Fault: return LoopStatusBar::tr("fault");
+    }
+    return {};
+}
+
+}  // namespace
+
+LoopStatusBar::LoopStatusBar(QStatusBar* bar) : QObject(bar), bar_(bar) {
+    camera_ = addField(tr("Frames per second delivered by the camera"));
+    perception_ = addField(tr("Time perception took for the newest frame"));
+    control_ = addField(tr("Control loop rate and its jitter (standard deviation of the period)"));
+    latency_ = addField(tr("From image capture to the robot command computed from it"));
+    robot_ = addField(tr("Robot link health and robot mode"));
+    counters_ = addField(tr("Commands limited by the safety limits, and ticks the watchdog held "
+                            "because the observation or robot state was stale"));
+}
+
+QLabel* LoopStatusBar::addField(const QString& tip) {
+    auto* label = new QLabel(bar_);
+    label->setToolTip(tip);
+    label->setMinimumWidth(120);
+    bar_->addPermanentWidget(label);
+    return label;
+}
+
+void LoopStatusBar::showSnapshot(const SessionSnapshot& s) {
+    const LoopStats& st = s.stats;
+    camera_->setText(tr("Camera %1 fps").arg(st.cameraFps, 0, 'f', 1));
+    camera_->setStyleSheet(st.cameraFps < 1.0 ? kBad : kNormal);
+    perception_->setText(tr("Perception %1 ms").arg(st.perceptionMs, 0, 'f', 1));
+    control_->setText(tr("Control %1 Hz ± %2 ms")
+                          .arg(st.controlRateHz, 0, 'f', 1)
+                          .arg(st.controlJitterMs, 0, 'f', 2));
+    control_->setStyleSheet(st.controlRateHz < 1.0 ? kBad : kNormal);
+    latency_->setText(tr("Latency %1 ms").arg(st.cameraToCommandLatencyMs, 0, 'f', 0));
+    latency_->setStyleSheet(st.cameraToCommandLatencyMs > 150.0 ? kWarn : kNormal);
+    const RobotState& r = s.robot;
+    robot_->setText(tr("Robot: link %1, %2")
+                        .arg(r.linkHealthy ? tr("OK") : tr("DOWN"), robotModeLabel(r.mode)));
+    robot_->setStyleSheet(!r.linkHealthy || r.mode == RobotMode::Fault ? kBad : kNormal);
+    counters_->setText(tr("Clamped %1 · Holds %2").arg(s.clampedCommands).arg(s.watchdogHolds));
+}
+
+QString LoopStatusBar::summary() const {
+    return QStringList{camera_->text(), perception_->text(), control_->text(), latency_->text(),
+                       robot_->text(), counters_->text()}
+        .join(QStringLiteral(" | "));
+}
+
+}  // namespace vgr::ui

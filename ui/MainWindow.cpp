@@ -1,0 +1,366 @@
+#include "ui/MainWindow.h"
+
+#include "core/perception/TargetObservation.h"
+#include "ui/CloudRenderer.h"
+#include "ui/CloudScene.h"
+#include "ui/CloudView.h"
+#include "ui/DriverDialog.h"
+#include "ui/ImageView.h"
+#include "ui/LoopStatusBar.h"
+#include "ui/ObservationView.h"
+#include "ui/StepTestPanel.h"
+#include "ui/StopKeyFilter.h"
+#include "ui/TuningPanel.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace vgr::ui {
+namespace {
+
+QPointF toQt(cv::Point2i p) { return QPointF(p.x, p.y); }
+
+}  // namespace
+
+MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList driverUris,
+                       QWidget* parent)
+    : QMainWindow(parent),
+      session_(&session),
+      store_(store),
+      driverUris_(std::move(driverUris)),
+      settings_(loadUiSettings(store)) {
+    setWindowTitle(tr("VGR Operator"));
+    setObjectName("MainWindow");
+
+    auto* central = new QWidget(this);
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(4, 4, 4, 0);
+    layout->setSpacing(4);
+    modeBar_ = new ModeBar(central);
+    modeBar_->setStartOnSelect(settings_.startTrackingOnSelect);
+    layout->addWidget(modeBar_);
+    auto* splitter = new QSplitter(Qt::Horizontal, central);
+    image_ = new ImageView(splitter);
+    cloud_ = new CloudView(splitter);
+    splitter->addWidget(image_);
+    splitter->addWidget(cloud_);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 2);
+    layout->addWidget(splitter, 1);
+    setCentralWidget(central);
+
+    auto* dock = new QDockWidget(tr("Tuning"), this);
+    dock->setObjectName("TuningDock");
+    tuning_ = new TuningPanel(settings_, dock);
+    dock->setWidget(tuning_);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+
+    status_ = new LoopStatusBar(statusBar());
+    buildOverlayToolBar();
+    buildMenus();
+    if (QAction* toggle = dock->toggleViewAction()) {
+        toggle->setText(tr("Tuning panel"));
+        toggle->setShortcut(QKeySequence(tr("Ctrl+T")));
+        menuBar()->actions().at(1)->menu()->addAction(toggle);
+    }
+
+    // STOP: the button, Esc and Space (application-wide, dialogs included).
+    connect(modeBar_, &ModeBar::stopClicked, this, &MainWindow::onStop);
+    stopKeys_ = new StopKeyFilter([this] { onStop(); }, this);
+    qApp->installEventFilter(stopKeys_);
+
+    connect(modeBar_, &ModeBar::startClicked, this, &MainWindow::onStart);
+    connect(modeBar_, &ModeBar::startOnSelectToggled, this, [this](bool atOnce) {
+        settings_.startTrackingOnSelect = atOnce;
+        saveSettings();
+    });
+    connect(modeBar_, &ModeBar::clearContourClicked, this, [this] {
+        contour_ = {};
+        contourPicks_ = 0;
+        contourDirty_ = true;
+        showHint(tr("Click the contour start point"));
+    });
+    connect(modeBar_, &ModeBar::pickModeChanged, this, [this](PickMode mode) {
+        if (mode == PickMode::Contour)
+            showHint(contourPicks_ == 0 ? tr("Click the contour start point")
+                                        : tr("Click to move the nearer point, or press Start"));
+        else if (mode == PickMode::Track)
+            showHint(tr("Click the target to track"));
+        else
+            showHint(tr("Set up the step test in the tuning panel, then press Start"));
+        contourDirty_ = true;
+    });
+    connect(modeBar_, &ModeBar::movePlateToggled, this, [this](bool on) {
+        image_->setInteraction(on ? ImageView::Interaction::DragHandTarget
+                                  : ImageView::Interaction::Pick);
+        if (on) showHint(tr("Drag on the image to move the plate; untoggle to pick again"));
+    });
+    connect(image_, &ImageView::pixelClicked, this, &MainWindow::onImageClicked);
+    connect(image_, &ImageView::handTargetDragged, this, [this](QPoint px) {
+        if (session_ && session_->canDragHandTarget()) session_->dragHandTarget({px.x(), px.y()});
+    });
+
+    connect(tuning_, &TuningPanel::gainsChanged, this, [this](const GainProfile& p) {
+        if (session_) session_->setGains(p);
+    });
+    connect(tuning_, &TuningPanel::stepTestRequested, this,
+            [this](Axis axis, double amplitude, double duration) {
+                if (session_) session_->startStepTest(axis, amplitude, duration);
+                modeBar_->setPickMode(PickMode::Step);
+            });
+    connect(tuning_, &TuningPanel::autotuneRequested, this, [this](Axis axis) {
+        if (session_) session_->startAutotune(axis);
+    });
+
+    tuning_->setGains(session.gains());
+    modeBar_->setCanMovePlate(session.canDragHandTarget());
+
+    refreshTimer_.setTimerType(Qt::CoarseTimer);
+    connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
+    refreshTimer_.start(kRefreshIntervalMs);
+
+    resize(1560, 960);
+    restoreGeometry(store_.value("window/geometry").toByteArray());
+    restoreState(store_.value("window/state").toByteArray());
+    showHint(tr("Click the target to track"));
+}
+
+MainWindow::~MainWindow() { qApp->removeEventFilter(stopKeys_); }
+
+void MainWindow::buildOverlayToolBar() {
+    auto* bar = addToolBar(tr("Overlays"));
+    bar->setObjectName("OverlayToolBar");
+    bar->setMovable(false);
+    const struct {
+        QString text;
+        QString tip;
+        QString shortcut;
+        bool OverlayLayers::*flag;
+    } layers[] = {
+        {tr("Band-pass mask"), tr("Show the pixels inside the height band around the target"),
+         tr("Ctrl+1"), &OverlayLayers::bandPassMask},
+        {tr("Candidates"), tr("Show every candidate blob with its id, score and why the chosen "
+                              "one won"),
+         tr("Ctrl+2"), &OverlayLayers::blobs},
+        {tr("Prediction"), tr("Show where the target is predicted while it is not seen"),
+         tr("Ctrl+3"), &OverlayLayers::predicted},
+        {tr("Axes"), tr("Show the measured major (orange) and minor (blue) axes"), tr("Ctrl+4"),
+         &OverlayLayers::axes},
+    };
+    const OverlayLayers initial = image_->layers();
+    for (const auto& l : layers) {
+        QAction* a = bar->addAction(l.text);
+        a->setCheckable(true);
+        a->setChecked(initial.*(l.flag));
+        a->setShortcut(QKeySequence(l.shortcut));
+        a->setToolTip(QStringLiteral("%1 (%2)").arg(l.tip, l.shortcut));
+        const auto flag = l.flag;
+        connect(a, &QAction::toggled, this, [this, flag](bool on) {
+            OverlayLayers current = image_->layers();
+            current.*flag = on;
+            image_->setLayers(current);
+        });
+    }
+    bar->addSeparator();
+    QAction* fit = bar->addAction(tr("Fit image"));
+    fit->setShortcut(QKeySequence(tr("Ctrl+0")));
+    fit->setToolTip(tr("Show the whole image again (Ctrl+0)"));
+    connect(fit, &QAction::triggered, image_, &ImageView::resetView);
+    QAction* resetCloud = bar->addAction(tr("Reset cloud view"));
+    resetCloud->setToolTip(tr("Look at the whole cloud again from behind the camera"));
+    connect(resetCloud, &QAction::triggered, cloud_, &CloudView::resetView);
+}
+
+void MainWindow::buildMenus() {
+    QMenu* cell = menuBar()->addMenu(tr("&Cell"));
+    QAction* connectTo = cell->addAction(tr("&Connect to…"));
+    connectTo->setShortcut(QKeySequence(tr("Ctrl+K")));
+    connectTo->setToolTip(tr("Choose the camera and robot drivers (simulated cell or real)"));
+    connect(connectTo, &QAction::triggered, this, &MainWindow::chooseDriver);
+    cell->addSeparator();
+    QAction* quit = cell->addAction(tr("&Quit"));
+    quit->setShortcut(QKeySequence::Quit);
+    connect(quit, &QAction::triggered, this, &QWidget::close);
+    menuBar()->addMenu(tr("&View"));
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys = help->addAction(tr("&Keys and mouse"));
+    connect(keys, &QAction::triggered, this, [this] {
+        QMessageBox::information(
+            this, tr("Keys and mouse"),
+            tr("Esc or Space: STOP (anywhere, always)\n"
+               "Image: left click picks; wheel zooms; right or middle drag pans; right "
+               "double-click or Ctrl+0 fits\n"
+               "Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag "
+               "pans\n"
+               "Ctrl+1..4: band-pass mask, candidates, prediction, axes\n"
+               "Ctrl+T: tuning panel; Ctrl+K: connect to another cell"));
+    });
+}
+
+void MainWindow::setSession(OperatorSession* session) {
+    session_ = session;
+    lastSnapshot_.reset();
+    shownFrame_.reset();
+    selectedPixel_.reset();
+    contour_ = {};
+    contourPicks_ = 0;
+    contourDirty_ = true;
+    modeBar_->setCanMovePlate(session_ && session_->canDragHandTarget());
+    if (session_) tuning_->setGains(session_->gains());
+    else modeBar_->setState(OperatorMode::Idle, tr("not connected"));
+}
+
+void MainWindow::refresh() {
+    if (!session_) return;
+    auto snapshot = session_->snapshot();
+    if (!snapshot) return;
+    if (snapshot == lastSnapshot_ && !contourDirty_) return;  // nothing new: no work
+    lastSnapshot_ = snapshot;
+    updateViews(*snapshot);
+}
+
+void MainWindow::updateViews(const SessionSnapshot& s) {
+    const bool newFrame = s.frame && s.frame != shownFrame_;
+    if (newFrame) image_->setImage(frameImageToQImage(s.frame->left));
+
+    ImageOverlay overlay;
+    if (s.observation) addObservationToOverlay(*s.observation, s.intrinsics, overlay);
+    if (selectedPixel_ && modeBar_->pickMode() == PickMode::Track)
+        overlay.selectedPixel = QPointF(*selectedPixel_);
+    std::optional<ContourPoints> contour;
+    if (contourPicks_ > 0) contour = contour_;
+    else if (s.contour) contour = s.contour;
+    if (contour) {
+        overlay.contourStart = toQt(contour->startPx);
+        if (contour->hasEnd) overlay.contourEnd = toQt(contour->endPx);
+    }
+    image_->setOverlay(std::move(overlay));
+
+    const QString detail = QString::fromStdString(s.statusText);
+    modeBar_->setState(s.mode, detail);
+    const bool alarming = s.mode == OperatorMode::TargetLost || s.mode == OperatorMode::Fault;
+    image_->setBanner(alarming ? QStringLiteral("%1: %2").arg(modeLabel(s.mode), detail)
+                               : QString(),
+                      modeColor(s.mode));
+    status_->showSnapshot(s);
+    tuning_->showSnapshot(s);
+
+    if (newFrame || contourDirty_) {
+        CloudScene scene;
+        scene.frame = s.frame;
+        scene.intrinsics = s.intrinsics;
+        if (s.observation) addObservationToCloudScene(*s.observation, s.intrinsics, scene);
+        if (contour && contour->hasEnd && s.frame)
+            scene.contourPathMm = contourPathOnCloud(
+                s.frame->cloud, contour->startPx, contour->endPx);
+        cloud_->setScene(scene);
+    }
+    shownFrame_ = s.frame;
+    contourDirty_ = false;
+}
+
+void MainWindow::onImageClicked(QPoint pixel) {
+    if (!session_) return;
+    switch (modeBar_->pickMode()) {
+        case PickMode::Track:
+            selectedPixel_ = pixel;
+            session_->selectTarget({pixel.x(), pixel.y()});
+            if (modeBar_->startOnSelect()) session_->startTracking();
+            showHint(modeBar_->startOnSelect()
+                         ? tr("Target selected at (%1, %2): tracking").arg(pixel.x()).arg(pixel.y())
+                         : tr("Target selected at (%1, %2): press Start to track")
+                               .arg(pixel.x())
+                               .arg(pixel.y()));
+            contourDirty_ = true;
+            break;
+        case PickMode::Contour:
+            onContourClick(pixel);
+            break;
+        case PickMode::Step:
+            showHint(tr("Step mode: clicks do nothing; use Track or Contour to pick"));
+            break;
+    }
+}
+
+void MainWindow::onContourClick(QPoint pixel) {
+    const cv::Point2i p(pixel.x(), pixel.y());
+    if (contourPicks_ == 0) {
+        contour_.startPx = p;
+        contour_.hasEnd = false;
+        contourPicks_ = 1;
+        showHint(tr("Start set; click the end point"));
+    } else if (contourPicks_ == 1) {
+        contour_.endPx = p;
+        contour_.hasEnd = true;
+        contourPicks_ = 2;
+        showHint(tr("Path set; press Start to run it, or click to move the nearer point"));
+    } else {
+        // Re-pick: the click moves whichever point it is nearer to.
+        const double toStart = cv::norm(p - contour_.startPx);
+        const double toEnd = cv::norm(p - contour_.endPx);
+        (toStart <= toEnd ? contour_.startPx : contour_.endPx) = p;
+        showHint(toStart <= toEnd ? tr("Start point moved") : tr("End point moved"));
+    }
+    contourDirty_ = true;
+    session_->setContourPoints(contour_);
+}
+
+void MainWindow::onStart() {
+    if (!session_) return;
+    switch (modeBar_->pickMode()) {
+        case PickMode::Track:
+            if (!selectedPixel_) {
+                showHint(tr("Click the target in the image first"));
+                return;
+            }
+            session_->startTracking();
+            break;
+        case PickMode::Contour:
+            if (contourPicks_ < 2) {
+                showHint(tr("Pick the start and the end point first"));
+                return;
+            }
+            session_->startContour();
+            break;
+        case PickMode::Step:
+            tuning_->stepTests()->requestRun();
+            break;
+    }
+}
+
+void MainWindow::onStop() {
+    // Straight to the session: its stop() is a non-blocking message to the control thread.
+    if (session_) session_->stop();
+    showHint(tr("STOP sent"));
+}
+
+void MainWindow::chooseDriver() {
+    DriverDialog dialog(driverUris_, settings_.driverUri, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    const QString uri = dialog.selectedUri();
+    if (uri.isEmpty()) return;
+    settings_.driverUri = uri;
+    saveSettings();
+    emit driverChangeRequested(uri);
+}
+
+void MainWindow::showHint(const QString& text) { statusBar()->showMessage(text, 8000); }
+
+void MainWindow::saveSettings() { saveUiSettings(settings_, store_); }
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    store_.setValue("window/geometry", saveGeometry());
+    store_.setValue("window/state", saveState());
+    saveSettings();
+    QMainWindow::closeEvent(event);
+}
+
+}  // namespace vgr::ui

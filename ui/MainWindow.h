@@ -1,0 +1,92 @@
+#pragma once
+// The operator window: a thin composition of the image view, the cloud view, the mode bar with
+// STOP, the tuning panel and the status bar. It reads the session's newest snapshot on a
+// coalescing timer (≤ 30 Hz) and forwards operator actions to the session, whose calls never
+// block. It owns no worker and knows no driver: the app builds the session and, when the
+// operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
+
+#include "core/runtime/OperatorSession.h"
+#include "ui/ImageOverlay.h"
+#include "ui/ModeBar.h"
+#include "ui/UiSettings.h"
+
+#include <QMainWindow>
+#include <QStringList>
+#include <QTimer>
+
+#include <memory>
+
+class QAction;
+class QSettings;
+
+namespace vgr::ui {
+
+class CloudView;
+class ImageView;
+class LoopStatusBar;
+class StopKeyFilter;
+class TuningPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    static constexpr int kRefreshIntervalMs = 33;  // ≤ 30 Hz, whatever the camera rate
+
+    MainWindow(OperatorSession& session, QSettings& store, QStringList driverUris,
+               QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Another session after a driver change; nullptr while the app rebuilds it.
+    void setSession(OperatorSession* session);
+    // Reads the newest snapshot and updates every view (the timer calls this).
+    void refresh();
+
+    ImageView* imageView() const { return image_; }
+    CloudView* cloudView() const { return cloud_; }
+    TuningPanel* tuningPanel() const { return tuning_; }
+    ModeBar* modeBar() const { return modeBar_; }
+    LoopStatusBar* loopStatus() const { return status_; }
+    const UiSettings& settings() const { return settings_; }
+    const ContourPoints& pendingContour() const { return contour_; }
+    bool hasPendingContour() const { return contourPicks_ > 0; }
+
+signals:
+    void driverChangeRequested(const QString& uri);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildMenus();
+    void buildOverlayToolBar();
+    void onImageClicked(QPoint pixel);
+    void onContourClick(QPoint pixel);
+    void onStart();
+    void onStop();
+    void chooseDriver();
+    void showHint(const QString& text);
+    void updateViews(const SessionSnapshot& snapshot);
+    void saveSettings();
+
+    OperatorSession* session_;
+    QSettings& store_;
+    QStringList driverUris_;
+    UiSettings settings_;
+
+    ImageView* image_ = nullptr;
+    CloudView* cloud_ = nullptr;
+    ModeBar* modeBar_ = nullptr;
+    TuningPanel* tuning_ = nullptr;
+    LoopStatusBar* status_ = nullptr;
+    StopKeyFilter* stopKeys_ = nullptr;
+    QTimer refreshTimer_;
+
+    std::shared_ptr<const SessionSnapshot> lastSnapshot_;
+    std::shared_ptr<const Frame> shownFrame_;
+    std::optional<QPoint> selectedPixel_;
+    ContourPoints contour_;
+    int contourPicks_ = 0;  // 0 none, 1 start only, 2 start and end
+    bool contourDirty_ = true;
+};
+
+}  // namespace vgr::ui

@@ -1,0 +1,62 @@
+#pragma once
+// The bar above the views: what a click means (Track / Contour / Step), Start, the state of the
+// cell in words and colour, and the large red STOP that always works.
+
+#include "core/runtime/OperatorSession.h"
+
+#include <QColor>
+#include <QString>
+#include <QWidget>
+
+class QButtonGroup;
+class QCheckBox;
+class QLabel;
+class QPushButton;
+class QToolButton;
+
+namespace vgr::ui {
+
+enum class PickMode { Track, Contour, Step };
+
+QString modeLabel(OperatorMode mode);
+QColor modeColor(OperatorMode mode);
+
+class ModeBar : public QWidget {
+    Q_OBJECT
+public:
+    explicit ModeBar(QWidget* parent = nullptr);
+
+    PickMode pickMode() const { return pickMode_; }
+    void setPickMode(PickMode mode);
+    void setState(OperatorMode mode, const QString& detail);
+    void setStartOnSelect(bool startAtOnce);
+    bool startOnSelect() const;
+    void setCanMovePlate(bool can);
+    void setStartEnabled(bool enabled);
+
+    QPushButton* stopButton() const { return stop_; }
+    QPushButton* startButton() const { return start_; }
+    QToolButton* movePlateButton() const { return movePlate_; }
+
+signals:
+    void pickModeChanged(vgr::ui::PickMode mode);
+    void startClicked();
+    void stopClicked();
+    void clearContourClicked();
+    void movePlateToggled(bool on);
+    void startOnSelectToggled(bool startAtOnce);
+
+private:
+    void updateForMode();
+
+    PickMode pickMode_ = PickMode::Track;
+    QButtonGroup* modes_ = nullptr;
+    QPushButton* start_ = nullptr;
+    QPushButton* stop_ = nullptr;
+    QToolButton* clearContour_ = nullptr;
+    QToolButton* movePlate_ = nullptr;
+    QCheckBox* startOnSelect_ = nullptr;
+    QLabel* state_ = nullptr;
+};
+
+}  // namespace vgr::ui

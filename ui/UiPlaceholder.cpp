@@ -1,1 +1,0 @@
-// vgr::ui sources are added by the GUI work.
