@@ -300,7 +300,7 @@ void CloudRenderer::resetView() {
     camera->OrthogonalizeViewUp();
     p_->renderer->ResetCamera();
     // ResetCamera fits a bounding sphere, which leaves a wide margin around a flat cloud.
-    camera->Dolly(1.6);
+    camera->Dolly(1.25);
     p_->renderer->ResetCameraClippingRange();
     p_->viewInitialised = p_->pointCount > 0;
 }

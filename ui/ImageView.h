@@ -23,6 +23,7 @@ public:
     void setImage(const QImage& image);
     const QImage& image() const { return image_; }
     void setOverlay(ImageOverlay overlay);
+    const ImageOverlay& overlay() const { return overlay_; }
     void setLayers(const OverlayLayers& layers);
     const OverlayLayers& layers() const { return layers_; }
     // A one-line state banner drawn over the top-left corner; empty text hides it.

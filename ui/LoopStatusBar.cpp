@@ -35,7 +35,6 @@ LoopStatusBar::LoopStatusBar(QStatusBar* bar) : QObject(bar), bar_(bar) {
 QLabel* LoopStatusBar::addField(const QString& tip) {
     auto* label = new QLabel(bar_);
     label->setToolTip(tip);
-    label->setMinimumWidth(120);
     bar_->addPermanentWidget(label);
     return label;
 }

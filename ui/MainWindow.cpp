@@ -209,6 +209,7 @@ void MainWindow::setSession(OperatorSession* session) {
     session_ = session;
     lastSnapshot_.reset();
     shownFrame_.reset();
+    shownObservation_.reset();
     selectedPixel_.reset();
     contour_ = {};
     contourPicks_ = 0;
@@ -253,7 +254,7 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
     status_->showSnapshot(s);
     tuning_->showSnapshot(s);
 
-    if (newFrame || contourDirty_) {
+    if (newFrame || contourDirty_ || s.observation != shownObservation_) {
         CloudScene scene;
         scene.frame = s.frame;
         scene.intrinsics = s.intrinsics;
@@ -264,6 +265,7 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
         cloud_->setScene(scene);
     }
     shownFrame_ = s.frame;
+    shownObservation_ = s.observation;
     contourDirty_ = false;
 }
 

@@ -83,6 +83,7 @@ private:
 
     std::shared_ptr<const SessionSnapshot> lastSnapshot_;
     std::shared_ptr<const Frame> shownFrame_;
+    std::shared_ptr<const TargetObservation> shownObservation_;
     std::optional<QPoint> selectedPixel_;
     ContourPoints contour_;
     int contourPicks_ = 0;  // 0 none, 1 start only, 2 start and end

@@ -39,9 +39,8 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
     value_->setLabelFormat("%.0f");
     chart->addAxis(time_, Qt::AlignBottom);
     chart->addAxis(value_, Qt::AlignLeft);
-    time_->setRange(0, 12);
-    value_->setRange(-10, 80);
     setChart(chart);
+    rescale();
     setRenderHint(QPainter::Antialiasing);
     setToolTip(tr("Set point (dashed) and measured response of step tests. Earlier runs stay "
                   "until Clear"));
@@ -112,7 +111,8 @@ int StepChart::pointCount(int runId) const {
 }
 
 void StepChart::rescale() {
-    double tMax = 1.0;
+    // An empty chart shows the span of a default step test.
+    double tMax = chart()->series().isEmpty() ? 12.0 : 1.0;
     double vMin = std::numeric_limits<double>::max();
     double vMax = std::numeric_limits<double>::lowest();
     for (QAbstractSeries* abstract : chart()->series()) {

@@ -97,7 +97,7 @@ private slots:
         view->renderNow();
         const double full = nonBackgroundFraction(view->lastRender());
         QVERIFY2(empty < 0.02, qPrintable(QString("empty scene covers %1").arg(empty)));
-        QVERIFY2(full > 0.15, qPrintable(QString("plate scene covers %1").arg(full)));
+        QVERIFY2(full > 0.1, qPrintable(QString("plate scene covers %1").arg(full)));
     }
 
     void depthColoursAndTargetHighlight() {

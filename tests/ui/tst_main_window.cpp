@@ -3,6 +3,8 @@
 // from a dialog), the state and loop figures are shown, settings are remembered.
 #include "FakeOperatorSession.h"
 #include "ScreenshotDir.h"
+#include "core/perception/TargetObservation.h"
+#include "ui/CloudRenderer.h"
 #include "ui/CloudView.h"
 #include "ui/ImageView.h"
 #include "ui/LoopStatusBar.h"
@@ -12,6 +14,7 @@
 #include "ui/Theme.h"
 #include "ui/TuningPanel.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDialog>
 #include <QLineEdit>
@@ -103,6 +106,7 @@ private slots:
         QCOMPARE(session->startContourCalls, 1);
         window->refresh();
         view->resetView();
+        window->cloudView()->renderNow();
         window->grab().save(test::screenshotPath("main_window_contour.png"));
     }
 
@@ -201,6 +205,72 @@ private slots:
         QCOMPARE(session->drags[0], cv::Point2i(300, 200));
         QCOMPARE(session->drags[1], cv::Point2i(320, 210));
         QCOMPARE(session->selections.size(), size_t(0));  // dragging is not selecting
+    }
+
+    void observationIsDrawnInBothViews() {
+        // The plate of the fake frame: 110 mm at 700 mm depth, centred, = 157 px square.
+        auto obs = std::make_shared<TargetObservation>();
+        obs->status = TargetStatus::Locked;
+        obs->centroidPx = {319.5, 239.5};
+        obs->pose = Pose::Identity();
+        obs->pose.translation() = Eigen::Vector3d(0.0, 0.0, 700.0);
+        // Target z toward the camera; x = major axis along image +x.
+        obs->pose.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+        const Frame& frame = *session->current().frame;
+        obs->explanation.bandPassMask = cv::Mat::zeros(frame.cloud.size(), CV_8UC1);
+        for (int y = 0; y < frame.cloud.rows; ++y)
+            for (int x = 0; x < frame.cloud.cols; ++x)
+                if (frame.cloud.at<cv::Vec3f>(y, x)[2] < 750.0f)
+                    obs->explanation.bandPassMask.at<uchar>(y, x) = 255;
+        CandidateExplanation chosen;
+        chosen.id = 1;
+        chosen.bbox = cv::Rect(241, 161, 157, 157);
+        chosen.centroidPx = {319.5, 239.5};
+        chosen.likelihoodShare = 0.93;
+        chosen.chosen = true;
+        chosen.reason = "nearest to prediction";
+        CandidateExplanation other;
+        other.id = 2;
+        other.bbox = cv::Rect(460, 300, 60, 40);
+        other.likelihoodShare = 0.07;
+        other.reason = "too small (0.1 of expected area)";
+        obs->explanation.candidates = {chosen, other};
+        obs->explanation.decision = "#1: only candidate inside the size and position gates";
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->observation = obs;
+        s->mode = OperatorMode::Tracking;
+        s->statusText = "locked";
+        session->publish(s);
+        window->refresh();
+        const ui::ImageOverlay& o = window->imageView()->overlay();
+        QVERIFY(o.targetBox.has_value());
+        QCOMPARE(*o.targetBox, QRectF(241, 161, 157, 157));
+        QCOMPARE(o.blobs.size(), size_t(2));
+        QCOMPARE(o.blobs[1].reason, QString("too small (0.1 of expected area)"));
+        // Major axis: from the centroid toward +x by half the box (78.5 px), minor toward -y.
+        QVERIFY(std::abs(o.majorAxis.p1().x() - 319.5) < 1e-9);
+        QVERIFY(std::abs(o.majorAxis.p2().x() - (319.5 + 78.5)) < 1e-6);
+        QVERIFY(std::abs(o.majorAxis.p2().y() - 239.5) < 1e-6);
+        QVERIFY(o.minorAxis.p2().y() < 239.5);
+        window->cloudView()->renderNow();
+        QVERIFY(window->cloudView()->renderer().displayedTargetPointCount() > 2000);
+        for (QAction* a : window->findChildren<QAction*>())
+            if (a->text() == "Candidates" || a->text() == "Band-pass mask") a->setChecked(true);
+        window->grab().save(test::screenshotPath("main_window_candidates.png"));
+
+        // Occluded: the pose is a prediction and is drawn as one, with no border.
+        auto occluded = std::make_shared<TargetObservation>(*obs);
+        occluded->status = TargetStatus::Occluded;
+        occluded->pose.translation() = Eigen::Vector3d(70.0, -35.0, 700.0);
+        auto s2 = std::make_shared<SessionSnapshot>(*s);
+        s2->observation = occluded;
+        session->publish(s2);
+        window->refresh();
+        const ui::ImageOverlay& p = window->imageView()->overlay();
+        QVERIFY(!p.targetBox.has_value());
+        QVERIFY(p.predicted.has_value());
+        QVERIFY(std::abs(p.predicted->x() - (319.5 + 100.0)) < 1e-6);
+        QVERIFY(std::abs(p.predicted->y() - (239.5 - 50.0)) < 1e-6);
     }
 
     void overviewScreenshot() {
