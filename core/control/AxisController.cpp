@@ -18,6 +18,8 @@ void AxisController::reset() {
     pendingS_ = 0.0;
     integral_ = 0.0;
     filtered_ = 0.0;
+    referenceLowPass_ = 0.0;
+    referencePrimed_ = false;
     output_ = 0.0;
     primed_ = false;
     bumplessPending_ = false;
@@ -58,7 +60,18 @@ double AxisController::update(double setpoint, double measurement, double dt) {
 
 double AxisController::compute(double setpoint, double measurement, double dt) {
     const PidGains& g = gains_;
-    const double error = setpoint - measurement;
+    double reference = setpoint;
+    if (g.ki > 0.0 && g.kp > 0.0 && g.setpointWeight < 1.0) {
+        if (!referencePrimed_) {
+            referenceLowPass_ = setpoint;
+            referencePrimed_ = true;
+        }
+        const double ti = g.kp / g.ki;
+        referenceLowPass_ += (setpoint - referenceLowPass_) * dt / (ti + dt);
+        const double b = std::max(g.setpointWeight, 0.0);
+        reference = b * setpoint + (1.0 - b) * referenceLowPass_;
+    }
+    const double error = reference - measurement;
 
     double derivative = 0.0;
     if (!primed_) {
@@ -71,7 +84,7 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
         derivative = (filtered_ - previous) / dt;
     }
 
-    const double p = g.kp * (g.setpointWeight * setpoint - measurement);
+    const double p = g.kp * error;
     const double d = -g.kd * derivative;
 
     if (bumplessPending_) {

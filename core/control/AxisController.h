@@ -9,6 +9,11 @@
 //   integrator does not grow in the direction that drives it further into the limit.
 // - enable(currentOutput) makes the next output equal currentOutput (bumpless): the integrator
 //   absorbs the difference. With ki = 0 that offset bleeds away over kBumplessBleedS.
+// - Set-point weight b acts on set-point CHANGES only: the loop runs on a reference
+//   r_f = b r + (1 - b) lowpass_Ti(r), Ti = kp / ki. From r to u this is exactly the classic
+//   kp (b r - y) + ki integral(r - y), but without its steady-state pull toward b r, which on an
+//   integrating axis with a non-zero operating point (the standoff) would move the tool. With
+//   ki = 0 there is nothing to restore the level, so b is ignored.
 // - hold(): output zero, integrator frozen (an axis whose measurement is not trusted).
 // - An optional compute rate makes the loop compute only every 1/rate seconds and hold its
 //   output in between, as a sampled loop at that rate (used for per-sample gain profiles).
@@ -50,6 +55,8 @@ private:
     double pendingS_ = 0.0;
     double integral_ = 0.0;
     double filtered_ = 0.0;
+    double referenceLowPass_ = 0.0;
+    bool referencePrimed_ = false;
     double output_ = 0.0;
     bool primed_ = false;          // filtered_ holds a measurement
     bool bumplessPending_ = false; // next compute aligns the output to output_

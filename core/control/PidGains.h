@@ -23,7 +23,7 @@ struct PidGains {
     double derivativeFilterS = 0.02;  // time constant of the low-pass on the measured derivative
     double outputLimit = 0.0;         // |u| limit in the axis' output unit; 0 = none
     double rateLimit = 0.0;           // |du/dt| limit; 0 = none
-    double setpointWeight = 1.0;      // b in P = kp (b r - y); b < 1 removes the PI zero's overshoot
+    double setpointWeight = 1.0;      // b: share of a set-point change the loop acts on at once (see AxisController)
 };
 
 struct GainProfile {

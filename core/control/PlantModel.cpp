@@ -44,6 +44,7 @@ std::vector<ResponseSample> predictStep(const PidGains& gains, const Integrating
     std::size_t head = 0;
 
     AxisController loop(gains);
+    loop.update(0.0, 0.0, controlDt);  // at rest before the step: primes the set-point filter
     double lagged = 0.0, position = 0.0, command = 0.0, nextControlS = 0.0;
     const int steps = static_cast<int>(durationS / kSimDtS);
     out.reserve(static_cast<std::size_t>(durationS * controlRateHz) + 2);

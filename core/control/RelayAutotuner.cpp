@@ -101,10 +101,13 @@ double RelayAutotuner::update(double measurement, double dt) {
     cycleMin_ = std::min(cycleMin_, measurement);
     if (previousPeriodS_ > 0.0) {
         // First harmonics over this cycle, at the frequency of the cycle before (steady by now).
-        const double phase = 2.0 * std::numbers::pi * (elapsedS_ - lastRiseS_) / previousPeriodS_;
-        const std::complex<double> rotor = std::polar(dt, -phase);
-        harmonicY_ += (measurement - setpoint_) * rotor;
-        harmonicU_ += output_ * rotor;
+        // The measurement is sampled now; the output was applied over the last tick and is
+        // dated at its start, so the tick's zero-order hold (dt / 2) counts as plant delay, as
+        // a loop at this rate will see it.
+        const double w = 2.0 * std::numbers::pi / previousPeriodS_;
+        const double sinceRise = elapsedS_ - lastRiseS_;
+        harmonicY_ += (measurement - setpoint_) * std::polar(dt, -w * sinceRise);
+        harmonicU_ += output_ * std::polar(dt, -w * (sinceRise - dt));
     }
     if (output_ < 0.0 && error > config_.hysteresis) {
         output_ = config_.relayAmplitude;

@@ -1,5 +1,7 @@
 #include "ClosedLoop.h"
 
+#include <numbers>
+
 namespace vgr::test {
 
 ClosedLoop::ClosedLoop(TestPlant& plant, PoseServo& servo, SafetyLimiter& limiter, double controlRateHz)
@@ -50,8 +52,8 @@ Vector6d ClosedLoop::observedAxes() const {
 StepMetrics runStepOnPlant(const GainProfile& gains, const ServoOptions& options, Axis axis,
                            double amplitude, double durationS, double standoffMm,
                            std::vector<ResponseSample>* samples) {
-    const Pose target = poseFromXyzRpy(0.0, 0.0, 0.0, M_PI, 0.0, 0.0);
-    TestPlant plant(PlantConfig{}, poseFromXyzRpy(0.0, 0.0, standoffMm, M_PI, 0.0, 0.0),
+    const Pose target = poseFromXyzRpy(0.0, 0.0, 0.0, std::numbers::pi, 0.0, 0.0);
+    TestPlant plant(PlantConfig{}, poseFromXyzRpy(0.0, 0.0, standoffMm, std::numbers::pi, 0.0, 0.0),
                     [target](double) { return target; });
     PoseServo servo(gains, options);
     Vector6d held = Vector6d::Zero();

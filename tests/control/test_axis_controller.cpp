@@ -128,6 +128,21 @@ private slots:
         QVERIFY(std::abs(u - (1.0 - 50.0 + frozen + 1.0 * (1.0 - 50.0) * 0.01)) < 1e-9);
     }
 
+    void setpointWeightActsOnChangesOnly() {
+        PidGains g;
+        g.kp = 4.0;
+        g.ki = 2.0;
+        g.setpointWeight = 0.5;
+        AxisController c(g);
+        // At rest on a large operating point (a 300 mm standoff): no pull toward b r.
+        for (int i = 0; i < 100; ++i) QVERIFY(std::abs(c.update(300.0, 300.0, 0.01)) < 1e-9);
+        // A 10 mm step: the first output is kp (b dr + (1 - b) dr dt / (Ti + dt)) + ki dr dt.
+        const double ti = g.kp / g.ki;
+        const double expectedReference = 300.0 + 0.5 * 10.0 + 0.5 * 10.0 * 0.01 / (ti + 0.01);
+        const double expected = (expectedReference - 300.0) * (g.kp + g.ki * 0.01);
+        QVERIFY(std::abs(c.update(310.0, 300.0, 0.01) - expected) < 1e-9);
+    }
+
     void nonFiniteInputHoldsWithoutNaN() {
         PidGains g;
         g.kp = 1.0;

@@ -24,7 +24,7 @@ RelayAutotuneResult runRelay(double gain, double theta, double lag, const RelayA
         if ((untilTick -= dt) <= 1e-12) {
             u = tuner.update(y, tickS);
             untilTick += tickS;
-            if (progressSeen) *progressSeen = std::max(*progressSeen, tuner.progress());
+            if (progressSeen && !tuner.done()) *progressSeen = std::max(*progressSeen, tuner.progress());
         }
         delay.push_back(u);
         const double delayed = delay.front();
@@ -62,7 +62,7 @@ private slots:
         QVERIFY2(std::abs(r.ultimatePeriodS / tuTrue - 1.0) < 0.10,
                  qPrintable(QString("Tu %1, true %2").arg(r.ultimatePeriodS).arg(tuTrue)));
         QVERIFY(std::abs(r.model.deadTimeS - 0.1) < 0.015);
-        QVERIFY(progress > 0.5 && progress < 1.0);
+        QVERIFY(progress > 0.5 && progress < 1.0);  // rose while running; 1 only when done
     }
 
     void findsKuAndTuWithALagAtTheControlRate() {
@@ -72,7 +72,9 @@ private slots:
         QVERIFY2(r.ok, r.message.c_str());
         const UltimatePoint truth = ultimatePoint({1.0, 0.065, 0.04});
         QVERIFY2(std::abs(r.ultimateGain / truth.gain - 1.0) < 0.10,
-                 qPrintable(QString("Ku %1, true %2").arg(r.ultimateGain).arg(truth.gain)));
+                 qPrintable(QString("Ku %1, true %2; theta %3, T %4, |G| %5, arg %6, period %7")
+                                .arg(r.ultimateGain).arg(truth.gain).arg(r.model.deadTimeS).arg(r.model.lagS)
+                                .arg(std::abs(r.response)).arg(std::arg(r.response)).arg(r.relayPeriodS)));
         QVERIFY2(std::abs(r.ultimatePeriodS / truth.periodS - 1.0) < 0.10,
                  qPrintable(QString("Tu %1, true %2").arg(r.ultimatePeriodS).arg(truth.periodS)));
     }

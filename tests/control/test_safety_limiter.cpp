@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <random>
 
 using namespace vgr;
@@ -61,7 +62,7 @@ struct Checker {
     }
 };
 
-Pose homePose() { return poseFromXyzRpy(0.0, 0.0, 400.0, M_PI, 0.0, 0.0); }
+Pose homePose() { return poseFromXyzRpy(0.0, 0.0, 400.0, std::numbers::pi, 0.0, 0.0); }
 
 }  // namespace
 
@@ -95,13 +96,13 @@ private slots:
                 c.velocityFeedForward[i % 6] = inf;
                 break;
             case 3:  // a corner outside the box
-                c.targetToolInBase = poseFromXyzRpy(1e4, -1e4, -1e4, M_PI, 0.0, 0.0);
+                c.targetToolInBase = poseFromXyzRpy(1e4, -1e4, -1e4, std::numbers::pi, 0.0, 0.0);
                 break;
             case 4:  // a non-rotation matrix
                 c.targetToolInBase.matrix().topLeftCorner<3, 3>() = Eigen::Matrix3d::Constant(3.0);
                 break;
             default:  // a reasonable target
-                c.targetToolInBase = poseFromXyzRpy(100.0, 50.0, 300.0, M_PI, 0.1, 0.2);
+                c.targetToolInBase = poseFromXyzRpy(100.0, 50.0, 300.0, std::numbers::pi, 0.1, 0.2);
             }
             const RobotCommand out = limiter.limit(c, kDt);
             const QString problem = checker.check(out, kDt);
@@ -139,7 +140,7 @@ private slots:
         SafetyLimiter limiter(l);
         limiter.reset(homePose());
         RobotCommand c;
-        c.targetToolInBase = poseFromXyzRpy(300.0, 0.0, 400.0, M_PI, 0.0, 0.5);
+        c.targetToolInBase = poseFromXyzRpy(300.0, 0.0, 400.0, std::numbers::pi, 0.0, 0.5);
         Pose previous = homePose();
         const double dts[] = {0.01, 0.0, -0.01, 5.0, std::nan(""), 1e-9, 0.004, 0.01};
         for (int i = 0; i < 400; ++i) {
