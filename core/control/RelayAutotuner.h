@@ -20,7 +20,7 @@
 // makes a set-point step overshoot; a set-point weight b < 1 moves that zero. b = 0.5 would cancel
 // it against a closed-loop pole of the delay-free design; with the real delay that is too slow,
 // and b = 0.7 was measured on the TestPlant (tests/control) as the best compromise (70 mm step on
-// x: overshoot ~1 %, rise ~0.4 s, settling ~0.75 s; b = 0.85 gives ~10 % overshoot).
+// x: overshoot ~1.2 %, rise ~0.5 s, settling ~0.9 s; b = 0.85 gives ~10 % overshoot).
 // Ziegler-Nichols and Tyreus-Luyben, made for self-regulating plants, overshoot far more here.
 
 #include "core/control/PidGains.h"
