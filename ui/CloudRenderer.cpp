@@ -219,6 +219,8 @@ void CloudRenderer::setScene(const CloudScene& scene) {
         points.reserve(static_cast<size_t>(total / (stride * stride)) + 1);
         std::vector<float> zs;
         zs.reserve(points.capacity());
+        std::vector<float> depthValues;
+        depthValues.reserve(points.capacity());
         for (int y = 0; y < cloud.rows; y += stride) {
             const auto* row = cloud.ptr<cv::Vec3f>(y);
             const uchar* maskRow = hasMask ? scene.targetMask.ptr<uchar>(y) : nullptr;
@@ -228,13 +230,16 @@ void CloudRenderer::setScene(const CloudScene& scene) {
                     targetPoints.push_back(row[x]);
                 } else {
                     points.push_back(row[x]);
-                    zs.push_back(row[x][2]);
+                    depthValues.push_back(row[x][2]);
                 }
+                // The colour range spans the whole scene, target included, so the table keeps
+                // its colour whether or not the target is highlighted.
+                zs.push_back(row[x][2]);
             }
         }
-        depth->SetNumberOfValues(static_cast<vtkIdType>(zs.size()));
-        for (vtkIdType i = 0; i < static_cast<vtkIdType>(zs.size()); ++i)
-            depth->SetValue(i, zs[static_cast<size_t>(i)]);
+        depth->SetNumberOfValues(static_cast<vtkIdType>(depthValues.size()));
+        for (vtkIdType i = 0; i < static_cast<vtkIdType>(depthValues.size()); ++i)
+            depth->SetValue(i, depthValues[static_cast<size_t>(i)]);
         if (!zs.empty()) {
             // Colour range from the 2nd to the 98th percentile: a few outliers must not wash
             // out the depth differences that matter (plate against table).

@@ -23,18 +23,24 @@ QString robotModeLabel(RobotMode mode) {
 }  // namespace
 
 LoopStatusBar::LoopStatusBar(QStatusBar* bar) : QObject(bar), bar_(bar) {
-    camera_ = addField(tr("Frames per second delivered by the camera"));
-    perception_ = addField(tr("Time perception took for the newest frame"));
-    control_ = addField(tr("Control loop rate and its jitter (standard deviation of the period)"));
-    latency_ = addField(tr("From image capture to the robot command computed from it"));
-    robot_ = addField(tr("Robot link health and robot mode"));
+    camera_ = addField(tr("Frames per second delivered by the camera"), tr("Camera 000.0 fps"));
+    perception_ = addField(tr("Time perception took for the newest frame"),
+                           tr("Perception 000.0 ms"));
+    control_ = addField(tr("Control loop rate and its jitter (standard deviation of the period)"),
+                        tr("Control 0000.0 Hz ± 00.00 ms"));
+    latency_ = addField(tr("From image capture to the robot command computed from it"),
+                        tr("Latency 0000 ms"));
+    robot_ = addField(tr("Robot link health and robot mode"), tr("Robot: link DOWN, disconnected"));
     counters_ = addField(tr("Commands limited by the safety limits, and ticks the watchdog held "
-                            "because the observation or robot state was stale"));
+                            "because the observation or robot state was stale"),
+                         tr("Clamped 000000 · Holds 000000"));
 }
 
-QLabel* LoopStatusBar::addField(const QString& tip) {
+QLabel* LoopStatusBar::addField(const QString& tip, const QString& widest) {
     auto* label = new QLabel(bar_);
     label->setToolTip(tip);
+    // Fixed widths: figures that change every frame must not make the bar jump or get cut.
+    label->setMinimumWidth(label->fontMetrics().horizontalAdvance(widest) + 20);
     bar_->addPermanentWidget(label);
     return label;
 }

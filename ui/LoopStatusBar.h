@@ -19,7 +19,7 @@ public:
     QString summary() const;  // all fields as one line (tests, logs)
 
 private:
-    QLabel* addField(const QString& tip);
+    QLabel* addField(const QString& tip, const QString& widest);
 
     QStatusBar* bar_;
     QLabel* camera_;
