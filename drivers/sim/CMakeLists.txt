@@ -1,1 +1,21 @@
-# Sources of drivers/sim, added to vgr::drivers.
+# Sources of drivers/sim, added to vgr::drivers: the simulated cell (scene files, a ray-cast
+# stereo camera, robot dynamics, lockstep and real-time clocks).
+include(${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenes.cmake)
+vgr_embed_scenes(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/BuiltinSceneTexts.cpp
+  FILES
+    ${PROJECT_SOURCE_DIR}/resources/scenes/paper-tracking.json
+    ${PROJECT_SOURCE_DIR}/resources/scenes/contour-car.json)
+
+target_sources(vgr_drivers PRIVATE
+  Scene.h SceneParser.cpp
+  SceneJsonReader.h SceneJsonReader.cpp
+  BuiltinScenes.h ${CMAKE_CURRENT_BINARY_DIR}/BuiltinSceneTexts.cpp
+  ObjectMotion.h ObjectMotion.cpp
+  PrintedPattern.h PrintedPattern.cpp
+  CarBody.h CarBody.cpp
+  StereoRenderer.h StereoRenderer.cpp
+  RobotDynamics.h RobotDynamics.cpp
+  SimCellCore.h SimCellCore.cpp
+  SimFacades.h SimFacades.cpp
+  SimCell.h SimCell.cpp)

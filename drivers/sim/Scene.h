@@ -33,6 +33,10 @@ struct Motion {
     // (Catmull-Rom) curve through them, looping back to the first.
     std::vector<Eigen::Vector3d> waypointsMm;
     double speedMmS = 100.0;
+    // Added: turntable sense of rotation (counter-clockwise seen from above by default) and
+    // whether a scripted object turns to face along its path (else it keeps its yaw).
+    bool clockwise = false;
+    bool alignWithPath = false;
 };
 
 struct SceneObject {
@@ -40,10 +44,12 @@ struct SceneObject {
     ObjectShape shape = ObjectShape::Plate;
     Surface surface = Surface::Printed;
     Eigen::Vector3d sizeMm{110.0, 110.0, 2.0};  // length x, width y, thickness/height z
-    Pose pose = Pose::Identity();  // at t = 0, base frame; the plate's top face centre
+    Pose pose = Pose::Identity();  // at t = 0, base frame; the plate's top face centre (a car's
+                                   // footprint centre)
     double mountHeightMm = 0.0;    // height of the support under it (stand, Perspex, turntable)
     Motion motion;
     int patternSeed = 1;  // identical seeds give identical-looking objects
+    double patternBlockMm = 3.0;  // added: size of the printed pattern's blocks
 };
 
 struct CameraModel {
@@ -85,6 +91,9 @@ struct Scene {
     double tableHeightMm = 0.0;
     Surface tableSurface = Surface::Plain;
     Eigen::Vector2d tableSizeMm{1600.0, 1200.0};
+    Eigen::Vector2d tableCenterMm{600.0, 0.0};  // base frame x, y of the table's centre
+    int tablePatternSeed = 0;                   // used when the table is printed
+    std::string description;
     std::vector<SceneObject> objects;
     CameraModel camera;
     RobotModel robot;

@@ -34,6 +34,11 @@ struct CellTruth {
     std::uint64_t frameSequence = 0;  // the frame this truth belongs to (0 = not a frame)
     Pose cameraInBase = Pose::Identity();  // true left-camera pose at capture
     std::vector<ObjectTruth> objects;
+    // The true surface under the optical axis (image centre) of this frame, noise-free: its
+    // depth along the axis (0 = nothing there) and its normal in the camera frame (toward the
+    // camera). What contour-following reports are measured against.
+    double centreDepthMm = 0.0;
+    Eigen::Vector3d centreNormalInCamera = Eigen::Vector3d(0.0, 0.0, -1.0);
     const ObjectTruth* find(const std::string& name) const;
 };
 

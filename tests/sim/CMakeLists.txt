@@ -1,1 +1,9 @@
-# sim tests
+# sim tests: scene files, the stereo renderer, the robot model, the cell's clocks.
+foreach(name sim_scene_loader sim_stereo_renderer sim_robot_dynamics sim_cell)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE vgr::drivers Qt6::Test)
+  set_target_properties(test_${name} PROPERTIES AUTOMOC ON)
+  vgr_set_warnings(test_${name})
+  add_test(NAME ${name} COMMAND test_${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 120)
+endforeach()

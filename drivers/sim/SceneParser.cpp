@@ -1,0 +1,406 @@
+// Scene files: JSON in mm, degrees and seconds, read into a Scene in mm and radians. Every
+// problem is reported with the source, the field's JSON path and what is wrong; a scene with
+// any problem is refused as a whole.
+
+#include "drivers/sim/BuiltinScenes.h"
+#include "drivers/sim/Scene.h"
+#include "drivers/sim/SceneJsonReader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+namespace vgr::sim {
+
+namespace {
+
+using nlohmann::json;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string indexed(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+}
+
+// Line and column of a byte offset, for syntax errors.
+std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+void readTable(SceneJsonReader& top, Scene& scene) {
+    const json* node = top.child("table");
+    if (!node || !SceneJsonReader::expectObject(*node, "table", top.errors())) return;
+    SceneJsonReader r(*node, "table", top.errors());
+    scene.tableHeightMm = r.number("height_mm", 0.0, NumberRange::closed(-2000.0, 2000.0));
+    scene.tableSizeMm = r.vector2("size_mm", scene.tableSizeMm, NumberRange::positive());
+    scene.tableCenterMm = r.vector2("center_mm", scene.tableCenterMm, NumberRange::any());
+    scene.tableSurface = r.choice("surface", {"plain", "printed"}, 0) == 1 ? Surface::Printed
+                                                                            : Surface::Plain;
+    scene.tablePatternSeed = r.integer("pattern_seed", 0, NumberRange::closed(0, 1e9));
+    r.rejectUnknownKeys();
+}
+
+void readCamera(SceneJsonReader& top, CameraModel& cam) {
+    const json* node = top.child("camera");
+    if (!node || !SceneJsonReader::expectObject(*node, "camera", top.errors())) return;
+    SceneJsonReader r(*node, "camera", top.errors());
+    cam.width = r.integer("width", cam.width, NumberRange::closed(16, 4096));
+    cam.height = r.integer("height", cam.height, NumberRange::closed(16, 4096));
+    cam.focalPx = r.number("focal_px", cam.focalPx, NumberRange::closed(50.0, 20000.0));
+    cam.baselineMm = r.number("baseline_mm", cam.baselineMm, {0.0, 1000.0, true, false});
+    cam.fps = r.number("fps", cam.fps, {0.0, 240.0, true, false});
+    cam.disparityNoisePx =
+        r.number("disparity_noise_px", cam.disparityNoisePx, NumberRange::closed(0.0, 5.0));
+    cam.falseMatchRate =
+        r.number("false_match_rate", cam.falseMatchRate, NumberRange::closed(0.0, 0.1));
+    cam.textureThreshold =
+        r.number("texture_threshold", cam.textureThreshold, NumberRange::closed(0.0, 255.0));
+    cam.deliveryLatencyS =
+        r.number("delivery_latency_s", cam.deliveryLatencyS, NumberRange::closed(0.0, 1.0));
+    cam.renderRight = r.boolean("render_right", cam.renderRight);
+    r.rejectUnknownKeys();
+}
+
+void readRobot(SceneJsonReader& top, Scene& scene) {
+    RobotModel& robot = scene.robot;
+    // Without an initial pose: 700 mm above the table centre, looking straight down, image up
+    // pointing away from the robot base.
+    robot.initialToolInBase =
+        poseFromXyzRpy(scene.tableCenterMm.x(), scene.tableCenterMm.y(),
+                       scene.tableHeightMm + 700.0, std::numbers::pi, 0.0, -std::numbers::pi / 2);
+    const json* node = top.child("robot");
+    if (!node || !SceneJsonReader::expectObject(*node, "robot", top.errors())) return;
+    SceneJsonReader r(*node, "robot", top.errors());
+    if (const json* tool = r.child("initial_tool");
+        tool && SceneJsonReader::expectObject(*tool, "robot.initial_tool", r.errors())) {
+        SceneJsonReader t(*tool, "robot.initial_tool", r.errors());
+        const Eigen::Vector3d p = t.vector3("position_mm", robot.initialToolInBase.translation(),
+                                            NumberRange::any(), true);
+        const Eigen::Vector3d rpy = t.vector3("rpy_deg", Eigen::Vector3d(180.0, 0.0, -90.0),
+                                              NumberRange::closed(-360.0, 360.0));
+        robot.initialToolInBase =
+            poseFromXyzRpy(p.x(), p.y(), p.z(), rpy[0] * kDeg, rpy[1] * kDeg, rpy[2] * kDeg);
+        t.rejectUnknownKeys();
+    }
+    robot.workspaceMinMm = r.vector3("workspace_min_mm", robot.workspaceMinMm, NumberRange::any());
+    robot.workspaceMaxMm = r.vector3("workspace_max_mm", robot.workspaceMaxMm, NumberRange::any());
+    robot.maxLinearSpeedMmS = r.number("max_linear_speed_mm_s", robot.maxLinearSpeedMmS,
+                                       {0.0, 10000.0, true, false});
+    robot.maxLinearAccelMmS2 = r.number("max_linear_accel_mm_s2", robot.maxLinearAccelMmS2,
+                                        {0.0, 100000.0, true, false});
+    robot.maxAngularSpeedRadS =
+        r.number("max_angular_speed_deg_s", robot.maxAngularSpeedRadS / kDeg,
+                 {0.0, 2000.0, true, false}) * kDeg;
+    robot.maxAngularAccelRadS2 =
+        r.number("max_angular_accel_deg_s2", robot.maxAngularAccelRadS2 / kDeg,
+                 {0.0, 50000.0, true, false}) * kDeg;
+    robot.latencyS = r.number("latency_s", robot.latencyS, NumberRange::closed(0.0, 1.0));
+    r.rejectUnknownKeys();
+
+    for (int i = 0; i < 3; ++i) {
+        if (robot.workspaceMinMm[i] >= robot.workspaceMaxMm[i]) {
+            r.errors().add(indexed("robot.workspace_max_mm", static_cast<std::size_t>(i)),
+                           "out of range: must be greater than robot.workspace_min_mm[" +
+                               std::to_string(i) + "]");
+        }
+    }
+    const Eigen::Vector3d p = robot.initialToolInBase.translation();
+    if ((p.array() < robot.workspaceMinMm.array()).any() ||
+        (p.array() > robot.workspaceMaxMm.array()).any()) {
+        r.errors().add("robot.initial_tool.position_mm",
+                       "out of range: the initial tool position lies outside the workspace box");
+    }
+}
+
+void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o,
+                double restTopZ, bool& positionFromMotion) {
+    positionFromMotion = false;
+    const json* node = obj.child("motion");
+    if (!node) return;
+    const std::string path = objPath + ".motion";
+    if (!SceneJsonReader::expectObject(*node, path, obj.errors())) return;
+    SceneJsonReader r(*node, path, obj.errors());
+    Motion& m = o.motion;
+    const int kind =
+        r.choice("kind", {"static", "turntable", "linear_actuator", "scripted_path"}, 0, true);
+    m.kind = static_cast<MotionKind>(kind);
+    switch (m.kind) {
+        case MotionKind::Static: break;
+        case MotionKind::Turntable: {
+            const Eigen::Vector2d c = r.vector2("center_mm", Eigen::Vector2d::Zero(),
+                                                NumberRange::any(), true);
+            m.centerMm = Eigen::Vector3d(c.x(), c.y(), restTopZ);
+            m.radiusMm = r.number("radius_mm", 0.0, NumberRange::closed(0.0, 5000.0), true);
+            m.periodS = r.number("period_s", 4.0, {0.0, 3600.0, true, false}, true);
+            m.phaseRad = r.number("phase_deg", 0.0, NumberRange::closed(-360.0, 360.0)) * kDeg;
+            m.clockwise = r.boolean("clockwise", false);
+            positionFromMotion = true;
+            break;
+        }
+        case MotionKind::LinearActuator:
+            m.strokeMm = r.number("stroke_mm", 0.0, {0.0, 5000.0, true, false}, true);
+            m.periodS = r.number("period_s", 3.0, {0.0, 3600.0, true, false}, true);
+            m.directionRad =
+                r.number("direction_deg", 0.0, NumberRange::closed(-360.0, 360.0)) * kDeg;
+            m.inclineRad = r.number("incline_deg", 0.0, NumberRange::closed(-89.0, 89.0)) * kDeg;
+            m.phaseRad = r.number("phase_deg", 0.0, NumberRange::closed(-360.0, 360.0)) * kDeg;
+            break;
+        case MotionKind::ScriptedPath: {
+            m.speedMmS = r.number("speed_mm_s", 100.0, {0.0, 5000.0, true, false});
+            m.alignWithPath = r.boolean("align_with_path", false);
+            positionFromMotion = true;
+            const json* wp = r.child("waypoints_mm");
+            const std::string wpPath = path + ".waypoints_mm";
+            if (!wp) {
+                r.errors().add(wpPath, "missing required field");
+                break;
+            }
+            if (!wp->is_array()) {
+                r.errors().add(wpPath, "wrong type: expected an array of [x, y] or "
+                                       "[x, y, mount_height] points, got " + jsonTypeName(*wp));
+                break;
+            }
+            if (wp->size() < 2) {
+                r.errors().add(wpPath, "out of range: a path needs at least 2 waypoints, got " +
+                                           std::to_string(wp->size()));
+                break;
+            }
+            for (std::size_t i = 0; i < wp->size(); ++i) {
+                const json& p = (*wp)[i];
+                const std::string pPath = indexed(wpPath, i);
+                if (!p.is_array() || p.size() < 2 || p.size() > 3) {
+                    r.errors().add(pPath, "wrong type: expected [x, y] or [x, y, mount_height] "
+                                          "in mm, got " + jsonTypeName(p) +
+                                          (p.is_array() ? " of length " + std::to_string(p.size())
+                                                        : std::string()));
+                    continue;
+                }
+                Eigen::Vector3d q(0.0, 0.0, restTopZ);
+                bool ok = true;
+                for (std::size_t k = 0; k < p.size(); ++k) {
+                    if (!p[k].is_number() || !std::isfinite(p[k].get<double>())) {
+                        r.errors().add(indexed(pPath, k), "wrong type: expected a number, got " +
+                                                              jsonTypeName(p[k]));
+                        ok = false;
+                        continue;
+                    }
+                    const double v = p[k].get<double>();
+                    if (k < 2) q[static_cast<Eigen::Index>(k)] = v;
+                    else q.z() = restTopZ - o.mountHeightMm + v;  // its own mount height
+                }
+                if (ok) m.waypointsMm.push_back(q);
+            }
+            for (std::size_t i = 1; i < m.waypointsMm.size(); ++i) {
+                if ((m.waypointsMm[i] - m.waypointsMm[i - 1]).norm() < 1e-6) {
+                    r.errors().add(indexed(wpPath, i),
+                                   "out of range: repeats the previous waypoint");
+                }
+            }
+            break;
+        }
+    }
+    r.rejectUnknownKeys();
+}
+
+void readObject(const json& node, const std::string& path, Scene& scene, SceneErrors& errors) {
+    if (!SceneJsonReader::expectObject(node, path, errors)) return;
+    SceneJsonReader r(node, path, errors);
+    SceneObject o;
+    o.name = r.string("name", "", true);
+    if (r.has("name") && o.name.empty()) errors.add(path + ".name", "out of range: empty name");
+    o.shape = r.choice("shape", {"plate", "car"}, 0) == 1 ? ObjectShape::Car : ObjectShape::Plate;
+    o.surface = r.choice("surface", {"printed", "plain"}, 0) == 1 ? Surface::Plain
+                                                                  : Surface::Printed;
+    const Eigen::Vector3d defaultSize = o.shape == ObjectShape::Car
+                                            ? Eigen::Vector3d(400.0, 180.0, 120.0)
+                                            : Eigen::Vector3d(110.0, 110.0, 2.0);
+    o.sizeMm = r.vector3("size_mm", defaultSize, {0.0, 5000.0, true, false});
+    o.mountHeightMm = r.number("mount_height_mm", 0.0, NumberRange::closed(0.0, 2000.0));
+    o.patternSeed = r.integer("pattern_seed", 1, NumberRange::closed(0, 1e9));
+    o.patternBlockMm = r.number("pattern_block_mm", 3.0, NumberRange::closed(0.5, 50.0));
+    const double yaw = r.number("yaw_deg", 0.0, NumberRange::closed(-360.0, 360.0)) * kDeg;
+    const double roll = r.number("roll_deg", 0.0, NumberRange::closed(-80.0, 80.0)) * kDeg;
+    const double pitch = r.number("pitch_deg", 0.0, NumberRange::closed(-80.0, 80.0)) * kDeg;
+
+    // A plate's pose is its top face centre; a car's is the centre of its footprint.
+    const double baseZ = scene.tableHeightMm + o.mountHeightMm;
+    const double restZ = o.shape == ObjectShape::Plate ? baseZ + o.sizeMm.z() : baseZ;
+    bool positionFromMotion = false;
+    readMotion(r, path, o, restZ, positionFromMotion);
+
+    Eigen::Vector3d position(0.0, 0.0, restZ);
+    const std::string positionPath = path + ".position_mm";
+    if (positionFromMotion) {
+        if (r.has("position_mm")) {
+            r.child("position_mm");
+            errors.add(positionPath, "not allowed with this motion kind: the position follows "
+                                     "from the motion (turntable centre, radius and phase, or "
+                                     "the first waypoint)");
+        }
+        if (o.motion.kind == MotionKind::Turntable) {
+            position.head<2>() = o.motion.centerMm.head<2>() +
+                                 o.motion.radiusMm * Eigen::Vector2d(std::cos(o.motion.phaseRad),
+                                                                     std::sin(o.motion.phaseRad));
+        } else if (!o.motion.waypointsMm.empty()) {
+            position = o.motion.waypointsMm.front();
+        }
+    } else {
+        const Eigen::Vector2d xy = r.vector2("position_mm", Eigen::Vector2d::Zero(),
+                                             NumberRange::any(), true);
+        position.head<2>() = xy;
+    }
+    o.pose = poseFromXyzRpy(position.x(), position.y(), position.z(), roll, pitch, yaw);
+    r.rejectUnknownKeys();
+    scene.objects.push_back(std::move(o));
+}
+
+void readObjects(SceneJsonReader& top, Scene& scene) {
+    const json* node = top.child("objects");
+    if (!node) {
+        top.errors().add("objects", "missing required field");
+        return;
+    }
+    if (!node->is_array()) {
+        top.errors().add("objects", "wrong type: expected an array, got " + jsonTypeName(*node));
+        return;
+    }
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < node->size(); ++i) {
+        const std::string path = indexed("objects", i);
+        const std::size_t before = scene.objects.size();
+        readObject((*node)[i], path, scene, top.errors());
+        if (scene.objects.size() == before) continue;
+        const std::string& name = scene.objects.back().name;
+        if (!name.empty() && !names.insert(name).second) {
+            top.errors().add(path + ".name", "duplicate name '" + name + "'");
+        }
+    }
+}
+
+void readDefaults(SceneJsonReader& top, Scene& scene) {
+    const json* node = top.child("defaults");
+    if (!node || !SceneJsonReader::expectObject(*node, "defaults", top.errors())) return;
+    SceneJsonReader r(*node, "defaults", top.errors());
+    SceneDefaults& d = scene.defaults;
+    auto objectName = [&](const char* key) {
+        const std::string name = r.string(key, "");
+        if (name.empty()) return name;
+        for (const auto& o : scene.objects) {
+            if (o.name == name) return name;
+        }
+        r.errors().add(r.childPath(key), "unknown object '" + name + "' (no entry in objects "
+                                         "has this name)");
+        return std::string();
+    };
+    d.trackTarget = objectName("track_target");
+    d.stepTarget = objectName("step_target");
+    const bool hasStart = r.has("contour_start_mm");
+    const bool hasEnd = r.has("contour_end_mm");
+    d.contourStartMm = r.vector3("contour_start_mm", Eigen::Vector3d::Zero(), NumberRange::any());
+    d.contourEndMm = r.vector3("contour_end_mm", Eigen::Vector3d::Zero(), NumberRange::any());
+    if (hasStart != hasEnd) {
+        r.errors().add(hasStart ? "defaults.contour_end_mm" : "defaults.contour_start_mm",
+                       "missing required field (contour start and end come together)");
+    }
+    d.hasContour = hasStart && hasEnd;
+    r.rejectUnknownKeys();
+}
+
+}  // namespace
+
+Result<Scene> parseScene(const std::string& jsonText, const std::string& sourceName) {
+    json root;
+    try {
+        root = json::parse(jsonText);
+    } catch (const json::parse_error& e) {
+        const auto [line, column] = lineColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0);
+        std::string what = e.what();
+        // nlohmann prefixes its own position; keep the part that says what is wrong.
+        if (const auto pos = what.find("syntax error"); pos != std::string::npos) {
+            what = what.substr(pos);
+        }
+        return Result<Scene>::failure(sourceName + ": line " + std::to_string(line) +
+                                      ", column " + std::to_string(column) +
+                                      ": not valid JSON: " + what);
+    }
+    SceneErrors errors(sourceName);
+    if (!SceneJsonReader::expectObject(root, "", errors)) {
+        return Result<Scene>::failure(errors.joined());
+    }
+    Scene scene;
+    scene.source = sourceName;
+    SceneJsonReader top(root, "", errors);
+    scene.name = top.string("name", "", true);
+    scene.description = top.string("description", "");
+    readTable(top, scene);
+    readCamera(top, scene.camera);
+    readRobot(top, scene);
+    readObjects(top, scene);
+    readDefaults(top, scene);
+    top.rejectUnknownKeys();
+    if (!errors.empty()) return Result<Scene>::failure(errors.joined());
+    return scene;
+}
+
+Result<Scene> loadSceneFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        return Result<Scene>::failure("cannot open scene file '" + path + "': " +
+                                      std::strerror(errno));
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseScene(text.str(), path);
+}
+
+std::vector<std::string> builtinSceneNames() {
+    std::vector<std::string> names;
+    for (const auto& entry : builtinSceneTexts()) names.emplace_back(entry.name);
+    return names;
+}
+
+namespace {
+std::string builtinList() {
+    std::string list;
+    for (const auto& n : builtinSceneNames()) list += (list.empty() ? "" : ", ") + n;
+    return list;
+}
+}  // namespace
+
+Result<Scene> loadBuiltinScene(const std::string& name) {
+    for (const auto& entry : builtinSceneTexts()) {
+        if (name == entry.name) return parseScene(entry.json, "built-in:" + name);
+    }
+    return Result<Scene>::failure("unknown built-in scene '" + name +
+                                  "' (built-in scenes: " + builtinList() + ")");
+}
+
+Result<Scene> loadScene(const std::string& nameOrFile) {
+    for (const auto& entry : builtinSceneTexts()) {
+        if (nameOrFile == entry.name) return loadBuiltinScene(nameOrFile);
+    }
+    std::error_code ec;
+    if (!std::filesystem::exists(nameOrFile, ec)) {
+        return Result<Scene>::failure("scene '" + nameOrFile +
+                                      "': neither a built-in scene (" + builtinList() +
+                                      ") nor an existing file");
+    }
+    return loadSceneFile(nameOrFile);
+}
+
+}  // namespace vgr::sim

@@ -1,0 +1,50 @@
+#include "drivers/sim/SimFacades.h"
+
+#include "drivers/sim/SimCellCore.h"
+
+#include <cmath>
+
+namespace vgr::sim {
+
+SimCamera::SimCamera(std::shared_ptr<SimCellCore> core) : core_(std::move(core)) {}
+
+Status SimCamera::start() {
+    core_->setPublishing(true);
+    return Status::success();
+}
+
+void SimCamera::stop() { core_->setPublishing(false); }
+bool SimCamera::running() const { return core_->publishing(); }
+Intrinsics SimCamera::intrinsics() const { return core_->intrinsics(); }
+FrameMailbox& SimCamera::frames() { return core_->frames(); }
+
+std::string SimCamera::describe() const {
+    const CameraModel& c = core_->scene().camera;
+    return "simulated stereo camera (scene '" + core_->scene().name + "', " +
+           std::to_string(c.width) + "x" + std::to_string(c.height) + " at " +
+           std::to_string(static_cast<int>(std::lround(c.fps))) + " fps, baseline " +
+           std::to_string(static_cast<int>(std::lround(c.baselineMm))) + " mm)";
+}
+
+void SimCamera::setErrorHandler(ErrorHandler handler) { core_->setCameraErrorHandler(std::move(handler)); }
+
+SimRobot::SimRobot(std::shared_ptr<SimCellCore> core) : core_(std::move(core)) {}
+
+Status SimRobot::connect() { return core_->robotConnect(); }
+void SimRobot::disconnect() { core_->robotDisconnect(); }
+Status SimRobot::setEnabled(bool enabled) { return core_->robotSetEnabled(enabled); }
+Status SimRobot::send(const RobotCommand& command) { return core_->robotSend(command); }
+void SimRobot::stopNow() { core_->robotStopNow(); }
+RobotState SimRobot::state() const { return core_->robotState(); }
+
+std::string SimRobot::describe() const {
+    return "simulated robot (scene '" + core_->scene().name + "', latency " +
+           std::to_string(static_cast<int>(std::lround(core_->scene().robot.latencyS * 1000.0))) +
+           " ms)";
+}
+
+void SimRobot::setErrorHandler(std::function<void(const std::string&)> handler) {
+    core_->setRobotErrorHandler(std::move(handler));
+}
+
+}  // namespace vgr::sim

@@ -1,0 +1,419 @@
+#include "drivers/sim/StereoRenderer.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vgr::sim {
+
+namespace {
+
+constexpr double kNearMm = 1.0;
+constexpr double kFloorBelowTableMm = 750.0;
+constexpr float kTableAlbedo = 0.45f;
+constexpr float kFloorAlbedo = 0.22f;
+constexpr float kPlainAlbedo = 0.80f;
+constexpr float kEdgeAlbedo = 0.55f;   // the cut edges of a plate
+constexpr int kMatchWindow = 5;         // block-matching window, pixels
+constexpr double kDepthEdgePx = 3.0;    // disparity jump inside a window that breaks matching
+constexpr double kOcclusionTolerancePx = 1.0;
+constexpr double kSensorNoiseGrey = 1.2;
+constexpr int kNoiseMargin = 64;
+
+// Light from above, a little from the side, so tilted faces shade differently.
+const Eigen::Vector3d kLightInBase = Eigen::Vector3d(0.25, 0.15, 1.0).normalized();
+
+float lambert(const Eigen::Vector3d& normalInBase, float albedo) {
+    const double c = std::max(0.0, normalInBase.dot(kLightInBase));
+    return static_cast<float>(255.0 * albedo * (0.3 + 0.7 * c));
+}
+
+}  // namespace
+
+struct StereoRenderer::ObjectLook {
+    std::optional<PrintedPattern> pattern;
+    std::optional<CarBody> car;
+};
+
+Intrinsics intrinsicsOf(const CameraModel& camera) {
+    Intrinsics k;
+    k.width = camera.width;
+    k.height = camera.height;
+    k.fx = k.fy = camera.focalPx;
+    k.cx = 0.5 * (camera.width - 1);
+    k.cy = 0.5 * (camera.height - 1);
+    k.baselineMm = camera.baselineMm;
+    return k;
+}
+
+StereoRenderer::StereoRenderer(const Scene& scene)
+    : scene_(scene), intrinsics_(intrinsicsOf(scene.camera)) {
+    const int w = intrinsics_.width, h = intrinsics_.height;
+    rayX_.resize(static_cast<std::size_t>(w));
+    rayY_.resize(static_cast<std::size_t>(h));
+    for (int u = 0; u < w; ++u) rayX_[static_cast<std::size_t>(u)] = (u - intrinsics_.cx) / intrinsics_.fx;
+    for (int v = 0; v < h; ++v) rayY_[static_cast<std::size_t>(v)] = (v - intrinsics_.cy) / intrinsics_.fy;
+    for (const auto& o : scene_.objects) {
+        auto look = std::make_unique<ObjectLook>();
+        if (o.surface == Surface::Printed) look->pattern.emplace(o.patternSeed, o.sizeMm.x(), o.sizeMm.y(), o.patternBlockMm);
+        if (o.shape == ObjectShape::Car) look->car.emplace(o.sizeMm);
+        looks_.push_back(std::move(look));
+    }
+    if (scene_.tableSurface == Surface::Printed) {
+        tablePattern_.emplace(scene_.tablePatternSeed, scene_.tableSizeMm.x(), scene_.tableSizeMm.y());
+    }
+    sensorNoise_.create(h + kNoiseMargin, w + kNoiseMargin, CV_32F);
+    cv::RNG noiseRng(0x0015e5e0ULL);
+    noiseRng.fill(sensorNoise_, cv::RNG::NORMAL, 0.0, kSensorNoiseGrey);
+}
+
+StereoRenderer::~StereoRenderer() = default;
+
+void StereoRenderer::castBackground(const Pose& viewInBase, cv::Mat& depth, cv::Mat& shade,
+                                    cv::Mat& textured) const {
+    const Eigen::Matrix3d& r = viewInBase.linear();
+    const Eigen::Vector3d o = viewInBase.translation();
+    const double tableZ = scene_.tableHeightMm;
+    const double floorZ = tableZ - kFloorBelowTableMm;
+    const Eigen::Vector2d half = 0.5 * scene_.tableSizeMm;
+    const Eigen::Vector2d centre = scene_.tableCenterMm;
+    const float tableShade = lambert(Eigen::Vector3d::UnitZ(), kTableAlbedo);
+    const float floorShade = lambert(Eigen::Vector3d::UnitZ(), kFloorAlbedo);
+    for (int v = 0; v < depth.rows; ++v) {
+        float* dRow = depth.ptr<float>(v);
+        float* sRow = shade.ptr<float>(v);
+        std::uint8_t* tRow = textured.ptr<std::uint8_t>(v);
+        const double yn = rayY_[static_cast<std::size_t>(v)];
+        const Eigen::Vector3d rowDir = r.col(1) * yn + r.col(2);
+        for (int u = 0; u < depth.cols; ++u) {
+            const Eigen::Vector3d dir = rowDir + r.col(0) * rayX_[static_cast<std::size_t>(u)];
+            dRow[u] = 0.0f;
+            sRow[u] = 0.0f;
+            tRow[u] = 0;
+            if (dir.z() >= -1e-9) continue;  // looking at or above the horizon: nothing
+            const double tTable = (tableZ - o.z()) / dir.z();
+            if (tTable > kNearMm) {
+                const Eigen::Vector2d p = o.head<2>() + tTable * dir.head<2>() - centre;
+                if (std::abs(p.x()) <= half.x() && std::abs(p.y()) <= half.y()) {
+                    dRow[u] = static_cast<float>(tTable);
+                    if (tablePattern_) {
+                        sRow[u] = lambert(Eigen::Vector3d::UnitZ(), tablePattern_->albedo(p.x(), p.y()));
+                        tRow[u] = 1;
+                    } else {
+                        sRow[u] = tableShade;
+                    }
+                    continue;
+                }
+            }
+            const double tFloor = (floorZ - o.z()) / dir.z();
+            if (tFloor > kNearMm) {
+                dRow[u] = static_cast<float>(tFloor);
+                sRow[u] = floorShade;
+            }
+        }
+    }
+}
+
+void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
+                                const Pose& objectInBase, cv::Mat& depth, cv::Mat& shade,
+                                cv::Mat& textured) const {
+    const SceneObject& object = scene_.objects[index];
+    const ObjectLook& look = *looks_[index];
+    const Pose viewInObject = objectInBase.inverse() * viewInBase;
+    const Pose objectInView = viewInObject.inverse();
+    const Eigen::Matrix3d& a = viewInObject.linear();
+    const Eigen::Vector3d origin = viewInObject.translation();
+    const Eigen::Matrix3d& objectToBase = objectInBase.linear();
+
+    // Local bounding box: a plate hangs below its top face, a car stands on its footprint.
+    const Eigen::Vector3d size = object.sizeMm;
+    const Eigen::Vector3d lo(-0.5 * size.x(), -0.5 * size.y(),
+                             object.shape == ObjectShape::Plate ? -size.z() : 0.0);
+    const Eigen::Vector3d hi(0.5 * size.x(), 0.5 * size.y(),
+                             object.shape == ObjectShape::Plate ? 0.0 : size.z() * 1.01 + 0.1);
+
+    // Screen-space bounding box of the eight corners; conservative if any is behind the camera.
+    int u0 = 0, u1 = depth.cols - 1, v0 = 0, v1 = depth.rows - 1;
+    int behind = 0;
+    double minU = std::numeric_limits<double>::max(), maxU = -minU, minV = minU, maxV = -minU;
+    for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                     (c & 4) ? hi.z() : lo.z());
+        const Eigen::Vector3d p = objectInView * corner;
+        if (p.z() <= kNearMm) {
+            ++behind;
+            continue;
+        }
+        const double pu = intrinsics_.fx * p.x() / p.z() + intrinsics_.cx;
+        const double pv = intrinsics_.fy * p.y() / p.z() + intrinsics_.cy;
+        minU = std::min(minU, pu);
+        maxU = std::max(maxU, pu);
+        minV = std::min(minV, pv);
+        maxV = std::max(maxV, pv);
+    }
+    if (behind == 8) return;
+    if (behind == 0) {
+        u0 = std::max(u0, static_cast<int>(std::floor(minU)) - 1);
+        u1 = std::min(u1, static_cast<int>(std::ceil(maxU)) + 1);
+        v0 = std::max(v0, static_cast<int>(std::floor(minV)) - 1);
+        v1 = std::min(v1, static_cast<int>(std::ceil(maxV)) + 1);
+    }
+    if (u0 > u1 || v0 > v1) return;
+
+    for (int v = v0; v <= v1; ++v) {
+        float* dRow = depth.ptr<float>(v);
+        float* sRow = shade.ptr<float>(v);
+        std::uint8_t* tRow = textured.ptr<std::uint8_t>(v);
+        const Eigen::Vector3d rowDir = a.col(1) * rayY_[static_cast<std::size_t>(v)] + a.col(2);
+        for (int u = u0; u <= u1; ++u) {
+            // The view-frame ray has z = 1, so the ray parameter is the depth.
+            const Eigen::Vector3d d = rowDir + a.col(0) * rayX_[static_cast<std::size_t>(u)];
+            const double current = dRow[u] > 0.0f ? dRow[u] : std::numeric_limits<double>::max();
+            if (look.car) {
+                const auto t = look.car->intersect(origin, d, kNearMm, current);
+                if (!t) continue;
+                const Eigen::Vector3d p = origin + *t * d;
+                const float albedo = look.pattern ? look.pattern->albedo(p.x(), p.y()) : kPlainAlbedo;
+                dRow[u] = static_cast<float>(*t);
+                sRow[u] = lambert(objectToBase * look.car->normal(p.x(), p.y()), albedo);
+                tRow[u] = look.pattern ? 1 : 0;
+                continue;
+            }
+            // Slab test against the plate's box, remembering which face the ray enters.
+            double tNear = kNearMm, tFar = current;
+            int face = -1;
+            bool miss = false;
+            for (int k = 0; k < 3 && !miss; ++k) {
+                if (std::abs(d[k]) < 1e-12) {
+                    miss = origin[k] < lo[k] || origin[k] > hi[k];
+                    continue;
+                }
+                const double inv = 1.0 / d[k];
+                double ta = (lo[k] - origin[k]) * inv, tb = (hi[k] - origin[k]) * inv;
+                if (ta > tb) std::swap(ta, tb);
+                if (ta > tNear) {
+                    tNear = ta;
+                    face = k;
+                }
+                tFar = std::min(tFar, tb);
+                miss = tNear > tFar;
+            }
+            if (miss || face < 0 || tNear >= current) continue;
+            Eigen::Vector3d n = Eigen::Vector3d::Zero();
+            n[face] = d[face] > 0.0 ? -1.0 : 1.0;
+            const bool top = face == 2 && n.z() > 0.0;
+            float albedo = kEdgeAlbedo;
+            bool isTextured = false;
+            if (top) {
+                if (look.pattern) {
+                    const Eigen::Vector3d p = origin + tNear * d;
+                    albedo = look.pattern->albedo(p.x(), p.y());
+                    isTextured = true;
+                } else {
+                    albedo = kPlainAlbedo;
+                }
+            }
+            dRow[u] = static_cast<float>(tNear);
+            sRow[u] = lambert(objectToBase * n, albedo);
+            tRow[u] = isTextured ? 1 : 0;
+        }
+    }
+}
+
+std::optional<StereoRenderer::SurfaceHit> StereoRenderer::castRay(
+    const Pose& cameraInBase, const std::vector<Pose>& objectPoses,
+    const Eigen::Vector3d& directionInCamera) const {
+    double best = std::numeric_limits<double>::max();
+    Eigen::Vector3d normalInBase = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d o = cameraInBase.translation();
+    const Eigen::Vector3d dir = cameraInBase.linear() * directionInCamera;
+    if (dir.z() < -1e-9) {
+        const double tTable = (scene_.tableHeightMm - o.z()) / dir.z();
+        const Eigen::Vector2d p = o.head<2>() + tTable * dir.head<2>() - scene_.tableCenterMm;
+        const bool onTable = std::abs(p.x()) <= 0.5 * scene_.tableSizeMm.x() &&
+                             std::abs(p.y()) <= 0.5 * scene_.tableSizeMm.y();
+        const double t = onTable ? tTable : (scene_.tableHeightMm - kFloorBelowTableMm - o.z()) / dir.z();
+        if (t > kNearMm) best = t;
+    }
+    for (std::size_t i = 0; i < scene_.objects.size() && i < objectPoses.size(); ++i) {
+        const SceneObject& object = scene_.objects[i];
+        const Pose viewInObject = objectPoses[i].inverse() * cameraInBase;
+        const Eigen::Vector3d origin = viewInObject.translation();
+        const Eigen::Vector3d d = viewInObject.linear() * directionInCamera;
+        if (looks_[i]->car) {
+            const auto t = looks_[i]->car->intersect(origin, d, kNearMm, best);
+            if (!t) continue;
+            const Eigen::Vector3d p = origin + *t * d;
+            best = *t;
+            normalInBase = objectPoses[i].linear() * looks_[i]->car->normal(p.x(), p.y());
+            continue;
+        }
+        const Eigen::Vector3d lo(-0.5 * object.sizeMm.x(), -0.5 * object.sizeMm.y(), -object.sizeMm.z());
+        const Eigen::Vector3d hi(0.5 * object.sizeMm.x(), 0.5 * object.sizeMm.y(), 0.0);
+        double tNear = kNearMm, tFar = best;
+        int face = -1;
+        bool miss = false;
+        for (int k = 0; k < 3 && !miss; ++k) {
+            if (std::abs(d[k]) < 1e-12) {
+                miss = origin[k] < lo[k] || origin[k] > hi[k];
+                continue;
+            }
+            double ta = (lo[k] - origin[k]) / d[k], tb = (hi[k] - origin[k]) / d[k];
+            if (ta > tb) std::swap(ta, tb);
+            if (ta > tNear) {
+                tNear = ta;
+                face = k;
+            }
+            tFar = std::min(tFar, tb);
+            miss = tNear > tFar;
+        }
+        if (miss || face < 0 || tNear >= best) continue;
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
+        n[face] = d[face] > 0.0 ? -1.0 : 1.0;
+        best = tNear;
+        normalInBase = objectPoses[i].linear() * n;
+    }
+    if (best == std::numeric_limits<double>::max()) return std::nullopt;
+    SurfaceHit hit;
+    hit.depthMm = best * directionInCamera.z();
+    hit.normalInCamera = cameraInBase.linear().transpose() * normalInBase;
+    return hit;
+}
+
+void StereoRenderer::castView(const Pose& viewInBase, const std::vector<Pose>& objectPoses,
+                              cv::Mat& depth, cv::Mat& shade, cv::Mat& textured) const {
+    depth.create(intrinsics_.height, intrinsics_.width, CV_32F);
+    shade.create(intrinsics_.height, intrinsics_.width, CV_32F);
+    textured.create(intrinsics_.height, intrinsics_.width, CV_8U);
+    castBackground(viewInBase, depth, shade, textured);
+    for (std::size_t i = 0; i < scene_.objects.size() && i < objectPoses.size(); ++i) {
+        castObject(i, viewInBase, objectPoses[i], depth, shade, textured);
+    }
+}
+
+void StereoRenderer::matchability(cv::Mat& valid) {
+    const int w = intrinsics_.width, h = intrinsics_.height;
+    const double fb = intrinsics_.fx * intrinsics_.baselineMm;
+    const cv::Size window(kMatchWindow, kMatchWindow);
+
+    // Texture: the matcher needs local contrast inside its window.
+    cv::boxFilter(shadeLeft_, scratchA_, CV_32F, window);
+    cv::multiply(shadeLeft_, shadeLeft_, squares_);
+    cv::boxFilter(squares_, scratchB_, CV_32F, window);
+    const float minVariance =
+        static_cast<float>(scene_.camera.textureThreshold * scene_.camera.textureThreshold);
+
+    disparity_.create(h, w, CV_32F);
+    for (int v = 0; v < h; ++v) {
+        const float* z = depthLeft_.ptr<float>(v);
+        float* d = disparity_.ptr<float>(v);
+        for (int u = 0; u < w; ++u) d[u] = z[u] > 0.0f ? static_cast<float>(fb / z[u]) : 0.0f;
+    }
+    // Depth edges: a window straddling a jump in disparity matches neither side.
+    cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, window);
+    cv::Mat dMax, dMin;
+    cv::dilate(disparity_, dMax, kernel);
+    cv::erode(disparity_, dMin, kernel);
+
+    valid.create(h, w, CV_8U);
+    std::vector<float> rightNearest(static_cast<std::size_t>(w));
+    for (int v = 0; v < h; ++v) {
+        const float* d = disparity_.ptr<float>(v);
+        const float* mean = scratchA_.ptr<float>(v);
+        const float* meanSq = scratchB_.ptr<float>(v);
+        const float* hiRow = dMax.ptr<float>(v);
+        const float* loRow = dMin.ptr<float>(v);
+        const std::uint8_t* tex = texturedLeft_.ptr<std::uint8_t>(v);
+        std::uint8_t* ok = valid.ptr<std::uint8_t>(v);
+
+        // Left-right occlusion: splat each left pixel into the right image and keep the
+        // nearest (largest disparity) per right column; a left pixel behind that is hidden
+        // from the right camera. Neighbours on one surface fill the columns between them.
+        std::fill(rightNearest.begin(), rightNearest.end(), 0.0f);
+        for (int u = 0; u < w; ++u) {
+            if (d[u] <= 0.0f) continue;
+            double a = u - d[u], b = a;
+            if (u + 1 < w && d[u + 1] > 0.0f && std::abs(d[u + 1] - d[u]) < 1.0f) b = u + 1 - d[u + 1];
+            if (a > b) std::swap(a, b);
+            const int c0 = std::max(0, static_cast<int>(std::floor(a + 0.5)));
+            const int c1 = std::min(w - 1, static_cast<int>(std::floor(b + 0.5)));
+            for (int c = c0; c <= c1; ++c) {
+                rightNearest[static_cast<std::size_t>(c)] = std::max(rightNearest[static_cast<std::size_t>(c)], d[u]);
+            }
+        }
+        for (int u = 0; u < w; ++u) {
+            ok[u] = 0;
+            if (!tex[u] || d[u] <= 0.0f) continue;
+            if (meanSq[u] - mean[u] * mean[u] < minVariance) continue;
+            if (hiRow[u] - loRow[u] > kDepthEdgePx) continue;
+            const double ur = u - d[u];
+            const int c = static_cast<int>(std::floor(ur + 0.5));
+            if (c < 0 || c >= w) continue;  // outside the right image: no correspondence
+            if (rightNearest[static_cast<std::size_t>(c)] > d[u] + kOcclusionTolerancePx) continue;
+            ok[u] = 1;
+        }
+    }
+}
+
+void StereoRenderer::toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image) const {
+    const int ox = rng.uniform(0, kNoiseMargin);
+    const int oy = rng.uniform(0, kNoiseMargin);
+    const cv::Mat noise = sensorNoise_(cv::Rect(ox, oy, shade.cols, shade.rows));
+    cv::Mat sum;
+    cv::add(shade, noise, sum);
+    sum.convertTo(image, CV_8U);  // saturating, rounded
+}
+
+void StereoRenderer::render(const Pose& cameraInBase, const std::vector<Pose>& objectPoses,
+                            std::uint64_t noiseSeed, bool renderRight, Frame& frame) {
+    cv::RNG rng(noiseSeed);
+    castView(cameraInBase, objectPoses, depthLeft_, shadeLeft_, texturedLeft_);
+    toImage(shadeLeft_, rng, frame.left);
+    if (renderRight) {
+        Pose rightInBase = cameraInBase;
+        rightInBase.translation() += cameraInBase.linear().col(0) * intrinsics_.baselineMm;
+        castView(rightInBase, objectPoses, depthRight_, shadeRight_, texturedRight_);
+        toImage(shadeRight_, rng, frame.right);
+    } else {
+        frame.right.release();
+    }
+
+    matchability(valid_);
+    const int w = intrinsics_.width, h = intrinsics_.height;
+    const double fb = intrinsics_.fx * intrinsics_.baselineMm;
+    const double sigma = scene_.camera.disparityNoisePx;
+    frame.cloud.create(h, w, CV_32FC3);
+    for (int v = 0; v < h; ++v) {
+        const float* d = disparity_.ptr<float>(v);
+        const std::uint8_t* ok = valid_.ptr<std::uint8_t>(v);
+        cv::Vec3f* out = frame.cloud.ptr<cv::Vec3f>(v);
+        const double yn = rayY_[static_cast<std::size_t>(v)];
+        for (int u = 0; u < w; ++u) {
+            if (!ok[u]) {
+                out[u] = cv::Vec3f(0.0f, 0.0f, 0.0f);
+                continue;
+            }
+            const double measured = std::max(d[u] + (sigma > 0.0 ? rng.gaussian(sigma) : 0.0), 0.5);
+            const double z = fb / measured;
+            out[u] = cv::Vec3f(static_cast<float>(rayX_[static_cast<std::size_t>(u)] * z),
+                               static_cast<float>(yn * z), static_cast<float>(z));
+        }
+    }
+    // False correspondences: a wrong match at a much smaller disparity, far behind the scene.
+    const double expected = scene_.camera.falseMatchRate * w * h;
+    const int count = static_cast<int>(std::floor(expected * rng.uniform(0.5, 1.5) + 0.5));
+    for (int i = 0; i < count; ++i) {
+        const int u = rng.uniform(0, w), v = rng.uniform(0, h);
+        const float dTrue = disparity_.at<float>(v, u);
+        const double base = dTrue > 0.0f ? dTrue : fb / 3000.0;
+        const double z = fb / (base * rng.uniform(0.05, 0.4));
+        frame.cloud.at<cv::Vec3f>(v, u) =
+            cv::Vec3f(static_cast<float>(rayX_[static_cast<std::size_t>(u)] * z),
+                      static_cast<float>(rayY_[static_cast<std::size_t>(v)] * z), static_cast<float>(z));
+    }
+}
+
+}  // namespace vgr::sim

@@ -1,0 +1,78 @@
+#pragma once
+// The simulated stereo camera: ray casts the scene per pixel (each object only inside its
+// projected bounding box) and turns the true depth into what a stereo matcher delivers: depth
+// noise from a disparity noise figure (z = f*B / (d + n), so it grows with z^2), no depth on
+// untextured surfaces or where the pattern's local contrast is low, holes along depth edges and
+// in the left-right occlusion band, and rare false matches far behind the scene. Invalid
+// points are (0,0,0). Not thread safe: one renderer per rendering thread (it reuses buffers).
+
+#include "core/camera/Frame.h"
+#include "core/geometry/Pose.h"
+#include "drivers/sim/CarBody.h"
+#include "drivers/sim/PrintedPattern.h"
+#include "drivers/sim/Scene.h"
+
+#include <opencv2/core/mat.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace vgr::sim {
+
+Intrinsics intrinsicsOf(const CameraModel& camera);
+
+class StereoRenderer {
+public:
+    explicit StereoRenderer(const Scene& scene);
+    ~StereoRenderer();
+
+    const Intrinsics& intrinsics() const { return intrinsics_; }
+
+    // Fills frame.left, frame.cloud and (if `renderRight`) frame.right; leaves sequence and
+    // time alone. `objectPoses[i]` is the pose of scene.objects[i] at capture. The noise of
+    // the frame depends on `noiseSeed` only.
+    void render(const Pose& cameraInBase, const std::vector<Pose>& objectPoses,
+                std::uint64_t noiseSeed, bool renderRight, Frame& frame);
+
+    // The first true surface along one ray from the camera centre (`directionInCamera` with
+    // z = 1, so the returned depth is along the optical axis): depth and normal in the camera
+    // frame, towards the camera. Nothing when the ray hits nothing.
+    struct SurfaceHit {
+        double depthMm = 0.0;
+        Eigen::Vector3d normalInCamera = Eigen::Vector3d(0.0, 0.0, -1.0);
+    };
+    std::optional<SurfaceHit> castRay(const Pose& cameraInBase, const std::vector<Pose>& objectPoses,
+                                      const Eigen::Vector3d& directionInCamera) const;
+
+    // The noise-free depth (mm along the optical axis, 0 = nothing) of the last render's left
+    // view, for tests.
+    const cv::Mat& trueDepth() const { return depthLeft_; }
+
+private:
+    struct ObjectLook;
+    void castView(const Pose& viewInBase, const std::vector<Pose>& objectPoses, cv::Mat& depth,
+                  cv::Mat& shade, cv::Mat& textured) const;
+    void castBackground(const Pose& viewInBase, cv::Mat& depth, cv::Mat& shade,
+                        cv::Mat& textured) const;
+    void castObject(std::size_t index, const Pose& viewInBase, const Pose& objectInBase,
+                    cv::Mat& depth, cv::Mat& shade, cv::Mat& textured) const;
+    // Which left pixels a stereo matcher would measure.
+    void matchability(cv::Mat& valid);
+    void toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image) const;
+
+    Scene scene_;
+    Intrinsics intrinsics_;
+    std::vector<double> rayX_;  // (u - cx) / fx per column
+    std::vector<double> rayY_;  // (v - cy) / fy per row
+    std::vector<std::unique_ptr<ObjectLook>> looks_;
+    std::optional<PrintedPattern> tablePattern_;
+    cv::Mat sensorNoise_;  // a fixed noise tile, shifted randomly per frame
+
+    cv::Mat depthLeft_, shadeLeft_, texturedLeft_;
+    cv::Mat depthRight_, shadeRight_, texturedRight_;
+    cv::Mat valid_, disparity_, scratchA_, scratchB_, squares_;
+};
+
+}  // namespace vgr::sim
