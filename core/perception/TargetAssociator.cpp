@@ -167,6 +167,7 @@ AssociationResult associateByPrediction(const std::vector<BlobCandidate>& candid
         if (merged >= 0) {
             r.chosen = merged;
             r.ambiguous = true;
+            r.merged = true;
             r.areaRatio = explained[merged].areaRatio;
             r.identityShare = 0.5;
             r.identityConfidence = 0.25;

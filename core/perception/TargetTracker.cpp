@@ -71,9 +71,11 @@ TargetObservation TargetTracker::baseObservation(const Frame& frame) const {
     return obs;
 }
 
-void TargetTracker::findCandidates(const Frame& frame, double bandCentreMm, TargetObservation& obs) {
-    bandPassMask(frame.cloud, config_.zMaxMm, bandCentreMm, config_.bandHalfWidthMm, mask_);
+void TargetTracker::findCandidates(const Frame& frame, double bandCentreMm, double bandHalfWidthMm,
+                                   TargetObservation& obs) {
+    bandPassMask(frame.cloud, config_.zMaxMm, bandCentreMm, bandHalfWidthMm, mask_);
     obs.explanation.bandCentreMm = bandCentreMm;
+    obs.explanation.bandHalfWidthMm = bandHalfWidthMm;
     if (config_.keepMaskInExplanation) obs.explanation.bandPassMask = mask_.clone();
     blobAnalyzer_.analyze(mask_, BlobSettings{config_.minBlobAreaPx, config_.holeFillPx}, blobs_);
     candidates_.clear();
@@ -147,13 +149,19 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
     obs.yawRad = yaw;
     obs.centroidPx = b.centroidPx;
     obs.heightMm = m->positionMm.z();
-    if (m->planeValid && areaRatio >= 0.9) {
-        const double halfDiagonal = 0.5 * std::hypot(m->majorSpanMm, m->minorSpanMm);
-        reference_.halfDiagonalMm = state_ == TrackState::Tracking
-                                        ? 0.9 * reference_.halfDiagonalMm + 0.1 * halfDiagonal
-                                        : halfDiagonal;
-    }
+    lastMeasurement_ = m.value();
     return true;
+}
+
+void TargetTracker::rememberSize(const SurfaceMeasurement& m, bool first) {
+    if (!m.planeValid) return;
+    const double halfDiagonal = 0.5 * std::hypot(m.majorSpanMm, m.minorSpanMm);
+    // The target's own depth range: its half diagonal times the surface's slope, plus noise.
+    const double slope = m.normal.head<2>().norm() / std::max(std::abs(m.normal.z()), 0.1);
+    const double zHalf = halfDiagonal * slope + 3.0 * m.planeResidualMm;
+    const double a = first ? 1.0 : 0.1;
+    reference_.halfDiagonalMm = (1.0 - a) * reference_.halfDiagonalMm + a * halfDiagonal;
+    reference_.zHalfExtentMm = (1.0 - a) * reference_.zHalfExtentMm + a * zHalf;
 }
 
 void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
@@ -206,7 +214,7 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
         obs.reason = frameName(frame) + ": " + height.error() + " (the click)";
         return obs;
     }
-    findCandidates(frame, height->meanMm.z(), obs);
+    findCandidates(frame, height->meanMm.z(), config_.bandHalfWidthMm, obs);
     const AssociationResult a = associateByClick(candidates_, click, blobAnalyzer_.labels(),
                                                  obs.explanation.candidates);
     obs.explanation.decision = a.decision;
@@ -226,6 +234,7 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
         return finish(obs);
     }
     const BlobCandidate& c = candidates_[a.chosen];
+    rememberSize(lastMeasurement_, true);
     reference_.referenceAreaPx = c.blob.areaPx;
     reference_.referenceDepthMm = obs.pose.translation().z();
     filter_.initialize(obs.pose.translation(), obs.timestampS);
@@ -268,16 +277,37 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
     reference_.sigmaMm = filter_.positionSigmaMm();
     reference_.lastCentroidPx = lastCentroidPx_;
 
-    findCandidates(frame, reference_.positionMm.z(), obs);
-    const AssociationResult a = associateByPrediction(candidates_, reference_, config_,
-                                                      blobAnalyzer_.labels(), obs.explanation.candidates);
+    findCandidates(frame, reference_.positionMm.z(), config_.bandHalfWidthMm, obs);
+    AssociationResult a = associateByPrediction(candidates_, reference_, config_, blobAnalyzer_.labels(),
+                                                obs.explanation.candidates);
+    if (a.merged) {
+        // Grown into a neighbour inside the band: a band as narrow as the target's own depth
+        // range often separates them (a plate on a support next to one on the table).
+        const double narrow = std::clamp(reference_.zHalfExtentMm + 2.0, 2.0, config_.bandHalfWidthMm);
+        if (narrow < config_.bandHalfWidthMm) {
+            const std::string first = a.decision;
+            findCandidates(frame, reference_.positionMm.z(), narrow, obs);
+            a = associateByPrediction(candidates_, reference_, config_, blobAnalyzer_.labels(),
+                                      obs.explanation.candidates);
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "; band narrowed to +-%.1f mm: ", narrow);
+            a.decision = first + buf + a.decision;
+        }
+    }
     obs.explanation.decision = a.decision;
     const double sinceMeasured = obs.timestampS - lastMeasuredS_;
 
+    // What a measurement remembers (held angles) is kept only when it is the target's.
+    const double heldRoll = lastRollRad_, heldPitch = lastPitchRad_, heldYaw = lastYawRad_;
+    const bool heldHaveYaw = haveYaw_;
     if (a.chosen >= 0 && measureChosen(frame, candidates_[a.chosen], a.areaRatio, obs)) {
         obs.quality.identityConfidence = a.identityConfidence;
         obs.reason = a.decision;
         if (a.ambiguous) {
+            lastRollRad_ = heldRoll;
+            lastPitchRad_ = heldPitch;
+            lastYawRad_ = heldYaw;
+            haveYaw_ = heldHaveYaw;
             // A best guess, not fed to the filter: a wrong one would carry the track away.
             obs.status = sinceMeasured > config_.gates.maxCoastS ? TargetStatus::Lost : TargetStatus::Ambiguous;
             obs.velocityMmS = filter_.velocity();
@@ -309,6 +339,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             const double areaAtReference = candidates_[a.chosen].blob.areaPx *
                                            (z / reference_.referenceDepthMm) * (z / reference_.referenceDepthMm);
             reference_.referenceAreaPx = 0.9 * reference_.referenceAreaPx + 0.1 * areaAtReference;
+            rememberSize(lastMeasurement_, false);
         }
         lastPose_ = obs.pose;
         lastCentroidPx_ = obs.centroidPx;

@@ -53,9 +53,11 @@ private:
 
     TargetObservation step(const Frame& frame, const Pose* cameraMotion);
     TargetObservation baseObservation(const Frame& frame) const;
-    void findCandidates(const Frame& frame, double bandCentreMm, TargetObservation& obs);
+    void findCandidates(const Frame& frame, double bandCentreMm, double bandHalfWidthMm, TargetObservation& obs);
+    void rememberSize(const SurfaceMeasurement& m, bool first);
     bool measureChosen(const Frame& frame, const BlobCandidate& chosen, double areaRatio,
                        TargetObservation& obs);
+    SurfaceMeasurement lastMeasurement_;
     void fillPredicted(TargetObservation& obs, double timeS) const;
     double continuousYaw(double axisRad) const;
     TargetObservation finish(TargetObservation obs) const;

@@ -12,3 +12,11 @@ foreach(_test IN LISTS _vgr_perception_unit_tests)
   add_test(NAME perception_${_test} COMMAND perception_${_test})
   set_tests_properties(perception_${_test} PROPERTIES LABELS unit)
 endforeach()
+
+# On the simulated paper scene (needs the simulated cell from vgr::drivers).
+add_executable(perception_PaperSceneTest PaperSceneTest.cpp)
+set_target_properties(perception_PaperSceneTest PROPERTIES AUTOMOC ON)
+vgr_set_warnings(perception_PaperSceneTest)
+target_link_libraries(perception_PaperSceneTest PRIVATE vgr::core vgr::drivers Qt6::Test opencv_imgcodecs)
+add_test(NAME perception_PaperSceneTest COMMAND perception_PaperSceneTest)
+set_tests_properties(perception_PaperSceneTest PROPERTIES LABELS integration)
