@@ -9,6 +9,15 @@ namespace {
 
 bool rotational(Axis a) { return !isLinear(a); }
 
+// Age of a time stamp. Clocks read on different threads can put a fresh stamp a little in the
+// future; that is fresh. A stamp far in the future is broken data: infinitely old.
+double ageOf(double nowS, double stampS) {
+    const double age = nowS - stampS;
+    if (!std::isfinite(age)) return 1e9;
+    if (age < 0.0) return age > -0.05 ? 0.0 : 1e9;
+    return age;
+}
+
 }  // namespace
 
 ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
@@ -133,7 +142,7 @@ bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
     in.targetVelocityInCamera.head<3>() = obs.velocityMmS;
     in.velocityValid = obs.status == TargetStatus::Locked && obs.velocityMmS.allFinite();
     for (int i = 0; i < kAxisCount; ++i) in.trusted[i] = obs.quality.trusted[i];
-    in.observationAgeS = nowS - obs.timestampS;
+    in.observationAgeS = ageOf(nowS, obs.timestampS);
     in.robotLatencyS = settings_.robotLatencyS;
     if (auto pose = cameraPoses_.at(obs.timestampS)) {
         in.toolAtImageKnown = true;
@@ -231,11 +240,11 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     // Ages: of the last real measurement, and of the robot state.
     double obsAge = 1e9;
     if (haveObs && observation->hasPose())
-        obsAge = nowS - observation->timestampS + (measured ? 0.0 : observation->secondsSinceMeasured);
-    if (haveObs && !observation->hasPose()) obsAge = 1e9;
+        obsAge = ageOf(nowS, observation->timestampS) +
+                 (measured ? 0.0 : observation->secondsSinceMeasured);
     // Approaching a contour start needs no camera: the start point is known in the base frame.
     if (mode_ == OperatorMode::ContourApproach) obsAge = 0.0;
-    const WatchdogVerdict verdict = watchdog_.evaluate(obsAge, nowS - robot.timestampS);
+    const WatchdogVerdict verdict = watchdog_.evaluate(obsAge, ageOf(nowS, robot.timestampS));
 
     // Target loss: only a measurement the tracker is sure of counts as seen.
     const bool needsTarget = mode_ != OperatorMode::ContourApproach;

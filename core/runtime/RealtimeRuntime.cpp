@@ -69,7 +69,9 @@ void RealtimeRuntime::selectTarget(cv::Point2i pixel) {
     pendingStartOnLock_ = startOnSelect_.load();
 }
 
-void RealtimeRuntime::startTracking() { post(StartTracking{}); }
+// Tracking starts on the first Locked observation after this call, so a Start right after a
+// click waits for the selection instead of starting on a stale or missing target.
+void RealtimeRuntime::startTracking() { pendingStartOnLock_ = true; }
 
 void RealtimeRuntime::setContourPoints(const ContourPoints& points) {
     {
@@ -178,8 +180,8 @@ void RealtimeRuntime::controlLoop() {
     const auto wallEpoch = Clock::now();
 
     while (!quit_) {
-        const double nowS = robot_.clock();
         const RobotState robot = robot_.state();
+        const double nowS = robot_.clock();  // after the state, so its stamp is not in the future
         cameraPoses_.push(robot.timestampS, robot.toolInBase);
 
         if (stopRequested_.exchange(false)) control_.operatorStop();

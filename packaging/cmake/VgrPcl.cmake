@@ -1,7 +1,7 @@
 # Debian's PCL config finds VTK with its Qt5 module and lists VTK:: targets in the interface of
 # the pcl_* imported targets. A Qt6 process must never load Qt5, and the PCL libraries we use do
 # not need VTK at link time, so the VTK entries are removed from every imported pcl_* target.
-find_package(PCL 1.13 REQUIRED COMPONENTS common filters segmentation features search kdtree)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io filters segmentation features search kdtree)
 
 get_directory_property(_vgr_imported IMPORTED_TARGETS)
 foreach(_t IN LISTS _vgr_imported)

@@ -1,1 +1,15 @@
-# core tests
+# Tests of core: geometry, recording formats, runtime pieces and stages.
+function(vgr_core_test name)
+  add_executable(${name} ${name}.cpp)
+  vgr_set_warnings(${name})
+  target_link_libraries(${name} PRIVATE vgr::core Qt6::Test ${ARGN})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
+vgr_core_test(test_geometry)
+vgr_core_test(test_recording pcl_io pcl_common)
+vgr_core_test(test_runtime_pieces)
+vgr_core_test(test_control_stage)
+vgr_core_test(test_realtime_runtime)
+set_tests_properties(test_realtime_runtime PROPERTIES LABELS "unit;threads")
