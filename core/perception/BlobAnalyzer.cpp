@@ -10,22 +10,20 @@ namespace vgr {
 namespace {
 
 // Fills, inside a zero-padded blob mask, the background regions that do not reach the border
-// and are at most `maxHolePx` large. Returns the number of pixels filled. Background uses
-// 8-connectivity, the topological dual of the 4-connected foreground.
-int fillSmallHoles(cv::Mat& paddedMask, int maxHolePx, cv::Mat& holeLabels, cv::Mat& holeStats,
-                   cv::Mat& holeCentroids) {
-    cv::Mat background;
+// and are at most `maxHolePx` large. Returns the number of pixels filled. The background is
+// labelled 4-connected too (by the same fast labeller); a hole that meets the outside only at a
+// corner pixel therefore counts as a hole.
+int fillSmallHoles(cv::Mat& paddedMask, int maxHolePx, RunLengthLabeller& labeller, cv::Mat& background,
+                   cv::Mat& holeLabels, std::vector<ComponentStats>& holeStats) {
     cv::bitwise_not(paddedMask, background);
-    const int n = cv::connectedComponentsWithStats(background, holeLabels, holeStats, holeCentroids,
-                                                   8, CV_32S);
+    const int n = labeller.label(background, holeLabels, holeStats);
     const int outside = holeLabels.at<int>(0, 0);
     int filled = 0;
     for (int l = 1; l < n; ++l) {
         if (l == outside) continue;
-        const int area = holeStats.at<int>(l, cv::CC_STAT_AREA);
+        const int area = holeStats[l].area;
         if (area > maxHolePx) continue;
-        const cv::Rect r(holeStats.at<int>(l, cv::CC_STAT_LEFT), holeStats.at<int>(l, cv::CC_STAT_TOP),
-                         holeStats.at<int>(l, cv::CC_STAT_WIDTH), holeStats.at<int>(l, cv::CC_STAT_HEIGHT));
+        const cv::Rect r = holeStats[l].bbox;
         for (int y = r.y; y < r.y + r.height; ++y) {
             const int* lab = holeLabels.ptr<int>(y);
             std::uint8_t* m = paddedMask.ptr<std::uint8_t>(y);
@@ -55,15 +53,14 @@ Status BlobAnalyzer::analyze(const cv::Mat& mask, const BlobSettings& settings,
     holeFillPx_ = settings.holeFillPx;
     if (mask.empty() || mask.type() != CV_8UC1)
         return Status::failure("blob analysis: the band-pass mask must be a non-empty CV_8UC1 image");
-    const int n = cv::connectedComponentsWithStats(mask, labels_, stats_, centroids_, 4, CV_32S);
+    const int n = labeller_.label(mask, labels_, componentStats_);
 
     for (int l = 1; l < n; ++l) {
-        const int area = stats_.at<int>(l, cv::CC_STAT_AREA);
+        const int area = componentStats_[l].area;
         if (area < std::max(settings.minAreaPx, 1)) continue;
         Blob b;
         b.label = l;
-        b.bbox = cv::Rect(stats_.at<int>(l, cv::CC_STAT_LEFT), stats_.at<int>(l, cv::CC_STAT_TOP),
-                          stats_.at<int>(l, cv::CC_STAT_WIDTH), stats_.at<int>(l, cv::CC_STAT_HEIGHT));
+        b.bbox = componentStats_[l].bbox;
         b.areaPx = area;
         measure(b, settings);
         blobs.push_back(b);
@@ -103,8 +100,8 @@ void BlobAnalyzer::measure(Blob& b, const BlobSettings& settings) {
     copyBlobPadded(labels_, b.bbox, b.label, blobMask_);
     const bool mayHaveHoles = b.areaPx < static_cast<double>(b.bbox.area());
     if (mayHaveHoles && settings.holeFillPx > 0)
-        b.filledHolePx =
-            fillSmallHoles(blobMask_, settings.holeFillPx, holeLabels_, holeStats_, holeCentroids_);
+        b.filledHolePx = fillSmallHoles(blobMask_, settings.holeFillPx, holeLabeller_, background_, holeLabels_,
+                                        holeStats_);
 
     const cv::Moments m = cv::moments(blobMask_, true);
     b.areaPx = m.m00;
@@ -123,9 +120,11 @@ void BlobAnalyzer::measure(Blob& b, const BlobSettings& settings) {
 }
 
 void BlobAnalyzer::filledBlobMask(const Blob& blob, cv::Mat& out) const {
-    cv::Mat padded, hl, hs, hc;
+    cv::Mat padded, background, holeLabels;
+    RunLengthLabeller labeller;
+    std::vector<ComponentStats> holeStats;
     copyBlobPadded(labels_, blob.bbox, blob.label, padded);
-    if (blob.filledHolePx > 0) fillSmallHoles(padded, holeFillPx_, hl, hs, hc);
+    if (blob.filledHolePx > 0) fillSmallHoles(padded, holeFillPx_, labeller, background, holeLabels, holeStats);
     padded(cv::Rect(1, 1, blob.bbox.width, blob.bbox.height)).copyTo(out);
 }
 

@@ -1,11 +1,12 @@
 #pragma once
-// The paper's blob analysis on a binary band-pass mask: 4-connected labelling, removal of blobs
+// The paper's blob analysis on a binary band-pass mask: 4-connected labelling (RunLengthLabeller), removal of blobs
 // smaller than n pixels, filling of small holes inside each blob, and per blob its area,
 // centroid, bounding box and principal axes from second moments. Blobs are numbered in the
 // order a scan from the bottom-left to the top-right meets them (row by row from the bottom,
 // left to right), as in the paper.
 
 #include "core/common/Status.h"
+#include "core/perception/RunLengthLabeller.h"
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -48,13 +49,14 @@ private:
     void measure(Blob& blob, const BlobSettings& settings);
 
     int holeFillPx_ = 0;
+    RunLengthLabeller labeller_;
+    std::vector<ComponentStats> componentStats_;
     cv::Mat labels_;
-    cv::Mat stats_;
-    cv::Mat centroids_;
     cv::Mat blobMask_;   // padded bbox workspace
+    RunLengthLabeller holeLabeller_;
+    cv::Mat background_;
     cv::Mat holeLabels_;
-    cv::Mat holeStats_;
-    cv::Mat holeCentroids_;
+    std::vector<ComponentStats> holeStats_;
 };
 
 }  // namespace vgr

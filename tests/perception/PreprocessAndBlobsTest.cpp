@@ -2,6 +2,7 @@
 
 #include "core/perception/BlobAnalyzer.h"
 #include "core/perception/CloudPreprocessor.h"
+#include "core/perception/RunLengthLabeller.h"
 
 #include <QtTest>
 
@@ -139,6 +140,34 @@ private slots:
         QCOMPARE(blobs[3].bbox.x, 20);
         QCOMPARE(blobs[4].bbox.x, 200);
         for (int i = 0; i < 5; ++i) QCOMPARE(blobs[i].id, i + 1);
+    }
+
+    // The hand-written labeller must give OpenCV's partition, numbering and statistics.
+    void runLengthLabellingEqualsOpenCv() {
+        std::mt19937 rng(11);
+        RunLengthLabeller labeller;
+        for (int trial = 0; trial < 12; ++trial) {
+            cv::Mat noise(240 + trial, 320 - trial, CV_32F), mask;
+            cv::randu(noise, 0.0, 1.0);
+            cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.0 + trial % 4);  // blobs of many shapes
+            cv::threshold(noise, mask, 0.5, 255, cv::THRESH_BINARY);
+            mask.convertTo(mask, CV_8U);
+            if (trial == 0) mask.setTo(0);
+            if (trial == 1) mask.setTo(255);
+            cv::Mat ours, theirs, stats, centroids;
+            std::vector<ComponentStats> ourStats;
+            const int n = labeller.label(mask, ours, ourStats);
+            const int m = cv::connectedComponentsWithStats(mask, theirs, stats, centroids, 4, CV_32S);
+            QCOMPARE(n, m);
+            QCOMPARE(cv::countNonZero(ours != theirs), 0);
+            for (int l = 1; l < n; ++l) {
+                QCOMPARE(ourStats[l].area, stats.at<int>(l, cv::CC_STAT_AREA));
+                QCOMPARE(ourStats[l].bbox.x, stats.at<int>(l, cv::CC_STAT_LEFT));
+                QCOMPARE(ourStats[l].bbox.y, stats.at<int>(l, cv::CC_STAT_TOP));
+                QCOMPARE(ourStats[l].bbox.width, stats.at<int>(l, cv::CC_STAT_WIDTH));
+                QCOMPARE(ourStats[l].bbox.height, stats.at<int>(l, cv::CC_STAT_HEIGHT));
+            }
+        }
     }
 
     void emptyAndWrongMasks() {

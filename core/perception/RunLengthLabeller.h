@@ -1,0 +1,43 @@
+#pragma once
+// 4-connected component labelling of a binary mask through its runs (row segments) and a
+// union-find over overlapping runs of adjacent rows. Same partition and statistics as
+// cv::connectedComponentsWithStats(mask, ..., 4, CV_32S) (the tests compare them), but several
+// times faster on band-pass masks, which are a few large blobs: the work is per run, not per
+// pixel, apart from writing the labels. Buffers are reused across calls.
+
+#include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
+
+#include <vector>
+
+namespace vgr {
+
+struct ComponentStats {
+    cv::Rect bbox;
+    int area = 0;
+};
+
+class RunLengthLabeller {
+public:
+    // Labels `mask` (CV_8UC1, nonzero = foreground) into `labels` (CV_32S, 0 = background,
+    // 1..n in raster order of each component's first pixel). stats[0] is the background's
+    // placeholder. Returns n + 1, as OpenCV does.
+    int label(const cv::Mat& mask, cv::Mat& labels, std::vector<ComponentStats>& stats);
+
+private:
+    struct Run {
+        int row;
+        int begin;  // first column
+        int end;    // one past the last column
+    };
+    int find(int i);
+    void unite(int a, int b);
+
+    std::vector<Run> runs_;
+    std::vector<int> rowFirstRun_;
+    std::vector<int> parent_;
+    std::vector<int> labelOfRoot_;
+    std::vector<cv::Point> maxCorner_;
+};
+
+}  // namespace vgr
