@@ -1,7 +1,8 @@
 #pragma once
-// The paper's blob analysis on a binary band-pass mask: 4-connected labelling (RunLengthLabeller), removal of blobs
-// smaller than n pixels, filling of small holes inside each blob, and per blob its area,
-// centroid, bounding box and principal axes from second moments. Blobs are numbered in the
+// The paper's blob analysis on a binary band-pass mask, in the paper's order: small holes are
+// filled (background regions enclosed by foreground, up to a size), then 4-connected blobs are
+// labelled (RunLengthLabeller), blobs smaller than n pixels removed, and per blob its area,
+// centroid, bounding box and principal axes come from second moments. Blobs are numbered in the
 // order a scan from the bottom-left to the top-right meets them (row by row from the bottom,
 // left to right), as in the paper.
 
@@ -39,24 +40,24 @@ public:
     // calls. Fails only on a mask of the wrong type.
     Status analyze(const cv::Mat& mask, const BlobSettings& settings, std::vector<Blob>& blobs);
 
-    // CV_32S labels of the last analysis (before hole filling; 0 = background).
+    // CV_32S labels of the last analysis (0 = background). Filled holes carry their blob's
+    // label; the band-pass mask tells them apart.
     const cv::Mat& labels() const { return labels_; }
 
     // Writes the filled blob (255) into `out`, the size of its bbox.
     void filledBlobMask(const Blob& blob, cv::Mat& out) const;
 
 private:
-    void measure(Blob& blob, const BlobSettings& settings);
+    void fillHoles(const cv::Mat& mask, int maxHolePx);
 
-    int holeFillPx_ = 0;
     RunLengthLabeller labeller_;
     std::vector<ComponentStats> componentStats_;
+    std::vector<ComponentStats> holeStats_;
+    std::vector<int> filledPerLabel_;
     cv::Mat labels_;
-    cv::Mat blobMask_;   // padded bbox workspace
-    RunLengthLabeller holeLabeller_;
+    cv::Mat filled_;      // the mask with its small holes filled
     cv::Mat background_;
     cv::Mat holeLabels_;
-    std::vector<ComponentStats> holeStats_;
 };
 
 }  // namespace vgr

@@ -73,6 +73,16 @@ int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels, std::vector<C
         const Run& run = runs_[i];
         const int l = labelOfRoot_[find(static_cast<int>(i))];
         ComponentStats& s = stats[l];
+        const double n = run.end - run.begin;
+        const double first = run.begin, last = run.end - 1.0, y = run.row;
+        const double sx = 0.5 * (first + last) * n;
+        // Sum of x^2 over [first, last] = S(last) - S(first - 1), S(k) = k(k+1)(2k+1)/6.
+        const double sxx = (last * (last + 1.0) * (2.0 * last + 1.0) - (first - 1.0) * first * (2.0 * first - 1.0)) / 6.0;
+        s.sumX += sx;
+        s.sumY += y * n;
+        s.sumXX += sxx;
+        s.sumYY += y * y * n;
+        s.sumXY += y * sx;
         s.area += run.end - run.begin;
         s.bbox.x = std::min(s.bbox.x, run.begin);
         maxCorner[l].x = std::max(maxCorner[l].x, run.end - 1);

@@ -15,6 +15,9 @@ namespace vgr {
 struct ComponentStats {
     cv::Rect bbox;
     int area = 0;
+    // Raw moments of the component's pixels (sum of x, y, x^2, y^2, x*y), summed per run in
+    // closed form, so a blob's centroid and axes need no second pass over its pixels.
+    double sumX = 0.0, sumY = 0.0, sumXX = 0.0, sumYY = 0.0, sumXY = 0.0;
 };
 
 class RunLengthLabeller {
