@@ -7,6 +7,7 @@ add_executable(vgr-operator
   CellConfiguration.h CellConfiguration.cpp
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   RunReport.h RunReport.cpp
+  CellSession.h CellSession.cpp
   GuiMain.h GuiMain.cpp)
 vgr_set_warnings(vgr-operator)
 target_compile_definitions(vgr-operator PRIVATE VGR_VERSION="${PROJECT_VERSION}")

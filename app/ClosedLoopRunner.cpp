@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -173,11 +174,13 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                 const bool pastSettle = now - startedAtS >= cfg.settleS;
                 if (contourMode) {
                     if (control.mode() == OperatorMode::ContourRunning) {
-                        const auto surface = cell.trueSurfaceOnAxis(frame->sequence);
+                        std::optional<double> range, tilt;
+                        if (truth->centreDepthMm > 0.0) {
+                            range = truth->centreDepthMm;
+                            tilt = std::acos(std::clamp(-truth->centreNormalInCamera.z(), -1.0, 1.0));
+                        }
                         report.addContourFrame(*truth, contourPath->startMm, contourPath->endMm,
-                                               state.toolVelocity.head<3>().norm(),
-                                               surface ? std::optional(surface->rangeMm) : std::nullopt,
-                                               surface ? std::optional(surface->tiltRad) : std::nullopt);
+                                               state.toolVelocity.head<3>().norm(), range, tilt);
                     }
                 } else {
                     report.addFrame(*observation, *truth, targetName, result.perceptionMs,

@@ -147,7 +147,10 @@ bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
     if (auto pose = cameraPoses_.at(obs.timestampS)) {
         in.toolAtImageKnown = true;
         in.toolInBaseAtImage = *pose;
-        in.toolVelocityAtImage = robot.toolVelocity;
+        // The tracker's filter was told the camera's motion between frames, so its velocity
+        // is the target's own motion (in camera axes), not the apparent one: no camera
+        // velocity is to be added back.
+        in.toolVelocityAtImage = Vector6d::Zero();
     }
     in.commandedToolInBase = limiter_.lastSent().targetToolInBase;
     in.measuredToolInBase = robot.toolInBase;

@@ -1,0 +1,98 @@
+#include "app/CellSession.h"
+
+#include "drivers/sim/SimCell.h"
+
+#include <chrono>
+
+namespace vgr::app {
+
+namespace {
+
+double steadySeconds() {
+    static const auto epoch = std::chrono::steady_clock::now();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch).count();
+}
+
+}  // namespace
+
+Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
+                                                       const AppOptions& options) {
+    using R = Result<std::unique_ptr<CellSession>>;
+    DriverOptions driverOptions;
+    driverOptions.seed = options.seed;
+    auto drivers = makeDrivers(uri, driverOptions);
+    if (!drivers) return R::failure(drivers.error());
+
+    std::unique_ptr<CellSession> cell(new CellSession);
+    cell->uri_ = uri;
+    cell->drivers_ = std::move(drivers).value();
+    DriverSet& d = cell->drivers_;
+
+    // Configuration: a simulated cell gives its scene's robot; otherwise the defaults.
+    sim::Scene scene;
+    if (d.cell) scene = d.cell->scene();
+    auto config = makeCellConfiguration(options, scene);
+    if (!config) return R::failure(config.error());
+
+    if (d.cell) {
+        if (Status s = d.cell->startRealtime(); !s) return R::failure("simulated cell: " + s.message());
+    }
+    if (Status s = d.robot->connect(); !s && d.cell) return R::failure("robot: " + s.message());
+    if (Status s = d.robot->setEnabled(true); !s && d.cell) return R::failure("robot: " + s.message());
+    if (Status s = d.camera->start(); !s) return R::failure("camera: " + s.message());
+
+    RobotPort port;
+    std::shared_ptr<sim::SimCell> simCell = d.cell;
+    port.clock = simCell ? std::function<double()>([simCell] { return simCell->now(); })
+                         : std::function<double()>(steadySeconds);
+    std::shared_ptr<Robot> robot = d.robot;
+    port.state = [robot] { return robot->state(); };
+    port.send = [robot](const RobotCommand& c) { return robot->send(c); };
+    port.stopNow = [robot] { robot->stopNow(); };
+
+    RuntimeSettings settings;
+    settings.perception = config->perception;
+    settings.control = config->control;
+    settings.limits = config->limits;
+    settings.gains = config->gains;
+    // The window decides when tracking starts (its "Start on click" setting).
+    settings.startTrackingOnSelect = false;
+    cell->runtime_ = std::make_unique<RealtimeRuntime>(d.camera->frames(), d.camera->intrinsics(),
+                                                       port, settings);
+    if (d.cell) cell->installHandTarget();
+    cell->runtime_->start();
+    return cell;
+}
+
+void CellSession::installHandTarget() {
+    std::shared_ptr<sim::SimCell> simCell = drivers_.cell;
+    const std::string name = simCell->scene().defaults.trackTarget;
+    if (name.empty()) return;
+    const Intrinsics in = drivers_.camera->intrinsics();
+    runtime_->setHandTargetDragger([simCell, name, in](cv::Point2i px) {
+        // The operator slides the plate on its own plane: cast the pixel's ray onto it.
+        const sim::CellTruth truth = simCell->truthAt(simCell->now());
+        const sim::ObjectTruth* target = truth.find(name);
+        if (target == nullptr) return;
+        const Eigen::Vector3d ray =
+            truth.cameraInBase.linear() *
+            Eigen::Vector3d((px.x - in.cx) / in.fx, (px.y - in.cy) / in.fy, 1.0);
+        const Eigen::Vector3d origin = truth.cameraInBase.translation();
+        const double planeZ = target->poseInBase.translation().z();
+        if (std::abs(ray.z()) < 1e-6) return;
+        const double s = (planeZ - origin.z()) / ray.z();
+        if (s <= 0.0) return;
+        Pose pose = target->poseInBase;
+        pose.translation() = origin + s * ray;
+        simCell->setObjectOverride(name, pose);
+    });
+}
+
+CellSession::~CellSession() {
+    if (runtime_) runtime_->shutdown();  // stops the robot first
+    if (drivers_.camera) drivers_.camera->stop();
+    if (drivers_.robot) drivers_.robot->disconnect();
+    if (drivers_.cell) drivers_.cell->stopRealtime();
+}
+
+}  // namespace vgr::app
