@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -197,7 +198,6 @@ int main(int argc, char** argv) {
     //    components with a Euclidean comparator. Labelling only.
     const auto pclCloud = toPcl(frame.cloud);
     auto banded = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    pcl::PointCloud<pcl::Label> pclLabels;
     std::vector<pcl::PointIndices> organizedClusters;
     const int pclRepetitions = std::max(5, repetitions / 4);
     const double pclOrganizedMs = medianMs(pclRepetitions, [&](int) {
@@ -212,8 +212,11 @@ int main(int argc, char** argv) {
         comparator->setDistanceThreshold(3.0f, false);
         pcl::OrganizedConnectedComponentSegmentation<pcl::PointXYZ, pcl::Label> segmentation(comparator);
         segmentation.setInputCloud(banded);
+        // A fresh label cloud each time: segment() only resizes it, and stale labels from a
+        // previous call would join unrelated clusters.
+        pcl::PointCloud<pcl::Label> labelCloud;
         organizedClusters.clear();
-        segmentation.segment(pclLabels, organizedClusters);
+        segmentation.segment(labelCloud, organizedClusters);
     });
 
     // 4. PCL, unorganized: EuclideanClusterExtraction on the band-passed points.
@@ -241,6 +244,17 @@ int main(int argc, char** argv) {
     const Eigen::Vector3d euclidean =
         nearestClusterMean(*bandPoints, euclideanClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
     const double organizedDiff = (organized - ours).norm(), euclideanDiff = (euclidean - ours).norm();
+    if (std::getenv("VGR_BENCH_VERBOSE") != nullptr) {
+        for (std::size_t i = 0; i < organizedClusters.size(); ++i)
+            if (organizedClusters[i].indices.size() >= 150) {
+                const Eigen::Vector3d m = meanOf(*banded, organizedClusters[i].indices);
+                std::printf("organized cluster %zu: %zu points at %.1f %.1f %.1f\n", i, organizedClusters[i].indices.size(), m.x(), m.y(), m.z());
+            }
+        for (std::size_t i = 0; i < euclideanClusters.size(); ++i) {
+            const Eigen::Vector3d m = meanOf(*bandPoints, euclideanClusters[i].indices);
+            std::printf("euclidean cluster %zu: %zu points at %.1f %.1f %.1f\n", i, euclideanClusters[i].indices.size(), m.x(), m.y(), m.z());
+        }
+    }
     const bool sameTarget = organizedDiff <= 2.0 && euclideanDiff <= 2.0;
 
     std::printf("vgr-bench: simulated paper scene, %dx%d cloud, %zu frames replayed, band %.0f +- %.0f mm, "
