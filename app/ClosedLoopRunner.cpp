@@ -206,6 +206,18 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                               {"t_s", frame->timestampS},
                               {"status", toString(observation->status)},
                               {"reason", observation->reason}};
+                    if (observation->hasPose()) {
+                        const Eigen::Vector3d p = observation->pose.translation();
+                        line["target_in_camera_mm"] = {p.x(), p.y(), p.z()};
+                        line["visible_area_ratio"] = observation->quality.visibleAreaRatio;
+                        line["trusted"] = observation->quality.trusted;
+                    }
+                    if (truth) {
+                        if (const sim::ObjectTruth* t = truth->find(targetName)) {
+                            const Eigen::Vector3d p = truth->cameraInBase.inverse() * t->poseInBase.translation();
+                            line["truth_in_camera_mm"] = {p.x(), p.y(), p.z()};
+                        }
+                    }
                     s = recorder->appendTelemetry(line.dump());
                 }
                 if (!s) return fail(4, "--record: " + s.message());

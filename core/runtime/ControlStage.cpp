@@ -142,6 +142,11 @@ bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
     in.targetVelocityInCamera.head<3>() = obs.velocityMmS;
     in.velocityValid = obs.status == TargetStatus::Locked && obs.velocityMmS.allFinite();
     for (int i = 0; i < kAxisCount; ++i) in.trusted[i] = obs.quality.trusted[i];
+    // A Locked target that is partly hidden reports the tracker's filtered x and y instead of
+    // its biased centroid (flagged untrusted as a measurement). It was seen and identified in
+    // this frame, so the lateral loops follow that estimate rather than let the target run out
+    // of view; a target not seen at all (Occluded) is still never followed.
+    if (obs.status == TargetStatus::Locked) in.trusted[0] = in.trusted[1] = true;
     in.observationAgeS = ageOf(nowS, obs.timestampS);
     in.robotLatencyS = settings_.robotLatencyS;
     if (auto pose = cameraPoses_.at(obs.timestampS)) {
