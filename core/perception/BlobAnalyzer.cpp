@@ -14,23 +14,19 @@ void BlobAnalyzer::fillHoles(const cv::Mat& mask, int maxHolePx) {
     // A hole: a 4-connected background region that does not reach the image border. (A region
     // that meets the outside only at a corner pixel counts as a hole.)
     cv::bitwise_not(mask, background_);
-    const int n = labeller_.label(background_, holeLabels_, holeStats_);
+    const int n = holeLabeller_.labelRuns(background_, holeStats_);
     const cv::Rect image(0, 0, mask.cols, mask.rows);
     for (int l = 1; l < n; ++l) {
         ComponentStats& h = holeStats_[l];
         const cv::Rect r = h.bbox;
         const bool touchesBorder = r.x == 0 || r.y == 0 || r.x + r.width == image.width || r.y + r.height == image.height;
-        if (touchesBorder || h.area > maxHolePx) {
-            h.area = 0;  // not filled
-            continue;
-        }
-        for (int y = r.y; y < r.y + r.height; ++y) {
-            const int* lab = holeLabels_.ptr<int>(y);
-            std::uint8_t* m = filled_.ptr<std::uint8_t>(y);
-            for (int x = r.x; x < r.x + r.width; ++x)
-                if (lab[x] == l) m[x] = 255;
-        }
+        if (touchesBorder || h.area > maxHolePx) h.area = 0;  // not filled
     }
+    const auto& runs = holeLabeller_.runs();
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        if (holeStats_[holeLabeller_.labelOfRun(i)].area > 0)
+            std::fill_n(filled_.ptr<std::uint8_t>(runs[i].row) + runs[i].begin, runs[i].end - runs[i].begin,
+                        std::uint8_t{255});
 }
 
 Status BlobAnalyzer::analyze(const cv::Mat& mask, const BlobSettings& settings,
@@ -43,15 +39,9 @@ Status BlobAnalyzer::analyze(const cv::Mat& mask, const BlobSettings& settings,
 
     // Which blob each filled hole went to: the label now at its first pixel.
     filledPerLabel_.assign(static_cast<std::size_t>(n), 0);
-    for (std::size_t h = 1; h < holeStats_.size(); ++h) {
-        const ComponentStats& hs = holeStats_[h];
-        if (hs.area == 0) continue;
-        const int y = hs.bbox.y;
-        const int* holeRow = holeLabels_.ptr<int>(y);
-        int x = hs.bbox.x;
-        while (holeRow[x] != static_cast<int>(h)) ++x;
-        filledPerLabel_[labels_.at<int>(y, x)] += hs.area;
-    }
+    for (std::size_t h = 1; h < holeStats_.size(); ++h)
+        if (holeStats_[h].area > 0)
+            filledPerLabel_[labels_.at<int>(holeStats_[h].firstPixel)] += holeStats_[h].area;
 
     for (int l = 1; l < n; ++l) {
         const ComponentStats& cs = componentStats_[l];

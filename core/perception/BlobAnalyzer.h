@@ -51,13 +51,13 @@ private:
     void fillHoles(const cv::Mat& mask, int maxHolePx);
 
     RunLengthLabeller labeller_;
+    RunLengthLabeller holeLabeller_;
     std::vector<ComponentStats> componentStats_;
     std::vector<ComponentStats> holeStats_;
     std::vector<int> filledPerLabel_;
     cv::Mat labels_;
     cv::Mat filled_;      // the mask with its small holes filled
     cv::Mat background_;
-    cv::Mat holeLabels_;
 };
 
 }  // namespace vgr

@@ -23,6 +23,14 @@ void RunLengthLabeller::unite(int a, int b) {
 }
 
 int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels, std::vector<ComponentStats>& stats) {
+    return run(mask, &labels, stats);
+}
+
+int RunLengthLabeller::labelRuns(const cv::Mat& mask, std::vector<ComponentStats>& stats) {
+    return run(mask, nullptr, stats);
+}
+
+int RunLengthLabeller::run(const cv::Mat& mask, cv::Mat* labels, std::vector<ComponentStats>& stats) {
     CV_Assert(mask.type() == CV_8UC1);
     runs_.clear();
     rowFirstRun_.assign(static_cast<std::size_t>(mask.rows) + 1, 0);
@@ -62,16 +70,23 @@ int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels, std::vector<C
         const int root = find(static_cast<int>(i));
         if (root == static_cast<int>(i)) {
             labelOfRoot_[i] = static_cast<int>(stats.size());
-            stats.push_back({cv::Rect(runs_[i].begin, runs_[i].row, 0, 0), 0});
+            ComponentStats c;
+            c.bbox = cv::Rect(runs_[i].begin, runs_[i].row, 0, 0);
+            c.firstPixel = cv::Point(runs_[i].begin, runs_[i].row);
+            stats.push_back(c);
         }
     }
     maxCorner_.assign(stats.size(), cv::Point(-1, -1));
     std::vector<cv::Point>& maxCorner = maxCorner_;
-    labels.create(mask.size(), CV_32S);
-    labels.setTo(0);
+    if (labels != nullptr) {
+        labels->create(mask.size(), CV_32S);
+        labels->setTo(0);
+    }
+    runLabel_.resize(runs_.size());
     for (std::size_t i = 0; i < runs_.size(); ++i) {
         const Run& run = runs_[i];
         const int l = labelOfRoot_[find(static_cast<int>(i))];
+        runLabel_[i] = l;
         ComponentStats& s = stats[l];
         const double n = run.end - run.begin;
         const double first = run.begin, last = run.end - 1.0, y = run.row;
@@ -87,7 +102,7 @@ int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels, std::vector<C
         s.bbox.x = std::min(s.bbox.x, run.begin);
         maxCorner[l].x = std::max(maxCorner[l].x, run.end - 1);
         maxCorner[l].y = std::max(maxCorner[l].y, run.row);
-        std::fill_n(labels.ptr<int>(run.row) + run.begin, run.end - run.begin, l);
+        if (labels != nullptr) std::fill_n(labels->ptr<int>(run.row) + run.begin, run.end - run.begin, l);
     }
     for (std::size_t l = 1; l < stats.size(); ++l) {
         stats[l].bbox.width = maxCorner[l].x - stats[l].bbox.x + 1;

@@ -15,6 +15,7 @@ namespace vgr {
 struct ComponentStats {
     cv::Rect bbox;
     int area = 0;
+    cv::Point firstPixel;  // in raster order
     // Raw moments of the component's pixels (sum of x, y, x^2, y^2, x*y), summed per run in
     // closed form, so a blob's centroid and axes need no second pass over its pixels.
     double sumX = 0.0, sumY = 0.0, sumXX = 0.0, sumYY = 0.0, sumXY = 0.0;
@@ -26,13 +27,20 @@ public:
     // 1..n in raster order of each component's first pixel). stats[0] is the background's
     // placeholder. Returns n + 1, as OpenCV does.
     int label(const cv::Mat& mask, cv::Mat& labels, std::vector<ComponentStats>& stats);
+    // The same without writing a label image; runs and their labels stay readable until the
+    // next call.
+    int labelRuns(const cv::Mat& mask, std::vector<ComponentStats>& stats);
 
-private:
     struct Run {
         int row;
         int begin;  // first column
         int end;    // one past the last column
     };
+    const std::vector<Run>& runs() const { return runs_; }
+    int labelOfRun(std::size_t run) const { return runLabel_[run]; }
+
+private:
+    int run(const cv::Mat& mask, cv::Mat* labels, std::vector<ComponentStats>& stats);
     int find(int i);
     void unite(int a, int b);
 
@@ -40,6 +48,7 @@ private:
     std::vector<int> rowFirstRun_;
     std::vector<int> parent_;
     std::vector<int> labelOfRoot_;
+    std::vector<int> runLabel_;
     std::vector<cv::Point> maxCorner_;
 };
 
