@@ -24,6 +24,7 @@ namespace vgr {
 
 class TargetTracker {
 public:
+    // An invalid `config` leaves the defaults in place; configure() says what is wrong.
     explicit TargetTracker(const PerceptionConfig& config = {});
 
     // Fails, and keeps the previous settings, when a field is out of range.
