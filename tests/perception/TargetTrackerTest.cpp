@@ -310,6 +310,21 @@ private slots:
         QVERIFY(QString::fromStdString(o.reason).contains("merged"));
     }
 
+    // The paper scene's case: the target on a 6 mm support touches, in the image, an identical
+    // plate lying on the table. One band holds both; a band as narrow as the target splits them.
+    void mergedWithANeighbourAtAnotherHeightIsSplit() {
+        SyntheticScene s;
+        s.plates = {plateAt(0.0, 0.0, 594.0), plateAt(200.0, 0.0, 600.0)};
+        TargetTracker tracker;
+        QVERIFY(tracker.select(render(s).frame, clickOn(s, 0)).status == TargetStatus::Locked);
+        s.plates[1].centreMm.x() = 108.0;  // edge to edge in the image
+        const TargetObservation o = tracker.update(render(s, 2, kDt).frame);
+        QVERIFY2(o.status == TargetStatus::Locked, qPrintable(describe(o)));
+        QVERIFY(QString::fromStdString(o.reason).contains("band narrowed"));
+        QVERIFY(xyError(o, s.plates[0]) < 1.0);
+        QVERIFY(o.explanation.bandHalfWidthMm < 5.0);
+    }
+
     void clickBetweenTwoObjectsIsAmbiguous() {
         // No table: the click finds its height on both objects as its window grows.
         SyntheticScene s;
