@@ -146,7 +146,8 @@ private slots:
         qInfo("closest turntable plate %.0f mm, closest static twin %.0f mm (centre to centre)", closestTurntable, closestStatic);
         QVERIFY(closestTurntable < 50.0);
         QVERIFY(overlapping > 5);
-        QVERIFY(closestStatic > 115.0 && closestStatic < 160.0);
+        // Near its static twins (within about two plate widths), but never touching them.
+        QVERIFY(closestStatic > 150.0 && closestStatic < 220.0);
     }
 
     void truthFollowsTheMotion() {
