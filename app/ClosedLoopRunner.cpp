@@ -109,6 +109,10 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     double stepT0 = -1.0;
     int frames = 0;
     const auto ticks = static_cast<long>(std::llround(durationS / tickS));
+    {
+        const RobotState initial = robot->state();
+        cameraPoses.push(initial.timestampS, initial.toolInBase);
+    }
 
     for (long k = 1; k <= ticks; ++k) {
         const double now = static_cast<double>(k) * tickS;
@@ -166,9 +170,12 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                     return fail(5, "could not select '" + targetName + "': " + lastProblem);
                 }
             }
-            if (contourMode && contourRequested && !started && !result.contourPath)
-                return fail(5, lastProblem.empty() ? "contour points could not be measured"
-                                                   : lastProblem);
+            if (contourMode && contourRequested && !started && !result.contourPath) {
+                if (++selectAttempts >= 5)
+                    return fail(5, lastProblem.empty() ? "contour points could not be measured"
+                                                       : lastProblem);
+                contourRequested = false;  // measure the points again on the next frame
+            }
 
             if (started && truth) {
                 const bool pastSettle = now - startedAtS >= cfg.settleS;

@@ -7,3 +7,5 @@ foreach(name sim_scene_loader sim_stereo_renderer sim_robot_dynamics sim_cell)
   add_test(NAME ${name} COMMAND test_${name})
   set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+# The cell's real-time threads are exercised here: run under the tsan preset too.
+set_tests_properties(sim_cell PROPERTIES LABELS "unit;threads")
