@@ -1,6 +1,6 @@
 # The vgr-operator executable: command line, composition of drivers and runtime, headless runner.
-add_executable(vgr-operator
-  main.cpp
+# Everything but main() is the vgr_app library, so that tests can drive the whole application.
+add_library(vgr_app STATIC
   CommandLine.h CommandLine.cpp
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
@@ -9,8 +9,14 @@ add_executable(vgr-operator
   RunReport.h RunReport.cpp
   CellSession.h CellSession.cpp
   GuiMain.h GuiMain.cpp)
+add_library(vgr::app ALIAS vgr_app)
+vgr_set_warnings(vgr_app)
+target_compile_definitions(vgr_app PUBLIC VGR_VERSION="${PROJECT_VERSION}")
+target_link_libraries(vgr_app
+  PUBLIC vgr::ui vgr::drivers vgr::core Qt6::Widgets
+  PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(vgr-operator main.cpp)
 vgr_set_warnings(vgr-operator)
-target_compile_definitions(vgr-operator PRIVATE VGR_VERSION="${PROJECT_VERSION}")
-target_link_libraries(vgr-operator PRIVATE
-  vgr::ui vgr::drivers vgr::core Qt6::Widgets nlohmann_json::nlohmann_json)
+target_link_libraries(vgr-operator PRIVATE vgr::app)
 install(TARGETS vgr-operator RUNTIME DESTINATION bin)

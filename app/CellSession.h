@@ -19,6 +19,8 @@ public:
 
     OperatorSession& session() { return *runtime_; }
     const std::string& uri() const { return uri_; }
+    // The simulated cell behind the drivers (its ground truth), or nullptr for real hardware.
+    const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
 
 private:
     CellSession() = default;

@@ -94,10 +94,11 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     const double stepAmplitudeUser = options.stepAmplitude.value_or(stepRotational ? 5.0 : 70.0);
     const double stepAmplitude =
         stepRotational ? stepAmplitudeUser * std::numbers::pi / 180.0 : stepAmplitudeUser;
-    constexpr double kStepRecordS = 3.0;
-    const double durationS =
-        stepMode ? std::max(options.durationS, 2.0 + cfg.control.stepSettleS + kStepRecordS)
-                 : options.durationS;
+    // Step mode: 1 s of tracking, the stage's own settling, then the step is recorded for the
+    // rest of --duration (at least 3 s).
+    const double stepLeadS = 1.0 + cfg.control.stepSettleS;
+    const double stepRecordS = std::max(3.0, options.durationS - stepLeadS);
+    const double durationS = stepMode ? stepLeadS + stepRecordS + 0.5 : options.durationS;
 
     bool selected = false, started = false, stepStarted = false, contourRequested = false;
     int selectAttempts = 0;
@@ -232,7 +233,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         }
 
         if (stepMode && started && !stepStarted && now - startedAtS >= 1.0) {
-            control.startStepTest(stepAxis, stepAmplitude, kStepRecordS, state, now);
+            control.startStepTest(stepAxis, stepAmplitude, stepRecordS, state, now);
             stepStarted = true;
         }
 
