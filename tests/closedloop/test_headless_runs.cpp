@@ -1,0 +1,127 @@
+// The headless runner as a user runs it: closed loops on the simulated cell, judged on the JSON
+// report it writes against the simulator's ground truth; and bad options refused clearly.
+
+#include <QtTest>
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    QString stderrText;
+    QJsonObject report;
+};
+
+Run runOperator(const QStringList& args, int timeoutMs = 600000) {
+    QTemporaryDir dir;
+    const QString reportPath = dir.filePath("report.json");
+    QProcess p;
+    p.start(VGR_OPERATOR_EXE, QStringList{"--headless"} + args + QStringList{"--report", reportPath});
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        r.stderrText = "timed out";
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.stderrText = QString::fromUtf8(p.readAllStandardError());
+    QFile f(reportPath);
+    if (f.open(QIODevice::ReadOnly)) r.report = QJsonDocument::fromJson(f.readAll()).object();
+    return r;
+}
+
+double at(const QJsonObject& o, const QString& path) {
+    QJsonValue v = o;
+    for (const QString& key : path.split('.')) v = v.toObject().value(key);
+    return v.toDouble(std::nan(""));
+}
+
+}  // namespace
+
+class TestHeadlessRuns : public QObject {
+    Q_OBJECT
+private slots:
+    void stepWithDefaultGainsMeetsItsTargets() {
+        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "step", "--duration", "5"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        const QJsonObject step = r.report.value("step").toObject();
+        qInfo("default x step 70 mm: rise %.3f s, overshoot %.2f %%, settling %.3f s, sse %.3f mm",
+              step["rise_time_s"].toDouble(), step["overshoot_pct"].toDouble(),
+              step["settling_time_s"].toDouble(), step["steady_state_error"].toDouble());
+        QCOMPARE(step["axis"].toString(), QString("x"));
+        QCOMPARE(step["amplitude_mm"].toDouble(), 70.0);
+        QVERIFY(step["valid"].toBool());
+        QVERIFY(step["overshoot_pct"].toDouble() <= 5.0);
+        QVERIFY(step["rise_time_s"].toDouble() <= 0.8);
+        QVERIFY(step["rise_time_s"].toDouble() > 0.1);  // a step the robot really had to make
+        QVERIFY(step["settling_time_s"].toDouble() <= 1.5);
+        QVERIFY(step["steady_state_error"].toDouble() <= 1.0);
+        QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
+        QCOMPARE(at(r.report, "safety.watchdog_holds"), 0.0);
+    }
+    void paperGainsAreAsSlowAsThePapers() {
+        // The paper's rig: 18 % overshoot and about 3 s rise time. Its gains here rise as slowly.
+        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "step", "--gains", "paper",
+                                   "--duration", "12"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        const QJsonObject step = r.report.value("step").toObject();
+        qInfo("paper x step 70 mm: rise %.3f s, overshoot %.2f %%, settling %.3f s",
+              step["rise_time_s"].toDouble(), step["overshoot_pct"].toDouble(),
+              step["settling_time_s"].toDouble());
+        QVERIFY(step["valid"].toBool());
+        QVERIFY(step["rise_time_s"].toDouble() > 2.0);
+        QVERIFY(step["rise_time_s"].toDouble() < 4.5);
+    }
+    void contourReachesTheEndAtTheSetDistance() {
+        const Run r = runOperator({"--scenario", "contour-car", "--mode", "contour", "--duration", "20"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        qInfo("contour: standoff rms %.2f mm, tilt rms %.2f deg, speed %.1f mm/s",
+              at(r.report, "error.standoff_mm.rms"), at(r.report, "error.tilt_deg.rms"),
+              at(r.report, "path.speed_mm_s.mean"));
+        QVERIFY(r.report.value("path").toObject().value("reached_end").toBool());
+        QVERIFY(at(r.report, "error.standoff_mm.rms") <= 3.0);
+        QVERIFY(at(r.report, "path.path_deviation_mm.rms") <= 3.0);
+    }
+    void badOptionsAreRefusedWithAMessage() {
+        struct Case {
+            QStringList args;
+            QString says;
+        };
+        const QList<Case> cases{
+            {{"--scenario", "no-such-scene"}, "no-such-scene"},
+            {{"--scenario", "/nonexistent/cell.json"}, "cell.json"},
+            {{"--mode", "dance"}, "--mode 'dance'"},
+            {{"--duration", "-3"}, "--duration"},
+            {{"--scenario", "paper-tracking", "--target", "ghost"}, "ghost"},
+            {{"--scenario", "paper-tracking", "--target", "static-1", "--target-speed", "200"},
+             "scripted path"},
+            {{"--gains", "nope"}, "nope"},
+            {{"--step-axis", "w", "--mode", "step"}, "--step-axis"},
+        };
+        for (const Case& c : cases) {
+            const Run r = runOperator(c.args, 60000);
+            QVERIFY2(r.exitCode != 0, qPrintable(c.args.join(' ')));
+            QVERIFY2(r.stderrText.contains(c.says), qPrintable(c.args.join(' ') + " said: " + r.stderrText));
+        }
+    }
+    void badSceneFileNamesTheField() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("broken.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "broken", "objects": [{"name": "p", "size_mm": [100, 100, -2]}]})");
+        f.close();
+        const Run r = runOperator({"--scenario", path}, 60000);
+        QVERIFY(r.exitCode != 0);
+        QVERIFY2(r.stderrText.contains("broken.json"), qPrintable(r.stderrText));
+        QVERIFY2(r.stderrText.contains("objects[0]"), qPrintable(r.stderrText));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestHeadlessRuns)
+#include "test_headless_runs.moc"
