@@ -23,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -69,6 +70,16 @@ void fillPolyline(vtkPolyData* poly, const std::vector<Eigen::Vector3d>& points,
     poly->Modified();
 }
 
+// The values at the `lo` and `hi` percent ranks (reorders `values`; it must not be empty).
+std::pair<double, double> percentileRange(std::vector<float>& values, int lo, int hi) {
+    const auto at = [&values](int percent) {
+        const auto it = values.begin() + static_cast<long>(values.size() * size_t(percent) / 100);
+        std::nth_element(values.begin(), it, values.end());
+        return double(*it);
+    };
+    return {at(lo), at(std::min(hi, 99))};
+}
+
 }  // namespace
 
 struct CloudRenderer::Pipeline {
@@ -104,6 +115,9 @@ struct CloudRenderer::Pipeline {
     int targetCount = 0;
     bool viewInitialised = false;
     double typicalDepthMm = 600.0;
+    // What resetView frames: the bulk of the cloud and the camera, not its outliers. A real
+    // stereo cloud has a few mismatches metres away; framing those shrinks the cloud to a dot.
+    std::optional<std::array<double, 6>> viewBounds;
 
     Pipeline() {
         window->SetOffScreenRendering(1);
@@ -200,6 +214,10 @@ QColor CloudRenderer::backgroundColor() {
     return QColor::fromRgbF(float(kBackground[0]), float(kBackground[1]), float(kBackground[2]));
 }
 
+int CloudRenderer::displayStride(double measuredPoints) {
+    return std::max(1, int(std::ceil(std::sqrt(measuredPoints / kMaxDisplayedPoints))));
+}
+
 void CloudRenderer::setScene(const CloudScene& scene) {
     std::vector<cv::Vec3f> points;
     std::vector<cv::Vec3f> targetPoints;
@@ -212,12 +230,23 @@ void CloudRenderer::setScene(const CloudScene& scene) {
         const cv::Mat& cloud = scene.frame->cloud;
         const bool hasMask = !scene.targetMask.empty() && scene.targetMask.type() == CV_8UC1 &&
                              scene.targetMask.size() == cloud.size();
-        // A regular grid keeps the organized structure visible when subsampling.
-        const double total = double(cloud.rows) * cloud.cols;
-        const int stride =
-            std::max(1, int(std::ceil(std::sqrt(total / kMaxDisplayedPoints))));
+        // A regular grid keeps the organized structure visible when subsampling. Its pitch
+        // comes from the measured points, not the image size: a stereo cloud has large holes
+        // (no depth in the left band, none on plain surfaces), and sizing the grid for the
+        // whole image would throw away most of what was measured.
+        double total = 0.0;
+        for (int y = 0; y < cloud.rows; ++y) {
+            const auto* row = cloud.ptr<cv::Vec3f>(y);
+            for (int x = 0; x < cloud.cols; ++x)
+                if (isMeasured(row[x])) total += 1.0;
+        }
+        const int stride = displayStride(total);
         points.reserve(static_cast<size_t>(total / (stride * stride)) + 1);
+        std::vector<float> xs;
+        std::vector<float> ys;
         std::vector<float> zs;
+        xs.reserve(points.capacity());
+        ys.reserve(points.capacity());
         zs.reserve(points.capacity());
         std::vector<float> depthValues;
         depthValues.reserve(points.capacity());
@@ -235,6 +264,8 @@ void CloudRenderer::setScene(const CloudScene& scene) {
                 // The colour range spans the whole scene, target included, so the table keeps
                 // its colour whether or not the target is highlighted.
                 zs.push_back(row[x][2]);
+                xs.push_back(row[x][0]);
+                ys.push_back(row[x][1]);
             }
         }
         depth->SetNumberOfValues(static_cast<vtkIdType>(depthValues.size()));
@@ -253,7 +284,15 @@ void CloudRenderer::setScene(const CloudScene& scene) {
             const auto mid = sorted.begin() + static_cast<long>(sorted.size() / 2);
             std::nth_element(sorted.begin(), mid, sorted.end());
             p_->typicalDepthMm = *mid;
+            const auto [xLo, xHi] = percentileRange(xs, 1, 99);
+            const auto [yLo, yHi] = percentileRange(ys, 1, 99);
+            const auto [zLo, zHi] = percentileRange(zs, 1, 99);
+            p_->viewBounds = std::array<double, 6>{xLo, xHi, yLo, yHi, zLo, zHi};
+        } else {
+            p_->viewBounds.reset();
         }
+    } else {
+        p_->viewBounds.reset();
     }
     if (zMax <= zMin) zMax = zMin + 1.0;
     fillVertices(p_->cloud, points, depth);
@@ -303,7 +342,12 @@ void CloudRenderer::resetView() {
     camera->SetPosition(0.55 * d, -0.75 * d, -0.05 * d);
     camera->SetViewUp(0.0, -1.0, 0.0);
     camera->OrthogonalizeViewUp();
-    p_->renderer->ResetCamera();
+    if (p_->viewBounds) {
+        std::array<double, 6> bounds = *p_->viewBounds;
+        p_->renderer->ResetCamera(bounds.data());
+    } else {
+        p_->renderer->ResetCamera();
+    }
     // ResetCamera fits a bounding sphere, which leaves a wide margin around a flat cloud.
     camera->Dolly(1.25);
     p_->renderer->ResetCameraClippingRange();

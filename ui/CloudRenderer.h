@@ -18,6 +18,8 @@ class CloudRenderer {
 public:
     // Clouds larger than this are subsampled on a regular grid for display.
     static constexpr int kMaxDisplayedPoints = 60000;
+    // The grid pitch (1 = every point) used for a cloud with this many measured points.
+    static int displayStride(double measuredPoints);
 
     CloudRenderer();
     ~CloudRenderer();

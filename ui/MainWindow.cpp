@@ -14,12 +14,12 @@
 
 #include <QApplication>
 #include <QCloseEvent>
-#include <QDockWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -47,30 +47,38 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     modeBar_ = new ModeBar(central);
     modeBar_->setStartOnSelect(settings_.startTrackingOnSelect);
     layout->addWidget(modeBar_);
+    // The image dominates (it is where the operator picks); the cloud and the tuning panel
+    // share the column beside it as tabs, so neither steals the image's height.
     auto* splitter = new QSplitter(Qt::Horizontal, central);
+    splitter->setObjectName("ViewSplitter");
+    splitter->setChildrenCollapsible(false);
     image_ = new ImageView(splitter);
-    cloud_ = new CloudView(splitter);
+    sideTabs_ = new QTabWidget(splitter);
+    sideTabs_->setObjectName("SideTabs");
+    cloud_ = new CloudView(sideTabs_);
+    tuning_ = new TuningPanel(settings_, sideTabs_);
+    sideTabs_->addTab(cloud_, tr("Point cloud"));
+    sideTabs_->addTab(tuning_, tr("Tuning"));
+    sideTabs_->setTabToolTip(0, tr("The measured cloud, the target and the contour path"));
+    sideTabs_->setTabToolTip(1, tr("Gains, relay auto-tune and step tests (Ctrl+T)"));
     splitter->addWidget(image_);
-    splitter->addWidget(cloud_);
+    splitter->addWidget(sideTabs_);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 2);
+    splitter->setSizes({900, 600});
     layout->addWidget(splitter, 1);
     setCentralWidget(central);
-
-    auto* dock = new QDockWidget(tr("Tuning"), this);
-    dock->setObjectName("TuningDock");
-    tuning_ = new TuningPanel(settings_, dock);
-    dock->setWidget(tuning_);
-    addDockWidget(Qt::BottomDockWidgetArea, dock);
 
     status_ = new LoopStatusBar(statusBar());
     buildOverlayToolBar();
     buildMenus();
-    if (QAction* toggle = dock->toggleViewAction()) {
-        toggle->setText(tr("Tuning panel"));
-        toggle->setShortcut(QKeySequence(tr("Ctrl+T")));
-        menuBar()->actions().at(1)->menu()->addAction(toggle);
-    }
+    QMenu* view = menuBar()->actions().at(1)->menu();
+    QAction* showCloud = view->addAction(tr("Point cloud"));
+    showCloud->setShortcut(QKeySequence(tr("Ctrl+L")));
+    connect(showCloud, &QAction::triggered, this, [this] { sideTabs_->setCurrentWidget(cloud_); });
+    QAction* showTuning = view->addAction(tr("Tuning panel"));
+    showTuning->setShortcut(QKeySequence(tr("Ctrl+T")));
+    connect(showTuning, &QAction::triggered, this, [this] { sideTabs_->setCurrentWidget(tuning_); });
 
     // STOP: the button, Esc and Space (application-wide, dialogs included).
     connect(modeBar_, &ModeBar::stopClicked, this, &MainWindow::onStop);
@@ -94,8 +102,10 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
                                         : tr("Click to move the nearer point, or press Start"));
         else if (mode == PickMode::Track)
             showHint(tr("Click the target to track"));
-        else
+        else {
+            sideTabs_->setCurrentWidget(tuning_);
             showHint(tr("Set up the step test in the tuning panel, then press Start"));
+        }
         contourDirty_ = true;
     });
     connect(modeBar_, &ModeBar::movePlateToggled, this, [this](bool on) {
@@ -201,7 +211,7 @@ void MainWindow::buildMenus() {
                "Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag "
                "pans\n"
                "Ctrl+1..4: band-pass mask, candidates, prediction, axes\n"
-               "Ctrl+T: tuning panel; Ctrl+K: connect to another cell"));
+               "Ctrl+L: point cloud; Ctrl+T: tuning panel; Ctrl+K: connect to another cell"));
     });
 }
 

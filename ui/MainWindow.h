@@ -1,6 +1,6 @@
 #pragma once
 // The operator window: a thin composition of the image view, the cloud view, the mode bar with
-// STOP, the tuning panel and the status bar. It reads the session's newest snapshot on a
+// STOP, the tuning panel (a tab beside the cloud) and the status bar. It reads the session's newest snapshot on a
 // coalescing timer (≤ 30 Hz) and forwards operator actions to the session, whose calls never
 // block. It owns no worker and knows no driver: the app builds the session and, when the
 // operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
@@ -18,6 +18,7 @@
 
 class QAction;
 class QSettings;
+class QTabWidget;
 
 namespace vgr::ui {
 
@@ -46,6 +47,7 @@ public:
     TuningPanel* tuningPanel() const { return tuning_; }
     ModeBar* modeBar() const { return modeBar_; }
     LoopStatusBar* loopStatus() const { return status_; }
+    QTabWidget* sideTabs() const { return sideTabs_; }
     const UiSettings& settings() const { return settings_; }
     const ContourPoints& pendingContour() const { return contour_; }
     bool hasPendingContour() const { return contourPicks_ > 0; }
@@ -77,6 +79,7 @@ private:
     CloudView* cloud_ = nullptr;
     ModeBar* modeBar_ = nullptr;
     TuningPanel* tuning_ = nullptr;
+    QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;
     StopKeyFilter* stopKeys_ = nullptr;
     QTimer refreshTimer_;

@@ -13,6 +13,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -20,7 +21,8 @@ namespace vgr::ui {
 
 TuningPanel::TuningPanel(UiSettings& settings, QWidget* parent)
     : QWidget(parent), settings_(settings) {
-    auto* layout = new QHBoxLayout(this);
+    columns_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+    auto* layout = columns_;
     layout->setContentsMargins(6, 6, 6, 6);
 
     auto* gainsBox = new QGroupBox(tr("Gains of the six loops"), this);
@@ -159,5 +161,12 @@ void TuningPanel::showMessage(const QString& text, bool isError) {
 }
 
 QString TuningPanel::message() const { return message_->text(); }
+
+void TuningPanel::resizeEvent(QResizeEvent* event) {
+    const auto direction =
+        event->size().width() < kSideBySideMinWidth ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight;
+    if (columns_->direction() != direction) columns_->setDirection(direction);
+    QWidget::resizeEvent(event);
+}
 
 }  // namespace vgr::ui

@@ -8,6 +8,7 @@
 
 #include <QWidget>
 
+class QBoxLayout;
 class QComboBox;
 class QLabel;
 
@@ -21,6 +22,8 @@ struct UiSettings;
 class TuningPanel : public QWidget {
     Q_OBJECT
 public:
+    static constexpr int kSideBySideMinWidth = 900;  // px; narrower stacks gains over steps
+
     explicit TuningPanel(UiSettings& settings, QWidget* parent = nullptr);
 
     void setGains(const GainProfile& profile);
@@ -41,6 +44,10 @@ signals:
     void stepTestRequested(vgr::Axis axis, double amplitude, double durationS);
     void autotuneRequested(vgr::Axis axis);
 
+protected:
+    // Side by side when wide (a bottom dock); stacked when narrow (a tab beside the image).
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void showMessage(const QString& text, bool isError);
     void chooseFileToLoad();
@@ -53,6 +60,7 @@ private:
     QLabel* message_ = nullptr;
     StepTestPanel* steps_ = nullptr;
     AutotunePanel* autotune_ = nullptr;
+    QBoxLayout* columns_ = nullptr;
 };
 
 }  // namespace vgr::ui

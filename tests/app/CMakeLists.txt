@@ -1,0 +1,22 @@
+# GUI tests of the whole application: the real window on the real-time simulated cell (the app's
+# own CellSession), on Xvfb. Label gui.
+add_library(vgr_app_test_support STATIC CellWindowFixture.h CellWindowFixture.cpp)
+vgr_set_warnings(vgr_app_test_support)
+target_include_directories(vgr_app_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/ui)
+target_link_libraries(vgr_app_test_support PUBLIC vgr::app Qt6::Test)
+
+find_program(VGR_XVFB_RUN xvfb-run REQUIRED)
+
+# vgr_add_app_test(name source...): a QtTest executable on the whole app, on its own Xvfb.
+function(vgr_add_app_test name)
+  add_executable(${name} ${ARGN})
+  vgr_set_warnings(${name})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE vgr_app_test_support)
+  add_test(NAME ${name}
+    COMMAND ${VGR_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
+  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 90
+    ENVIRONMENT "VGR_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+endfunction()
+
+vgr_add_app_test(tst_app_cloud tst_app_cloud.cpp)

@@ -1,0 +1,75 @@
+#include "CellWindowFixture.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTest>
+
+#include <cmath>
+
+namespace vgr::test {
+
+CellWindowFixture::CellWindowFixture(const std::string& uri) {
+    // A settings file of its own: no remembered geometry or dock layout from earlier runs.
+    store_ = std::make_unique<QSettings>(settingsDir_.filePath("vgr-operator.ini"),
+                                         QSettings::IniFormat);
+    app::AppOptions options;
+    auto opened = app::CellSession::open(uri, options);
+    if (!opened) {
+        error_ = opened.error();
+        return;
+    }
+    cell_ = std::move(opened).value();
+    if (!cell_->simCell()) {
+        error_ = uri + " is not a simulated cell: the tests need its ground truth";
+        return;
+    }
+    window_ = std::make_unique<ui::MainWindow>(cell_->session(), *store_,
+                                               QStringList{QString::fromStdString(uri)});
+    window_->resize(1500, 920);
+    window_->show();
+    if (!QTest::qWaitForWindowExposed(window_.get())) error_ = "the window was never exposed";
+}
+
+CellWindowFixture::~CellWindowFixture() {
+    // As the app does: the window lets go of the session before the cell stops and joins.
+    if (window_) window_->setSession(nullptr);
+    window_.reset();
+    cell_.reset();
+}
+
+std::shared_ptr<const SessionSnapshot> CellWindowFixture::waitFor(
+    const std::function<bool(const SessionSnapshot&)>& done, double timeoutS) {
+    QElapsedTimer clock;
+    clock.start();
+    std::shared_ptr<const SessionSnapshot> last;
+    while (clock.elapsed() < static_cast<qint64>(timeoutS * 1000.0)) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+        last = session().snapshot();
+        if (last && done(*last)) return last;
+        QTest::qWait(10);
+    }
+    return last;
+}
+
+void CellWindowFixture::pump(double seconds) { QTest::qWait(static_cast<int>(seconds * 1000.0)); }
+
+std::optional<QPoint> CellWindowFixture::pixelOf(const Eigen::Vector3d& pointInBase) const {
+    const auto px = cell_->simCell()->project(pointInBase);
+    if (!px) return std::nullopt;
+    return QPoint(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y())));
+}
+
+Eigen::Vector3d CellWindowFixture::trackTargetInBase() const {
+    const sim::SimCell& c = *cell_->simCell();
+    const sim::CellTruth truth = c.truthAt(c.now());
+    const sim::ObjectTruth* target = truth.find(c.scene().defaults.trackTarget);
+    if (target == nullptr) return Eigen::Vector3d::Constant(std::nan(""));
+    return target->poseInBase.translation();
+}
+
+Eigen::Vector3d CellWindowFixture::cameraInBase() const {
+    const sim::SimCell& c = *cell_->simCell();
+    return c.truthAt(c.now()).cameraInBase.translation();
+}
+
+}  // namespace vgr::test

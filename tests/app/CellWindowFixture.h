@@ -1,0 +1,55 @@
+#pragma once
+// The whole application on the real-time simulated cell, as the operator sees it: a CellSession
+// built from a driver URI (drivers + RealtimeRuntime, as app/GuiMain does) and a MainWindow on
+// it, shown on the test's X server. Ground truth comes from the simulated cell.
+
+#include "app/CellSession.h"
+#include "drivers/sim/SimCell.h"
+#include "ui/MainWindow.h"
+
+#include <QSettings>
+#include <QTemporaryDir>
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace vgr::test {
+
+class CellWindowFixture {
+public:
+    // Opens `uri` and shows the window; check ok() and error() afterwards.
+    explicit CellWindowFixture(const std::string& uri);
+    ~CellWindowFixture();
+
+    bool ok() const { return window_ != nullptr; }
+    const std::string& error() const { return error_; }
+
+    ui::MainWindow& window() { return *window_; }
+    OperatorSession& session() { return cell_->session(); }
+    sim::SimCell& cell() { return *cell_->simCell(); }
+
+    // Processes events until `done` holds on the newest snapshot or `timeoutS` passes; returns
+    // the last snapshot seen (nullptr if none came).
+    std::shared_ptr<const SessionSnapshot> waitFor(
+        const std::function<bool(const SessionSnapshot&)>& done, double timeoutS);
+    // Processes events for `seconds`.
+    static void pump(double seconds);
+
+    // Where a base-frame point appears in the current left image, in whole pixels.
+    std::optional<QPoint> pixelOf(const Eigen::Vector3d& pointInBase) const;
+    // The true position (base frame) of the scene's default tracking target.
+    Eigen::Vector3d trackTargetInBase() const;
+    // The true left-camera position (base frame) now.
+    Eigen::Vector3d cameraInBase() const;
+
+private:
+    QTemporaryDir settingsDir_;
+    std::unique_ptr<QSettings> store_;
+    std::unique_ptr<app::CellSession> cell_;
+    std::unique_ptr<ui::MainWindow> window_;
+    std::string error_;
+};
+
+}  // namespace vgr::test
