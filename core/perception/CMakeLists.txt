@@ -9,4 +9,5 @@ target_sources(vgr_core PRIVATE
   SurfaceMeasurer.h SurfaceMeasurer.cpp
   ConstantVelocityFilter.h ConstantVelocityFilter.cpp
   TargetAssociator.h TargetAssociator.cpp
+  PartialViewLocator.h PartialViewLocator.cpp
   TargetTracker.h TargetTracker.cpp)

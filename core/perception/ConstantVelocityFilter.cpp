@@ -59,8 +59,12 @@ Eigen::Matrix3d ConstantVelocityFilter::innovationCovariance(const Eigen::Vector
 }
 
 bool ConstantVelocityFilter::update(const Eigen::Vector3d& z, const Eigen::Vector3d& sigmaMm) {
-    if (!z.allFinite() || !sigmaMm.allFinite()) return false;
-    const Eigen::Matrix3d r(sigmaMm.cwiseAbs2().asDiagonal());
+    if (!sigmaMm.allFinite()) return false;
+    return update(z, Eigen::Matrix3d(sigmaMm.cwiseAbs2().asDiagonal()));
+}
+
+bool ConstantVelocityFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& r) {
+    if (!z.allFinite() || !r.allFinite()) return false;
     const Eigen::Matrix3d s = p_.topLeftCorner<3, 3>() + r;
     const Eigen::Matrix<double, 6, 3> k = p_.leftCols<3>() * s.inverse();
     const State x = x_ + k * (z - x_.head<3>());

@@ -31,6 +31,9 @@ public:
     // centroid is biased in x and y, not in z. Returns false, and leaves the state, when the
     // update would not be finite.
     bool update(const Eigen::Vector3d& measuredMm, const Eigen::Vector3d& sigmaMm);
+    // The same with a full measurement covariance (mm^2): an estimate constrained along one
+    // direction of the target only.
+    bool update(const Eigen::Vector3d& measuredMm, const Eigen::Matrix3d& covarianceMm2);
     bool update(const Eigen::Vector3d& measuredMm) { return update(measuredMm, measurementSigma()); }
     Eigen::Vector3d measurementSigma() const { return Eigen::Vector3d::Constant(std::sqrt(r_)); }
 

@@ -49,6 +49,16 @@ Status PerceptionConfig::validate() const {
         return outOfRange("gates.minIdentityShare", gates.minIdentityShare, "0 < s <= 1");
     if (!(gates.maxCoastS >= 0.0 && gates.maxCoastS <= 60.0))
         return outOfRange("gates.maxCoastS", gates.maxCoastS, "0..60");
+    const PartialViewSettings& pv = partialView;
+    if (pv.occluderSearchPx < 1 || pv.occluderSearchPx > 400)
+        return outOfRange("partialView.occluderSearchPx", pv.occluderSearchPx, "1..400");
+    if (!positive(pv.edgeBandMm)) return outOfRange("partialView.edgeBandMm", pv.edgeBandMm, "> 0");
+    if (!(pv.maxOccludedEdgeShare >= 0.0 && pv.maxOccludedEdgeShare < 1.0))
+        return outOfRange("partialView.maxOccludedEdgeShare", pv.maxOccludedEdgeShare, "0..1");
+    if (!positive(pv.edgeSigmaMm)) return outOfRange("partialView.edgeSigmaMm", pv.edgeSigmaMm, "> 0");
+    if (!positive(pv.sizeSigmaMm)) return outOfRange("partialView.sizeSigmaMm", pv.sizeSigmaMm, "> 0");
+    if (!(pv.maxSpanRatio > 1.0 && pv.maxSpanRatio < 2.0))
+        return outOfRange("partialView.maxSpanRatio", pv.maxSpanRatio, "1 < r < 2");
     if (!positive(filter.accelerationNoiseMmS2))
         return outOfRange("filter.accelerationNoiseMmS2", filter.accelerationNoiseMmS2, "> 0");
     if (!positive(filter.measurementNoiseMm))

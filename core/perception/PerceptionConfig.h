@@ -40,6 +40,20 @@ struct TrustThresholds {
     double minSpanMm = 15.0;                // the fitted points must span this much both ways
 };
 
+// A partly hidden target's centre from the true edges of its visible part (PartialViewLocator).
+struct PartialViewSettings {
+    bool enabled = false;  // off until it passes the paper-scene trust test (see PaperSceneTest)
+    // How far beyond an edge to look for the occluder, in pixels: its no-depth band is as wide
+    // as the disparity difference between occluder and target (about 50 px for a plate 150 mm
+    // above a target 600 mm away with a 90 mm baseline and f = 1000 px).
+    int occluderSearchPx = 90;
+    double edgeBandMm = 2.0;          // pixels this close to the extreme belong to the edge
+    double maxOccludedEdgeShare = 0.2;  // more of an edge's pixels border the occluder: not true
+    double edgeSigmaMm = 1.0;         // 1-sigma of one true edge's position
+    double sizeSigmaMm = 1.0;         // 1-sigma of the known length
+    double maxSpanRatio = 1.12;       // a visible span longer than this x the known length: not the target
+};
+
 struct TrackingFilterSettings {
     double accelerationNoiseMmS2 = 800.0;  // white-noise acceleration of the target (1 sigma)
     double measurementNoiseMm = 1.5;       // position measurement noise (1 sigma)
@@ -58,6 +72,7 @@ struct PerceptionConfig {
     PlaneFitSettings planeFit;
     AssociationGates gates;
     TrustThresholds trust;
+    PartialViewSettings partialView;
     TrackingFilterSettings filter;
     bool keepMaskInExplanation = true;  // copies the band-pass mask into each observation
 

@@ -35,6 +35,10 @@ struct TargetQuality {
     double visibleAreaRatio = 0.0;  // blob area / the target's expected area at this depth
     double identityConfidence = 0.0;  // 0..1: how sure we are that this is the selected object
     int windowGrowthPx = 0;         // how far the 5x5 position window had to grow
+    // A partly hidden target: x, y from the true edges of its visible part and its known size.
+    bool positionFromEdges = false;
+    int trueEdges = 0;              // of its four edges (major low/high, minor low/high)
+    double positionSigmaMm = 0.0;   // 1-sigma of the measured x, y along their worst direction
     std::array<bool, 6> trusted{};  // x, y, z, roll, pitch, yaw
     bool isTrusted(PoseAxis axis) const { return trusted[static_cast<int>(axis)]; }
 };

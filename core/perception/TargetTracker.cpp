@@ -3,6 +3,8 @@
 #include "core/perception/CloudPreprocessor.h"
 #include "core/perception/SurfaceSampler.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -60,6 +62,9 @@ void TargetTracker::reset() {
     lastPose_ = Pose::Identity();
     lastRollRad_ = lastPitchRad_ = lastYawRad_ = 0.0;
     haveYaw_ = false;
+    yawRateRadS_ = 0.0;
+    stepTimeS_ = stepDtS_ = 0.0;
+    sizeMm_.setZero();
     lastMeasuredS_ = 0.0;
 }
 
@@ -128,6 +133,14 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
     double yaw = haveYaw_ ? lastYawRad_ : b.majorAxisRad;
     if (yawTrusted) {
         yaw = continuousYaw(b.majorAxisRad);
+        if (haveYaw_ && state_ == TrackState::Tracking && stepDtS_ > 1e-3) {
+            // lastYawRad_ is this frame's prediction: the innovation corrects the rate.
+            // Off (0) for now: the yaw of a partly hidden blob (0.85..0.95 visible) is biased and
+            // feeds a false rate; 0.3 is meant once the yaw is trusted only near full view.
+            constexpr double kRateGain = 0.0, kMaxRateRadS = 2.0 * std::numbers::pi;
+            yawRateRadS_ = std::clamp(yawRateRadS_ + kRateGain * wrapAngle(yaw - lastYawRad_) / stepDtS_,
+                                      -kMaxRateRadS, kMaxRateRadS);
+        }
         lastYawRad_ = yaw;
         haveYaw_ = true;
     }
@@ -195,6 +208,75 @@ TargetObservation TargetTracker::finish(TargetObservation obs) const {
     return obs;
 }
 
+void TargetTracker::advanceYaw(double timeS, const Pose* cameraMotion) {
+    stepDtS_ = std::clamp(timeS - stepTimeS_, 0.0, 1.0);
+    stepTimeS_ = timeS;
+    if (!haveYaw_) return;
+    if (cameraMotion != nullptr && isFinite(*cameraMotion)) {
+        // The camera turned under the target: its image axis turns the other way.
+        const Eigen::Vector3d axis =
+            cameraMotion->linear().transpose() * Eigen::Vector3d(std::cos(lastYawRad_), std::sin(lastYawRad_), 0.0);
+        if (axis.head<2>().norm() > 1e-6) lastYawRad_ = std::atan2(axis.y(), axis.x());
+    }
+    lastYawRad_ = wrapAngle(lastYawRad_ + yawRateRadS_ * stepDtS_);
+}
+
+PartialViewInput TargetTracker::partialViewInput(const Frame& frame, const BlobCandidate& chosen,
+                                                 const TargetObservation& obs) const {
+    PartialViewInput in;
+    in.cloud = &frame.cloud;
+    in.bandMask = &mask_;
+    in.labels = &blobAnalyzer_.labels();
+    in.blob = chosen.blob;
+    in.bandCentreMm = obs.explanation.bandCentreMm;
+    in.bandHalfWidthMm = obs.explanation.bandHalfWidthMm;
+    in.zMaxMm = config_.zMaxMm;
+    in.axes = obs.pose.linear();
+    in.imageAxisRad = obs.yawRad;
+    in.sizeMm = sizeMm_;
+    in.predictedMm = reference_.positionMm;
+    return in;
+}
+
+void TargetTracker::rememberSpan(const Frame& frame, const BlobCandidate& chosen, const TargetObservation& obs,
+                                 bool first) {
+    const auto span = partialView_.visibleSpanMm(partialViewInput(frame, chosen, obs));
+    if (!span || !span->allFinite() || span->minCoeff() <= 0.0) return;
+    sizeMm_ = first || sizeMm_.minCoeff() <= 0.0 ? span.value() : Eigen::Vector2d(0.9 * sizeMm_ + 0.1 * span.value());
+}
+
+bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen, TargetObservation& obs) {
+    if (sizeMm_.minCoeff() <= 0.0) return false;
+    const auto est = partialView_.locate(partialViewInput(frame, chosen, obs), config_.partialView);
+    if (!est) {
+        obs.reason += "; partly hidden, not located: " + est.error();
+        return false;
+    }
+    if (!est->majorConstrained && !est->minorConstrained) {
+        obs.reason += "; partly hidden, no true edge: " + est->summary;
+        return false;
+    }
+    if (!filter_.update(est->centreMm, est->covarianceMm2)) return false;
+    TargetQuality& q = obs.quality;
+    q.positionFromEdges = true;
+    q.trueEdges = static_cast<int>(std::count(est->edges.begin(), est->edges.end(), EdgeKind::True));
+    const bool both = est->majorConstrained && est->minorConstrained;
+    if (both) {
+        obs.pose.translation() = est->centreMm;
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(est->covarianceMm2.topLeftCorner<2, 2>());
+        q.positionSigmaMm = std::sqrt(std::max(xy.eigenvalues().maxCoeff(), 0.0));
+    } else {
+        // One axis is fixed by an edge, the other is the filter's: report the fused estimate.
+        obs.pose.translation().head<2>() = filter_.position().head<2>();
+        obs.pose.translation().z() = est->centreMm.z();
+        q.positionSigmaMm = filter_.positionSigmaMm();
+    }
+    q.trusted[static_cast<int>(PoseAxis::X)] = both;
+    q.trusted[static_cast<int>(PoseAxis::Y)] = both;
+    obs.reason += "; partly hidden, centre from its edges: " + est->summary;
+    return true;
+}
+
 TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
     reset();
     TargetObservation obs = baseObservation(frame);
@@ -235,6 +317,8 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
     }
     const BlobCandidate& c = candidates_[a.chosen];
     rememberSize(lastMeasurement_, true);
+    rememberSpan(frame, c, obs, true);
+    stepTimeS_ = obs.timestampS;
     reference_.referenceAreaPx = c.blob.areaPx;
     reference_.referenceDepthMm = obs.pose.translation().z();
     filter_.initialize(obs.pose.translation(), obs.timestampS);
@@ -273,6 +357,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         filter_.applyCameraMotion(*cameraMotion);
         lastPose_ = cameraMotion->inverse() * lastPose_;
     }
+    advanceYaw(obs.timestampS, cameraMotion);
     reference_.positionMm = filter_.predict(obs.timestampS);
     reference_.sigmaMm = filter_.positionSigmaMm();
     reference_.lastCentroidPx = lastCentroidPx_;
@@ -300,6 +385,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
     // What a measurement remembers (held angles) is kept only when it is the target's.
     const double heldRoll = lastRollRad_, heldPitch = lastPitchRad_, heldYaw = lastYawRad_;
     const bool heldHaveYaw = haveYaw_;
+    const double heldYawRate = yawRateRadS_;
     if (a.chosen >= 0 && measureChosen(frame, candidates_[a.chosen], a.areaRatio, obs)) {
         obs.quality.identityConfidence = a.identityConfidence;
         obs.reason = a.decision;
@@ -308,6 +394,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             lastPitchRad_ = heldPitch;
             lastYawRad_ = heldYaw;
             haveYaw_ = heldHaveYaw;
+            yawRateRadS_ = heldYawRate;
             // A best guess, not fed to the filter: a wrong one would carry the track away.
             obs.status = sinceMeasured > config_.gates.maxCoastS ? TargetStatus::Lost : TargetStatus::Ambiguous;
             obs.velocityMmS = filter_.velocity();
@@ -324,12 +411,19 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         // reports the filter's x, y, flagged untrusted. Its height is unbiased.
         // Just above the trust threshold the bias is small but it grows every frame, which a
         // filter would read as velocity: the measurement noise grows with the hidden share.
+        // Below the trust threshold the centre comes from the blob's true edges instead
+        // (measurePartlyHidden); only when that fails does the filter coast in x, y.
         const bool xyMeasured = obs.quality.isTrusted(PoseAxis::X);
-        const double sigma = config_.filter.measurementNoiseMm;
-        const double hiddenShare = std::clamp(1.0 - a.areaRatio, 0.0, 1.0);
-        const double sigmaXy = xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
-        filter_.update(obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma));
-        if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
+        const bool fromEdges = !xyMeasured && config_.partialView.enabled &&
+                               measurePartlyHidden(frame, candidates_[a.chosen], obs);
+        if (!fromEdges) {
+            const double sigma = config_.filter.measurementNoiseMm;
+            const double hiddenShare = std::clamp(1.0 - a.areaRatio, 0.0, 1.0);
+            const double sigmaXy = xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
+            filter_.update(obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma));
+            if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
+            obs.quality.positionSigmaMm = xyMeasured ? sigmaXy : filter_.positionSigmaMm();
+        }
         obs.velocityMmS = filter_.velocity();
         obs.status = TargetStatus::Locked;
         const double maxRatio = 1.0 / config_.sizeGateRatio;
@@ -340,6 +434,8 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
                                            (z / reference_.referenceDepthMm) * (z / reference_.referenceDepthMm);
             reference_.referenceAreaPx = 0.9 * reference_.referenceAreaPx + 0.1 * areaAtReference;
             rememberSize(lastMeasurement_, false);
+            if (a.areaRatio >= 0.98 && obs.quality.isTrusted(PoseAxis::Yaw))
+                rememberSpan(frame, candidates_[a.chosen], obs, false);
         }
         lastPose_ = obs.pose;
         lastCentroidPx_ = obs.centroidPx;

@@ -10,6 +10,7 @@
 #include "core/geometry/Pose.h"
 #include "core/perception/BlobAnalyzer.h"
 #include "core/perception/ConstantVelocityFilter.h"
+#include "core/perception/PartialViewLocator.h"
 #include "core/perception/PerceptionConfig.h"
 #include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/TargetAssociator.h"
@@ -62,10 +63,19 @@ private:
     void fillPredicted(TargetObservation& obs, double timeS) const;
     double continuousYaw(double axisRad) const;
     TargetObservation finish(TargetObservation obs) const;
+    PartialViewInput partialViewInput(const Frame& frame, const BlobCandidate& chosen,
+                                      const TargetObservation& obs) const;
+    void rememberSpan(const Frame& frame, const BlobCandidate& chosen, const TargetObservation& obs,
+                      bool first);
+    // Feeds a partly hidden target's edge-based centre to the filter; false when it could not
+    // be located (the filter then coasts in x, y).
+    bool measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen, TargetObservation& obs);
+    void advanceYaw(double timeS, const Pose* cameraMotion);
 
     PerceptionConfig config_;
     BlobAnalyzer blobAnalyzer_;
     SurfaceMeasurer measurer_;
+    PartialViewLocator partialView_;
     ConstantVelocityFilter filter_;
 
     cv::Mat mask_;
@@ -78,6 +88,12 @@ private:
     Pose lastPose_ = Pose::Identity();  // camera frame of the last frame
     double lastRollRad_ = 0.0, lastPitchRad_ = 0.0, lastYawRad_ = 0.0;
     bool haveYaw_ = false;
+    // The yaw turns (a target on a curved path, on a turntable): its rate carries the yaw, and
+    // with it the partial-view axes, through frames where it cannot be measured.
+    double yawRateRadS_ = 0.0;
+    double stepTimeS_ = 0.0;   // of the previous frame
+    double stepDtS_ = 0.0;     // since the previous frame
+    Eigen::Vector2d sizeMm_ = Eigen::Vector2d::Zero();  // full length along major, minor axis
     cv::Point2d lastCentroidPx_;
 };
 
