@@ -169,4 +169,6 @@ void ModeBar::setCanMovePlate(bool can) {
 
 void ModeBar::setStartEnabled(bool enabled) { start_->setEnabled(enabled); }
 
+QString ModeBar::stateText() const { return state_->text(); }
+
 }  // namespace vgr::ui

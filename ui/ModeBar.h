@@ -34,6 +34,8 @@ public:
     void setCanMovePlate(bool can);
     void setStartEnabled(bool enabled);
 
+    // The state as the operator reads it ("TRACKING — …").
+    QString stateText() const;
     QPushButton* stopButton() const { return stop_; }
     QPushButton* startButton() const { return start_; }
     QToolButton* movePlateButton() const { return movePlate_; }

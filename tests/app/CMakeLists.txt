@@ -20,3 +20,4 @@ function(vgr_add_app_test name)
 endfunction()
 
 vgr_add_app_test(tst_app_cloud tst_app_cloud.cpp)
+vgr_add_app_test(tst_app_tracking tst_app_tracking.cpp)
