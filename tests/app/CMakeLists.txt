@@ -21,3 +21,8 @@ endfunction()
 
 vgr_add_app_test(tst_app_cloud tst_app_cloud.cpp)
 vgr_add_app_test(tst_app_tracking tst_app_tracking.cpp)
+
+# The installed executable links and loads no Qt5 library (ldd, then a 1 s run with LD_DEBUG).
+add_test(NAME app_loads_no_qt5
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh ${PROJECT_BINARY_DIR} ${VGR_XVFB_RUN})
+set_tests_properties(app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
