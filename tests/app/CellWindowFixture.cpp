@@ -60,9 +60,13 @@ std::optional<QPoint> CellWindowFixture::pixelOf(const Eigen::Vector3d& pointInB
 }
 
 Eigen::Vector3d CellWindowFixture::trackTargetInBase() const {
+    return objectInBase(cell_->simCell()->scene().defaults.trackTarget);
+}
+
+Eigen::Vector3d CellWindowFixture::objectInBase(const std::string& name) const {
     const sim::SimCell& c = *cell_->simCell();
     const sim::CellTruth truth = c.truthAt(c.now());
-    const sim::ObjectTruth* target = truth.find(c.scene().defaults.trackTarget);
+    const sim::ObjectTruth* target = truth.find(name);
     if (target == nullptr) return Eigen::Vector3d::Constant(std::nan(""));
     return target->poseInBase.translation();
 }

@@ -39,8 +39,9 @@ public:
 
     // Where a base-frame point appears in the current left image, in whole pixels.
     std::optional<QPoint> pixelOf(const Eigen::Vector3d& pointInBase) const;
-    // The true position (base frame) of the scene's default tracking target.
+    // The true position (base frame) of the scene's default tracking target, or of any object.
     Eigen::Vector3d trackTargetInBase() const;
+    Eigen::Vector3d objectInBase(const std::string& name) const;
     // The true left-camera position (base frame) now.
     Eigen::Vector3d cameraInBase() const;
 
