@@ -150,7 +150,9 @@ void ModeBar::updateForMode() {
 }
 
 void ModeBar::setState(OperatorMode mode, const QString& detail) {
-    const QString text = detail.isEmpty() ? modeLabel(mode)
+    // "Tracking — tracking" says nothing twice: a detail that only repeats the mode is dropped.
+    const bool repeats = detail.compare(modeLabel(mode), Qt::CaseInsensitive) == 0;
+    const QString text = detail.isEmpty() || repeats ? modeLabel(mode)
                                           : QStringLiteral("%1 — %2").arg(modeLabel(mode), detail);
     state_->setText(text);
     state_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; font-size: 16px;"

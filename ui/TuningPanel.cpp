@@ -21,7 +21,9 @@ namespace vgr::ui {
 
 TuningPanel::TuningPanel(UiSettings& settings, QWidget* parent)
     : QWidget(parent), settings_(settings) {
-    columns_ = new QBoxLayout(QBoxLayout::LeftToRight, this);
+    // Stacked until the first resize says there is room: side by side, its minimum width would
+    // squeeze the image column beside it.
+    columns_ = new QBoxLayout(QBoxLayout::TopToBottom, this);
     auto* layout = columns_;
     layout->setContentsMargins(6, 6, 6, 6);
 
