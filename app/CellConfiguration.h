@@ -19,9 +19,13 @@ struct CellConfiguration {
     PerceptionConfig perception;
     ControlSettings control;
     double settleS = 1.0;  // reports summarize errors from this long after tracking starts
+    // Contour following measures the slant this far ahead (at the set speed), about the loops'
+    // latency plus the orientation loops' time constant.
+    double contourPreviewS = 0.25;
 };
 
 inline constexpr double kDefaultStandoffMm = 600.0;
+inline constexpr double kDefaultContourStandoffMm = 350.0;
 
 Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const sim::Scene& scene);
 nlohmann::json cameraJson(const sim::Scene& scene);

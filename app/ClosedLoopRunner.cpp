@@ -65,6 +65,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     PoseHistory cameraPoses;
     TrackingStage tracking(cfg.perception, cameraPoses);
     ControlStage control(cfg.gains, cfg.limits, cfg.control, cameraPoses);
+    tracking.setContourPreview(cfg.control.contourSpeedMmS * cfg.contourPreviewS,
+                               camera->intrinsics().fx);
 
     const bool contourMode = options.mode == RunMode::Contour;
     const bool stepMode = options.mode == RunMode::Step;
@@ -188,7 +190,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                             tilt = std::acos(std::clamp(-truth->centreNormalInCamera.z(), -1.0, 1.0));
                         }
                         report.addContourFrame(*truth, contourPath->startMm, contourPath->endMm,
-                                               state.toolVelocity.head<3>().norm(), range, tilt);
+                                               range, tilt);
                     }
                 } else {
                     report.addFrame(*observation, *truth, targetName, result.perceptionMs,

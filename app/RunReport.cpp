@@ -94,8 +94,7 @@ void RunReport::addFrame(const TargetObservation& obs, const sim::CellTruth& tru
 }
 
 void RunReport::addContourFrame(const sim::CellTruth& truth, const Eigen::Vector3d& startMm,
-                                const Eigen::Vector3d& endMm, double toolSpeedMmS,
-                                std::optional<double> trueRangeMm,
+                                const Eigen::Vector3d& endMm, std::optional<double> trueRangeMm,
                                 std::optional<double> trueTiltRad) {
     contour_ = true;
     Eigen::Vector3d d = endMm - startMm;
@@ -106,7 +105,13 @@ void RunReport::addContourFrame(const sim::CellTruth& truth, const Eigen::Vector
     const Eigen::Vector3d aim =
         truth.cameraInBase.translation() + axis * trueRangeMm.value_or(in_.standoffMm);
     pathDeviation_.push_back((aim - startMm).dot(side));
-    contourSpeed_.push_back(toolSpeedMmS);
+    // The speed that matters is the surface point's under the optical axis, along the path: the
+    // tool itself swings further where it stays orthogonal to a slope.
+    if (haveLastAim_ && truth.timeS > lastAimTimeS_)
+        contourSpeed_.push_back((aim - lastAim_).norm() / (truth.timeS - lastAimTimeS_));
+    lastAim_ = aim;
+    lastAimTimeS_ = truth.timeS;
+    haveLastAim_ = trueRangeMm.has_value();
     if (trueRangeMm) contourStandoff_.push_back(*trueRangeMm - in_.standoffMm);
     if (trueTiltRad) contourTiltDeg_.push_back(*trueTiltRad * kDeg);
 }

@@ -30,8 +30,8 @@ public:
                   const std::string& targetName, double perceptionMs, bool pastSettle);
     // Contour mode: per frame while running, with the true surface under the optical axis.
     void addContourFrame(const sim::CellTruth& truth, const Eigen::Vector3d& startMm,
-                         const Eigen::Vector3d& endMm, double toolSpeedMmS,
-                         std::optional<double> trueRangeMm, std::optional<double> trueTiltRad);
+                         const Eigen::Vector3d& endMm, std::optional<double> trueRangeMm,
+                         std::optional<double> trueTiltRad);
     void setStep(const std::string& axis, double amplitude, const StepMetrics& truthMetrics,
                  const StepMetrics& measuredMetrics);
     void setPathEnd(bool reachedEnd) { reachedEnd_ = reachedEnd; }
@@ -63,6 +63,9 @@ private:
     std::vector<double> lateral_, standoff_, yawDeg_, tiltDeg_, perceptionMs_;
     std::vector<double> contourStandoff_, contourTiltDeg_, contourSpeed_, pathDeviation_;
     bool contour_ = false;
+    Eigen::Vector3d lastAim_ = Eigen::Vector3d::Zero();
+    double lastAimTimeS_ = 0.0;
+    bool haveLastAim_ = false;
     bool reachedEnd_ = false;
     bool haveStep_ = false;
     std::string stepAxis_;

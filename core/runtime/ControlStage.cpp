@@ -223,7 +223,12 @@ void ControlStage::advanceContour(double nowS, const TargetObservation& obs, Ser
     // Running: follow the surface under the image centre.
     guidance_ = contour_.follow(obs.pose, camera);
     in.targetInCamera = guidance_.targetInCamera;
-    in.velocityValid = false;
+    // The virtual target travels along the path at the set speed: the servo predicts it over
+    // the loop's latency and feeds its velocity forward, so the along-path motion is neither
+    // lagged nor pulled back by the lateral loops.
+    in.targetVelocityInCamera.setZero();
+    in.targetVelocityInCamera.head<3>() = camera.linear().transpose() * guidance_.alongPathVelocity;
+    in.velocityValid = true;
     in.trusted[0] = in.trusted[1] = true;
     in.trusted[5] = true;
 }
@@ -298,11 +303,7 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
             break;
     }
 
-    RobotCommand desired = servo_.update(in, dt);
-    if (mode_ == OperatorMode::ContourRunning) {
-        desired.targetToolInBase.translation() += guidance_.alongPathVelocity * dt;
-        desired.velocityFeedForward.head<3>() += guidance_.alongPathVelocity;
-    }
+    const RobotCommand desired = servo_.update(in, dt);
     ControlOutput out;
     out.command = limiter_.limit(desired, dt);
     if (step_ && step_->finished(nowS)) {

@@ -29,6 +29,8 @@ RealtimeRuntime::RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, 
       gainsCopy_(settings_.gains),
       startOnSelect_(settings_.startTrackingOnSelect) {
     actions_.reserve(16);
+    tracking_.setContourPreview(settings_.control.contourSpeedMmS * settings_.contourPreviewS,
+                                intrinsics_.fx);
     snapshots_.publish(std::make_shared<const SessionSnapshot>());
 }
 

@@ -34,6 +34,7 @@ struct RuntimeSettings {
     GainProfile gains;
     bool startTrackingOnSelect = true;  // the paper's behaviour; else the operator presses Start
     double snapshotRateHz = 30.0;
+    double contourPreviewS = 0.25;  // contour slant measured this far ahead at the set speed
 };
 
 class RealtimeRuntime final : public OperatorSession {

@@ -1,6 +1,7 @@
 #include "core/runtime/TrackingStage.h"
 
 #include <chrono>
+#include <cmath>
 
 namespace vgr {
 
@@ -50,6 +51,7 @@ TrackingResult TrackingStage::process(const Frame& frame) {
             tracker_.reset();
             result = resolveContour(frame, points, cameraInBase);
             mode_ = result.contourPath ? Mode::Surface : Mode::Idle;
+            contourPath_ = result.contourPath;
             break;
         case Request::Forget:
             tracker_.reset();
@@ -67,7 +69,7 @@ TrackingResult TrackingStage::process(const Frame& frame) {
             else
                 obs = tracker_.update(frame);
         } else if (mode_ == Mode::Surface) {
-            obs = surfaceObservation(frame);
+            obs = surfaceObservation(frame, cameraInBase);
         } else {
             obs.frameSequence = frame.sequence;
             obs.timestampS = frame.timestampS;
@@ -116,7 +118,8 @@ TrackingResult TrackingStage::resolveContour(const Frame& frame, const ContourPo
     return result;
 }
 
-TargetObservation TrackingStage::surfaceObservation(const Frame& frame) {
+TargetObservation TrackingStage::surfaceObservation(const Frame& frame,
+                                                    const std::optional<Pose>& cameraInBase) {
     TargetObservation obs;
     obs.frameSequence = frame.sequence;
     obs.timestampS = frame.timestampS;
@@ -126,6 +129,27 @@ TargetObservation TrackingStage::surfaceObservation(const Frame& frame) {
         obs.status = TargetStatus::Lost;
         obs.reason = "no depth under the image centre: " + m.error();
         return obs;
+    }
+    // The slant a little ahead on the path, where the camera is going.
+    if (contourPreviewMm_ > 0.0 && focalPx_ > 0.0 && contourPath_ && cameraInBase &&
+        m->positionMm.z() > 0.0) {
+        Eigen::Vector3d along = contourPath_->endMm - contourPath_->startMm;
+        along.z() = 0.0;
+        const Eigen::Vector3d inCamera = cameraInBase->linear().transpose() * along.normalized();
+        const Eigen::Vector2d image(inCamera.x(), inCamera.y());
+        if (image.norm() > 1e-3) {
+            const double px = contourPreviewMm_ * focalPx_ / m->positionMm.z();
+            const Eigen::Vector2d step = image.normalized() * px;
+            const cv::Point2i ahead(centre.x + static_cast<int>(std::lround(step.x())),
+                                    centre.y + static_cast<int>(std::lround(step.y())));
+            auto preview = tracker_.measureAtPixel(frame, ahead);
+            if (preview && preview->slantValid) {
+                m->normal = preview->normal;
+                m->pitchRad = preview->pitchRad;
+                m->rollRad = preview->rollRad;
+                m->slantValid = true;
+            }
+        }
     }
     obs.status = TargetStatus::Locked;
     obs.centroidPx = cv::Point2d(centre.x, centre.y);

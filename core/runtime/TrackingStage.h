@@ -44,13 +44,21 @@ public:
 
     TrackingResult process(const Frame& frame);
 
+    // Contour following: how far ahead along the path (mm) the surface slant is measured, so the
+    // camera turns with a slope as it arrives instead of after it (0 = under the centre), and
+    // the camera's focal length in pixels to turn it into an image offset.
+    void setContourPreview(double mm, double focalPx) {
+        contourPreviewMm_ = mm;
+        focalPx_ = focalPx;
+    }
+
 private:
     enum class Request { None, Select, Contour, Forget };
     enum class Mode { Idle, Target, Surface };
 
     TrackingResult resolveContour(const Frame& frame, const ContourPoints& points,
                                   const std::optional<Pose>& cameraInBase);
-    TargetObservation surfaceObservation(const Frame& frame);
+    TargetObservation surfaceObservation(const Frame& frame, const std::optional<Pose>& cameraInBase);
 
     TargetTracker tracker_;
     const PoseHistory& cameraPoses_;
@@ -60,6 +68,9 @@ private:
     ContourPoints contourPoints_;
     Mode mode_ = Mode::Idle;
     std::optional<Pose> previousCameraInBase_;
+    std::optional<ContourPath> contourPath_;
+    double contourPreviewMm_ = 0.0;
+    double focalPx_ = 0.0;
 };
 
 }  // namespace vgr

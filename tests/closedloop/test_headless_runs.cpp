@@ -85,7 +85,10 @@ private slots:
               at(r.report, "path.speed_mm_s.mean"));
         QVERIFY(r.report.value("path").toObject().value("reached_end").toBool());
         QVERIFY(at(r.report, "error.standoff_mm.rms") <= 3.0);
+        QVERIFY(at(r.report, "error.tilt_deg.rms") <= 3.0);
         QVERIFY(at(r.report, "path.path_deviation_mm.rms") <= 3.0);
+        // Constant speed along the surface: 50 mm/s by default.
+        QVERIFY(std::abs(at(r.report, "path.speed_mm_s.mean") - 50.0) <= 5.0);
     }
     void badOptionsAreRefusedWithAMessage() {
         struct Case {
