@@ -20,3 +20,10 @@ add_executable(vgr-operator main.cpp)
 vgr_set_warnings(vgr-operator)
 target_link_libraries(vgr-operator PRIVATE vgr::app)
 install(TARGETS vgr-operator RUNTIME DESTINATION bin)
+
+# Translations of the window's texts, compiled by lrelease and embedded as :/i18n/*.qm.
+# `cmake --build <dir> --target update_translations` refreshes the .ts files from the sources.
+qt_add_translations(vgr-operator
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/vgr-operator_de.ts
+  SOURCES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app
+  RESOURCE_PREFIX /i18n)

@@ -11,9 +11,11 @@
 #include "ui/UiSettings.h"
 
 #include <QApplication>
+#include <QLocale>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTimer>
+#include <QTranslator>
 
 #include <cstdio>
 #include <memory>
@@ -64,6 +66,10 @@ int runGui(const AppOptions& options) {
         return 1;
     }
     ui::applyOperatorTheme(*app);
+    // The window speaks the operator's language where a translation exists (LANG=de_DE...).
+    auto* translator = new QTranslator(app);
+    if (translator->load(QLocale(), "vgr-operator", "_", ":/i18n"))
+        QCoreApplication::installTranslator(translator);
     QSettings store;
     const QStringList uris = knownDriverUris();
     const bool scripted = !options.screenshotPath.empty() || options.quitAfterS.has_value();
