@@ -12,6 +12,31 @@ namespace vgr::sim {
 namespace {
 
 constexpr double kNearMm = 1.0;
+
+// Slab test of a ray against an axis-aligned box: true when the ray enters it through a face
+// between kNearMm and `before`, with the entry distance and the axis of the face it enters.
+bool enterBox(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
+              const Eigen::Vector3d& hi, double before, double& tNear, int& face) {
+    tNear = kNearMm;
+    double tFar = before;
+    face = -1;
+    for (int k = 0; k < 3; ++k) {
+        if (std::abs(d[k]) < 1e-12) {
+            if (origin[k] < lo[k] || origin[k] > hi[k]) return false;
+            continue;
+        }
+        const double inv = 1.0 / d[k];
+        double ta = (lo[k] - origin[k]) * inv, tb = (hi[k] - origin[k]) * inv;
+        if (ta > tb) std::swap(ta, tb);
+        if (ta > tNear) {
+            tNear = ta;
+            face = k;
+        }
+        tFar = std::min(tFar, tb);
+        if (tNear > tFar) return false;
+    }
+    return face >= 0 && tNear < before;
+}
 constexpr double kFloorBelowTableMm = 750.0;
 constexpr float kTableAlbedo = 0.45f;
 constexpr float kFloorAlbedo = 0.22f;
@@ -182,26 +207,9 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
                 tRow[u] = look.pattern ? 1 : 0;
                 continue;
             }
-            // Slab test against the plate's box, remembering which face the ray enters.
-            double tNear = kNearMm, tFar = current;
+            double tNear = 0.0;
             int face = -1;
-            bool miss = false;
-            for (int k = 0; k < 3 && !miss; ++k) {
-                if (std::abs(d[k]) < 1e-12) {
-                    miss = origin[k] < lo[k] || origin[k] > hi[k];
-                    continue;
-                }
-                const double inv = 1.0 / d[k];
-                double ta = (lo[k] - origin[k]) * inv, tb = (hi[k] - origin[k]) * inv;
-                if (ta > tb) std::swap(ta, tb);
-                if (ta > tNear) {
-                    tNear = ta;
-                    face = k;
-                }
-                tFar = std::min(tFar, tb);
-                miss = tNear > tFar;
-            }
-            if (miss || face < 0 || tNear >= current) continue;
+            if (!enterBox(origin, d, lo, hi, current, tNear, face)) continue;
             Eigen::Vector3d n = Eigen::Vector3d::Zero();
             n[face] = d[face] > 0.0 ? -1.0 : 1.0;
             const bool top = face == 2 && n.z() > 0.0;
@@ -253,24 +261,9 @@ std::optional<StereoRenderer::SurfaceHit> StereoRenderer::castRay(
         }
         const Eigen::Vector3d lo(-0.5 * object.sizeMm.x(), -0.5 * object.sizeMm.y(), -object.sizeMm.z());
         const Eigen::Vector3d hi(0.5 * object.sizeMm.x(), 0.5 * object.sizeMm.y(), 0.0);
-        double tNear = kNearMm, tFar = best;
+        double tNear = 0.0;
         int face = -1;
-        bool miss = false;
-        for (int k = 0; k < 3 && !miss; ++k) {
-            if (std::abs(d[k]) < 1e-12) {
-                miss = origin[k] < lo[k] || origin[k] > hi[k];
-                continue;
-            }
-            double ta = (lo[k] - origin[k]) / d[k], tb = (hi[k] - origin[k]) / d[k];
-            if (ta > tb) std::swap(ta, tb);
-            if (ta > tNear) {
-                tNear = ta;
-                face = k;
-            }
-            tFar = std::min(tFar, tb);
-            miss = tNear > tFar;
-        }
-        if (miss || face < 0 || tNear >= best) continue;
+        if (!enterBox(origin, d, lo, hi, best, tNear, face)) continue;
         Eigen::Vector3d n = Eigen::Vector3d::Zero();
         n[face] = d[face] > 0.0 ? -1.0 : 1.0;
         best = tNear;
