@@ -73,8 +73,10 @@ private slots:
         QVERIFY2(fraction > 0.06, "the cloud should fill a good part of its view");
         int onCloud = 0;
         int tried = 0;
-        for (int y = 40; y < cloud.rows; y += 60)
-            for (int x = 200; x < cloud.cols; x += 60) {
+        // A 30 px grid: where the moving cell's objects are at this frame varies from run to
+        // run, and a coarser grid could fall mostly on the unmeasured table.
+        for (int y = 20; y < cloud.rows; y += 30)
+            for (int x = 170; x < cloud.cols; x += 30) {
                 const cv::Vec3f& p = cloud.at<cv::Vec3f>(y - y % stride, x - x % stride);
                 if (!isMeasured(p)) continue;
                 const auto at = view.renderer().project(Eigen::Vector3d(p[0], p[1], p[2]));
