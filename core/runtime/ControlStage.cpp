@@ -266,7 +266,8 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
         if (loss == TargetLossState::Stopped)
             return stopNow(OperatorMode::TargetLost,
                            "target lost: " + (haveObs ? observation->reason : std::string("no observation")));
-        if (loss == TargetLossState::Lost) {
+        if (loss == TargetLossState::Lost && mode_ != OperatorMode::TargetLost) {
+            // The reason is written once, on entering the state: no string built every tick.
             mode_ = OperatorMode::TargetLost;
             if (haveObs) status_ = "target lost: " + observation->reason;
         } else if (loss == TargetLossState::Tracking && mode_ == OperatorMode::TargetLost) {
