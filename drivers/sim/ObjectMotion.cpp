@@ -31,25 +31,24 @@ ObjectMotionModel::ObjectMotionModel(const SceneObject& object)
     restYawOffset_ = restYaw - std::atan2(t0.y(), t0.x());
 }
 
-Eigen::Vector3d ObjectMotionModel::curvePoint(double u) const {
+ObjectMotionModel::CurveSegment ObjectMotionModel::segmentAt(double u) const {
+    // The closed Catmull-Rom loop: segment i runs from waypoint i to i + 1.
     const auto& w = motion_.waypointsMm;
     const int n = static_cast<int>(w.size());
     const int i = static_cast<int>(std::floor(u));
-    const double f = u - i;
     auto at = [&](int k) { return w[static_cast<std::size_t>(((k % n) + n) % n)]; };
-    const Eigen::Vector3d p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
+    return {at(i - 1), at(i), at(i + 1), at(i + 2), u - i};
+}
+
+Eigen::Vector3d ObjectMotionModel::curvePoint(double u) const {
+    const auto [p0, p1, p2, p3, f] = segmentAt(u);
     const double f2 = f * f, f3 = f2 * f;
     return 0.5 * ((2.0 * p1) + (-p0 + p2) * f + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * f2 +
                   (-p0 + 3.0 * p1 - 3.0 * p2 + p3) * f3);
 }
 
 Eigen::Vector3d ObjectMotionModel::curveTangent(double u) const {
-    const auto& w = motion_.waypointsMm;
-    const int n = static_cast<int>(w.size());
-    const int i = static_cast<int>(std::floor(u));
-    const double f = u - i;
-    auto at = [&](int k) { return w[static_cast<std::size_t>(((k % n) + n) % n)]; };
-    const Eigen::Vector3d p0 = at(i - 1), p1 = at(i), p2 = at(i + 1), p3 = at(i + 2);
+    const auto [p0, p1, p2, p3, f] = segmentAt(u);
     Eigen::Vector3d d = 0.5 * ((-p0 + p2) + 2.0 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * f +
                                3.0 * (-p0 + 3.0 * p1 - 3.0 * p2 + p3) * f * f);
     if (d.norm() < 1e-9) {

@@ -22,6 +22,11 @@ public:
 
 private:
     // Closed uniform Catmull-Rom curve through the waypoints: point and derivative.
+    struct CurveSegment {
+        Eigen::Vector3d p0, p1, p2, p3;  // control points around the segment
+        double f;                        // position within it, 0..1
+    };
+    CurveSegment segmentAt(double u) const;
     Eigen::Vector3d curvePoint(double u) const;
     Eigen::Vector3d curveTangent(double u) const;
     double parameterAtArcLength(double s) const;
