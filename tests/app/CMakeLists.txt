@@ -27,3 +27,4 @@ add_test(NAME app_loads_no_qt5
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh ${PROJECT_BINARY_DIR} ${VGR_XVFB_RUN})
 set_tests_properties(app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
 vgr_add_app_test(tst_app_step tst_app_step.cpp)
+vgr_add_app_test(tst_app_contour tst_app_contour.cpp)
