@@ -1,47 +1,111 @@
 #include "core/perception/BlobAnalyzer.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 
 namespace vgr {
 
-void BlobAnalyzer::fillHoles(const cv::Mat& mask, int maxHolePx) {
-    mask.copyTo(filled_);
-    holeStats_.clear();
-    if (maxHolePx <= 0) return;
+void BlobAnalyzer::fillHoles(const RowRuns& runs, int maxHolePx) {
+    const int rows = runs.size.height, cols = runs.size.width;
+    filledRuns_.reset(runs.size);
+    holePxOfFilledRun_.clear();
+    if (maxHolePx <= 0) {
+        filledRuns_.runs = runs.runs;
+        filledRuns_.rowFirst = runs.rowFirst;
+        holePxOfFilledRun_.assign(runs.runs.size(), 0);
+        holeStats_.clear();
+        return;
+    }
     // A hole: a 4-connected background region that does not reach the image border. (A region
     // that meets the outside only at a corner pixel counts as a hole.)
-    cv::bitwise_not(mask, background_);
+    background_.reset(runs.size);
+    for (int r = 0; r < rows; ++r) {
+        background_.beginRow(r);
+        int c = 0;
+        for (int k = runs.rowFirst[r]; k < runs.rowFirst[r + 1]; ++k) {
+            if (runs.runs[k].begin > c) background_.runs.push_back({r, c, runs.runs[k].begin});
+            c = runs.runs[k].end;
+        }
+        if (c < cols) background_.runs.push_back({r, c, cols});
+        background_.endRow(r);
+    }
     const int n = holeLabeller_.labelRuns(background_, holeStats_);
-    const cv::Rect image(0, 0, mask.cols, mask.rows);
+    holeFilled_.assign(static_cast<std::size_t>(n), 0);
     for (int l = 1; l < n; ++l) {
         ComponentStats& h = holeStats_[l];
-        const cv::Rect r = h.bbox;
-        const bool touchesBorder = r.x == 0 || r.y == 0 || r.x + r.width == image.width || r.y + r.height == image.height;
+        const cv::Rect b = h.bbox;
+        const bool touchesBorder = b.x == 0 || b.y == 0 || b.x + b.width == cols || b.y + b.height == rows;
         if (touchesBorder || h.area > maxHolePx) h.area = 0;  // not filled
+        holeFilled_[l] = h.area > 0 ? 1 : 0;
     }
-    const auto& runs = holeLabeller_.runs();
-    for (std::size_t i = 0; i < runs.size(); ++i)
-        if (holeStats_[holeLabeller_.labelOfRun(i)].area > 0)
-            std::fill_n(filled_.ptr<std::uint8_t>(runs[i].row) + runs[i].begin, runs[i].end - runs[i].begin,
-                        std::uint8_t{255});
+
+    // A filled hole joins the runs on either side of each of its gaps: the filled mask's runs.
+    for (int r = 0; r < rows; ++r) {
+        filledRuns_.beginRow(r);
+        const int k0 = runs.rowFirst[r], k1 = runs.rowFirst[r + 1];
+        if (k0 < k1) {
+            int gap = background_.rowFirst[r] + (runs.runs[k0].begin > 0 ? 1 : 0);
+            Run current = runs.runs[k0];
+            int holePx = 0;
+            for (int k = k0 + 1; k < k1; ++k) {
+                const Run& next = runs.runs[k];
+                bool join = next.begin == current.end;  // touching runs: no gap between them
+                if (!join) {
+                    join = holeFilled_[holeLabeller_.labelOfRun(static_cast<std::size_t>(gap))] != 0;
+                    if (join) holePx += next.begin - current.end;
+                    ++gap;
+                }
+                if (join) {
+                    current.end = next.end;
+                } else {
+                    filledRuns_.runs.push_back(current);
+                    holePxOfFilledRun_.push_back(holePx);
+                    current = next;
+                    holePx = 0;
+                }
+            }
+            filledRuns_.runs.push_back(current);
+            holePxOfFilledRun_.push_back(holePx);
+        }
+        filledRuns_.endRow(r);
+    }
+}
+
+void BlobAnalyzer::paintLabels() {
+    if (labels_.size() != filledRuns_.size || labels_.type() != CV_32S) {
+        labels_.create(filledRuns_.size, CV_32S);
+        labels_.setTo(0);
+    } else {
+        for (const Run& run : paintedRuns_)
+            std::fill_n(labels_.ptr<int>(run.row) + run.begin, run.end - run.begin, 0);
+    }
+    labeller_.paintLabels(labels_);
+    paintedRuns_.assign(filledRuns_.runs.begin(), filledRuns_.runs.end());
 }
 
 Status BlobAnalyzer::analyze(const cv::Mat& mask, const BlobSettings& settings,
                              std::vector<Blob>& blobs) {
-    blobs.clear();
-    if (mask.empty() || mask.type() != CV_8UC1)
+    if (mask.empty() || mask.type() != CV_8UC1) {
+        blobs.clear();
         return Status::failure("blob analysis: the band-pass mask must be a non-empty CV_8UC1 image");
-    fillHoles(mask, settings.holeFillPx);
-    const int n = labeller_.label(filled_, labels_, componentStats_);
+    }
+    maskRuns_.encode(mask);
+    return analyze(maskRuns_, settings, blobs);
+}
 
-    // Which blob each filled hole went to: the label now at its first pixel.
+Status BlobAnalyzer::analyze(const RowRuns& runs, const BlobSettings& settings, std::vector<Blob>& blobs) {
+    blobs.clear();
+    if (runs.size.width <= 0 || runs.size.height <= 0 ||
+        runs.rowFirst.size() != static_cast<std::size_t>(runs.size.height) + 1)
+        return Status::failure("blob analysis: the band-pass runs must describe a non-empty image");
+    fillHoles(runs, settings.holeFillPx);
+    const int n = labeller_.labelRuns(filledRuns_, componentStats_);
+    paintLabels();
+
+    // Which blob each filled hole went to: the label of the run that took it in.
     filledPerLabel_.assign(static_cast<std::size_t>(n), 0);
-    for (std::size_t h = 1; h < holeStats_.size(); ++h)
-        if (holeStats_[h].area > 0)
-            filledPerLabel_[labels_.at<int>(holeStats_[h].firstPixel)] += holeStats_[h].area;
+    for (std::size_t i = 0; i < holePxOfFilledRun_.size(); ++i)
+        filledPerLabel_[labeller_.labelOfRun(i)] += holePxOfFilledRun_[i];
 
     for (int l = 1; l < n; ++l) {
         const ComponentStats& cs = componentStats_[l];
@@ -68,35 +132,32 @@ Status BlobAnalyzer::analyze(const cv::Mat& mask, const BlobSettings& settings,
         b.minorLengthPx = 4.0 * std::sqrt(l2);
         blobs.push_back(b);
     }
+    orderBottomLeftToTopRight(blobs);
+    return Status::success();
+}
 
+void BlobAnalyzer::orderBottomLeftToTopRight(std::vector<Blob>& blobs) {
     // Order of a scan from the bottom row up, left to right: the key of a blob is the leftmost
     // pixel of its lowest row.
-    struct Key {
-        int bottom;
-        int left;
-    };
-    std::vector<std::pair<Key, std::size_t>> keys;
-    keys.reserve(blobs.size());
+    orderKeys_.clear();
     for (std::size_t i = 0; i < blobs.size(); ++i) {
         const Blob& b = blobs[i];
         const int row = b.bbox.y + b.bbox.height - 1;
         const int* lab = labels_.ptr<int>(row);
         int left = b.bbox.x;
         while (left < b.bbox.x + b.bbox.width - 1 && lab[left] != b.label) ++left;
-        keys.push_back({{row, left}, i});
+        orderKeys_.push_back({{row, left}, i});
     }
-    std::sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) {
-        if (a.first.bottom != b.first.bottom) return a.first.bottom > b.first.bottom;
-        return a.first.left < b.first.left;
+    std::sort(orderKeys_.begin(), orderKeys_.end(), [](const auto& a, const auto& b) {
+        if (a.first.first != b.first.first) return a.first.first > b.first.first;
+        return a.first.second < b.first.second;
     });
-    std::vector<Blob> ordered;
-    ordered.reserve(blobs.size());
-    for (std::size_t k = 0; k < keys.size(); ++k) {
-        ordered.push_back(blobs[keys[k].second]);
-        ordered.back().id = static_cast<int>(k) + 1;
+    ordered_.clear();
+    for (std::size_t k = 0; k < orderKeys_.size(); ++k) {
+        ordered_.push_back(blobs[orderKeys_[k].second]);
+        ordered_.back().id = static_cast<int>(k) + 1;
     }
-    blobs.swap(ordered);
-    return Status::success();
+    blobs.swap(ordered_);
 }
 
 void BlobAnalyzer::filledBlobMask(const Blob& blob, cv::Mat& out) const {

@@ -39,6 +39,9 @@ public:
     // Labels `mask` (CV_8UC1, nonzero = in band) and fills `blobs`. Buffers are reused across
     // calls. Fails only on a mask of the wrong type.
     Status analyze(const cv::Mat& mask, const BlobSettings& settings, std::vector<Blob>& blobs);
+    // The same from the mask's runs (RowRuns::encode of it, or runs built directly from the
+    // cloud); the runs must be maximal (no two touching in a row). Fails on an empty image.
+    Status analyze(const RowRuns& runs, const BlobSettings& settings, std::vector<Blob>& blobs);
 
     // CV_32S labels of the last analysis (0 = background). Filled holes carry their blob's
     // label; the band-pass mask tells them apart.
@@ -48,16 +51,28 @@ public:
     void filledBlobMask(const Blob& blob, cv::Mat& out) const;
 
 private:
-    void fillHoles(const cv::Mat& mask, int maxHolePx);
+    // filledRuns_ = runs with the holes of at most maxHolePx filled, and the hole pixels each
+    // filled run took in, from the runs alone: the background's runs are the gaps between them.
+    void fillHoles(const RowRuns& runs, int maxHolePx);
+    // labels_ from the filled runs. Only the pixels labelled last time are cleared, not the
+    // whole image: the labels stay valid everywhere at a fraction of the writes.
+    void paintLabels();
+    void orderBottomLeftToTopRight(std::vector<Blob>& blobs);
 
     RunLengthLabeller labeller_;
     RunLengthLabeller holeLabeller_;
+    RowRuns maskRuns_;        // runs of a mask given to analyze(mask)
+    RowRuns background_;      // the gaps between the runs, and the row ends
+    RowRuns filledRuns_;      // the runs with small holes filled
+    std::vector<int> holePxOfFilledRun_;
+    std::vector<char> holeFilled_;   // per background component
+    std::vector<Run> paintedRuns_;   // what labels_ holds, to clear it next time
     std::vector<ComponentStats> componentStats_;
     std::vector<ComponentStats> holeStats_;
     std::vector<int> filledPerLabel_;
+    std::vector<std::pair<std::pair<int, int>, std::size_t>> orderKeys_;
+    std::vector<Blob> ordered_;
     cv::Mat labels_;
-    cv::Mat filled_;      // the mask with its small holes filled
-    cv::Mat background_;
 };
 
 }  // namespace vgr

@@ -3,6 +3,7 @@ target_sources(vgr_core PRIVATE
   PerceptionConfig.h PerceptionConfig.cpp
   TargetObservation.h TargetObservation.cpp
   CloudPreprocessor.h CloudPreprocessor.cpp
+  RowRuns.h RowRuns.cpp
   RunLengthLabeller.h RunLengthLabeller.cpp
   BlobAnalyzer.h BlobAnalyzer.cpp
   SurfaceSampler.h SurfaceSampler.cpp

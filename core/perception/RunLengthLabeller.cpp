@@ -1,7 +1,6 @@
 #include "core/perception/RunLengthLabeller.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace vgr {
 
@@ -23,68 +22,65 @@ void RunLengthLabeller::unite(int a, int b) {
 }
 
 int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels, std::vector<ComponentStats>& stats) {
-    return run(mask, &labels, stats);
+    const int n = labelRuns(mask, stats);
+    labels.create(mask.size(), CV_32S);
+    labels.setTo(0);
+    paintLabels(labels);
+    return n;
 }
 
 int RunLengthLabeller::labelRuns(const cv::Mat& mask, std::vector<ComponentStats>& stats) {
-    return run(mask, nullptr, stats);
+    CV_Assert(mask.type() == CV_8UC1);
+    ownRuns_.encode(mask);
+    return labelRuns(ownRuns_, stats);
 }
 
-int RunLengthLabeller::run(const cv::Mat& mask, cv::Mat* labels, std::vector<ComponentStats>& stats) {
-    CV_Assert(mask.type() == CV_8UC1);
-    runs_.clear();
-    rowFirstRun_.assign(static_cast<std::size_t>(mask.rows) + 1, 0);
-    for (int r = 0; r < mask.rows; ++r) {
-        rowFirstRun_[r] = static_cast<int>(runs_.size());
-        const std::uint8_t* m = mask.ptr<std::uint8_t>(r);
-        int c = 0;
-        while (c < mask.cols) {
-            while (c < mask.cols && m[c] == 0) ++c;
-            if (c == mask.cols) break;
-            const int begin = c;
-            while (c < mask.cols && m[c] != 0) ++c;
-            runs_.push_back({r, begin, c});
-        }
-    }
-    rowFirstRun_[mask.rows] = static_cast<int>(runs_.size());
+void RunLengthLabeller::paintLabels(cv::Mat& labels) const {
+    CV_Assert(labels.type() == CV_32S && labels.size() == runs_->size);
+    const std::vector<Run>& runs = runs_->runs;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+        std::fill_n(labels.ptr<int>(runs[i].row) + runs[i].begin, runs[i].end - runs[i].begin, runLabel_[i]);
+}
 
-    parent_.resize(runs_.size());
-    for (std::size_t i = 0; i < runs_.size(); ++i) parent_[i] = static_cast<int>(i);
-    for (int r = 1; r < mask.rows; ++r) {
-        int a = rowFirstRun_[r - 1];
-        const int aEnd = rowFirstRun_[r];
-        int b = rowFirstRun_[r];
-        const int bEnd = rowFirstRun_[r + 1];
+int RunLengthLabeller::labelRuns(const RowRuns& rowRuns, std::vector<ComponentStats>& stats) {
+    runs_ = &rowRuns;
+    const std::vector<Run>& runs = rowRuns.runs;
+    const std::vector<int>& rowFirstRun = rowRuns.rowFirst;
+    const int rows = rowRuns.size.height;
+
+    parent_.resize(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) parent_[i] = static_cast<int>(i);
+    for (int r = 1; r < rows; ++r) {
+        int a = rowFirstRun[r - 1];
+        const int aEnd = rowFirstRun[r];
+        int b = rowFirstRun[r];
+        const int bEnd = rowFirstRun[r + 1];
         // Two runs of adjacent rows touch (4-connected) when they share a column.
         while (a < aEnd && b < bEnd) {
-            if (runs_[a].begin < runs_[b].end && runs_[b].begin < runs_[a].end) unite(a, b);
-            if (runs_[a].end < runs_[b].end) ++a;
+            if (runs[a].begin < runs[b].end && runs[b].begin < runs[a].end) unite(a, b);
+            if (runs[a].end < runs[b].end) ++a;
             else ++b;
         }
     }
 
     // Components numbered by their root run, i.e. in raster order of their first pixel.
-    labelOfRoot_.assign(runs_.size(), 0);
+    labelOfRoot_.assign(runs.size(), 0);
     stats.assign(1, ComponentStats{});
-    for (std::size_t i = 0; i < runs_.size(); ++i) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
         const int root = find(static_cast<int>(i));
         if (root == static_cast<int>(i)) {
             labelOfRoot_[i] = static_cast<int>(stats.size());
             ComponentStats c;
-            c.bbox = cv::Rect(runs_[i].begin, runs_[i].row, 0, 0);
-            c.firstPixel = cv::Point(runs_[i].begin, runs_[i].row);
+            c.bbox = cv::Rect(runs[i].begin, runs[i].row, 0, 0);
+            c.firstPixel = cv::Point(runs[i].begin, runs[i].row);
             stats.push_back(c);
         }
     }
     maxCorner_.assign(stats.size(), cv::Point(-1, -1));
     std::vector<cv::Point>& maxCorner = maxCorner_;
-    if (labels != nullptr) {
-        labels->create(mask.size(), CV_32S);
-        labels->setTo(0);
-    }
-    runLabel_.resize(runs_.size());
-    for (std::size_t i = 0; i < runs_.size(); ++i) {
-        const Run& run = runs_[i];
+    runLabel_.resize(runs.size());
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const Run& run = runs[i];
         const int l = labelOfRoot_[find(static_cast<int>(i))];
         runLabel_[i] = l;
         ComponentStats& s = stats[l];
@@ -102,7 +98,6 @@ int RunLengthLabeller::run(const cv::Mat& mask, cv::Mat* labels, std::vector<Com
         s.bbox.x = std::min(s.bbox.x, run.begin);
         maxCorner[l].x = std::max(maxCorner[l].x, run.end - 1);
         maxCorner[l].y = std::max(maxCorner[l].y, run.row);
-        if (labels != nullptr) std::fill_n(labels->ptr<int>(run.row) + run.begin, run.end - run.begin, l);
     }
     for (std::size_t l = 1; l < stats.size(); ++l) {
         stats[l].bbox.width = maxCorner[l].x - stats[l].bbox.x + 1;

@@ -5,6 +5,8 @@
 // times faster on band-pass masks, which are a few large blobs: the work is per run, not per
 // pixel, apart from writing the labels. Buffers are reused across calls.
 
+#include "core/perception/RowRuns.h"
+
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
@@ -23,6 +25,8 @@ struct ComponentStats {
 
 class RunLengthLabeller {
 public:
+    using Run = vgr::Run;
+
     // Labels `mask` (CV_8UC1, nonzero = foreground) into `labels` (CV_32S, 0 = background,
     // 1..n in raster order of each component's first pixel). stats[0] is the background's
     // placeholder. Returns n + 1, as OpenCV does.
@@ -30,22 +34,22 @@ public:
     // The same without writing a label image; runs and their labels stay readable until the
     // next call.
     int labelRuns(const cv::Mat& mask, std::vector<ComponentStats>& stats);
+    // Labels runs that are already encoded (a mask's, or runs built directly from a cloud).
+    // `runs` must stay alive while runs() and labelOfRun() are used.
+    int labelRuns(const RowRuns& runs, std::vector<ComponentStats>& stats);
 
-    struct Run {
-        int row;
-        int begin;  // first column
-        int end;    // one past the last column
-    };
-    const std::vector<Run>& runs() const { return runs_; }
+    const std::vector<Run>& runs() const { return runs_->runs; }
     int labelOfRun(std::size_t run) const { return runLabel_[run]; }
+    // Writes each run's label into `labels` (CV_32S of the runs' image size); other pixels are
+    // left as they are.
+    void paintLabels(cv::Mat& labels) const;
 
 private:
-    int run(const cv::Mat& mask, cv::Mat* labels, std::vector<ComponentStats>& stats);
     int find(int i);
     void unite(int a, int b);
 
-    std::vector<Run> runs_;
-    std::vector<int> rowFirstRun_;
+    RowRuns ownRuns_;  // a mask's runs, for the mask entry points
+    const RowRuns* runs_ = &ownRuns_;
     std::vector<int> parent_;
     std::vector<int> labelOfRoot_;
     std::vector<int> runLabel_;

@@ -20,3 +20,13 @@ vgr_set_warnings(perception_PaperSceneTest)
 target_link_libraries(perception_PaperSceneTest PRIVATE vgr::core vgr::drivers Qt6::Test opencv_imgcodecs)
 add_test(NAME perception_PaperSceneTest COMMAND perception_PaperSceneTest)
 set_tests_properties(perception_PaperSceneTest PROPERTIES LABELS integration)
+
+# The run-based blob analysis against the straightforward whole-image path (OpenCV), on the
+# simulated paper scene, rendered synthetic clouds and random masks.
+add_executable(perception_BlobPathEqualityTest BlobPathEqualityTest.cpp)
+set_target_properties(perception_BlobPathEqualityTest PROPERTIES AUTOMOC ON)
+vgr_set_warnings(perception_BlobPathEqualityTest)
+target_link_libraries(perception_BlobPathEqualityTest PRIVATE vgr_perception_test_scene vgr::core vgr::drivers
+  Qt6::Test)
+add_test(NAME perception_BlobPathEqualityTest COMMAND perception_BlobPathEqualityTest)
+set_tests_properties(perception_BlobPathEqualityTest PROPERTIES LABELS unit)
