@@ -109,9 +109,7 @@ double PlaneFitter::medianAbsDistance(const Eigen::Vector3d& point, const Eigen:
     scratch_.resize(points_.size());
     for (std::size_t i = 0; i < points_.size(); ++i)
         scratch_[i] = static_cast<float>(std::abs(normal.dot(points_[i].cast<double>() - point)));
-    auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 2);
-    std::nth_element(scratch_.begin(), mid, scratch_.end());
-    return *mid;
+    return selector_.kth(scratch_, scratch_.size() / 2);
 }
 
 void PlaneFitter::consensusPlane(double thresholdMm, Eigen::Vector3d& point, Eigen::Vector3d& normal) const {
@@ -183,10 +181,8 @@ Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& ro
         distances_.resize(points_.size());
         for (std::size_t i = 0; i < points_.size(); ++i)
             distances_[i] = static_cast<float>(std::abs(normal.dot(points_[i].cast<double>() - mean)));
-        scratch_ = distances_;
-        auto mid = scratch_.begin() + static_cast<std::ptrdiff_t>(scratch_.size() / 2);
-        std::nth_element(scratch_.begin(), mid, scratch_.end());
-        const double threshold = std::max(options.minOutlierThresholdMm, 3.0 * 1.4826 * *mid);
+        const double median = selector_.kth(distances_, distances_.size() / 2);
+        const double threshold = std::max(options.minOutlierThresholdMm, 3.0 * 1.4826 * median);
         inliers_.clear();
         for (std::size_t i = 0; i < points_.size(); ++i)
             if (distances_[i] <= threshold) inliers_.push_back(points_[i]);
