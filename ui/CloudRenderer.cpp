@@ -71,6 +71,11 @@ void fillPolyline(vtkPolyData* poly, const std::vector<Eigen::Vector3d>& points,
 }
 
 // The values at the `lo` and `hi` percent ranks (reorders `values`; it must not be empty).
+bool sameCamera(const Intrinsics& a, const Intrinsics& b) {
+    return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+           a.cx == b.cx && a.cy == b.cy;
+}
+
 std::pair<double, double> percentileRange(std::vector<float>& values, int lo, int hi) {
     const auto at = [&values](int percent) {
         const auto it = values.begin() + static_cast<long>(values.size() * size_t(percent) / 100);
@@ -113,7 +118,11 @@ struct CloudRenderer::Pipeline {
 
     int pointCount = 0;
     int targetCount = 0;
-    bool viewInitialised = false;
+    // The view frames itself on the next cloud with points: the first one, and the first one
+    // after a driver change (frameNextCloud) or from a camera of other intrinsics. Otherwise
+    // new frames keep the operator's rotation, zoom and pan.
+    bool framePending = true;
+    std::optional<Intrinsics> framedIntrinsics;
     double typicalDepthMm = 600.0;
     // What resetView frames: the bulk of the cloud and the camera, not its outliers. A real
     // stereo cloud has a few mismatches metres away; framing those shrinks the cloud to a dot.
@@ -319,10 +328,14 @@ void CloudRenderer::setScene(const CloudScene& scene) {
     fillPolyline(p_->contour, scene.contourPathMm, false);
     p_->setFrustum(scene.intrinsics, std::max(100.0, p_->typicalDepthMm));
 
-    if (!p_->viewInitialised && p_->pointCount > 0) {
+    if (p_->pointCount > 0 && (p_->framePending || !p_->framedIntrinsics ||
+                               !sameCamera(*p_->framedIntrinsics, scene.intrinsics))) {
         resetView();
+        p_->framedIntrinsics = scene.intrinsics;
     }
 }
+
+void CloudRenderer::frameNextCloud() { p_->framePending = true; }
 
 void CloudRenderer::setSize(QSize size) {
     p_->window->SetSize(std::max(size.width(), 16), std::max(size.height(), 16));
@@ -351,7 +364,8 @@ void CloudRenderer::resetView() {
     // ResetCamera fits a bounding sphere, which leaves a wide margin around a flat cloud.
     camera->Dolly(1.25);
     p_->renderer->ResetCameraClippingRange();
-    p_->viewInitialised = p_->pointCount > 0;
+    // Reset before any cloud arrived: the first cloud still frames itself.
+    p_->framePending = p_->pointCount == 0;
 }
 
 void CloudRenderer::rotate(double azimuthDeg, double elevationDeg) {

@@ -30,8 +30,12 @@ public:
     void setSize(QSize size);
     QSize size() const;
 
-    // Looks from behind the camera at the whole cloud, camera up = image up.
+    // Looks from behind the camera at the whole current cloud, camera up = image up. The
+    // renderer does this by itself on the first cloud, and on the first cloud of a camera with
+    // other intrinsics; rotate, zoom and pan are kept across new frames otherwise.
     void resetView();
+    // Frames the next cloud that has points (another cell was connected).
+    void frameNextCloud();
     void rotate(double azimuthDeg, double elevationDeg);
     void zoom(double factor);                 // > 1 moves closer
     void pan(double dxPixels, double dyPixels);  // the scene follows the mouse

@@ -41,6 +41,8 @@ void CloudView::resetView() {
     scheduleRender();
 }
 
+void CloudView::frameNextCloud() { renderer_->frameNextCloud(); }
+
 void CloudView::scheduleRender() {
     dirty_ = true;
     if (renderTimer_.isActive()) return;

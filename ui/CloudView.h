@@ -28,7 +28,10 @@ public:
     ~CloudView() override;
 
     void setScene(const CloudScene& scene);
+    // Re-frames on the current cloud (the "Reset view" button).
     void resetView();
+    // Re-frames on the next cloud with points: the app calls it when another cell connects.
+    void frameNextCloud();
     // Renders now if something changed (tests and screenshots; the timer does it otherwise).
     void renderNow();
     const QImage& lastRender() const { return lastRender_; }

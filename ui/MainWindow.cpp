@@ -185,7 +185,8 @@ void MainWindow::buildOverlayToolBar() {
     fit->setToolTip(tr("Show the whole image again (Ctrl+0)"));
     connect(fit, &QAction::triggered, image_, &ImageView::resetView);
     QAction* resetCloud = bar->addAction(tr("Reset cloud view"));
-    resetCloud->setToolTip(tr("Look at the whole cloud again from behind the camera"));
+    resetCloud->setShortcut(QKeySequence(tr("Ctrl+R")));
+    resetCloud->setToolTip(tr("Frame the current cloud again, seen from behind the camera (Ctrl+R)"));
     connect(resetCloud, &QAction::triggered, cloud_, &CloudView::resetView);
 }
 
@@ -209,7 +210,7 @@ void MainWindow::buildMenus() {
                "Image: left click picks; wheel zooms; right or middle drag pans; right "
                "double-click or Ctrl+0 fits\n"
                "Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag "
-               "pans\n"
+               "pans; Ctrl+R or Reset view frames the current cloud again\n"
                "Ctrl+1..4: band-pass mask, candidates, prediction, axes\n"
                "Ctrl+L: point cloud; Ctrl+T: tuning panel; Ctrl+K: connect to another cell"));
     });
@@ -224,6 +225,7 @@ void MainWindow::setSession(OperatorSession* session) {
     contour_ = {};
     contourPicks_ = 0;
     contourDirty_ = true;
+    cloud_->frameNextCloud();  // another cell: its cloud can be anywhere
     modeBar_->setCanMovePlate(session_ && session_->canDragHandTarget());
     if (session_) tuning_->setGains(session_->gains());
     else modeBar_->setState(OperatorMode::Idle, tr("not connected"));

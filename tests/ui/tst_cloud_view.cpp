@@ -7,6 +7,7 @@
 #include "ui/CloudView.h"
 
 #include <QTest>
+#include <QToolButton>
 
 using namespace vgr;
 using vgr::ui::CloudRenderer;
@@ -44,6 +45,29 @@ double nonBackgroundFraction(const QImage& image) {
         for (int x = 0; x < image.width(); ++x)
             if (!isBackground(image.pixel(x, y))) ++count;
     return double(count) / (double(image.width()) * image.height());
+}
+
+// Left-drags across the view, as the operator rotates the cloud.
+void dragRotate(CloudView* view, int dx) {
+    QTest::mousePress(view, Qt::LeftButton, {}, QPoint(300, 200));
+    for (int i = 1; i <= 5; ++i) {
+        const QPointF at(300 + dx * i / 5.0, 200);
+        QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(view, &move);
+    }
+    QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(300 + dx, 200));
+}
+
+// What a view that has just been opened shows for `scene`: the automatic framing.
+QImage freshRender(const CloudScene& scene, QSize size) {
+    CloudView fresh;
+    fresh.resize(size);
+    fresh.show();
+    if (!QTest::qWaitForWindowExposed(&fresh)) return {};
+    fresh.setScene(scene);
+    fresh.renderNow();
+    return fresh.lastRender();
 }
 
 }  // namespace
@@ -147,6 +171,88 @@ private slots:
         view->resetView();
         view->renderNow();
         QCOMPARE(view->lastRender(), initial);
+    }
+
+    void newFramesKeepTheOperatorsView() {
+        view->setScene(scene);
+        view->renderNow();
+        dragRotate(view, 100);
+        view->renderNow();
+        const Eigen::Vector3d probe(40.0, -30.0, 720.0);
+        const auto before = view->renderer().project(probe);
+        // The robot moves: the plate shifts in the camera frame, frame after frame.
+        for (int i = 1; i <= 3; ++i) {
+            test::SyntheticPlate moved;
+            moved.plateCentreXMm = 30.0 * i;
+            CloudScene next = scene;
+            next.frame = test::makePlateFrame(scene.intrinsics, moved, 1 + i);
+            view->setScene(next);
+            view->renderNow();
+        }
+        const auto after = view->renderer().project(probe);
+        QVERIFY(before && after);
+        QVERIFY2(QLineF(*before, *after).length() < 1e-6,
+                 qPrintable(QString("new frames moved the view: (%1, %2) -> (%3, %4)")
+                                .arg(before->x()).arg(before->y()).arg(after->x()).arg(after->y())));
+    }
+
+    void resetFramesTheCurrentCloud() {
+        view->setScene(scene);
+        view->renderNow();
+        dragRotate(view, 120);
+        // The camera came down to 300 mm above the table: a much nearer cloud.
+        CloudScene nearer = scene;
+        nearer.frame = test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
+        view->setScene(nearer);
+        view->renderNow();
+        const QImage rotated = view->lastRender();
+        QTest::mouseClick(view->findChild<QToolButton*>(), Qt::LeftButton);  // "Reset view"
+        view->renderNow();
+        const QImage expected = freshRender(nearer, view->size());
+        QVERIFY(!expected.isNull());
+        QVERIFY(view->lastRender() != rotated);
+        // The same picture a newly opened view gives for this cloud, which is framed on it.
+        QCOMPARE(view->lastRender(), expected);
+        const auto platePx = view->renderer().project({0.0, 0.0, 300.0});
+        QVERIFY(platePx && QRectF(0, 0, 640, 480).contains(*platePx));
+        QVERIFY(nonBackgroundFraction(view->lastRender()) > 0.1);
+    }
+
+    void anotherCellIsFramedOnItsFirstCloud() {
+        view->setScene(scene);
+        view->renderNow();
+        dragRotate(view, -90);
+        CloudScene nearer = scene;
+        nearer.frame = test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
+        // Another cell connects: the view frames its first cloud with points, even after an
+        // empty one, and keeps the operator's view on the frames after that.
+        view->frameNextCloud();
+        view->setScene(CloudScene{});
+        view->setScene(nearer);
+        view->renderNow();
+        QCOMPARE(view->lastRender(), freshRender(nearer, view->size()));
+        dragRotate(view, 60);
+        view->renderNow();
+        const QImage rotated = view->lastRender();
+        view->setScene(nearer);
+        view->renderNow();
+        QCOMPARE(view->lastRender(), rotated);
+    }
+
+    void aCameraOfOtherIntrinsicsIsFramedAtOnce() {
+        view->setScene(scene);
+        view->renderNow();
+        dragRotate(view, 100);
+        CloudScene other;
+        other.intrinsics.width = 320;
+        other.intrinsics.height = 240;
+        other.intrinsics.fx = other.intrinsics.fy = 400.0;
+        other.intrinsics.cx = 159.5;
+        other.intrinsics.cy = 119.5;
+        other.frame = test::makePlateFrame(other.intrinsics, test::SyntheticPlate{}, 7);
+        view->setScene(other);
+        view->renderNow();
+        QCOMPARE(view->lastRender(), freshRender(other, view->size()));
     }
 
     void rendersAreCoalesced() {

@@ -273,6 +273,28 @@ private slots:
         QVERIFY(std::abs(p.predicted->y() - (239.5 - 50.0)) < 1e-6);
     }
 
+    void anotherCellFramesTheCloudViewAgain() {
+        ui::CloudView* cloud = window->cloudView();
+        cloud->renderNow();
+        cloud->renderer().rotate(50.0, 20.0);  // the operator turned the cloud
+        cloud->renderNow();
+        // Another cell, whose camera sees its table at 400 mm.
+        test::FakeOperatorSession other;
+        auto s = std::make_shared<SessionSnapshot>(other.current());
+        s->frame = test::makePlateFrame(s->intrinsics, test::SyntheticPlate{400.0, 330.0}, 1);
+        other.publish(s);
+        window->setSession(nullptr);
+        window->setSession(&other);
+        window->refresh();
+        cloud->renderNow();
+        const QImage afterChange = cloud->lastRender();
+        cloud->resetView();
+        cloud->renderNow();
+        // Framed on the new cloud, as Reset view frames it; not the old rotated view.
+        QCOMPARE(afterChange, cloud->lastRender());
+        window->setSession(session.get());
+    }
+
     void overviewScreenshot() {
         QTest::mouseClick(window->imageView(), Qt::LeftButton, {}, widgetPosOf({320, 240}));
         auto s = std::make_shared<SessionSnapshot>(session->current());
