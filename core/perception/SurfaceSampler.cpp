@@ -192,11 +192,20 @@ Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& ro
         Eigen::Vector3d m = Eigen::Vector3d::Zero();
         for (const auto& p : inliers_) m += p.cast<double>();
         m /= static_cast<double>(inliers_.size());
-        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        // The six distinct sums in locals: accumulated into a matrix in memory, each point's
+        // outer product waited on the previous one's stores. Same products, same order.
+        double c00 = 0.0, c01 = 0.0, c02 = 0.0, c11 = 0.0, c12 = 0.0, c22 = 0.0;
         for (const auto& p : inliers_) {
             const Eigen::Vector3d d = p.cast<double>() - m;
-            cov.noalias() += d * d.transpose();
+            c00 += d.x() * d.x();
+            c01 += d.x() * d.y();
+            c02 += d.x() * d.z();
+            c11 += d.y() * d.y();
+            c12 += d.y() * d.z();
+            c22 += d.z() * d.z();
         }
+        Eigen::Matrix3d cov;
+        cov << c00, c01, c02, c01, c11, c12, c02, c12, c22;
         cov /= static_cast<double>(inliers_.size());
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
         mean = m;
