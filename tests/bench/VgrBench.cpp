@@ -2,8 +2,11 @@
 // segmentation, and against the memory floor, on 640x480 clouds of the simulated paper scene.
 // Prints a table; with --json FILE writes the medians (ms). Asserts nothing about time.
 
+#include "core/perception/BlobAnalyzer.h"
 #include "core/perception/CloudPreprocessor.h"
+#include "core/perception/PartialViewLocator.h"
 #include "core/perception/RunLengthLabeller.h"
+#include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/TargetTracker.h"
 #include "drivers/sim/Scene.h"
 #include "drivers/sim/SimCell.h"
@@ -193,6 +196,35 @@ int main(int argc, char** argv) {
     RunLengthLabeller labeller;
     std::vector<ComponentStats> runStats;
     const double labellingMs = medianMs(repetitions, [&](int) { labeller.label(mask, labels, runStats); });
+    // The rest of the step on the target's blob: blob analysis as the tracker runs it, the
+    // measurement (window and plane fit), and the visible span the tracker records every frame
+    // the target is in full view (PartialViewLocator).
+    BlobAnalyzer blobAnalyzer;
+    std::vector<Blob> blobs;
+    const BlobSettings blobSettings{config.minBlobAreaPx, config.holeFillPx};
+    const double blobsMs = medianMs(repetitions, [&](int) { blobAnalyzer.analyze(mask, blobSettings, blobs); });
+    const Blob* targetBlob = nullptr;
+    for (const Blob& b : blobs)
+        if (targetBlob == nullptr || cv::norm(b.centroidPx - last.centroidPx) < cv::norm(targetBlob->centroidPx - last.centroidPx))
+            targetBlob = &b;
+    SurfaceMeasurer measurer;
+    PartialViewLocator partialView;
+    PartialViewInput spanInput;
+    spanInput.cloud = &frame.cloud;
+    spanInput.bandMask = &mask;
+    spanInput.labels = &blobAnalyzer.labels();
+    spanInput.bandCentreMm = band;
+    spanInput.bandHalfWidthMm = half;
+    spanInput.zMaxMm = config.zMaxMm;
+    spanInput.axes = last.pose.linear();
+    double measureMs = 0.0, spanMs = 0.0;
+    if (targetBlob != nullptr) {
+        spanInput.blob = *targetBlob;
+        measureMs = medianMs(repetitions, [&](int) {
+            (void)measurer.onBlob(frame.cloud, mask, blobAnalyzer.labels(), *targetBlob, config);
+        });
+        spanMs = medianMs(repetitions, [&](int) { (void)partialView.visibleSpanMm(spanInput); });
+    }
 
     // 3. PCL, organized: PassThrough on z keeping the cloud organized, then organized connected
     //    components with a Euclidean comparator. Labelling only.
@@ -272,6 +304,12 @@ int main(int argc, char** argv) {
     std::printf("  %-22s %10.3f  %s\n", "  stage: labelling", labellingMs, "run-length 4-connected, as in the step");
     std::printf("  %-22s %10.3f  %s\n", "  stage: labels (OpenCV)", opencvLabellingMs,
                 "connectedComponentsWithStats 4-conn, same labels");
+    std::printf("  %-22s %10.3f  %s\n", "  stage: blobs", blobsMs,
+                "BlobAnalyzer: runs, hole filling, labels, moments, as in the step");
+    std::printf("  %-22s %10.3f  %s\n", "  stage: measurement", measureMs,
+                "SurfaceMeasurer::onBlob on the target: window and plane fit");
+    std::printf("  %-22s %10.3f  %s\n", "  stage: visible span", spanMs,
+                "PartialViewLocator::visibleSpanMm on the target, run each full-view frame");
     std::printf("\n  ratios: perception/floor %.2f (target <= 3), pcl_organized/perception %.2f (target >= 1.5), "
                 "pcl_euclidean/perception %.0f (target >= 100)\n",
                 perceptionMs / floorMs, pclOrganizedMs / perceptionMs, pclEuclideanMs / perceptionMs);
@@ -290,6 +328,9 @@ int main(int argc, char** argv) {
         j["stage_band_pass_opencv_ms"] = opencvBandMs;
         j["stage_labelling_ms"] = labellingMs;
         j["stage_labelling_opencv_ms"] = opencvLabellingMs;
+        j["stage_blobs_ms"] = blobsMs;
+        j["stage_measurement_ms"] = measureMs;
+        j["stage_visible_span_ms"] = spanMs;
         j["same_target_blob"] = sameTarget;
         j["pcl_organized_target_offset_mm"] = organizedDiff;
         j["pcl_euclidean_target_offset_mm"] = euclideanDiff;
