@@ -33,4 +33,45 @@ ErrorSummary summarizeMagnitudes(const std::vector<double>& values) {
     return s;
 }
 
+LoopRateMeter::LoopRateMeter(double windowS, std::size_t maxTicksInWindow)
+    : windowS_(std::isfinite(windowS) && windowS > 0.0 ? windowS : 1.0),
+      times_(std::max<std::size_t>(maxTicksInWindow, 2), 0.0) {}
+
+void LoopRateMeter::reset() {
+    head_ = 0;
+    count_ = 0;
+}
+
+double LoopRateMeter::at(std::size_t i) const {
+    return times_[(head_ + times_.size() - count_ + i) % times_.size()];
+}
+
+void LoopRateMeter::tick(double timeS) {
+    if (!std::isfinite(timeS)) return;
+    if (count_ > 0 && timeS < at(count_ - 1)) reset();
+    times_[head_] = timeS;
+    head_ = (head_ + 1) % times_.size();
+    if (count_ < times_.size()) ++count_;
+    // Forget the ticks that left the window (the newest always stays).
+    while (count_ > 1 && at(0) <= timeS - windowS_) --count_;
+}
+
+double LoopRateMeter::rateHz() const {
+    if (count_ < 2) return 0.0;
+    const double span = at(count_ - 1) - at(0);
+    return span > 0.0 ? static_cast<double>(count_ - 1) / span : 0.0;
+}
+
+double LoopRateMeter::periodStdDevMs() const {
+    if (count_ < 3) return 0.0;
+    const double n = static_cast<double>(count_ - 1);
+    const double mean = (at(count_ - 1) - at(0)) / n;
+    double sumSq = 0.0;
+    for (std::size_t i = 1; i < count_; ++i) {
+        const double d = at(i) - at(i - 1) - mean;
+        sumSq += d * d;
+    }
+    return 1000.0 * std::sqrt(sumSq / n);
+}
+
 }  // namespace vgr
