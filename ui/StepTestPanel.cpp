@@ -16,6 +16,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace vgr::ui {
 namespace {
 
@@ -23,7 +25,19 @@ QString axisText(Axis a) {
     return QString::fromLatin1(axisName(a).data(), int(axisName(a).size()));
 }
 
+const QColor kNotAtRestAmber(255, 183, 77);
+
 }  // namespace
+
+double stepStartOffset(const StepRun& run) {
+    if (run.samples.empty()) return 0.0;
+    const ResponseSample& first = run.samples.front();
+    return first.measured - (first.setpoint - run.amplitude);
+}
+
+bool stepStartedAtRest(const StepRun& run) {
+    return std::abs(stepStartOffset(run)) <= 0.05 * std::abs(run.amplitude);
+}
 
 StepTestPanel::StepTestPanel(UiSettings& settings, QWidget* parent)
     : QWidget(parent), settings_(settings) {
@@ -147,14 +161,26 @@ void StepTestPanel::addMetricsRow(const StepRun& run) {
     } else {
         cells << tr("no rise") << QString() << QString() << QString() << QString();
     }
+    const bool atRest = stepStartedAtRest(run);
+    const QString notAtRest =
+        tr("Run %1 started %2 %3 from its set point: the robot was not at rest, so these "
+           "figures include its approach. Track the target until it is centred, then run the "
+           "step again.")
+            .arg(run.id)
+            .arg(number(stepStartOffset(run) * k, 1), u);
     for (int c = 0; c < cells.size(); ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
         item->setData(Qt::UserRole, run.id);
         item->setTextAlignment(Qt::AlignCenter);
         if (!m.valid && c == 3)
             item->setToolTip(tr("The response never passed 10 % and 90 % of the step"));
+        if (!atRest) {
+            item->setForeground(kNotAtRestAmber);
+            item->setToolTip(notAtRest);
+        }
         metrics_->setItem(row, c, item);
     }
+    if (!atRest) emit messageChanged(notAtRest, true);
 }
 
 void StepTestPanel::clearRuns() {

@@ -21,6 +21,14 @@ namespace vgr::ui {
 class StepChart;
 struct UiSettings;
 
+// Where the measured axis was when the step was applied, relative to the set point before it
+// (axis units; 0 for a run without samples). A step measures the loop only when it starts from
+// rest there: a run started while the robot still approached its target records that approach
+// as well, and its rise and settling times say little about the gains.
+double stepStartOffset(const StepRun& run);
+// Within 5 % of the step of the old set point.
+bool stepStartedAtRest(const StepRun& run);
+
 class StepTestPanel : public QWidget {
     Q_OBJECT
 public:

@@ -74,6 +74,12 @@ private slots:
             cells << (table->item(rowsBefore, c) ? table->item(rowsBefore, c)->text() : QString());
         qInfo("metrics row: %s", qPrintable(cells.join(" | ")));
         QVERIFY(cells.join(" ").contains(QString::number(r.metrics.riseTimeS, 'f', 2)));
+        // Run right after the pick, the step is applied after the runtime's 1 s settle while
+        // the robot still closes on the target (16-19 mm short in x seen): the row says so,
+        // as it must whenever a run does not start at rest.
+        qInfo("the step started %.1f mm from its set point", ui::stepStartOffset(r));
+        const bool flagged = table->item(rowsBefore, 3)->toolTip().contains("not at rest");
+        QCOMPARE(flagged, !ui::stepStartedAtRest(r));
         app.window().grab().save(test::screenshotPath("app_step_test.png"));
     }
 };

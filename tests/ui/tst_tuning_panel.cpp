@@ -17,6 +17,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <numbers>
 
 using namespace vgr;
@@ -68,6 +69,31 @@ private slots:
         QCOMPARE(cellNumber(m, 0, 5), std::round(run->metrics.settlingTimeS * 100) / 100);
         QVERIFY(run->metrics.riseTimeS > 0.5 && run->metrics.riseTimeS < 1.5);
         QCOMPARE(panel->stepTests()->chart()->pointCount(1), 1201);
+        QVERIFY(ui::stepStartedAtRest(*run));
+        QVERIFY(m->item(0, 3)->toolTip().isEmpty());
+    }
+
+    void runNotStartedAtRestIsFlagged() {
+        // As the window recorded it: picked, Run at once, the step applied while the robot was
+        // still 18.6 mm short of the target and closing.
+        auto run = test::makeStepRun(2, Axis::X, 30.0, 0.7);
+        for (auto& sample : run->samples) sample.measured -= 18.6 * std::exp(-2.0 * sample.timeS);
+        run->metrics = computeStepMetrics(run->samples, 0.0, 30.0);
+        QVERIFY(std::abs(ui::stepStartOffset(*run) + 18.6) < 1e-9);
+        QVERIFY(!ui::stepStartedAtRest(*run));
+        panel->showSnapshot(withStepRun(run));
+        const QTableWidget* m = panel->stepTests()->metricsTable();
+        QCOMPARE(m->rowCount(), 1);
+        for (int c = 0; c < m->columnCount(); ++c) {
+            QVERIFY2(m->item(0, c)->toolTip().contains("-18.6 mm from its set point"),
+                     qPrintable(m->item(0, c)->toolTip()));
+            QCOMPARE(m->item(0, c)->foreground().color(), QColor(255, 183, 77));
+        }
+        QVERIFY2(panel->message().contains("not at rest"), qPrintable(panel->message()));
+        // Within 5 % of the step still counts as at rest.
+        auto nearly = test::makeStepRun(3, Axis::X, 30.0, 0.7);
+        for (auto& sample : nearly->samples) sample.measured += 1.4;
+        QVERIFY(ui::stepStartedAtRest(*nearly));
     }
 
     void twoRunsStayOverlaidUntilCleared() {
