@@ -31,8 +31,12 @@ struct RowRuns {
     // appended in order, 0 first.
     void appendRow(int row, const std::uint8_t* maskRow);
     // For a writer that pushes the runs of a row itself, between these two calls.
-    void beginRow(int row) { rowFirst[static_cast<std::size_t>(row)] = static_cast<int>(runs.size()); }
-    void endRow(int row) { rowFirst[static_cast<std::size_t>(row) + 1] = static_cast<int>(runs.size()); }
+    void beginRow(int row) {
+        rowFirst[static_cast<std::size_t>(row)] = static_cast<int>(runs.size());
+    }
+    void endRow(int row) {
+        rowFirst[static_cast<std::size_t>(row) + 1] = static_cast<int>(runs.size());
+    }
     int pixelCount() const;
 };
 

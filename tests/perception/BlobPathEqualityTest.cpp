@@ -13,10 +13,9 @@
 #include "drivers/sim/Scene.h"
 #include "drivers/sim/SimCell.h"
 
-#include "SyntheticScene.h"
-
 #include <QtTest>
 
+#include "SyntheticScene.h"
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -39,13 +38,17 @@ Reference straightforwardBlobs(const cv::Mat& mask, const BlobSettings& settings
     if (settings.holeFillPx > 0) {
         cv::Mat holeLabels, holeStats, holeCentroids;
         const cv::Mat background = mask == 0;
-        const int n = cv::connectedComponentsWithStats(background, holeLabels, holeStats, holeCentroids, 4, CV_32S);
+        const int n = cv::connectedComponentsWithStats(background, holeLabels, holeStats,
+                                                       holeCentroids, 4, CV_32S);
         std::vector<char> fill(static_cast<std::size_t>(n), 0);
         for (int l = 1; l < n; ++l) {
-            const int x = holeStats.at<int>(l, cv::CC_STAT_LEFT), y = holeStats.at<int>(l, cv::CC_STAT_TOP);
-            const int w = holeStats.at<int>(l, cv::CC_STAT_WIDTH), h = holeStats.at<int>(l, cv::CC_STAT_HEIGHT);
+            const int x = holeStats.at<int>(l, cv::CC_STAT_LEFT),
+                      y = holeStats.at<int>(l, cv::CC_STAT_TOP);
+            const int w = holeStats.at<int>(l, cv::CC_STAT_WIDTH),
+                      h = holeStats.at<int>(l, cv::CC_STAT_HEIGHT);
             const bool touchesBorder = x == 0 || y == 0 || x + w == mask.cols || y + h == mask.rows;
-            fill[l] = !touchesBorder && holeStats.at<int>(l, cv::CC_STAT_AREA) <= settings.holeFillPx;
+            fill[l] =
+                !touchesBorder && holeStats.at<int>(l, cv::CC_STAT_AREA) <= settings.holeFillPx;
         }
         for (int r = 0; r < mask.rows; ++r)
             for (int c = 0; c < mask.cols; ++c)
@@ -79,8 +82,9 @@ Reference straightforwardBlobs(const cv::Mat& mask, const BlobSettings& settings
         if (area - sums[l].filledPx < std::max(settings.minAreaPx, 1)) continue;
         Blob b;
         b.label = l;
-        b.bbox = cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
-                          stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
+        b.bbox =
+            cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                     stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT));
         b.areaPx = area;
         b.filledHolePx = sums[l].filledPx;
         const Sums& s = sums[l];
@@ -105,30 +109,51 @@ Reference straightforwardBlobs(const cv::Mat& mask, const BlobSettings& settings
 }
 
 // Empty when equal, else what differs first.
-QString compareWithStraightforward(BlobAnalyzer& analyzer, const cv::Mat& mask, const BlobSettings& settings) {
+QString compareWithStraightforward(BlobAnalyzer& analyzer, const cv::Mat& mask,
+                                   const BlobSettings& settings) {
     std::vector<Blob> blobs;
-    if (Status s = analyzer.analyze(mask, settings, blobs); !s) return QString::fromStdString(s.message());
+    if (Status s = analyzer.analyze(mask, settings, blobs); !s)
+        return QString::fromStdString(s.message());
     const Reference ref = straightforwardBlobs(mask, settings);
     const int differing = cv::countNonZero(analyzer.labels() != ref.labels);
     if (differing != 0) return QString("%1 label pixels differ").arg(differing);
     if (blobs.size() != ref.blobs.size())
         return QString("%1 blobs, straightforward %2").arg(blobs.size()).arg(ref.blobs.size());
     // Both sum the same integers in double, in another order: equal to rounding.
-    auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
+    auto near = [](double a, double b) {
+        return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+    };
     for (std::size_t i = 0; i < blobs.size(); ++i) {
         const Blob& a = blobs[i];
         const Blob& b = ref.blobs[i];
         if (a.id != b.id || a.label != b.label || a.bbox != b.bbox || a.areaPx != b.areaPx ||
             a.filledHolePx != b.filledHolePx)
-            return QString("blob %1: label %2/%3 area %4/%5 filled %6/%7 bbox %8,%9 %10x%11 / %12,%13 %14x%15")
-                .arg(i).arg(a.label).arg(b.label).arg(a.areaPx).arg(b.areaPx).arg(a.filledHolePx).arg(b.filledHolePx)
-                .arg(a.bbox.x).arg(a.bbox.y).arg(a.bbox.width).arg(a.bbox.height)
-                .arg(b.bbox.x).arg(b.bbox.y).arg(b.bbox.width).arg(b.bbox.height);
+            return QString(
+                       "blob %1: label %2/%3 area %4/%5 filled %6/%7 bbox %8,%9 %10x%11 / %12,%13 "
+                       "%14x%15")
+                .arg(i)
+                .arg(a.label)
+                .arg(b.label)
+                .arg(a.areaPx)
+                .arg(b.areaPx)
+                .arg(a.filledHolePx)
+                .arg(b.filledHolePx)
+                .arg(a.bbox.x)
+                .arg(a.bbox.y)
+                .arg(a.bbox.width)
+                .arg(a.bbox.height)
+                .arg(b.bbox.x)
+                .arg(b.bbox.y)
+                .arg(b.bbox.width)
+                .arg(b.bbox.height);
         if (!near(a.centroidPx.x, b.centroidPx.x) || !near(a.centroidPx.y, b.centroidPx.y) ||
             !near(a.majorLengthPx, b.majorLengthPx) || !near(a.minorLengthPx, b.minorLengthPx))
             return QString("blob %1: centroid (%2, %3) / (%4, %5)")
-                .arg(i).arg(a.centroidPx.x, 0, 'g', 17).arg(a.centroidPx.y, 0, 'g', 17)
-                .arg(b.centroidPx.x, 0, 'g', 17).arg(b.centroidPx.y, 0, 'g', 17);
+                .arg(i)
+                .arg(a.centroidPx.x, 0, 'g', 17)
+                .arg(a.centroidPx.y, 0, 'g', 17)
+                .arg(b.centroidPx.x, 0, 'g', 17)
+                .arg(b.centroidPx.y, 0, 'g', 17);
         // The axis of a nearly round blob is ill-conditioned; compare it where it is defined.
         if (a.elongation() > 1.01 && std::abs(a.majorAxisRad - b.majorAxisRad) > 1e-7)
             return QString("blob %1: axis %2 / %3").arg(i).arg(a.majorAxisRad).arg(b.majorAxisRad);
@@ -154,12 +179,13 @@ cv::Mat randomMask(std::mt19937& rng, cv::Size size, double sigma, double level)
 class BlobPathEqualityTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void encodedRunsAreTheMaskRuns() {
         std::mt19937 rng(3);
         RowRuns runs;
         for (int trial = 0; trial < 6; ++trial) {
-            const cv::Mat mask = randomMask(rng, cv::Size(37 + 50 * trial, 23 + 20 * trial), 1.0 + trial, 0.5);
+            const cv::Mat mask =
+                randomMask(rng, cv::Size(37 + 50 * trial, 23 + 20 * trial), 1.0 + trial, 0.5);
             runs.encode(mask);
             cv::Mat painted(mask.size(), CV_8UC1, cv::Scalar(0));
             for (const Run& r : runs.runs) {
@@ -167,8 +193,10 @@ private slots:
                 painted(cv::Rect(r.begin, r.row, r.end - r.begin, 1)).setTo(255);
             }
             for (std::size_t i = 1; i < runs.runs.size(); ++i)  // maximal and in raster order
-                if (runs.runs[i].row == runs.runs[i - 1].row) QVERIFY(runs.runs[i].begin > runs.runs[i - 1].end);
-                else QVERIFY(runs.runs[i].row > runs.runs[i - 1].row);
+                if (runs.runs[i].row == runs.runs[i - 1].row)
+                    QVERIFY(runs.runs[i].begin > runs.runs[i - 1].end);
+                else
+                    QVERIFY(runs.runs[i].row > runs.runs[i - 1].row);
             QCOMPARE(cv::countNonZero(painted != (mask != 0)), 0);
             QCOMPARE(runs.pixelCount(), cv::countNonZero(mask));
             QCOMPARE(runs.rowFirst.back(), static_cast<int>(runs.runs.size()));
@@ -181,7 +209,8 @@ private slots:
         const BlobSettings settings[] = {{150, 2000}, {20, 50}, {1, 0}, {0, 1}};
         for (int trial = 0; trial < 24; ++trial) {
             const cv::Size size(trial % 5 == 4 ? 97 : 320, trial % 7 == 6 ? 61 : 240);
-            const cv::Mat mask = randomMask(rng, size, 0.8 + 0.5 * (trial % 6), trial % 3 == 0 ? 0.45 : 0.5);
+            const cv::Mat mask =
+                randomMask(rng, size, 0.8 + 0.5 * (trial % 6), trial % 3 == 0 ? 0.45 : 0.5);
             const BlobSettings& s = settings[trial % 4];
             const QString diff = compareWithStraightforward(analyzer, mask, s);
             QVERIFY2(diff.isEmpty(), qPrintable(QString("trial %1: ").arg(trial) + diff));
@@ -238,7 +267,8 @@ private slots:
             s.depthNoiseMm = 0.5 * trial;
             s.outlierRate = 0.002 * trial;
             s.seed = 5u + static_cast<unsigned>(trial);
-            for (int h = 0; h < 8; ++h) s.holes.push_back({cv::Point2i(250 + 30 * h, 180 + 12 * h), 1 + h % 5});
+            for (int h = 0; h < 8; ++h)
+                s.holes.push_back({cv::Point2i(250 + 30 * h, 180 + 12 * h), 1 + h % 5});
             const test::RenderedScene r = test::render(s);
             bandPassMask(r.frame.cloud, 2000.0, 590.0, 30.0, mask);
             const QString diff = compareWithStraightforward(analyzer, mask, {150, 2000});
@@ -261,11 +291,14 @@ private slots:
             const auto& f = advanced.back();
             const auto truth = cell.truthOfFrame(f->sequence);
             QVERIFY(truth.has_value() && truth->find("target") != nullptr);
-            const double z = (truth->cameraInBase.inverse() * truth->find("target")->poseInBase.translation()).z();
+            const double z =
+                (truth->cameraInBase.inverse() * truth->find("target")->poseInBase.translation())
+                    .z();
             for (double half : {30.0, 8.0}) {
                 bandPassMask(f->cloud, 2000.0, z, half, mask);
                 const QString diff = compareWithStraightforward(analyzer, mask, {150, 2000});
-                QVERIFY2(diff.isEmpty(), qPrintable(QString("t = %1 s, band +-%2: ").arg(t).arg(half) + diff));
+                QVERIFY2(diff.isEmpty(),
+                         qPrintable(QString("t = %1 s, band +-%2: ").arg(t).arg(half) + diff));
                 std::vector<Blob> blobs;
                 analyzer.analyze(mask, {150, 2000}, blobs);
                 blobsSeen += static_cast<int>(blobs.size());
@@ -282,7 +315,8 @@ private slots:
         std::exponential_distribution<float> spread(2.0f);
         for (int trial = 0; trial < 40; ++trial) {
             std::vector<float> v(1 + static_cast<std::size_t>(rng() % 6000));
-            for (float& x : v) x = trial % 4 == 0 ? static_cast<float>(rng() % 5) : spread(rng);  // ties too
+            for (float& x : v)
+                x = trial % 4 == 0 ? static_cast<float>(rng() % 5) : spread(rng);  // ties too
             if (trial % 5 == 1) v[0] = 0.0f;
             if (trial % 5 == 2) v.back() = std::numeric_limits<float>::max();
             if (trial == 7) v[v.size() / 3] = -1.0f;  // not a distance: falls back
@@ -290,7 +324,8 @@ private slots:
             const std::vector<float> before = v;
             for (std::size_t k : {std::size_t(0), v.size() / 2, v.size() - 1}) {
                 std::vector<float> copy = v;
-                std::nth_element(copy.begin(), copy.begin() + static_cast<std::ptrdiff_t>(k), copy.end());
+                std::nth_element(copy.begin(), copy.begin() + static_cast<std::ptrdiff_t>(k),
+                                 copy.end());
                 QCOMPARE(selector.kth(v, k), copy[k]);
             }
             QVERIFY(v == before);
