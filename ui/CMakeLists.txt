@@ -21,6 +21,7 @@ target_sources(vgr_ui PRIVATE
   ImageOverlay.h ImageOverlay.cpp
   ImageView.h ImageView.cpp
   CloudScene.h CloudScene.cpp
+  PickAnchor.h PickAnchor.cpp
   CloudRenderer.h CloudRenderer.cpp
   CloudView.h CloudView.cpp
   ModeBar.h ModeBar.cpp

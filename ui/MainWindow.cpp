@@ -8,6 +8,7 @@
 #include "ui/ImageView.h"
 #include "ui/LoopStatusBar.h"
 #include "ui/ObservationView.h"
+#include "ui/PickAnchor.h"
 #include "ui/StepTestPanel.h"
 #include "ui/StopKeyFilter.h"
 #include "ui/TuningPanel.h"
@@ -91,9 +92,7 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
         saveSettings();
     });
     connect(modeBar_, &ModeBar::clearContourClicked, this, [this] {
-        contour_ = {};
-        contourPicks_ = 0;
-        contourDirty_ = true;
+        clearContour();
         showHint(tr("Click the contour start point"));
     });
     connect(modeBar_, &ModeBar::pickModeChanged, this, [this](PickMode mode) {
@@ -222,9 +221,7 @@ void MainWindow::setSession(OperatorSession* session) {
     shownFrame_.reset();
     shownObservation_.reset();
     selectedPixel_.reset();
-    contour_ = {};
-    contourPicks_ = 0;
-    contourDirty_ = true;
+    clearContour();
     cloud_->frameNextCloud();  // another cell: its cloud can be anywhere
     modeBar_->setCanMovePlate(session_ && session_->canDragHandTarget());
     if (session_) tuning_->setGains(session_->gains());
@@ -236,7 +233,10 @@ void MainWindow::refresh() {
     auto snapshot = session_->snapshot();
     if (!snapshot) return;
     if (snapshot == lastSnapshot_ && !contourDirty_) return;  // nothing new: no work
+    if (!lastSnapshot_ || snapshot->robot.timestampS < lastSnapshot_->robot.timestampS)
+        cameraPoses_.clear();
     lastSnapshot_ = snapshot;
+    cameraPoses_.push(snapshot->robot.timestampS, snapshot->robot.toolInBase);
     updateViews(*snapshot);
 }
 
@@ -249,7 +249,7 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
     if (selectedPixel_ && modeBar_->pickMode() == PickMode::Track)
         overlay.selectedPixel = QPointF(*selectedPixel_);
     std::optional<ContourPoints> contour;
-    if (contourPicks_ > 0) contour = contour_;
+    if (contourPicks_ > 0) contour = shownContour();
     else if (s.contour) contour = s.contour;
     if (contour) {
         overlay.contourStart = toQt(contour->startPx);
@@ -304,24 +304,69 @@ void MainWindow::onImageClicked(QPoint pixel) {
     }
 }
 
+void MainWindow::clearContour() {
+    contour_ = {};
+    contourStartInBase_.reset();
+    contourEndInBase_.reset();
+    contourPicks_ = 0;
+    contourDirty_ = true;
+}
+
+Pose MainWindow::cameraAtShownFrame() const {
+    if (!lastSnapshot_) return Pose::Identity();
+    if (lastSnapshot_->frame)
+        if (const auto pose = cameraPoses_.at(lastSnapshot_->frame->timestampS)) return *pose;
+    return lastSnapshot_->robot.toolInBase;
+}
+
+std::optional<Eigen::Vector3d> MainWindow::anchorNow(cv::Point2i pixel) const {
+    if (!lastSnapshot_ || !lastSnapshot_->frame) return std::nullopt;
+    return anchorPickedPixel(*lastSnapshot_->frame, lastSnapshot_->intrinsics,
+                             cameraAtShownFrame(), pixel);
+}
+
+std::optional<cv::Point2i> MainWindow::shownPixel(const std::optional<Eigen::Vector3d>& anchor,
+                                                  cv::Point2i picked) const {
+    if (!anchor || !lastSnapshot_) return picked;  // no depth there: the pixel as picked
+    const auto px = projectIntoImage(*anchor, lastSnapshot_->intrinsics, cameraAtShownFrame());
+    if (!px) return std::nullopt;  // behind the camera now
+    return cv::Point2i(int(std::lround(px->x())), int(std::lround(px->y())));
+}
+
+ContourPoints MainWindow::shownContour() const {
+    ContourPoints shown = contour_;
+    if (const auto s = shownPixel(contourStartInBase_, contour_.startPx)) shown.startPx = *s;
+    if (contour_.hasEnd) {
+        const auto e = shownPixel(contourEndInBase_, contour_.endPx);
+        if (e) shown.endPx = *e;
+        else shown.hasEnd = false;
+    }
+    return shown;
+}
+
 void MainWindow::onContourClick(QPoint pixel) {
     const cv::Point2i p(pixel.x(), pixel.y());
+    // Both points as they are in this image: the camera may have moved since the first pick
+    // (a finished contour, the operator moves one point and runs again).
+    contour_ = shownContour();
     if (contourPicks_ == 0) {
         contour_.startPx = p;
+        contourStartInBase_ = anchorNow(p);
         contour_.hasEnd = false;
         contourPicks_ = 1;
         showHint(tr("Start set; click the end point"));
     } else if (contourPicks_ == 1) {
         contour_.endPx = p;
+        contourEndInBase_ = anchorNow(p);
         contour_.hasEnd = true;
         contourPicks_ = 2;
         showHint(tr("Path set; press Start to run it, or click to move the nearer point"));
     } else {
         // Re-pick: the click moves whichever point it is nearer to.
-        const double toStart = cv::norm(p - contour_.startPx);
-        const double toEnd = cv::norm(p - contour_.endPx);
-        (toStart <= toEnd ? contour_.startPx : contour_.endPx) = p;
-        showHint(toStart <= toEnd ? tr("Start point moved") : tr("End point moved"));
+        const bool start = cv::norm(p - contour_.startPx) <= cv::norm(p - contour_.endPx);
+        (start ? contour_.startPx : contour_.endPx) = p;
+        (start ? contourStartInBase_ : contourEndInBase_) = anchorNow(p);
+        showHint(start ? tr("Start point moved") : tr("End point moved"));
     }
     contourDirty_ = true;
     session_->setContourPoints(contour_);

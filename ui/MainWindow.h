@@ -6,6 +6,7 @@
 // operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
 
 #include "core/runtime/OperatorSession.h"
+#include "core/runtime/PoseHistory.h"
 #include "ui/ImageOverlay.h"
 #include "ui/ModeBar.h"
 #include "ui/UiSettings.h"
@@ -50,6 +51,9 @@ public:
     QTabWidget* sideTabs() const { return sideTabs_; }
     const UiSettings& settings() const { return settings_; }
     const ContourPoints& pendingContour() const { return contour_; }
+    // The picked contour points where they are in the newest image: the picked pixels moved
+    // with the camera (each is anchored on the surface it showed when picked).
+    ContourPoints shownContour() const;
     bool hasPendingContour() const { return contourPicks_ > 0; }
 
 signals:
@@ -63,6 +67,12 @@ private:
     void buildOverlayToolBar();
     void onImageClicked(QPoint pixel);
     void onContourClick(QPoint pixel);
+    std::optional<Eigen::Vector3d> anchorNow(cv::Point2i pixel) const;
+    std::optional<cv::Point2i> shownPixel(const std::optional<Eigen::Vector3d>& anchor,
+                                          cv::Point2i picked) const;
+    void clearContour();
+    // The camera pose when the shown frame was taken (the robot state is newer than the frame).
+    Pose cameraAtShownFrame() const;
     void onStart();
     void onStop();
     void chooseDriver();
@@ -88,7 +98,10 @@ private:
     std::shared_ptr<const Frame> shownFrame_;
     std::shared_ptr<const TargetObservation> shownObservation_;
     std::optional<QPoint> selectedPixel_;
-    ContourPoints contour_;
+    ContourPoints contour_;  // as picked, in the image of the moment of each pick
+    std::optional<Eigen::Vector3d> contourStartInBase_;
+    std::optional<Eigen::Vector3d> contourEndInBase_;
+    PoseHistory cameraPoses_{90};  // 3 s of snapshots at 30 Hz
     int contourPicks_ = 0;  // 0 none, 1 start only, 2 start and end
     bool contourDirty_ = true;
 };

@@ -8,6 +8,7 @@
 #include "ScreenshotDir.h"
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
+#include "ui/PickAnchor.h"
 
 #include <QAbstractButton>
 #include <QElapsedTimer>
@@ -163,6 +164,7 @@ private slots:
         }));
         window.grab().save(test::screenshotPath("app_contour_picked.png"));
 
+        const Eigen::Vector3d cameraAtPick = app.cameraInBase();
         // The tracker measures the picked points on its next frame; then Start runs the path.
         app.pump(0.5);
         QTest::mouseClick(window.modeBar()->startButton(), Qt::LeftButton);
@@ -217,6 +219,31 @@ private slots:
               finished->statusText.c_str(), meanFps, app.cell().scene().camera.fps,
               static_cast<unsigned long long>(finished->watchdogHolds));
         QVERIFY2(sawRunning, "the contour never left its approach");
+
+        // The robot has turned and moved the camera: the start and end markers moved with the
+        // car, onto where its picked points are in the image on screen (the true camera pose
+        // of that frame), not left on the pixels clicked.
+        window.refresh();
+        const auto drawn = app.session().snapshot();  // the one the window just drew
+        const auto shownTruth = app.cell().truthOfFrame(drawn->frame->sequence);
+        QVERIFY(shownTruth && view->overlay().contourStart);
+        const double cameraMovedMm = (shownTruth->cameraInBase.translation() - cameraAtPick).norm();
+        const auto markerError = [&](const Eigen::Vector3d& pointInBase, QPointF marker) {
+            const auto px = ui::projectIntoImage(pointInBase, drawn->intrinsics, shownTruth->cameraInBase);
+            return px ? QLineF(marker, QPointF(px->x(), px->y())).length() : 1e9;
+        };
+        const double startOffPx = markerError(defaults.contourStartMm, *view->overlay().contourStart);
+        const double clickedOffPx = markerError(defaults.contourStartMm, QPointF(*startPx));
+        qInfo("camera moved %.0f mm since the pick; start marker %.1f px from the start point in "
+              "the shown image (the clicked pixel is %.0f px from it)",
+              cameraMovedMm, startOffPx, clickedOffPx);
+        QVERIFY(cameraMovedMm > 50.0);
+        QVERIFY2(startOffPx < 6.0, "the start marker did not follow the car");
+        if (view->overlay().contourEnd) {
+            const double endOffPx = markerError(defaults.contourEndMm, *view->overlay().contourEnd);
+            qInfo("end marker %.1f px from the end point", endOffPx);
+            QVERIFY2(endOffPx < 6.0, "the end marker did not follow the car");
+        }
 
         // (Not QCOMPARE on modes: QTest would free the static text of vgr::toString.)
         const bool reachedEnd = finished->mode == OperatorMode::Idle &&

@@ -295,6 +295,48 @@ private slots:
         window->setSession(session.get());
     }
 
+    void contourMarkersStayOnTheSurfaceWhenTheCameraMoves() {
+        // Picked on the plate (700 mm) and on the table (800 mm) with the camera at the origin.
+        auto first = std::make_shared<SessionSnapshot>(session->current());
+        auto frame1 = test::makePlateFrame(first->intrinsics, test::SyntheticPlate{}, 1);
+        frame1->timestampS = 1.0;
+        first->frame = frame1;
+        first->robot.timestampS = 1.0;
+        session->publish(first);
+        window->refresh();
+        window->modeBar()->setPickMode(PickMode::Contour);
+        ImageView* view = window->imageView();
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({250, 200}));
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({500, 400}));
+        window->refresh();
+        QVERIFY(view->overlay().contourStart && view->overlay().contourEnd);
+        QCOMPARE(*view->overlay().contourStart, QPointF(250, 200));
+        QCOMPARE(*view->overlay().contourEnd, QPointF(500, 400));
+
+        // The robot moves the camera 35 mm along its x: the plate shifts by 1000 * 35 / 700 =
+        // 50 px in the image, the table by 43.75 px; the markers move with them.
+        auto moved = std::make_shared<SessionSnapshot>(*first);
+        auto frame2 = test::makePlateFrame(first->intrinsics, test::SyntheticPlate{800.0, 700.0, 110.0, -35.0, 0.0}, 2);
+        frame2->timestampS = 1.5;
+        moved->frame = frame2;
+        moved->robot.timestampS = 1.5;
+        moved->robot.toolInBase.translation() = Eigen::Vector3d(35.0, 0.0, 0.0);
+        session->publish(moved);
+        window->refresh();
+        QVERIFY(view->overlay().contourStart && view->overlay().contourEnd);
+        QCOMPARE(*view->overlay().contourStart, QPointF(200, 200));
+        QCOMPARE(*view->overlay().contourEnd, QPointF(456, 400));
+        // A re-pick now moves the nearer point and keeps the other where it is in this image.
+        QTest::mouseClick(view, Qt::LeftButton, {}, widgetPosOf({210, 205}));
+        QCOMPARE(session->contourCalls.back().startPx, cv::Point2i(210, 205));
+        QCOMPARE(session->contourCalls.back().endPx, cv::Point2i(456, 400));
+        // Clear forgets the anchors with the points.
+        emit window->modeBar()->clearContourClicked();
+        window->refresh();
+        QVERIFY(!window->hasPendingContour());
+        QVERIFY(!view->overlay().contourStart);
+    }
+
     void overviewScreenshot() {
         QTest::mouseClick(window->imageView(), Qt::LeftButton, {}, widgetPosOf({320, 240}));
         auto s = std::make_shared<SessionSnapshot>(session->current());
