@@ -51,7 +51,7 @@ void CloudView::scheduleRender() {
 }
 
 void CloudView::renderNow() {
-    if (!dirty_) return;
+    if (!dirty_ || !isVisible()) return;
     dirty_ = false;
     renderer_->setSize(size());
     lastRender_ = renderer_->render();
@@ -78,6 +78,10 @@ void CloudView::resizeEvent(QResizeEvent*) {
     resetButton_->adjustSize();
     resetButton_->move(width() - resetButton_->width() - 6, 6);
     scheduleRender();
+}
+
+void CloudView::showEvent(QShowEvent*) {
+    if (dirty_) scheduleRender();
 }
 
 void CloudView::mousePressEvent(QMouseEvent* event) {

@@ -33,6 +33,7 @@ public:
     // Re-frames on the next cloud with points: the app calls it when another cell connects.
     void frameNextCloud();
     // Renders now if something changed (tests and screenshots; the timer does it otherwise).
+    // A hidden view (another tab in front) does not render; it catches up when shown.
     void renderNow();
     const QImage& lastRender() const { return lastRender_; }
     int renderCount() const { return renderCount_; }
@@ -44,6 +45,7 @@ public:
 protected:
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void showEvent(QShowEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;

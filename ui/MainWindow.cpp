@@ -80,6 +80,10 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     QAction* showTuning = view->addAction(tr("Tuning panel"));
     showTuning->setShortcut(QKeySequence(tr("Ctrl+T")));
     connect(showTuning, &QAction::triggered, this, [this] { sideTabs_->setCurrentWidget(tuning_); });
+    // Back to the cloud tab: show the newest cloud at once, not on the next frame.
+    connect(sideTabs_, &QTabWidget::currentChanged, this, [this] {
+        if (lastSnapshot_ && cloudStale_ && cloud_->isVisible()) updateViews(*lastSnapshot_);
+    });
 
     // STOP: the button, Esc and Space (application-wide, dialogs included).
     connect(modeBar_, &ModeBar::stopClicked, this, &MainWindow::onStop);
@@ -266,7 +270,12 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
     status_->showSnapshot(s);
     tuning_->showSnapshot(s);
 
-    if (newFrame || contourDirty_ || s.observation != shownObservation_) {
+    // The cloud is rebuilt (a pass over every point, then a VTK render) only while its tab
+    // is in front; behind the tuning tab it would take most of a core for nothing.
+    const bool cloudChanged = newFrame || contourDirty_ || s.observation != shownObservation_;
+    if (cloudChanged && !cloud_->isVisible()) cloudStale_ = true;
+    if ((cloudChanged || cloudStale_) && cloud_->isVisible()) {
+        cloudStale_ = false;
         CloudScene scene;
         scene.frame = s.frame;
         scene.intrinsics = s.intrinsics;

@@ -104,6 +104,7 @@ private:
     PoseHistory cameraPoses_{90};  // 3 s of snapshots at 30 Hz
     int contourPicks_ = 0;  // 0 none, 1 start only, 2 start and end
     bool contourDirty_ = true;
+    bool cloudStale_ = false;  // new data arrived while the cloud tab was hidden
 };
 
 }  // namespace vgr::ui

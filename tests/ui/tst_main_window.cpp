@@ -337,6 +337,39 @@ private slots:
         QVERIFY(!view->overlay().contourStart);
     }
 
+    void hiddenCloudTabDoesNoWorkAndCatchesUpWhenShown() {
+        ui::CloudView* cloud = window->cloudView();
+        cloud->renderNow();
+        const int pointsBefore = cloud->renderer().displayedPointCount();
+        window->sideTabs()->setCurrentWidget(window->tuningPanel());
+        QTest::qWait(2 * ui::CloudView::kMinRenderIntervalMs);
+        const int rendersBefore = cloud->renderCount();
+        // A new frame with the lower half of the cloud unmeasured arrives behind the tab.
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        auto frame = test::makePlateFrame(s->intrinsics, test::SyntheticPlate{}, 2);
+        frame->cloud.rowRange(frame->cloud.rows / 2, frame->cloud.rows).setTo(cv::Scalar::all(0));
+        s->frame = frame;
+        session->publish(s);
+        window->refresh();
+        QTest::qWait(3 * ui::CloudView::kMinRenderIntervalMs);
+        QCOMPARE(cloud->renderCount(), rendersBefore);
+        QCOMPARE(cloud->renderer().displayedPointCount(), pointsBefore);
+        // Back to the cloud: the newest cloud at once.
+        window->sideTabs()->setCurrentWidget(cloud);
+        QTest::qWait(3 * ui::CloudView::kMinRenderIntervalMs);
+        const int pointsAfter = cloud->renderer().displayedPointCount();
+        qInfo("displayed points %d -> %d; renders %d -> %d", pointsBefore, pointsAfter,
+              rendersBefore, cloud->renderCount());
+        ui::CloudRenderer expected;
+        ui::CloudScene halfScene;
+        halfScene.frame = frame;
+        halfScene.intrinsics = s->intrinsics;
+        expected.setScene(halfScene);
+        QVERIFY(expected.displayedPointCount() != pointsBefore);
+        QCOMPARE(pointsAfter, expected.displayedPointCount());
+        QVERIFY(cloud->renderCount() > rendersBefore);
+    }
+
     void overviewScreenshot() {
         QTest::mouseClick(window->imageView(), Qt::LeftButton, {}, widgetPosOf({320, 240}));
         auto s = std::make_shared<SessionSnapshot>(session->current());
