@@ -320,8 +320,8 @@ void CloudRenderer::setScene(const CloudScene& scene) {
         p_->plane->SetPoint2(-h, h, 0.0);
         p_->plane->SetCenter(pl.centreMm.x(), pl.centreMm.y(), pl.centreMm.z());
         p_->plane->SetNormal(pl.normal.x(), pl.normal.y(), pl.normal.z());
-        fillPolyline(p_->normal, {pl.centreMm, pl.centreMm + pl.normal.normalized() * 0.8 * pl.sizeMm},
-                     false);
+        fillPolyline(p_->normal,
+                     {pl.centreMm, pl.centreMm + pl.normal.normalized() * 0.8 * pl.sizeMm}, false);
     }
     p_->planeActor->SetVisibility(scene.plane.has_value());
     p_->normalActor->SetVisibility(scene.plane.has_value());

@@ -189,7 +189,8 @@ void MainWindow::buildOverlayToolBar() {
     connect(fit, &QAction::triggered, image_, &ImageView::resetView);
     QAction* resetCloud = bar->addAction(tr("Reset cloud view"));
     resetCloud->setShortcut(QKeySequence(tr("Ctrl+R")));
-    resetCloud->setToolTip(tr("Frame the current cloud again, seen from behind the camera (Ctrl+R)"));
+    resetCloud->setToolTip(
+        tr("Frame the current cloud again, seen from behind the camera (Ctrl+R)"));
     connect(resetCloud, &QAction::triggered, cloud_, &CloudView::resetView);
 }
 

@@ -36,7 +36,8 @@ QAbstractButton* modeButton(ui::ModeBar& bar, const QString& text) {
 
 // The true point of the car under the image centre now (base frame, mm), or nullopt when the
 // optical axis sees nothing.
-std::optional<Eigen::Vector3d> surfaceUnderImageCentre(sim::SimCell& cell, const SessionSnapshot& s) {
+std::optional<Eigen::Vector3d> surfaceUnderImageCentre(sim::SimCell& cell,
+                                                       const SessionSnapshot& s) {
     if (!s.frame) return std::nullopt;
     const auto truth = cell.truthOfFrame(s.frame->sequence);
     if (!truth || truth->centreDepthMm <= 0.0) return std::nullopt;
@@ -229,10 +230,12 @@ private slots:
         QVERIFY(shownTruth && view->overlay().contourStart);
         const double cameraMovedMm = (shownTruth->cameraInBase.translation() - cameraAtPick).norm();
         const auto markerError = [&](const Eigen::Vector3d& pointInBase, QPointF marker) {
-            const auto px = ui::projectIntoImage(pointInBase, drawn->intrinsics, shownTruth->cameraInBase);
+            const auto px =
+                ui::projectIntoImage(pointInBase, drawn->intrinsics, shownTruth->cameraInBase);
             return px ? QLineF(marker, QPointF(px->x(), px->y())).length() : 1e9;
         };
-        const double startOffPx = markerError(defaults.contourStartMm, *view->overlay().contourStart);
+        const double startOffPx =
+            markerError(defaults.contourStartMm, *view->overlay().contourStart);
         const double clickedOffPx = markerError(defaults.contourStartMm, QPointF(*startPx));
         qInfo("camera moved %.0f mm since the pick; start marker %.1f px from the start point in "
               "the shown image (the clicked pixel is %.0f px from it)",

@@ -61,7 +61,8 @@ private slots:
     void startUpStallAndCatchUpBurstStillGive100Hz() {
         // The first tick takes 45 ms (first robot state, cold caches); the four overdue ticks
         // then run back to back, 20 us apart; later ticks take 0.2 ms.
-        const auto ticks = deadlinePacedTicks(0.01, 3.0, [](int k) { return k == 0 ? 0.045 : 2e-4; });
+        const auto ticks =
+            deadlinePacedTicks(0.01, 3.0, [](int k) { return k == 0 ? 0.045 : 2e-4; });
         QVERIFY(ticks[4] - ticks[1] < 0.001);  // the burst is there
         // What the status bar showed: the smoothed 1/dt shoots far past 100 Hz on the burst.
         const double smoothedPeak = smoothedInverseDtPeak(ticks);
@@ -88,7 +89,8 @@ private slots:
 
     void aStallLaterInTheRunKeepsTheRateAndShowsAsJitter() {
         // At 2 s one tick takes 30 ms: three ticks are overdue and run back to back.
-        const auto ticks = deadlinePacedTicks(0.01, 3.0, [](int k) { return k == 200 ? 0.03 : 2e-4; });
+        const auto ticks =
+            deadlinePacedTicks(0.01, 3.0, [](int k) { return k == 200 ? 0.03 : 2e-4; });
         LoopRateMeter meter;
         double worst = 0.0, jitterAfter = 0.0;
         for (double t : ticks) {

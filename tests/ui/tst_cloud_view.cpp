@@ -193,7 +193,10 @@ private slots:
         QVERIFY(before && after);
         QVERIFY2(QLineF(*before, *after).length() < 1e-6,
                  qPrintable(QString("new frames moved the view: (%1, %2) -> (%3, %4)")
-                                .arg(before->x()).arg(before->y()).arg(after->x()).arg(after->y())));
+                                .arg(before->x())
+                                .arg(before->y())
+                                .arg(after->x())
+                                .arg(after->y())));
     }
 
     void resetFramesTheCurrentCloud() {
@@ -202,7 +205,8 @@ private slots:
         dragRotate(view, 120);
         // The camera came down to 300 mm above the table: a much nearer cloud.
         CloudScene nearer = scene;
-        nearer.frame = test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
+        nearer.frame =
+            test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
         view->setScene(nearer);
         view->renderNow();
         const QImage rotated = view->lastRender();
@@ -223,7 +227,8 @@ private slots:
         view->renderNow();
         dragRotate(view, -90);
         CloudScene nearer = scene;
-        nearer.frame = test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
+        nearer.frame =
+            test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
         // Another cell connects: the view frames its first cloud with points, even after an
         // empty one, and keeps the operator's view on the frames after that.
         view->frameNextCloud();

@@ -316,7 +316,8 @@ private slots:
         // The robot moves the camera 35 mm along its x: the plate shifts by 1000 * 35 / 700 =
         // 50 px in the image, the table by 43.75 px; the markers move with them.
         auto moved = std::make_shared<SessionSnapshot>(*first);
-        auto frame2 = test::makePlateFrame(first->intrinsics, test::SyntheticPlate{800.0, 700.0, 110.0, -35.0, 0.0}, 2);
+        auto frame2 = test::makePlateFrame(
+            first->intrinsics, test::SyntheticPlate{800.0, 700.0, 110.0, -35.0, 0.0}, 2);
         frame2->timestampS = 1.5;
         moved->frame = frame2;
         moved->robot.timestampS = 1.5;
