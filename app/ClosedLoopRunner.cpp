@@ -27,6 +27,23 @@ int fail(int code, const std::string& message) {
     return code;
 }
 
+// An operator clicks a target that is in the clear: no nearer object over it in the image
+// (bounding circles of the top faces, in the camera frame).
+bool clearOfNearerObjects(const sim::CellTruth& truth, const sim::ObjectTruth& target) {
+    const Pose baseInCamera = truth.cameraInBase.inverse();
+    const Eigen::Vector3d t = baseInCamera * target.poseInBase.translation();
+    if (t.z() <= 0.0) return false;
+    const double rt = 0.5 * target.sizeMm.head<2>().norm() / t.z();
+    for (const auto& o : truth.objects) {
+        if (o.name == target.name) continue;
+        const Eigen::Vector3d q = baseInCamera * o.poseInBase.translation();
+        if (q.z() <= 0.0 || q.z() >= t.z() - 10.0) continue;  // not nearer the camera
+        const double ro = 0.5 * o.sizeMm.head<2>().norm() / q.z();
+        if ((q.head<2>() / q.z() - t.head<2>() / t.z()).norm() < rt + ro) return false;
+    }
+    return true;
+}
+
 std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector3d& p) {
     const auto px = cell.project(p);
     if (!px) return std::nullopt;
@@ -128,7 +145,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             const auto truth = cell.truthOfFrame(frame->sequence);
             if (!selected && !contourMode && truth) {
                 const sim::ObjectTruth* t = truth->find(targetName);
-                if (auto px = t ? pixelOf(cell, t->poseInBase.translation()) : std::nullopt) {
+                const bool clear = t != nullptr && clearOfNearerObjects(*truth, *t);
+                if (auto px = clear ? pixelOf(cell, t->poseInBase.translation()) : std::nullopt) {
                     tracking.requestSelect(*px);
                     selected = true;
                     ++selectAttempts;
@@ -221,11 +239,15 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                         line["target_in_camera_mm"] = {p.x(), p.y(), p.z()};
                         line["visible_area_ratio"] = observation->quality.visibleAreaRatio;
                         line["trusted"] = observation->quality.trusted;
+                        line["target_yaw_deg"] = observation->yawRad * 180.0 / std::numbers::pi;
                     }
                     if (truth) {
                         if (const sim::ObjectTruth* t = truth->find(targetName)) {
                             const Eigen::Vector3d p = truth->cameraInBase.inverse() * t->poseInBase.translation();
                             line["truth_in_camera_mm"] = {p.x(), p.y(), p.z()};
+                            const Eigen::Vector3d axis =
+                                truth->cameraInBase.linear().transpose() * t->poseInBase.linear().col(0);
+                            line["truth_yaw_deg"] = std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
                         }
                     }
                     s = recorder->appendTelemetry(line.dump());

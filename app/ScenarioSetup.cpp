@@ -1,5 +1,7 @@
 #include "app/ScenarioSetup.h"
 
+#include "drivers/sim/ObjectMotion.h"
+
 #include <algorithm>
 
 namespace vgr::app {
@@ -21,6 +23,16 @@ Result<sim::Scene> loadScenario(const AppOptions& options) {
             return Result<sim::Scene>::failure("--target '" + options.targetName +
                                                "': scene '" + s.name +
                                                "' has no such object (it has: " + known + ")");
+        }
+        if (options.targetName != s.defaults.trackTarget) {
+            // As an operator would jog the robot over another object before clicking it: the
+            // tool starts above where that object is at the start, as high above it as the
+            // scene's start is above its own track target.
+            const auto own = findObject(s.defaults.trackTarget);
+            const Eigen::Vector3d other = sim::ObjectMotionModel(*findObject(options.targetName)).at(0.0).pose.translation();
+            const double above = s.robot.initialToolInBase.translation().z() -
+                                 (own != s.objects.end() ? sim::ObjectMotionModel(*own).at(0.0).pose.translation().z() : 0.0);
+            s.robot.initialToolInBase.translation() = Eigen::Vector3d(other.x(), other.y(), other.z() + above);
         }
         s.defaults.trackTarget = options.targetName;
     }

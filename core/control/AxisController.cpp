@@ -17,6 +17,7 @@ void AxisController::setComputeRate(double hz) {
 void AxisController::reset() {
     pendingS_ = 0.0;
     integral_ = 0.0;
+    lastIntegration_ = 0.0;
     filtered_ = 0.0;
     referenceLowPass_ = 0.0;
     referencePrimed_ = false;
@@ -39,6 +40,7 @@ double AxisController::hold() {
     primed_ = false;
     pendingS_ = 0.0;
     limited_ = false;
+    lastIntegration_ = 0.0;
     return output_;
 }
 
@@ -56,6 +58,12 @@ double AxisController::update(double setpoint, double measurement, double dt) {
         pendingS_ = 0.0;
     }
     return compute(setpoint, measurement, dt);
+}
+
+void AxisController::rejectLastIntegration() {
+    // Only what pushes further into the limit; integration back out of it stays.
+    if (lastIntegration_ * output_ > 0.0) integral_ -= lastIntegration_;
+    lastIntegration_ = 0.0;
 }
 
 double AxisController::compute(double setpoint, double measurement, double dt) {
@@ -108,8 +116,10 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
     // Conditional integration: integrate unless the output is limited and the error pushes the
     // same way as the excess.
     const double excess = unlimited - limitedOutput;
+    const double before = integral_;
     if (!limited_ || excess * error < 0.0) integral_ = candidate;
     if (g.outputLimit > 0.0) integral_ = std::clamp(integral_, -g.outputLimit, g.outputLimit);
+    lastIntegration_ = integral_ - before;
 
     output_ = limitedOutput;
     return output_;

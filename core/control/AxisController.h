@@ -37,6 +37,10 @@ public:
 
     double update(double setpoint, double measurement, double dt);
     double hold();
+    // The command this tick's output went into was cut by a limit downstream (the safety
+    // limiter's speed or acceleration): the integration of this tick is taken back, as the
+    // loop's own limits do, so the integrator does not wind up behind a clamp it cannot see.
+    void rejectLastIntegration();
     void enable(double currentOutput);
     void reset();
 
@@ -54,6 +58,7 @@ private:
     double computePeriodS_ = 0.0;
     double pendingS_ = 0.0;
     double integral_ = 0.0;
+    double lastIntegration_ = 0.0;  // added to integral_ by the last compute()
     double filtered_ = 0.0;
     double referenceLowPass_ = 0.0;
     bool referencePrimed_ = false;

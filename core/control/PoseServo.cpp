@@ -86,6 +86,11 @@ Vector6d PoseServo::axisValues(const Pose& targetInTool) const {
     return v;
 }
 
+void PoseServo::rejectLastIntegration() {
+    for (int i = 0; i < kAxisCount; ++i)
+        if (!overrides_[i]) loops_[i].rejectLastIntegration();
+}
+
 RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     RobotCommand cmd;
     cmd.timestampS = in.timestampS;

@@ -80,6 +80,8 @@ public:
     void clearAxisOverride(Axis axis);
 
     RobotCommand update(const ServoInput& input, double dt);
+    // The last command was cut by the safety limiter: no loop integrates that tick.
+    void rejectLastIntegration();
 
     // Telemetry of the last update.
     const Vector6d& measured() const { return measured_; }

@@ -3,6 +3,7 @@
 #include "core/perception/CloudPreprocessor.h"
 
 #include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,15 +27,36 @@ namespace {
 constexpr double kUnconstrainedVarianceMm2 = 1e10;
 constexpr int kMinPoints = 30;
 constexpr int kMaxEdgeSamples = 64;
+constexpr std::size_t kMaxBoundarySamples = 240;
+constexpr int kMinTrueBoundarySamples = 24;
+
+// Grey-level standard deviation of the 5x5 neighbourhood of (u, v) above `minStd`.
+bool isTextured(const cv::Mat& left, int u, int v, double minStd) {
+    const int u0 = std::max(u - 2, 0), u1 = std::min(u + 2, left.cols - 1);
+    const int v0 = std::max(v - 2, 0), v1 = std::min(v + 2, left.rows - 1);
+    double sum = 0.0, sumSq = 0.0;
+    int n = 0;
+    for (int y = v0; y <= v1; ++y) {
+        const std::uint8_t* row = left.ptr<std::uint8_t>(y);
+        for (int x = u0; x <= u1; ++x) {
+            sum += row[x];
+            sumSq += double(row[x]) * row[x];
+            ++n;
+        }
+    }
+    const double mean = sum / n;
+    return sumSq / n - mean * mean > minStd * minStd;
+}
 
 }  // namespace
 
-Status PartialViewLocator::collect(const PartialViewInput& in) {
+Status PartialViewLocator::collect(const PartialViewInput& in, const PartialViewSettings& settings) {
     if (in.cloud == nullptr || in.bandMask == nullptr || in.labels == nullptr || in.cloud->type() != CV_32FC3 ||
         in.bandMask->type() != CV_8UC1 || in.labels->type() != CV_32S || in.bandMask->size() != in.cloud->size() ||
-        in.labels->size() != in.cloud->size())
-        return Status::failure("partial view: cloud, band mask and labels must be CV_32FC3, CV_8UC1 and CV_32S "
-                               "of one size");
+        in.labels->size() != in.cloud->size() ||
+        (in.left != nullptr && (in.left->type() != CV_8UC1 || in.left->size() != in.cloud->size())))
+        return Status::failure("partial view: cloud, band mask, labels and left image must be CV_32FC3, CV_8UC1, "
+                               "CV_32S and CV_8UC1 of one size");
     const cv::Rect roi = in.blob.bbox & cv::Rect(0, 0, in.cloud->cols, in.cloud->rows);
     points_.clear();
     pixels_.clear();
@@ -58,7 +80,7 @@ Status PartialViewLocator::collect(const PartialViewInput& in) {
     originMm_ = sum / static_cast<double>(points_.size());
     axis_[0] = in.axes.col(0).normalized();
     axis_[1] = in.axes.col(1).normalized();
-    refineAxes();
+    refineAxes(in, settings);
     for (int k = 0; k < 2; ++k) {
         s_[k].resize(points_.size());
         for (std::size_t i = 0; i < points_.size(); ++i) s_[k][i] = (points_[i] - originMm_).dot(axis_[k]);
@@ -66,13 +88,76 @@ Status PartialViewLocator::collect(const PartialViewInput& in) {
     return Status::success();
 }
 
-void PartialViewLocator::refineAxes() {
-    // The held or predicted yaw is a few degrees off after a turn, and a few degrees tilt the
-    // spans by several millimetres. The target's own orientation is where its visible part's
-    // oriented bounding box is smallest: true edges are straight and meet at right angles, and
-    // an occluder's cut only removes area. Searched within +-kSearchDeg of the given axes.
-    constexpr int kSearchDeg = 15;
+Eigen::Vector2d PartialViewLocator::imageDirection(const Eigen::Vector3d& a) const {
+    // Perspective: the image direction of a 3-D direction at the origin is d(x/z), d(y/z).
+    return {a.x() - originMm_.x() / originMm_.z() * a.z(), a.y() - originMm_.y() / originMm_.z() * a.z()};
+}
+
+Result<double> PartialViewLocator::trueEdgeAngle(const PartialViewInput& in, const PartialViewSettings& settings) {
+    // The sides of a rectangle point two ways, 90 degrees apart: their normals' angles, times
+    // four, agree. Averaged over the boundary pixels whose outside is background (true edges),
+    // they give the target's orientation however much of it an occluder cuts away.
+    const cv::Rect image(0, 0, in.cloud->cols, in.cloud->rows);
+    const cv::Rect roi = cv::Rect(in.blob.bbox.x - 3, in.blob.bbox.y - 3, in.blob.bbox.width + 6,
+                                  in.blob.bbox.height + 6) & image;
+    cv::compare((*in.labels)(roi), in.blob.label, roiMask_, cv::CMP_EQ);
+    roiMask_.convertTo(smooth_, CV_32F, 1.0 / 255.0);
+    cv::GaussianBlur(smooth_, smooth_, cv::Size(5, 5), 1.2);
+    cv::Sobel(smooth_, gradX_, CV_32F, 1, 0, 3);
+    cv::Sobel(smooth_, gradY_, CV_32F, 0, 1, 3);
+    boundary_.clear();
+    for (int y = 0; y < roi.height; ++y) {
+        const std::uint8_t* row = roiMask_.ptr<std::uint8_t>(y);
+        for (int x = 0; x < roi.width; ++x) {
+            if (row[x] == 0) continue;
+            const bool inner = x > 0 && y > 0 && x + 1 < roi.width && y + 1 < roi.height && row[x - 1] && row[x + 1] &&
+                               roiMask_.at<std::uint8_t>(y - 1, x) && roiMask_.at<std::uint8_t>(y + 1, x);
+            if (!inner) boundary_.emplace_back(x, y);
+        }
+    }
+    const std::size_t stride = std::max<std::size_t>(1, boundary_.size() / kMaxBoundarySamples);
+    double c = 0.0, s = 0.0;
+    int used = 0;
+    for (std::size_t i = 0; i < boundary_.size(); i += stride) {
+        const cv::Point2i q = boundary_[i];
+        const Eigen::Vector2d g(gradX_.at<float>(q), gradY_.at<float>(q));
+        if (g.norm() < 1e-3) continue;
+        const Eigen::Vector2d outward = -g.normalized();
+        if (classifyBeyond(in, settings, q + roi.tl(), outward) != EdgeKind::True) continue;
+        const double angle = 4.0 * std::atan2(outward.y(), outward.x());
+        c += std::cos(angle);
+        s += std::sin(angle);
+        ++used;
+    }
+    if (used < kMinTrueBoundarySamples || std::hypot(c, s) < 0.6 * used)
+        return Result<double>::failure("partial view: too few straight true edges for the orientation");
+    return 0.25 * std::atan2(s, c);
+}
+
+void PartialViewLocator::refineAxes(const PartialViewInput& in, const PartialViewSettings& settings) {
     const Eigen::Vector3d u = axis_[0], v = axis_[1];
+    const Eigen::Vector2d du = imageDirection(u), dv = imageDirection(v);
+    // Rotating toward v turns the image direction one way or the other, by the view.
+    const double handedness = du.x() * dv.y() - du.y() * dv.x() >= 0.0 ? 1.0 : -1.0;
+    auto turn = [&](double a) {
+        axis_[0] = std::cos(a) * u + std::sin(a) * v;
+        axis_[1] = -std::sin(a) * u + std::cos(a) * v;
+        axisCorrectionRad_ = a;
+    };
+    axisFromEdges_ = false;
+    if (const auto sideAngle = trueEdgeAngle(in, settings)) {
+        // The side nearest the given major axis, within +-45 degrees.
+        const double given = std::atan2(du.y(), du.x());
+        double delta = std::remainder(sideAngle.value() - given, 0.5 * std::numbers::pi);
+        turn(handedness * delta);
+        axisFromEdges_ = true;
+        return;
+    }
+    // No true edges to go by: the held or predicted yaw is a few degrees off after a turn, and
+    // a few degrees tilt the spans by several millimetres. The target's own orientation is where
+    // its visible part's oriented bounding box is smallest (an occluder's cut only removes
+    // area), searched within +-kSearchDeg of the given axes.
+    constexpr int kSearchDeg = 15;
     double bestArea = std::numeric_limits<double>::infinity();
     int bestDeg = 0;
     for (int deg = -kSearchDeg; deg <= kSearchDeg; ++deg) {
@@ -93,9 +178,7 @@ void PartialViewLocator::refineAxes() {
             bestDeg = deg;
         }
     }
-    axisCorrectionRad_ = bestDeg * std::numbers::pi / 180.0;
-    axis_[0] = std::cos(axisCorrectionRad_) * u + std::sin(axisCorrectionRad_) * v;
-    axis_[1] = -std::sin(axisCorrectionRad_) * u + std::cos(axisCorrectionRad_) * v;
+    turn(bestDeg * std::numbers::pi / 180.0);
 }
 
 PartialViewLocator::Extremes PartialViewLocator::extremes() {
@@ -114,18 +197,41 @@ PartialViewLocator::Extremes PartialViewLocator::extremes() {
     return e;
 }
 
+EdgeKind PartialViewLocator::classifyBeyond(const PartialViewInput& in, const PartialViewSettings& settings,
+                                            cv::Point2i start, const Eigen::Vector2d& dir) const {
+    const double nearLimit = in.bandCentreMm - in.bandHalfWidthMm;
+    int plainRun = 0, outside = 0;  // pixels walked past the target
+    for (int step = 1; step <= settings.occluderSearchPx; ++step) {
+        const int u = static_cast<int>(std::lround(start.x + dir.x() * step));
+        const int v = static_cast<int>(std::lround(start.y + dir.y() * step));
+        if (u < 0 || v < 0 || u >= in.cloud->cols || v >= in.cloud->rows) return EdgeKind::ImageBorder;
+        if (in.labels->at<int>(v, u) == in.blob.label) continue;  // still on the target
+        ++outside;
+        const cv::Vec3f& p = in.cloud->at<cv::Vec3f>(v, u);
+        if (pointIsValid(p, in.zMaxMm))
+            // Nearer: the occluder covers this side. At the target's height or farther: the
+            // edge borders something else, not an occluder.
+            return p[2] < nearLimit ? EdgeKind::Occluded : EdgeKind::True;
+        // No depth: the plain table, or the target going on where the right camera cannot see
+        // it. Without the left image, look on for a point with depth. A printed pattern has
+        // plain cells a few pixels wide, so plain counts only after a run of plain pixels.
+        if (in.left == nullptr || outside <= settings.textureMarginPx) continue;
+        if (isTextured(*in.left, u, v, settings.minTextureStdGrey)) return EdgeKind::Occluded;
+        if (++plainRun >= settings.plainRunPx) return EdgeKind::True;
+    }
+    return EdgeKind::True;  // nothing nearer within reach
+}
+
 double PartialViewLocator::occludedShareOf(const PartialViewInput& in, const PartialViewSettings& settings,
                                            int axis, bool low, double extremeMm, double& borderShare) {
     // The axis's direction in the image at the blob (perspective: d(x/z), d(y/z)).
-    const Eigen::Vector3d& a = axis_[axis];
-    Eigen::Vector2d dir(a.x() - originMm_.x() / originMm_.z() * a.z(), a.y() - originMm_.y() / originMm_.z() * a.z());
+    Eigen::Vector2d dir = imageDirection(axis_[axis]);
     if (dir.norm() < 1e-9) {
         borderShare = 1.0;
         return 1.0;
     }
     dir.normalize();
     if (low) dir = -dir;
-    const double nearLimit = in.bandCentreMm - in.bandHalfWidthMm;
 
     int onEdge = 0;
     for (double s : s_[axis])
@@ -137,21 +243,10 @@ double PartialViewLocator::occludedShareOf(const PartialViewInput& in, const Par
         if (!(low ? s <= extremeMm + settings.edgeBandMm : s >= extremeMm - settings.edgeBandMm)) continue;
         if (seen++ % stride != 0) continue;
         ++sampled;
-        const cv::Point2i start = pixels_[i];
-        for (int step = 1; step <= settings.occluderSearchPx; ++step) {
-            const int u = static_cast<int>(std::lround(start.x + dir.x() * step));
-            const int v = static_cast<int>(std::lround(start.y + dir.y() * step));
-            if (u < 0 || v < 0 || u >= in.cloud->cols || v >= in.cloud->rows) {
-                ++border;
-                break;
-            }
-            if (in.labels->at<int>(v, u) == in.blob.label) continue;  // still on the target
-            const cv::Vec3f& p = in.cloud->at<cv::Vec3f>(v, u);
-            if (!pointIsValid(p, in.zMaxMm)) continue;  // no depth: table, or the occluder's band
-            // Nearer: the occluder covers this side. At the target's height or farther: the
-            // edge borders something else, not an occluder.
-            if (p[2] < nearLimit) ++occluded;
-            break;
+        switch (classifyBeyond(in, settings, pixels_[i], dir)) {
+        case EdgeKind::ImageBorder: ++border; break;
+        case EdgeKind::Occluded: ++occluded; break;
+        case EdgeKind::True: break;
         }
     }
     if (sampled == 0) {
@@ -162,8 +257,9 @@ double PartialViewLocator::occludedShareOf(const PartialViewInput& in, const Par
     return static_cast<double>(occluded) / sampled;
 }
 
-Result<Eigen::Vector2d> PartialViewLocator::visibleSpanMm(const PartialViewInput& input) {
-    if (Status s = collect(input); !s) return Result<Eigen::Vector2d>::failure(s.message());
+Result<Eigen::Vector2d> PartialViewLocator::visibleSpanMm(const PartialViewInput& input,
+                                                          const PartialViewSettings& settings) {
+    if (Status s = collect(input, settings); !s) return Result<Eigen::Vector2d>::failure(s.message());
     const Extremes e = extremes();
     return Eigen::Vector2d(e.hi[0] - e.lo[0], e.hi[1] - e.lo[1]);
 }
@@ -175,11 +271,14 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
         return R::failure("partial view: the target's known size is not set");
     if (!in.axes.allFinite() || !in.predictedMm.allFinite())
         return R::failure("partial view: the orientation or the prediction is not finite");
-    if (Status s = collect(in); !s) return R::failure(s.message());
+    if (Status s = collect(in, settings); !s) return R::failure(s.message());
     const Extremes e = extremes();
 
     PartialViewEstimate out;
     out.axisCorrectionRad = axisCorrectionRad_;
+    out.axisFromEdges = axisFromEdges_;
+    const Eigen::Vector2d major = imageDirection(axis_[0]);
+    out.imageAxisRad = std::atan2(major.y(), major.x());
     const char* axisName[2] = {"major", "minor"};
     double centre[2], variance[2];
     const double oneEdgeVariance =

@@ -4,7 +4,12 @@
 // an occluder is nearer the camera than the target (a plate passing above it) and the background
 // is either far or has no depth (the untextured table): an edge of the visible blob that borders
 // background is a true edge of the target, and one that borders the occluder (its valid nearer
-// depth, or the stereo no-depth band along its edge) is not. With the target's known size and
+// depth, or the stereo no-depth band along its edge) is not. No depth alone says nothing: the
+// untextured table has none, and neither has the part of the target the right camera cannot see
+// (the occluder's stereo shadow, the band at the image's left edge). The left image tells them
+// apart: the target is printed (it has depth only because it is textured), the table is plain.
+// So beyond an edge, textured pixels without depth are the target continuing out of depth's
+// sight, and plain ones are background. With the target's known size and
 // orientation, each true edge fixes the centre along its axis: centre = edge -+ half the known
 // length, or the midpoint when both edges of an axis are true. An axis without a true edge is
 // not constrained, and its covariance says so.
@@ -30,6 +35,7 @@ struct PartialViewInput {
     const cv::Mat* cloud = nullptr;      // CV_32FC3, mm
     const cv::Mat* bandMask = nullptr;   // CV_8UC1, the band-pass mask
     const cv::Mat* labels = nullptr;     // CV_32S, BlobAnalyzer::labels()
+    const cv::Mat* left = nullptr;       // CV_8UC1 left image, or null: no texture cue
     Blob blob;
     double bandCentreMm = 0.0;
     double bandHalfWidthMm = 0.0;
@@ -53,6 +59,8 @@ struct PartialViewEstimate {
     Eigen::Vector2d visibleSpanMm = Eigen::Vector2d::Zero();
     // The axes used: the given ones turned by this about the normal (smallest oriented box).
     double axisCorrectionRad = 0.0;
+    bool axisFromEdges = false;  // the correction came from the true edges' directions
+    double imageAxisRad = 0.0;   // the major axis used, as an angle in the image
     std::string summary;  // one line: which edges were used and how
 };
 
@@ -60,7 +68,7 @@ class PartialViewLocator {
 public:
     // The visible blob's extent along the target's axes (mm), as measured by locate(): the
     // reference size when the target is fully visible.
-    Result<Eigen::Vector2d> visibleSpanMm(const PartialViewInput& input);
+    Result<Eigen::Vector2d> visibleSpanMm(const PartialViewInput& input, const PartialViewSettings& settings = {});
 
     // Fails with the reason when the input is inconsistent or the blob has too few valid points.
     Result<PartialViewEstimate> locate(const PartialViewInput& input, const PartialViewSettings& settings);
@@ -71,8 +79,15 @@ private:
         double lo[2] = {0.0, 0.0};
         double hi[2] = {0.0, 0.0};
     };
-    Status collect(const PartialViewInput& input);
-    void refineAxes();
+    Status collect(const PartialViewInput& input, const PartialViewSettings& settings);
+    void refineAxes(const PartialViewInput& input, const PartialViewSettings& settings);
+    // The angle (mod 90 degrees) of the sides of the target from the blob's true edges.
+    Result<double> trueEdgeAngle(const PartialViewInput& input, const PartialViewSettings& settings);
+    // What lies beyond `start` walking along `dir`: background (a true edge), the occluder or
+    // the target going on out of depth's sight (occluded), or the image border.
+    EdgeKind classifyBeyond(const PartialViewInput& input, const PartialViewSettings& settings, cv::Point2i start,
+                            const Eigen::Vector2d& dir) const;
+    Eigen::Vector2d imageDirection(const Eigen::Vector3d& axis) const;
     Extremes extremes();
     double occludedShareOf(const PartialViewInput& input, const PartialViewSettings& settings, int axis,
                            bool low, double extremeMm, double& borderShare);
@@ -84,6 +99,9 @@ private:
     Eigen::Vector3d originMm_ = Eigen::Vector3d::Zero();
     Eigen::Vector3d axis_[2];
     double axisCorrectionRad_ = 0.0;
+    bool axisFromEdges_ = false;
+    cv::Mat roiMask_, smooth_, gradX_, gradY_;
+    std::vector<cv::Point2i> boundary_;
 };
 
 }  // namespace vgr

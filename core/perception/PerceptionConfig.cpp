@@ -59,6 +59,10 @@ Status PerceptionConfig::validate() const {
     if (!positive(pv.sizeSigmaMm)) return outOfRange("partialView.sizeSigmaMm", pv.sizeSigmaMm, "> 0");
     if (!(pv.maxSpanRatio > 1.0 && pv.maxSpanRatio < 2.0))
         return outOfRange("partialView.maxSpanRatio", pv.maxSpanRatio, "1 < r < 2");
+    if (!positive(pv.minTextureStdGrey)) return outOfRange("partialView.minTextureStdGrey", pv.minTextureStdGrey, "> 0");
+    if (pv.textureMarginPx < 0 || pv.textureMarginPx > 20)
+        return outOfRange("partialView.textureMarginPx", pv.textureMarginPx, "0..20");
+    if (pv.plainRunPx < 1 || pv.plainRunPx > 50) return outOfRange("partialView.plainRunPx", pv.plainRunPx, "1..50");
     if (!positive(filter.accelerationNoiseMmS2))
         return outOfRange("filter.accelerationNoiseMmS2", filter.accelerationNoiseMmS2, "> 0");
     if (!positive(filter.measurementNoiseMm))

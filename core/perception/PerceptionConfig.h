@@ -34,7 +34,9 @@ struct AssociationGates {
 
 struct TrustThresholds {
     double minVisibleForPosition = 0.95;    // x, y: a partly hidden blob's centroid is biased
-    double minVisibleForYaw = 0.85;         // the major axis changes with the visible shape
+    // The major axis changes with the visible shape; below this, the yaw comes from the true
+    // edges (PartialViewLocator) or is held.
+    double minVisibleForYaw = 0.95;
     double minElongationForYaw = 1.08;      // major/minor axis length; below: axis undefined
     double minVisibleForOrientation = 0.35; // pitch, roll from the plane fit
     double minSpanMm = 15.0;                // the fitted points must span this much both ways
@@ -42,7 +44,7 @@ struct TrustThresholds {
 
 // A partly hidden target's centre from the true edges of its visible part (PartialViewLocator).
 struct PartialViewSettings {
-    bool enabled = false;  // off until it passes the paper-scene trust test (see PaperSceneTest)
+    bool enabled = true;
     // How far beyond an edge to look for the occluder, in pixels: its no-depth band is as wide
     // as the disparity difference between occluder and target (about 50 px for a plate 150 mm
     // above a target 600 mm away with a 90 mm baseline and f = 1000 px).
@@ -52,6 +54,12 @@ struct PartialViewSettings {
     double edgeSigmaMm = 1.0;         // 1-sigma of one true edge's position
     double sizeSigmaMm = 1.0;         // 1-sigma of the known length
     double maxSpanRatio = 1.12;       // a visible span longer than this x the known length: not the target
+    // Beyond an edge, a pixel without depth whose 5x5 neighbourhood in the left image varies by
+    // more than this (grey-level standard deviation) is the target continuing unseen by depth.
+    // Plain surfaces with sensor noise stay near 1-2; the printed target is far above.
+    double minTextureStdGrey = 4.0;
+    int textureMarginPx = 4;          // pixels next to the edge see the edge itself: skipped
+    int plainRunPx = 6;               // this many plain pixels in a row beyond an edge: background
 };
 
 struct TrackingFilterSettings {

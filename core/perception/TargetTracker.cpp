@@ -65,6 +65,7 @@ void TargetTracker::reset() {
     yawRateRadS_ = 0.0;
     stepTimeS_ = stepDtS_ = 0.0;
     sizeMm_.setZero();
+    fullViewsSinceSpan_ = 0;
     lastMeasuredS_ = 0.0;
 }
 
@@ -227,6 +228,7 @@ PartialViewInput TargetTracker::partialViewInput(const Frame& frame, const BlobC
     in.cloud = &frame.cloud;
     in.bandMask = &mask_;
     in.labels = &blobAnalyzer_.labels();
+    if (!frame.left.empty()) in.left = &frame.left;
     in.blob = chosen.blob;
     in.bandCentreMm = obs.explanation.bandCentreMm;
     in.bandHalfWidthMm = obs.explanation.bandHalfWidthMm;
@@ -240,7 +242,7 @@ PartialViewInput TargetTracker::partialViewInput(const Frame& frame, const BlobC
 
 void TargetTracker::rememberSpan(const Frame& frame, const BlobCandidate& chosen, const TargetObservation& obs,
                                  bool first) {
-    const auto span = partialView_.visibleSpanMm(partialViewInput(frame, chosen, obs));
+    const auto span = partialView_.visibleSpanMm(partialViewInput(frame, chosen, obs), config_.partialView);
     if (!span || !span->allFinite() || span->minCoeff() <= 0.0) return;
     sizeMm_ = first || sizeMm_.minCoeff() <= 0.0 ? span.value() : Eigen::Vector2d(0.9 * sizeMm_ + 0.1 * span.value());
 }
@@ -273,6 +275,14 @@ bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate&
     }
     q.trusted[static_cast<int>(PoseAxis::X)] = both;
     q.trusted[static_cast<int>(PoseAxis::Y)] = both;
+    if (est->axisFromEdges) {
+        // The true edges' directions are the target's, however much of it is hidden: a yaw.
+        const double yaw = continuousYaw(est->imageAxisRad);
+        lastYawRad_ = obs.yawRad = yaw;
+        haveYaw_ = true;
+        obs.pose.linear() = orientationFrom(obs.pitchRad, obs.rollRad, yaw);
+        q.trusted[static_cast<int>(PoseAxis::Yaw)] = true;
+    }
     obs.reason += "; partly hidden, centre from its edges: " + est->summary;
     return true;
 }
@@ -434,8 +444,13 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
                                            (z / reference_.referenceDepthMm) * (z / reference_.referenceDepthMm);
             reference_.referenceAreaPx = 0.9 * reference_.referenceAreaPx + 0.1 * areaAtReference;
             rememberSize(lastMeasurement_, false);
-            if (a.areaRatio >= 0.98 && obs.quality.isTrusted(PoseAxis::Yaw))
+            // The known size changes slowly (tilt) and its measurement costs more than the rest
+            // of the step: it is refreshed every kSpanRefreshFrames full views.
+            constexpr int kSpanRefreshFrames = 10;
+            if (a.areaRatio >= 0.98 && obs.quality.isTrusted(PoseAxis::Yaw) && ++fullViewsSinceSpan_ >= kSpanRefreshFrames) {
                 rememberSpan(frame, candidates_[a.chosen], obs, false);
+                fullViewsSinceSpan_ = 0;
+            }
         }
         lastPose_ = obs.pose;
         lastCentroidPx_ = obs.centroidPx;

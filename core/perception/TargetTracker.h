@@ -94,6 +94,7 @@ private:
     double stepTimeS_ = 0.0;   // of the previous frame
     double stepDtS_ = 0.0;     // since the previous frame
     Eigen::Vector2d sizeMm_ = Eigen::Vector2d::Zero();  // full length along major, minor axis
+    int fullViewsSinceSpan_ = 0;
     cv::Point2d lastCentroidPx_;
 };
 

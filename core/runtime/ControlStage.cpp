@@ -307,6 +307,12 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     const RobotCommand desired = servo_.update(in, dt);
     ControlOutput out;
     out.command = limiter_.limit(desired, dt);
+    constexpr unsigned kMotionLimits =
+        1u << static_cast<int>(LimitReason::LinearSpeed) | 1u << static_cast<int>(LimitReason::AngularSpeed) |
+        1u << static_cast<int>(LimitReason::LinearAcceleration) |
+        1u << static_cast<int>(LimitReason::AngularAcceleration) | 1u << static_cast<int>(LimitReason::LinearStep) |
+        1u << static_cast<int>(LimitReason::AngularStep) | 1u << static_cast<int>(LimitReason::Workspace);
+    if (limiter_.lastReasons() & kMotionLimits) servo_.rejectLastIntegration();
     if (step_ && step_->finished(nowS)) {
         mode_ = OperatorMode::Tracking;
         status_ = "step test finished";

@@ -3,7 +3,7 @@ add_library(vgr_perception_test_scene STATIC SyntheticScene.h SyntheticScene.cpp
 vgr_set_warnings(vgr_perception_test_scene)
 target_link_libraries(vgr_perception_test_scene PUBLIC vgr::core)
 
-set(_vgr_perception_unit_tests PreprocessAndBlobsTest SurfaceAndFilterTest TargetTrackerTest)
+set(_vgr_perception_unit_tests PreprocessAndBlobsTest SurfaceAndFilterTest TargetTrackerTest PartialViewTest)
 foreach(_test IN LISTS _vgr_perception_unit_tests)
   add_executable(perception_${_test} ${_test}.cpp)
   set_target_properties(perception_${_test} PROPERTIES AUTOMOC ON)

@@ -173,6 +173,7 @@ private slots:
         TargetObservation o = tracker.select(render(s).frame, clickOn(s, 0));
         QVERIFY2(o.status == TargetStatus::Locked, qPrintable(describe(o)));
         bool sawPartial = false;
+        int fromEdges = 0;
         for (int i = 1; i <= 30; ++i) {
             const double t = i * kDt;
             s.plates[1].centreMm.x() = -200.0 + 150.0 * std::min(t / 0.6, 1.0);  // slides in, stops
@@ -183,16 +184,24 @@ private slots:
             QVERIFY(std::abs(o.pose.translation().z() - 600.0) < 1.0);
             if (o.quality.visibleAreaRatio < 0.8) {
                 sawPartial = true;
-                // Centroid biased toward the visible part: x, y, yaw flagged; the plane is still good.
-                QVERIFY(!o.quality.isTrusted(PoseAxis::X) && !o.quality.isTrusted(PoseAxis::Yaw));
+                // The centroid is biased toward the visible part: x, y and yaw are either
+                // flagged, or come from the true edges and are right; the plane is still good.
+                const double xyErrorMm = o.pose.translation().head<2>().norm();
+                QVERIFY2(!o.quality.isTrusted(PoseAxis::X) || (o.quality.positionFromEdges && xyErrorMm < 2.0),
+                         qPrintable(QString("frame %1: x/y error %2 mm, ").arg(i).arg(xyErrorMm) + describe(o)));
                 QVERIFY(o.quality.isTrusted(PoseAxis::Z));
                 QVERIFY(o.quality.isTrusted(PoseAxis::Pitch) && o.quality.isTrusted(PoseAxis::Roll));
                 QVERIFY(std::abs(o.pitchRad) < 0.5 * kDeg && std::abs(o.rollRad) < 0.5 * kDeg);
-                QVERIFY(axisErrorDeg(o.yawRad, 5.0 * kDeg) < 1.0);  // held, not the visible part's axis
+                // Held, or from the true edges: not the visible part's axis either way.
+                QVERIFY2(axisErrorDeg(o.yawRad, 5.0 * kDeg) < 1.0,
+                         qPrintable(QString("frame %1: yaw error %2 deg").arg(i).arg(axisErrorDeg(o.yawRad, 5.0 * kDeg))));
+                if (o.quality.positionFromEdges) ++fromEdges;
             }
         }
         QVERIFY(sawPartial);
         QVERIFY(o.quality.visibleAreaRatio > 0.2 && o.quality.visibleAreaRatio < 0.7);
+        qInfo("partly hidden frames located from their true edges: %d", fromEdges);
+        QVERIFY(fromEdges > 0);
     }
 
     // A larger object slides over the target, hides it completely for about 0.6 s and moves on.

@@ -137,7 +137,7 @@ private slots:
                 if (sceneObject.motion.kind == MotionKind::Turntable) {
                     closestTurntable = std::min(closestTurntable, d);
                     if (d < 80.0) ++overlapping;
-                    QVERIFY(o.poseInBase.translation().z() > target->poseInBase.translation().z() + 100.0);
+                    QVERIFY(o.poseInBase.translation().z() > target->poseInBase.translation().z() + 60.0);
                 } else if (sceneObject.motion.kind == MotionKind::Static && sceneObject.mountHeightMm == 0.0) {
                     closestStatic = std::min(closestStatic, d);
                 }

@@ -132,7 +132,7 @@ private slots:
         const Scene& s = r.value();
         QCOMPARE(s.source, std::string("built-in:paper-tracking"));
         QCOMPARE(s.tableSurface, Surface::Plain);
-        QCOMPARE(s.objects.size(), std::size_t(9));
+        QCOMPARE(s.objects.size(), std::size_t(10));
         int onTable = 0, elevated = 0, turntable = 0, actuator = 0, scripted = 0;
         std::set<double> standHeights;
         for (const auto& o : s.objects) {
@@ -148,7 +148,7 @@ private slots:
                     break;
                 case MotionKind::Turntable:
                     ++turntable;
-                    QCOMPARE(o.mountHeightMm, 150.0);
+                    QCOMPARE(o.mountHeightMm, 80.0);
                     QCOMPARE(o.motion.periodS, 4.0);
                     break;
                 case MotionKind::LinearActuator:
@@ -165,8 +165,8 @@ private slots:
             }
         }
         QCOMPARE(onTable, 3);
-        QCOMPARE(elevated, 2);
-        QCOMPARE(standHeights.size(), std::size_t(2));
+        QCOMPARE(elevated, 3);  // two stands and the bridge over the turntable
+        QCOMPARE(standHeights.size(), std::size_t(3));
         QCOMPARE(turntable, 2);
         QCOMPARE(actuator, 1);
         QCOMPARE(scripted, 1);
