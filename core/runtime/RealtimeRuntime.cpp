@@ -1,5 +1,7 @@
 #include "core/runtime/RealtimeRuntime.h"
 
+#include "core/runtime/RunStatistics.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -177,7 +179,10 @@ void RealtimeRuntime::controlLoop() {
     auto next = Clock::now();
     std::vector<Action> pending;
     pending.reserve(16);
-    double lastTickWall = -1.0, rateHz = 0.0, jitterMs = 0.0, lastSnapshotS = -1.0;
+    // Ticks per second over the last second: deadline pacing runs a few ticks back to back
+    // after a stall, whose inverted periods would read as thousands of hertz.
+    LoopRateMeter loopRate(1.0, static_cast<std::size_t>(4.0 * settings_.control.rateHz) + 16);
+    double lastSnapshotS = -1.0;
     double latencyMs = 0.0;
     const auto wallEpoch = Clock::now();
 
@@ -204,12 +209,7 @@ void RealtimeRuntime::controlLoop() {
 
         // Loop figures on the wall clock.
         const double wall = std::chrono::duration<double>(Clock::now() - wallEpoch).count();
-        if (lastTickWall >= 0.0) {
-            const double dt = wall - lastTickWall;
-            rateHz = 0.95 * rateHz + 0.05 * (dt > 0 ? 1.0 / dt : 0.0);
-            jitterMs = 0.95 * jitterMs + 0.05 * std::abs(dt - 1.0 / settings_.control.rateHz) * 1000.0;
-        }
-        lastTickWall = wall;
+        loopRate.tick(wall);
 
         // After the command: the snapshot for the GUI, at its rate.
         if (lastSnapshotS < 0.0 || nowS - lastSnapshotS >= 1.0 / settings_.snapshotRateHz) {
@@ -218,8 +218,8 @@ void RealtimeRuntime::controlLoop() {
             LoopStats stats;
             stats.cameraFps = cameraFps_;
             stats.perceptionMs = perceptionMs_;
-            stats.controlRateHz = rateHz;
-            stats.controlJitterMs = jitterMs;
+            stats.controlRateHz = loopRate.rateHz();
+            stats.controlJitterMs = loopRate.periodStdDevMs();
             stats.cameraToCommandLatencyMs = latencyMs;
             auto snap = std::make_shared<SessionSnapshot>();
             snap->mode = control_.mode();
