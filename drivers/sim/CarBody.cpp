@@ -35,10 +35,12 @@ double CarBody::shapeHeight(double x, double y, const Eigen::Vector3d& sizeMm) {
     return h * sizeMm.z() / 120.0;
 }
 
-CarBody::CarBody(const Eigen::Vector3d& sizeMm) : size_(sizeMm) {
+CarBody::CarBody(const Eigen::Vector3d& sizeMm)
+    : size_(sizeMm), halfLength_(0.5 * sizeMm.x()), halfWidth_(0.5 * sizeMm.y()) {
     // A 1 mm grid (or coarser for big cars) sampled once; bilinear lookups are much cheaper
     // than the analytic profile and give a known slope bound for the ray march.
     cellMm_ = std::max(1.0, std::max(sizeMm.x(), sizeMm.y()) / 800.0);
+    inverseCell_ = 1.0 / cellMm_;
     columns_ = static_cast<int>(std::ceil(sizeMm.x() / cellMm_)) + 1;
     rows_ = static_cast<int>(std::ceil(sizeMm.y() / cellMm_)) + 1;
     grid_.resize(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
@@ -81,25 +83,43 @@ CarBody::CarBody(const Eigen::Vector3d& sizeMm) : size_(sizeMm) {
             tileSlope_[static_cast<std::size_t>(tr * tileColumns_ + tc)] = 1.05f * m + 1e-3f;
         }
     }
+    buildBoundTiles();
+}
+
+void CarBody::buildBoundTiles() {
+    // The grid is bilinear, so its highest point over a tile is at a grid corner; corners on
+    // the tile's border count for both neighbours. The margin covers the march's hit
+    // tolerance.
+    constexpr double kGroundMm = 0.5;
+    constexpr double kMarginMm = 0.1;
+    // Finer than the slope tiles: the march starts closer to steep faces (measured 3 % faster
+    // than 8 cells on contour-car; the splat costs little).
+    constexpr int cellsPerTile = 4;
+    for (int r0 = 0; r0 + 1 < rows_; r0 += cellsPerTile) {
+        for (int c0 = 0; c0 + 1 < columns_; c0 += cellsPerTile) {
+            const int r1 = std::min(r0 + cellsPerTile, rows_ - 1);
+            const int c1 = std::min(c0 + cellsPerTile, columns_ - 1);
+            float top = 0.0f;
+            for (int r = r0; r <= r1; ++r) {
+                for (int c = c0; c <= c1; ++c) {
+                    top = std::max(top, grid_[static_cast<std::size_t>(r * columns_ + c)]);
+                }
+            }
+            if (top <= kGroundMm) continue;
+            BoundTile tile;
+            tile.lo = Eigen::Vector3d(-halfLength_ + c0 * cellMm_ - kMarginMm,
+                                      -halfWidth_ + r0 * cellMm_ - kMarginMm, -kMarginMm);
+            tile.hi = Eigen::Vector3d(-halfLength_ + c1 * cellMm_ + kMarginMm,
+                                      -halfWidth_ + r1 * cellMm_ + kMarginMm, top + kMarginMm);
+            boundTiles_.push_back(tile);
+        }
+    }
 }
 
 double CarBody::localSlope(double x, double y) const {
-    const int c = std::clamp(static_cast<int>((x + 0.5 * size_.x()) / tileMm_), 0, tileColumns_ - 1);
-    const int r = std::clamp(static_cast<int>((y + 0.5 * size_.y()) / tileMm_), 0, tileRows_ - 1);
+    const int c = std::clamp(static_cast<int>((x + halfLength_) / tileMm_), 0, tileColumns_ - 1);
+    const int r = std::clamp(static_cast<int>((y + halfWidth_) / tileMm_), 0, tileRows_ - 1);
     return tileSlope_[static_cast<std::size_t>(r * tileColumns_ + c)];
-}
-
-double CarBody::height(double x, double y) const {
-    const double fx = (x + 0.5 * size_.x()) / cellMm_;
-    const double fy = (y + 0.5 * size_.y()) / cellMm_;
-    if (fx < 0.0 || fy < 0.0 || fx > columns_ - 1 || fy > rows_ - 1) return 0.0;
-    const int c = std::min(static_cast<int>(fx), columns_ - 2);
-    const int r = std::min(static_cast<int>(fy), rows_ - 2);
-    const double ax = fx - c, ay = fy - r;
-    const float* row0 = &grid_[static_cast<std::size_t>(r * columns_ + c)];
-    const float* row1 = row0 + columns_;
-    return (1.0 - ay) * ((1.0 - ax) * row0[0] + ax * row0[1]) +
-           ay * ((1.0 - ax) * row1[0] + ax * row1[1]);
 }
 
 Eigen::Vector3d CarBody::normal(double x, double y) const {

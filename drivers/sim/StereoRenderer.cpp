@@ -97,6 +97,21 @@ StereoRenderer::StereoRenderer(const Scene& scene)
 
 StereoRenderer::~StereoRenderer() = default;
 
+bool StereoRenderer::CastPoses::matches(const Pose& view, const std::vector<Pose>& objects) const {
+    if (!valid || objects.size() != objectPoses.size()) return false;
+    if (view.matrix() != viewInBase.matrix()) return false;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+        if (objects[i].matrix() != objectPoses[i].matrix()) return false;
+    }
+    return true;
+}
+
+void StereoRenderer::CastPoses::remember(const Pose& view, const std::vector<Pose>& objects) {
+    viewInBase = view;
+    objectPoses = objects;
+    valid = true;
+}
+
 void StereoRenderer::castBackground(const Pose& viewInBase, cv::Mat& depth, cv::Mat& shade,
                                     cv::Mat& textured) const {
     const Eigen::Matrix3d& r = viewInBase.linear();
@@ -144,7 +159,7 @@ void StereoRenderer::castBackground(const Pose& viewInBase, cv::Mat& depth, cv::
 
 void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
                                 const Pose& objectInBase, cv::Mat& depth, cv::Mat& shade,
-                                cv::Mat& textured) const {
+                                cv::Mat& textured) {
     const SceneObject& object = scene_.objects[index];
     const ObjectLook& look = *looks_[index];
     const Pose viewInObject = objectInBase.inverse() * viewInBase;
@@ -187,6 +202,9 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
         v1 = std::min(v1, static_cast<int>(std::ceil(maxV)) + 1);
     }
     if (u0 > u1 || v0 > v1) return;
+    if (look.car) {
+        nearestCarDepth(*look.car, objectInView, cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1));
+    }
 
     for (int v = v0; v <= v1; ++v) {
         float* dRow = depth.ptr<float>(v);
@@ -198,7 +216,9 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
             const Eigen::Vector3d d = rowDir + a.col(0) * rayX_[static_cast<std::size_t>(u)];
             const double current = dRow[u] > 0.0f ? dRow[u] : std::numeric_limits<double>::max();
             if (look.car) {
-                const auto t = look.car->intersect(origin, d, kNearMm, current);
+                const double nearest = carNearest_.at<float>(v, u);
+                if (!(nearest < current)) continue;  // no tile of the body on this ray, or behind
+                const auto t = look.car->intersect(origin, d, std::max(kNearMm, nearest), current);
                 if (!t) continue;
                 const Eigen::Vector3d p = origin + *t * d;
                 const float albedo = look.pattern ? look.pattern->albedo(p.x(), p.y()) : kPlainAlbedo;
@@ -227,6 +247,53 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
             dRow[u] = static_cast<float>(tNear);
             sRow[u] = lambert(objectToBase * n, albedo);
             tRow[u] = isTextured ? 1 : 0;
+        }
+    }
+}
+
+void StereoRenderer::nearestCarDepth(const CarBody& car, const Pose& carInView,
+                                     const cv::Rect& region) {
+    // Each tile's box splats its nearest depth over its projected bounding box; a ray that
+    // hits the body passes through the box of the tile it hits, so the march may start there
+    // and rays outside every box skip the body. A box reaching behind the camera bounds
+    // nothing: those rays start at the camera as before.
+    carNearest_.create(intrinsics_.height, intrinsics_.width, CV_32F);
+    cv::Mat nearest = carNearest_(region);
+    nearest.setTo(std::numeric_limits<float>::infinity());
+    constexpr double kStartMarginMm = 0.01;  // float rounding of the stored depth
+    for (const CarBody::BoundTile& tile : car.boundTiles()) {
+        double minU = std::numeric_limits<double>::max(), maxU = -minU, minV = minU, maxV = -minU;
+        double minZ = std::numeric_limits<double>::max();
+        bool behind = false;
+        for (int c = 0; c < 8 && !behind; ++c) {
+            const Eigen::Vector3d corner((c & 1) ? tile.hi.x() : tile.lo.x(),
+                                         (c & 2) ? tile.hi.y() : tile.lo.y(),
+                                         (c & 4) ? tile.hi.z() : tile.lo.z());
+            const Eigen::Vector3d p = carInView * corner;
+            if (p.z() <= kNearMm) {
+                behind = true;
+                break;
+            }
+            const double pu = intrinsics_.fx * p.x() / p.z() + intrinsics_.cx;
+            const double pv = intrinsics_.fy * p.y() / p.z() + intrinsics_.cy;
+            minU = std::min(minU, pu);
+            maxU = std::max(maxU, pu);
+            minV = std::min(minV, pv);
+            maxV = std::max(maxV, pv);
+            minZ = std::min(minZ, p.z());
+        }
+        if (behind) {
+            nearest.setTo(static_cast<float>(kNearMm));
+            return;
+        }
+        const int u0 = std::max(region.x, static_cast<int>(std::floor(minU)) - 1);
+        const int u1 = std::min(region.x + region.width - 1, static_cast<int>(std::ceil(maxU)) + 1);
+        const int v0 = std::max(region.y, static_cast<int>(std::floor(minV)) - 1);
+        const int v1 = std::min(region.y + region.height - 1, static_cast<int>(std::ceil(maxV)) + 1);
+        const float start = static_cast<float>(std::max(kNearMm, minZ - kStartMarginMm));
+        for (int v = v0; v <= v1; ++v) {
+            float* row = carNearest_.ptr<float>(v);
+            for (int u = u0; u <= u1; ++u) row[u] = std::min(row[u], start);
         }
     }
 }
@@ -277,7 +344,7 @@ std::optional<StereoRenderer::SurfaceHit> StereoRenderer::castRay(
 }
 
 void StereoRenderer::castView(const Pose& viewInBase, const std::vector<Pose>& objectPoses,
-                              cv::Mat& depth, cv::Mat& shade, cv::Mat& textured) const {
+                              cv::Mat& depth, cv::Mat& shade, cv::Mat& textured) {
     depth.create(intrinsics_.height, intrinsics_.width, CV_32F);
     shade.create(intrinsics_.height, intrinsics_.width, CV_32F);
     textured.create(intrinsics_.height, intrinsics_.width, CV_8U);
@@ -363,12 +430,20 @@ void StereoRenderer::toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image)
 void StereoRenderer::render(const Pose& cameraInBase, const std::vector<Pose>& objectPoses,
                             std::uint64_t noiseSeed, bool renderRight, Frame& frame) {
     cv::RNG rng(noiseSeed);
-    castView(cameraInBase, objectPoses, depthLeft_, shadeLeft_, texturedLeft_);
+    // The true views depend on the poses only: a camera holding still over a still scene
+    // reuses them (the noise below is drawn anew every frame).
+    if (!leftCast_.matches(cameraInBase, objectPoses)) {
+        castView(cameraInBase, objectPoses, depthLeft_, shadeLeft_, texturedLeft_);
+        leftCast_.remember(cameraInBase, objectPoses);
+    }
     toImage(shadeLeft_, rng, frame.left);
     if (renderRight) {
         Pose rightInBase = cameraInBase;
         rightInBase.translation() += cameraInBase.linear().col(0) * intrinsics_.baselineMm;
-        castView(rightInBase, objectPoses, depthRight_, shadeRight_, texturedRight_);
+        if (!rightCast_.matches(rightInBase, objectPoses)) {
+            castView(rightInBase, objectPoses, depthRight_, shadeRight_, texturedRight_);
+            rightCast_.remember(rightInBase, objectPoses);
+        }
         toImage(shadeRight_, rng, frame.right);
     } else {
         frame.right.release();

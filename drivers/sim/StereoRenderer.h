@@ -13,6 +13,7 @@
 #include "drivers/sim/Scene.h"
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/types.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -53,11 +54,14 @@ public:
 private:
     struct ObjectLook;
     void castView(const Pose& viewInBase, const std::vector<Pose>& objectPoses, cv::Mat& depth,
-                  cv::Mat& shade, cv::Mat& textured) const;
+                  cv::Mat& shade, cv::Mat& textured);
     void castBackground(const Pose& viewInBase, cv::Mat& depth, cv::Mat& shade,
                         cv::Mat& textured) const;
     void castObject(std::size_t index, const Pose& viewInBase, const Pose& objectInBase,
-                    cv::Mat& depth, cv::Mat& shade, cv::Mat& textured) const;
+                    cv::Mat& depth, cv::Mat& shade, cv::Mat& textured);
+    // Fills carNearest_ inside `region`: per pixel, the nearest depth at which the body can
+    // be, +inf where it cannot be at all.
+    void nearestCarDepth(const CarBody& car, const Pose& carInView, const cv::Rect& region);
     // Which left pixels a stereo matcher would measure.
     void matchability(cv::Mat& valid);
     void toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image) const;
@@ -72,6 +76,16 @@ private:
 
     cv::Mat depthLeft_, shadeLeft_, texturedLeft_;
     cv::Mat depthRight_, shadeRight_, texturedRight_;
+    cv::Mat carNearest_;
+    // The poses the buffers of each view were cast for.
+    struct CastPoses {
+        Pose viewInBase = Pose::Identity();
+        std::vector<Pose> objectPoses;
+        bool valid = false;
+        bool matches(const Pose& view, const std::vector<Pose>& objects) const;
+        void remember(const Pose& view, const std::vector<Pose>& objects);
+    };
+    CastPoses leftCast_, rightCast_;
     cv::Mat valid_, disparity_, scratchA_, scratchB_, squares_;
 };
 
