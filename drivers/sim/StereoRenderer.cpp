@@ -287,9 +287,9 @@ void StereoRenderer::nearestCarDepth(const CarBody& car, const Pose& carInView,
             return;
         }
         const int u0 = std::max(region.x, static_cast<int>(std::floor(minU)) - 1);
-        const int u1 = std::min(region.x + region.width - 1, static_cast<int>(std::ceil(maxU)) + 1);
+        const int u1 = std::min(region.br().x - 1, static_cast<int>(std::ceil(maxU)) + 1);
         const int v0 = std::max(region.y, static_cast<int>(std::floor(minV)) - 1);
-        const int v1 = std::min(region.y + region.height - 1, static_cast<int>(std::ceil(maxV)) + 1);
+        const int v1 = std::min(region.br().y - 1, static_cast<int>(std::ceil(maxV)) + 1);
         const float start = static_cast<float>(std::max(kNearMm, minZ - kStartMarginMm));
         for (int v = v0; v <= v1; ++v) {
             float* row = carNearest_.ptr<float>(v);

@@ -267,6 +267,61 @@ private slots:
         QVERIFY(std::abs(shift - 90000.0 / c.z()) < 3.0);
     }
 
+    // The car's rays start at a coarse per-tile bound; an unbounded single-ray cast from the
+    // camera must find the same surface on (nearly) every pixel, seen tilted and close.
+    void carBoundLosesNoSurface() {
+        const auto car = loadScene("contour-car");
+        QVERIFY(car.ok());
+        StereoRenderer r(car.value());
+        const std::vector<Pose> poses{car->objects[0].pose};
+        const Intrinsics& k = r.intrinsics();
+        const Pose tiltedOverWindscreen = poseFromXyzRpy(640, 0, 330, kPi, 0.5, -kPi / 2);
+        const Pose overBonnetFront = poseFromXyzRpy(730, 0, 365, kPi, 0.0, -kPi / 2);
+        for (const Pose& cam : {car->robot.initialToolInBase, tiltedOverWindscreen, overBonnetFront}) {
+            Frame f;
+            r.render(cam, poses, 1, false, f);
+            int compared = 0, disagree = 0, onCar = 0;
+            for (int v = 0; v < k.height; v += 3) {
+                for (int u = 0; u < k.width; u += 3) {
+                    const Eigen::Vector3d dir((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+                    const auto hit = r.castRay(cam, poses, dir);
+                    const double rendered = r.trueDepth().at<float>(v, u);
+                    ++compared;
+                    if (hit && hit->depthMm < 650.0) ++onCar;
+                    if (!hit || std::abs(hit->depthMm - rendered) > 0.1) ++disagree;
+                }
+            }
+            QVERIFY2(onCar > compared / 10, qPrintable(QString("only %1 car pixels").arg(onCar)));
+            QVERIFY2(disagree <= compared / 2000,
+                     qPrintable(QString("%1 of %2 pixels off the single-ray depth")
+                                    .arg(disagree)
+                                    .arg(compared)));
+        }
+    }
+
+    // A still camera reuses the cast views: same true depth, fresh noise.
+    void stillCameraReusesViewsWithFreshNoise() {
+        const auto car = loadScene("contour-car");
+        QVERIFY(car.ok());
+        StereoRenderer r(car.value()), fresh(car.value());
+        const std::vector<Pose> poses{car->objects[0].pose};
+        const Pose cam = car->robot.initialToolInBase;
+        Pose moved = cam;
+        moved.translation().x() += 5.0;
+        Frame a, b, c;
+        r.render(cam, poses, 1, true, a);
+        r.render(cam, poses, 2, true, b);
+        QVERIFY(cv::norm(a.left, b.left, cv::NORM_L1) > 0.0);
+        r.render(moved, poses, 3, true, b);
+        fresh.render(moved, poses, 3, true, c);
+        QCOMPARE(cv::norm(r.trueDepth(), fresh.trueDepth(), cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(b.left, c.left, cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(b.right, c.right, cv::NORM_INF), 0.0);
+        r.render(cam, poses, 1, true, b);
+        QCOMPARE(cv::norm(a.left, b.left, cv::NORM_INF), 0.0);
+        QCOMPARE(cv::norm(a.cloud.reshape(1), b.cloud.reshape(1), cv::NORM_INF), 0.0);
+    }
+
     void renderTime() {
         const auto scene = loadScene("paper-tracking");
         QVERIFY(scene.ok());
