@@ -54,6 +54,7 @@ CarBody::CarBody(const Eigen::Vector3d& sizeMm)
     }
     // Slope of each grid cell, then the maximum over each tile's neighbourhood.
     tileMm_ = 8.0 * cellMm_;
+    inverseTile_ = 1.0 / tileMm_;
     tileColumns_ = static_cast<int>(std::ceil(sizeMm.x() / tileMm_)) + 1;
     tileRows_ = static_cast<int>(std::ceil(sizeMm.y() / tileMm_)) + 1;
     std::vector<float> tileMax(static_cast<std::size_t>(tileColumns_ * tileRows_), 0.0f);
@@ -117,13 +118,29 @@ void CarBody::buildBoundTiles() {
 }
 
 double CarBody::localSlope(double x, double y) const {
-    const int c = std::clamp(static_cast<int>((x + halfLength_) / tileMm_), 0, tileColumns_ - 1);
-    const int r = std::clamp(static_cast<int>((y + halfWidth_) / tileMm_), 0, tileRows_ - 1);
+    const int c = std::clamp(static_cast<int>((x + halfLength_) * inverseTile_), 0, tileColumns_ - 1);
+    const int r = std::clamp(static_cast<int>((y + halfWidth_) * inverseTile_), 0, tileRows_ - 1);
     return tileSlope_[static_cast<std::size_t>(r * tileColumns_ + c)];
 }
 
 Eigen::Vector3d CarBody::normal(double x, double y) const {
     const double e = cellMm_;
+    const double fx = (x + halfLength_) * inverseCell_;
+    const double fy = (y + halfWidth_) * inverseCell_;
+    if (fx >= 1.0 && fy >= 1.0 && fx < columns_ - 2 && fy < rows_ - 2) {
+        // The four samples one cell away share the fractional position: one index, four cells.
+        const int c = static_cast<int>(fx), r = static_cast<int>(fy);
+        const double ax = fx - c, ay = fy - r;
+        auto bilinear = [&](int cc, int rr) {
+            const float* row0 = &grid_[static_cast<std::size_t>(rr * columns_ + cc)];
+            const float* row1 = row0 + columns_;
+            return (1.0 - ay) * ((1.0 - ax) * row0[0] + ax * row0[1]) +
+                   ay * ((1.0 - ax) * row1[0] + ax * row1[1]);
+        };
+        const double hx = (bilinear(c + 1, r) - bilinear(c - 1, r)) / (2.0 * e);
+        const double hy = (bilinear(c, r + 1) - bilinear(c, r - 1)) / (2.0 * e);
+        return Eigen::Vector3d(-hx, -hy, 1.0).normalized();
+    }
     const double hx = (height(x + e, y) - height(x - e, y)) / (2.0 * e);
     const double hy = (height(x, y + e) - height(x, y - e)) / (2.0 * e);
     return Eigen::Vector3d(-hx, -hy, 1.0).normalized();
@@ -152,7 +169,7 @@ std::optional<double> CarBody::intersect(const Eigen::Vector3d& o, const Eigen::
     // pass through it. Steps stay within a tile, where that bound holds. Close to the surface
     // (gap below kSecantMm) sphere steps shrink geometrically, so secant steps finish the job,
     // bracketed by regula falsi if one goes through.
-    const double lateral = std::hypot(d.x(), d.y());
+    const double lateral = std::sqrt(d.x() * d.x() + d.y() * d.y());
     const double descent = std::max(-d.z(), 0.0);
     const double maxStep = lateral > 1e-12 ? tileMm_ / lateral : 1e300;
     constexpr double kHitToleranceMm = 0.01;

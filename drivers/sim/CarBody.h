@@ -63,6 +63,7 @@ private:
     // Upper bound of the slope around each coarse tile (its 3 x 3 neighbourhood), so the ray
     // march takes long safe steps over the gentle bonnet and roof and short ones at the sides.
     double tileMm_;
+    double inverseTile_;
     int tileColumns_;
     int tileRows_;
     std::vector<float> tileSlope_;

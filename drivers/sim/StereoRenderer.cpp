@@ -373,13 +373,15 @@ void StereoRenderer::matchability(cv::Mat& valid) {
         for (int u = 0; u < w; ++u) d[u] = z[u] > 0.0f ? static_cast<float>(fb / z[u]) : 0.0f;
     }
     // Depth edges: a window straddling a jump in disparity matches neither side.
-    cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, window);
-    cv::Mat dMax, dMin;
+    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, window);
+    cv::Mat& dMax = disparityMax_;
+    cv::Mat& dMin = disparityMin_;
     cv::dilate(disparity_, dMax, kernel);
     cv::erode(disparity_, dMin, kernel);
 
     valid.create(h, w, CV_8U);
-    std::vector<float> rightNearest(static_cast<std::size_t>(w));
+    std::vector<float>& rightNearest = rightNearest_;
+    rightNearest.resize(static_cast<std::size_t>(w));
     for (int v = 0; v < h; ++v) {
         const float* d = disparity_.ptr<float>(v);
         const float* mean = scratchA_.ptr<float>(v);
@@ -418,13 +420,12 @@ void StereoRenderer::matchability(cv::Mat& valid) {
     }
 }
 
-void StereoRenderer::toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image) const {
+void StereoRenderer::toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image) {
     const int ox = rng.uniform(0, kNoiseMargin);
     const int oy = rng.uniform(0, kNoiseMargin);
     const cv::Mat noise = sensorNoise_(cv::Rect(ox, oy, shade.cols, shade.rows));
-    cv::Mat sum;
-    cv::add(shade, noise, sum);
-    sum.convertTo(image, CV_8U);  // saturating, rounded
+    cv::add(shade, noise, noisyShade_);
+    noisyShade_.convertTo(image, CV_8U);  // saturating, rounded
 }
 
 void StereoRenderer::render(const Pose& cameraInBase, const std::vector<Pose>& objectPoses,

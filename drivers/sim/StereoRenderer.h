@@ -64,7 +64,7 @@ private:
     void nearestCarDepth(const CarBody& car, const Pose& carInView, const cv::Rect& region);
     // Which left pixels a stereo matcher would measure.
     void matchability(cv::Mat& valid);
-    void toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image) const;
+    void toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image);
 
     Scene scene_;
     Intrinsics intrinsics_;
@@ -87,6 +87,9 @@ private:
     };
     CastPoses leftCast_, rightCast_;
     cv::Mat valid_, disparity_, scratchA_, scratchB_, squares_;
+    // Kept between frames so a frame allocates nothing but its outputs.
+    cv::Mat disparityMax_, disparityMin_, noisyShade_;
+    std::vector<float> rightNearest_;
 };
 
 }  // namespace vgr::sim
