@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vgr::sim {
 
@@ -88,28 +89,29 @@ CarBody::CarBody(const Eigen::Vector3d& sizeMm)
 }
 
 void CarBody::buildBoundTiles() {
-    // The grid is bilinear, so its highest point over a tile is at a grid corner; corners on
-    // the tile's border count for both neighbours. The margin covers the march's hit
-    // tolerance.
+    // The grid is bilinear, so its highest and lowest points over a tile are at grid corners;
+    // corners on the tile's border count for both neighbours. The margin covers the march's
+    // hit tolerance. Flat tiles give thin boxes, which project small and bound tightly.
     constexpr double kGroundMm = 0.5;
     constexpr double kMarginMm = 0.1;
-    // Finer than the slope tiles: the march starts closer to steep faces (measured 3 % faster
-    // than 8 cells on contour-car; the splat costs little).
+    // Finer than the slope tiles: the march starts closer to the surface (on contour-car 4
+    // cells measured 5-10 % faster than 8 and as fast as 2, whose splat costs more).
     constexpr int cellsPerTile = 4;
     for (int r0 = 0; r0 + 1 < rows_; r0 += cellsPerTile) {
         for (int c0 = 0; c0 + 1 < columns_; c0 += cellsPerTile) {
             const int r1 = std::min(r0 + cellsPerTile, rows_ - 1);
             const int c1 = std::min(c0 + cellsPerTile, columns_ - 1);
-            float top = 0.0f;
+            float top = 0.0f, bottom = std::numeric_limits<float>::max();
             for (int r = r0; r <= r1; ++r) {
                 for (int c = c0; c <= c1; ++c) {
                     top = std::max(top, grid_[static_cast<std::size_t>(r * columns_ + c)]);
+                    bottom = std::min(bottom, grid_[static_cast<std::size_t>(r * columns_ + c)]);
                 }
             }
             if (top <= kGroundMm) continue;
             BoundTile tile;
             tile.lo = Eigen::Vector3d(-halfLength_ + c0 * cellMm_ - kMarginMm,
-                                      -halfWidth_ + r0 * cellMm_ - kMarginMm, -kMarginMm);
+                                      -halfWidth_ + r0 * cellMm_ - kMarginMm, bottom - kMarginMm);
             tile.hi = Eigen::Vector3d(-halfLength_ + c1 * cellMm_ + kMarginMm,
                                       -halfWidth_ + r1 * cellMm_ + kMarginMm, top + kMarginMm);
             boundTiles_.push_back(tile);

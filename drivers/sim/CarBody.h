@@ -37,8 +37,8 @@ public:
     std::optional<double> intersect(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                     double tMin, double tMax) const;
 
-    // A coarse bound of the body: the footprint cut into square tiles, each with the highest
-    // point of the surface over it. A ray that hits the body at (x, y) passes through the box
+    // A coarse bound of the body: the footprint cut into square tiles, each with the lowest
+    // and highest points of the surface over it. A ray that hits the body at (x, y) passes through the box
     // of the tile holding (x, y), so the tiles' projected boxes bound where and how near a
     // camera can see the body. Tiles whose surface stays at the feathered ground level
     // (which the march counts as a miss) are left out.
