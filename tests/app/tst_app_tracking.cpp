@@ -71,15 +71,13 @@ private slots:
         QVERIFY(offsetAfter < 50.0);
         QVERIFY(offsetAfter < offsetBefore || offsetBefore < 50.0);
 
-        // The lock should hold while the plate keeps moving. On the real-time cell it does not
-        // yet: after about 2 s the robot stops while the mode still says tracking, the plate
-        // drifts out of the band and is lost ("no blob in the height band").
+        // The lock holds while the plate keeps moving.
         app.pump(2.5);
         const auto later = app.session().snapshot();
         qInfo("after 4 s: %s, %s; lateral offset %.1f mm", toString(later->mode),
               later->statusText.c_str(), lateralOffsetMm(app));
-        QEXPECT_FAIL("", "the real-time cell loses the moving plate after ~2 s", Continue);
-        QVERIFY(later->mode == OperatorMode::Tracking && lateralOffsetMm(app) < 40.0);
+        // Past the turntable plates that hide it in part near t = 2.5 s: still the target, centred.
+        QVERIFY(later->mode == OperatorMode::Tracking && lateralOffsetMm(app) < 20.0);
     }
 
     void stopHaltsTheRobot_data() {
