@@ -20,19 +20,23 @@ Result<sim::Scene> loadScenario(const AppOptions& options) {
         if (findObject(options.targetName) == s.objects.end()) {
             std::string known;
             for (const auto& o : s.objects) known += (known.empty() ? "" : ", ") + o.name;
-            return Result<sim::Scene>::failure("--target '" + options.targetName +
-                                               "': scene '" + s.name +
-                                               "' has no such object (it has: " + known + ")");
+            return Result<sim::Scene>::failure("--target '" + options.targetName + "': scene '" +
+                                               s.name + "' has no such object (it has: " + known +
+                                               ")");
         }
         if (options.targetName != s.defaults.trackTarget) {
             // As an operator would jog the robot over another object before clicking it: the
             // tool starts above where that object is at the start, as high above it as the
             // scene's start is above its own track target.
             const auto own = findObject(s.defaults.trackTarget);
-            const Eigen::Vector3d other = sim::ObjectMotionModel(*findObject(options.targetName)).at(0.0).pose.translation();
+            const Eigen::Vector3d other =
+                sim::ObjectMotionModel(*findObject(options.targetName)).at(0.0).pose.translation();
             const double above = s.robot.initialToolInBase.translation().z() -
-                                 (own != s.objects.end() ? sim::ObjectMotionModel(*own).at(0.0).pose.translation().z() : 0.0);
-            s.robot.initialToolInBase.translation() = Eigen::Vector3d(other.x(), other.y(), other.z() + above);
+                                 (own != s.objects.end()
+                                      ? sim::ObjectMotionModel(*own).at(0.0).pose.translation().z()
+                                      : 0.0);
+            s.robot.initialToolInBase.translation() =
+                Eigen::Vector3d(other.x(), other.y(), other.z() + above);
         }
         s.defaults.trackTarget = options.targetName;
     }
@@ -40,8 +44,8 @@ Result<sim::Scene> loadScenario(const AppOptions& options) {
         auto it = findObject(s.defaults.trackTarget);
         if (it == s.objects.end() || it->motion.kind != sim::MotionKind::ScriptedPath)
             return Result<sim::Scene>::failure(
-                "--target-speed: the target '" + s.defaults.trackTarget + "' of scene '" +
-                s.name + "' does not move along a scripted path, so it has no speed to set");
+                "--target-speed: the target '" + s.defaults.trackTarget + "' of scene '" + s.name +
+                "' does not move along a scripted path, so it has no speed to set");
         it->motion.speedMmS = *options.targetSpeedMmS;
     }
     return scene;

@@ -15,9 +15,12 @@ namespace vgr {
 
 const char* toString(EdgeKind kind) {
     switch (kind) {
-    case EdgeKind::True: return "true";
-    case EdgeKind::Occluded: return "occluded";
-    case EdgeKind::ImageBorder: return "at the image border";
+        case EdgeKind::True:
+            return "true";
+        case EdgeKind::Occluded:
+            return "occluded";
+        case EdgeKind::ImageBorder:
+            return "at the image border";
     }
     return "unknown";
 }
@@ -50,13 +53,16 @@ bool isTextured(const cv::Mat& left, int u, int v, double minStd) {
 
 }  // namespace
 
-Status PartialViewLocator::collect(const PartialViewInput& in, const PartialViewSettings& settings) {
-    if (in.cloud == nullptr || in.bandMask == nullptr || in.labels == nullptr || in.cloud->type() != CV_32FC3 ||
-        in.bandMask->type() != CV_8UC1 || in.labels->type() != CV_32S || in.bandMask->size() != in.cloud->size() ||
+Status PartialViewLocator::collect(const PartialViewInput& in,
+                                   const PartialViewSettings& settings) {
+    if (in.cloud == nullptr || in.bandMask == nullptr || in.labels == nullptr ||
+        in.cloud->type() != CV_32FC3 || in.bandMask->type() != CV_8UC1 ||
+        in.labels->type() != CV_32S || in.bandMask->size() != in.cloud->size() ||
         in.labels->size() != in.cloud->size() ||
         (in.left != nullptr && (in.left->type() != CV_8UC1 || in.left->size() != in.cloud->size())))
-        return Status::failure("partial view: cloud, band mask, labels and left image must be CV_32FC3, CV_8UC1, "
-                               "CV_32S and CV_8UC1 of one size");
+        return Status::failure(
+            "partial view: cloud, band mask, labels and left image must be CV_32FC3, CV_8UC1, "
+            "CV_32S and CV_8UC1 of one size");
     const cv::Rect roi = in.blob.bbox & cv::Rect(0, 0, in.cloud->cols, in.cloud->rows);
     points_.clear();
     pixels_.clear();
@@ -66,7 +72,8 @@ Status PartialViewLocator::collect(const PartialViewInput& in, const PartialView
         const auto* band = in.bandMask->ptr<std::uint8_t>(v);
         const auto* p = in.cloud->ptr<cv::Vec3f>(v);
         for (int u = roi.x; u < roi.x + roi.width; ++u) {
-            if (label[u] != in.blob.label || band[u] == 0 || !pointIsValid(p[u], in.zMaxMm)) continue;
+            if (label[u] != in.blob.label || band[u] == 0 || !pointIsValid(p[u], in.zMaxMm))
+                continue;
             const Eigen::Vector3d q(p[u][0], p[u][1], p[u][2]);
             points_.push_back(q);
             pixels_.emplace_back(u, v);
@@ -75,7 +82,8 @@ Status PartialViewLocator::collect(const PartialViewInput& in, const PartialView
     }
     if (static_cast<int>(points_.size()) < kMinPoints)
         return Status::failure("partial view: blob " + std::to_string(in.blob.id) + " has " +
-                               std::to_string(points_.size()) + " valid points in the band, fewer than " +
+                               std::to_string(points_.size()) +
+                               " valid points in the band, fewer than " +
                                std::to_string(kMinPoints));
     originMm_ = sum / static_cast<double>(points_.size());
     axis_[0] = in.axes.col(0).normalized();
@@ -83,23 +91,27 @@ Status PartialViewLocator::collect(const PartialViewInput& in, const PartialView
     refineAxes(in, settings);
     for (int k = 0; k < 2; ++k) {
         s_[k].resize(points_.size());
-        for (std::size_t i = 0; i < points_.size(); ++i) s_[k][i] = (points_[i] - originMm_).dot(axis_[k]);
+        for (std::size_t i = 0; i < points_.size(); ++i)
+            s_[k][i] = (points_[i] - originMm_).dot(axis_[k]);
     }
     return Status::success();
 }
 
 Eigen::Vector2d PartialViewLocator::imageDirection(const Eigen::Vector3d& a) const {
     // Perspective: the image direction of a 3-D direction at the origin is d(x/z), d(y/z).
-    return {a.x() - originMm_.x() / originMm_.z() * a.z(), a.y() - originMm_.y() / originMm_.z() * a.z()};
+    return {a.x() - originMm_.x() / originMm_.z() * a.z(),
+            a.y() - originMm_.y() / originMm_.z() * a.z()};
 }
 
-Result<double> PartialViewLocator::trueEdgeAngle(const PartialViewInput& in, const PartialViewSettings& settings) {
+Result<double> PartialViewLocator::trueEdgeAngle(const PartialViewInput& in,
+                                                 const PartialViewSettings& settings) {
     // The sides of a rectangle point two ways, 90 degrees apart: their normals' angles, times
     // four, agree. Averaged over the boundary pixels whose outside is background (true edges),
     // they give the target's orientation however much of it an occluder cuts away.
     const cv::Rect image(0, 0, in.cloud->cols, in.cloud->rows);
     const cv::Rect roi = cv::Rect(in.blob.bbox.x - 3, in.blob.bbox.y - 3, in.blob.bbox.width + 6,
-                                  in.blob.bbox.height + 6) & image;
+                                  in.blob.bbox.height + 6) &
+                         image;
     cv::compare((*in.labels)(roi), in.blob.label, roiMask_, cv::CMP_EQ);
     roiMask_.convertTo(smooth_, CV_32F, 1.0 / 255.0);
     cv::GaussianBlur(smooth_, smooth_, cv::Size(5, 5), 1.2);
@@ -110,8 +122,9 @@ Result<double> PartialViewLocator::trueEdgeAngle(const PartialViewInput& in, con
         const std::uint8_t* row = roiMask_.ptr<std::uint8_t>(y);
         for (int x = 0; x < roi.width; ++x) {
             if (row[x] == 0) continue;
-            const bool inner = x > 0 && y > 0 && x + 1 < roi.width && y + 1 < roi.height && row[x - 1] && row[x + 1] &&
-                               roiMask_.at<std::uint8_t>(y - 1, x) && roiMask_.at<std::uint8_t>(y + 1, x);
+            const bool inner = x > 0 && y > 0 && x + 1 < roi.width && y + 1 < roi.height &&
+                               row[x - 1] && row[x + 1] && roiMask_.at<std::uint8_t>(y - 1, x) &&
+                               roiMask_.at<std::uint8_t>(y + 1, x);
             if (!inner) boundary_.emplace_back(x, y);
         }
     }
@@ -130,11 +143,13 @@ Result<double> PartialViewLocator::trueEdgeAngle(const PartialViewInput& in, con
         ++used;
     }
     if (used < kMinTrueBoundarySamples || std::hypot(c, s) < 0.6 * used)
-        return Result<double>::failure("partial view: too few straight true edges for the orientation");
+        return Result<double>::failure(
+            "partial view: too few straight true edges for the orientation");
     return 0.25 * std::atan2(s, c);
 }
 
-void PartialViewLocator::refineAxes(const PartialViewInput& in, const PartialViewSettings& settings) {
+void PartialViewLocator::refineAxes(const PartialViewInput& in,
+                                    const PartialViewSettings& settings) {
     const Eigen::Vector3d u = axis_[0], v = axis_[1];
     const Eigen::Vector2d du = imageDirection(u), dv = imageDirection(v);
     // Rotating toward v turns the image direction one way or the other, by the view.
@@ -162,7 +177,8 @@ void PartialViewLocator::refineAxes(const PartialViewInput& in, const PartialVie
     int bestDeg = 0;
     for (int deg = -kSearchDeg; deg <= kSearchDeg; ++deg) {
         const double a = deg * std::numbers::pi / 180.0;
-        const Eigen::Vector3d au = std::cos(a) * u + std::sin(a) * v, av = -std::sin(a) * u + std::cos(a) * v;
+        const Eigen::Vector3d au = std::cos(a) * u + std::sin(a) * v,
+                              av = -std::sin(a) * u + std::cos(a) * v;
         double lo0 = 1e18, hi0 = -1e18, lo1 = 1e18, hi1 = -1e18;
         for (std::size_t i = 0; i < points_.size(); i += 2) {
             const Eigen::Vector3d d = points_[i] - originMm_;
@@ -189,22 +205,26 @@ PartialViewLocator::Extremes PartialViewLocator::extremes() {
     const std::size_t k = std::clamp<std::size_t>(n / 1000, 2, 8);
     for (int a = 0; a < 2; ++a) {
         scratch_ = s_[a];
-        std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(k), scratch_.end());
+        std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(k),
+                         scratch_.end());
         e.lo[a] = scratch_[k];
-        std::nth_element(scratch_.begin(), scratch_.end() - 1 - static_cast<std::ptrdiff_t>(k), scratch_.end());
+        std::nth_element(scratch_.begin(), scratch_.end() - 1 - static_cast<std::ptrdiff_t>(k),
+                         scratch_.end());
         e.hi[a] = scratch_[n - 1 - k];
     }
     return e;
 }
 
-EdgeKind PartialViewLocator::classifyBeyond(const PartialViewInput& in, const PartialViewSettings& settings,
-                                            cv::Point2i start, const Eigen::Vector2d& dir) const {
+EdgeKind PartialViewLocator::classifyBeyond(const PartialViewInput& in,
+                                            const PartialViewSettings& settings, cv::Point2i start,
+                                            const Eigen::Vector2d& dir) const {
     const double nearLimit = in.bandCentreMm - in.bandHalfWidthMm;
     int plainRun = 0, outside = 0;  // pixels walked past the target
     for (int step = 1; step <= settings.occluderSearchPx; ++step) {
         const int u = static_cast<int>(std::lround(start.x + dir.x() * step));
         const int v = static_cast<int>(std::lround(start.y + dir.y() * step));
-        if (u < 0 || v < 0 || u >= in.cloud->cols || v >= in.cloud->rows) return EdgeKind::ImageBorder;
+        if (u < 0 || v < 0 || u >= in.cloud->cols || v >= in.cloud->rows)
+            return EdgeKind::ImageBorder;
         if (in.labels->at<int>(v, u) == in.blob.label) continue;  // still on the target
         ++outside;
         const cv::Vec3f& p = in.cloud->at<cv::Vec3f>(v, u);
@@ -222,8 +242,9 @@ EdgeKind PartialViewLocator::classifyBeyond(const PartialViewInput& in, const Pa
     return EdgeKind::True;  // nothing nearer within reach
 }
 
-double PartialViewLocator::occludedShareOf(const PartialViewInput& in, const PartialViewSettings& settings,
-                                           int axis, bool low, double extremeMm, double& borderShare) {
+double PartialViewLocator::occludedShareOf(const PartialViewInput& in,
+                                           const PartialViewSettings& settings, int axis, bool low,
+                                           double extremeMm, double& borderShare) {
     // The axis's direction in the image at the blob (perspective: d(x/z), d(y/z)).
     Eigen::Vector2d dir = imageDirection(axis_[axis]);
     if (dir.norm() < 1e-9) {
@@ -235,18 +256,25 @@ double PartialViewLocator::occludedShareOf(const PartialViewInput& in, const Par
 
     int onEdge = 0;
     for (double s : s_[axis])
-        if (low ? s <= extremeMm + settings.edgeBandMm : s >= extremeMm - settings.edgeBandMm) ++onEdge;
+        if (low ? s <= extremeMm + settings.edgeBandMm : s >= extremeMm - settings.edgeBandMm)
+            ++onEdge;
     const int stride = std::max(1, onEdge / kMaxEdgeSamples);
     int sampled = 0, occluded = 0, border = 0, seen = 0;
     for (std::size_t i = 0; i < s_[axis].size(); ++i) {
         const double s = s_[axis][i];
-        if (!(low ? s <= extremeMm + settings.edgeBandMm : s >= extremeMm - settings.edgeBandMm)) continue;
+        if (!(low ? s <= extremeMm + settings.edgeBandMm : s >= extremeMm - settings.edgeBandMm))
+            continue;
         if (seen++ % stride != 0) continue;
         ++sampled;
         switch (classifyBeyond(in, settings, pixels_[i], dir)) {
-        case EdgeKind::ImageBorder: ++border; break;
-        case EdgeKind::Occluded: ++occluded; break;
-        case EdgeKind::True: break;
+            case EdgeKind::ImageBorder:
+                ++border;
+                break;
+            case EdgeKind::Occluded:
+                ++occluded;
+                break;
+            case EdgeKind::True:
+                break;
         }
     }
     if (sampled == 0) {
@@ -259,7 +287,8 @@ double PartialViewLocator::occludedShareOf(const PartialViewInput& in, const Par
 
 Result<Eigen::Vector2d> PartialViewLocator::visibleSpanMm(const PartialViewInput& input,
                                                           const PartialViewSettings& settings) {
-    if (Status s = collect(input, settings); !s) return Result<Eigen::Vector2d>::failure(s.message());
+    if (Status s = collect(input, settings); !s)
+        return Result<Eigen::Vector2d>::failure(s.message());
     const Extremes e = extremes();
     return Eigen::Vector2d(e.hi[0] - e.lo[0], e.hi[1] - e.lo[1]);
 }
@@ -281,8 +310,8 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
     out.imageAxisRad = std::atan2(major.y(), major.x());
     const char* axisName[2] = {"major", "minor"};
     double centre[2], variance[2];
-    const double oneEdgeVariance =
-        settings.edgeSigmaMm * settings.edgeSigmaMm + 0.25 * settings.sizeSigmaMm * settings.sizeSigmaMm;
+    const double oneEdgeVariance = settings.edgeSigmaMm * settings.edgeSigmaMm +
+                                   0.25 * settings.sizeSigmaMm * settings.sizeSigmaMm;
     for (int k = 0; k < 2; ++k) {
         const double length = in.sizeMm[k];
         const double span = e.hi[k] - e.lo[k];
@@ -291,12 +320,14 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
         bool isTrue[2];
         for (int side = 0; side < 2; ++side) {
             double borderShare = 0.0;
-            const double share = occludedShareOf(in, settings, k, side == 0, side == 0 ? e.lo[k] : e.hi[k],
-                                                 borderShare);
+            const double share = occludedShareOf(in, settings, k, side == 0,
+                                                 side == 0 ? e.lo[k] : e.hi[k], borderShare);
             out.occludedShare[2 * k + side] = share;
             EdgeKind kind = EdgeKind::True;
-            if (borderShare > settings.maxOccludedEdgeShare) kind = EdgeKind::ImageBorder;
-            else if (share > settings.maxOccludedEdgeShare) kind = EdgeKind::Occluded;
+            if (borderShare > settings.maxOccludedEdgeShare)
+                kind = EdgeKind::ImageBorder;
+            else if (share > settings.maxOccludedEdgeShare)
+                kind = EdgeKind::Occluded;
             out.edges[2 * k + side] = kind;
             isTrue[side] = kind == EdgeKind::True;
         }
@@ -316,7 +347,8 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
             const bool low = std::abs(fromLow - predicted) <= std::abs(fromHigh - predicted);
             centre[k] = low ? fromLow : fromHigh;
             variance[k] = oneEdgeVariance + 0.25 * (length - span) * (length - span);
-            how = low ? "short span, low edge nearer the prediction" : "short span, high edge nearer the prediction";
+            how = low ? "short span, low edge nearer the prediction"
+                      : "short span, high edge nearer the prediction";
         } else if (isTrue[0]) {
             centre[k] = fromLow;
             variance[k] = oneEdgeVariance;
@@ -328,11 +360,12 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
         } else {
             how = "no true edge: the prediction";
         }
-        (k == 0 ? out.majorConstrained : out.minorConstrained) = variance[k] < kUnconstrainedVarianceMm2;
+        (k == 0 ? out.majorConstrained : out.minorConstrained) =
+            variance[k] < kUnconstrainedVarianceMm2;
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%s%s: edges %s/%s, span %.1f of %.1f mm, %s", k == 0 ? "" : "; ",
-                      axisName[k], toString(out.edges[2 * k]), toString(out.edges[2 * k + 1]), span, length,
-                      how.c_str());
+        std::snprintf(buf, sizeof buf, "%s%s: edges %s/%s, span %.1f of %.1f mm, %s",
+                      k == 0 ? "" : "; ", axisName[k], toString(out.edges[2 * k]),
+                      toString(out.edges[2 * k + 1]), span, length, how.c_str());
         out.summary += buf;
     }
     const Eigen::Vector3d normal = axis_[0].cross(axis_[1]).normalized();
@@ -341,7 +374,8 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
     a.col(0) = axis_[0];
     a.col(1) = axis_[1];
     a.col(2) = normal;
-    const Eigen::Vector3d diag(variance[0], variance[1], settings.edgeSigmaMm * settings.edgeSigmaMm);
+    const Eigen::Vector3d diag(variance[0], variance[1],
+                               settings.edgeSigmaMm * settings.edgeSigmaMm);
     out.covarianceMm2 = a * diag.asDiagonal() * a.transpose();
     return out;
 }

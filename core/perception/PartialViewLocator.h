@@ -27,22 +27,21 @@
 
 namespace vgr {
 
-
 enum class EdgeKind { True, Occluded, ImageBorder };
 const char* toString(EdgeKind kind);
 
 struct PartialViewInput {
-    const cv::Mat* cloud = nullptr;      // CV_32FC3, mm
-    const cv::Mat* bandMask = nullptr;   // CV_8UC1, the band-pass mask
-    const cv::Mat* labels = nullptr;     // CV_32S, BlobAnalyzer::labels()
-    const cv::Mat* left = nullptr;       // CV_8UC1 left image, or null: no texture cue
+    const cv::Mat* cloud = nullptr;     // CV_32FC3, mm
+    const cv::Mat* bandMask = nullptr;  // CV_8UC1, the band-pass mask
+    const cv::Mat* labels = nullptr;    // CV_32S, BlobAnalyzer::labels()
+    const cv::Mat* left = nullptr;      // CV_8UC1 left image, or null: no texture cue
     Blob blob;
     double bandCentreMm = 0.0;
     double bandHalfWidthMm = 0.0;
     double zMaxMm = 2000.0;
     // Target frame in the camera frame: columns = major axis, minor axis, normal (toward camera).
     Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-    double imageAxisRad = 0.0;           // the major axis's direction in the image
+    double imageAxisRad = 0.0;                         // the major axis's direction in the image
     Eigen::Vector2d sizeMm = Eigen::Vector2d::Zero();  // full known length along major, minor
     Eigen::Vector3d predictedMm = Eigen::Vector3d::Zero();
 };
@@ -61,19 +60,21 @@ struct PartialViewEstimate {
     double axisCorrectionRad = 0.0;
     bool axisFromEdges = false;  // the correction came from the true edges' directions
     double imageAxisRad = 0.0;   // the major axis used, as an angle in the image
-    std::string summary;  // one line: which edges were used and how
+    std::string summary;         // one line: which edges were used and how
 };
 
 class PartialViewLocator {
-public:
+  public:
     // The visible blob's extent along the target's axes (mm), as measured by locate(): the
     // reference size when the target is fully visible.
-    Result<Eigen::Vector2d> visibleSpanMm(const PartialViewInput& input, const PartialViewSettings& settings = {});
+    Result<Eigen::Vector2d> visibleSpanMm(const PartialViewInput& input,
+                                          const PartialViewSettings& settings = {});
 
     // Fails with the reason when the input is inconsistent or the blob has too few valid points.
-    Result<PartialViewEstimate> locate(const PartialViewInput& input, const PartialViewSettings& settings);
+    Result<PartialViewEstimate> locate(const PartialViewInput& input,
+                                       const PartialViewSettings& settings);
 
-private:
+  private:
     struct Extremes {
         Eigen::Vector3d originMm = Eigen::Vector3d::Zero();
         double lo[2] = {0.0, 0.0};
@@ -82,19 +83,20 @@ private:
     Status collect(const PartialViewInput& input, const PartialViewSettings& settings);
     void refineAxes(const PartialViewInput& input, const PartialViewSettings& settings);
     // The angle (mod 90 degrees) of the sides of the target from the blob's true edges.
-    Result<double> trueEdgeAngle(const PartialViewInput& input, const PartialViewSettings& settings);
+    Result<double> trueEdgeAngle(const PartialViewInput& input,
+                                 const PartialViewSettings& settings);
     // What lies beyond `start` walking along `dir`: background (a true edge), the occluder or
     // the target going on out of depth's sight (occluded), or the image border.
-    EdgeKind classifyBeyond(const PartialViewInput& input, const PartialViewSettings& settings, cv::Point2i start,
-                            const Eigen::Vector2d& dir) const;
+    EdgeKind classifyBeyond(const PartialViewInput& input, const PartialViewSettings& settings,
+                            cv::Point2i start, const Eigen::Vector2d& dir) const;
     Eigen::Vector2d imageDirection(const Eigen::Vector3d& axis) const;
     Extremes extremes();
-    double occludedShareOf(const PartialViewInput& input, const PartialViewSettings& settings, int axis,
-                           bool low, double extremeMm, double& borderShare);
+    double occludedShareOf(const PartialViewInput& input, const PartialViewSettings& settings,
+                           int axis, bool low, double extremeMm, double& borderShare);
 
-    std::vector<Eigen::Vector3d> points_;   // valid in-band points of the blob
+    std::vector<Eigen::Vector3d> points_;  // valid in-band points of the blob
     std::vector<cv::Point2i> pixels_;
-    std::vector<double> s_[2];              // along the major and the minor axis, from the origin
+    std::vector<double> s_[2];  // along the major and the minor axis, from the origin
     std::vector<double> scratch_;
     Eigen::Vector3d originMm_ = Eigen::Vector3d::Zero();
     Eigen::Vector3d axis_[2];

@@ -108,7 +108,8 @@ double TargetTracker::continuousYaw(double axisRad) const {
 
 bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chosen, double areaRatio,
                                   TargetObservation& obs) {
-    const auto m = measurer_.onBlob(frame.cloud, mask_, blobAnalyzer_.labels(), chosen.blob, config_);
+    const auto m =
+        measurer_.onBlob(frame.cloud, mask_, blobAnalyzer_.labels(), chosen.blob, config_);
     if (!m) {
         obs.reason = m.error();
         return false;
@@ -123,10 +124,12 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
     q.windowGrowthPx = m->windowGrowthPx;
 
     const bool positionTrusted = areaRatio >= t.minVisibleForPosition && m->windowGrowthPx >= 0;
-    const bool yawTrusted = areaRatio >= t.minVisibleForYaw && b.elongation() >= t.minElongationForYaw;
+    const bool yawTrusted =
+        areaRatio >= t.minVisibleForYaw && b.elongation() >= t.minElongationForYaw;
     bool slantTrusted = m->slantValid && areaRatio >= t.minVisibleForOrientation;
     if (m->planeValid)
-        slantTrusted = slantTrusted && m->planeResidualMm <= config_.planeFit.maxTrustedResidualMm &&
+        slantTrusted = slantTrusted &&
+                       m->planeResidualMm <= config_.planeFit.maxTrustedResidualMm &&
                        m->minorSpanMm >= t.minSpanMm;
     else
         slantTrusted = false;
@@ -139,8 +142,9 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
             // Off (0) for now: the yaw of a partly hidden blob (0.85..0.95 visible) is biased and
             // feeds a false rate; 0.3 is meant once the yaw is trusted only near full view.
             constexpr double kRateGain = 0.0, kMaxRateRadS = 2.0 * std::numbers::pi;
-            yawRateRadS_ = std::clamp(yawRateRadS_ + kRateGain * wrapAngle(yaw - lastYawRad_) / stepDtS_,
-                                      -kMaxRateRadS, kMaxRateRadS);
+            yawRateRadS_ =
+                std::clamp(yawRateRadS_ + kRateGain * wrapAngle(yaw - lastYawRad_) / stepDtS_,
+                           -kMaxRateRadS, kMaxRateRadS);
         }
         lastYawRad_ = yaw;
         haveYaw_ = true;
@@ -192,9 +196,10 @@ void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
 }
 
 TargetObservation TargetTracker::finish(TargetObservation obs) const {
-    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() && std::isfinite(obs.rollRad) &&
-                        std::isfinite(obs.pitchRad) && std::isfinite(obs.yawRad) &&
-                        std::isfinite(obs.centroidPx.x) && std::isfinite(obs.centroidPx.y);
+    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() &&
+                        std::isfinite(obs.rollRad) && std::isfinite(obs.pitchRad) &&
+                        std::isfinite(obs.yawRad) && std::isfinite(obs.centroidPx.x) &&
+                        std::isfinite(obs.centroidPx.y);
     if (!finite) {
         // The contract is never a NaN pose: say so instead.
         obs.status = TargetStatus::NoTarget;
@@ -216,7 +221,8 @@ void TargetTracker::advanceYaw(double timeS, const Pose* cameraMotion) {
     if (cameraMotion != nullptr && isFinite(*cameraMotion)) {
         // The camera turned under the target: its image axis turns the other way.
         const Eigen::Vector3d axis =
-            cameraMotion->linear().transpose() * Eigen::Vector3d(std::cos(lastYawRad_), std::sin(lastYawRad_), 0.0);
+            cameraMotion->linear().transpose() *
+            Eigen::Vector3d(std::cos(lastYawRad_), std::sin(lastYawRad_), 0.0);
         if (axis.head<2>().norm() > 1e-6) lastYawRad_ = std::atan2(axis.y(), axis.x());
     }
     lastYawRad_ = wrapAngle(lastYawRad_ + yawRateRadS_ * stepDtS_);
@@ -240,14 +246,18 @@ PartialViewInput TargetTracker::partialViewInput(const Frame& frame, const BlobC
     return in;
 }
 
-void TargetTracker::rememberSpan(const Frame& frame, const BlobCandidate& chosen, const TargetObservation& obs,
-                                 bool first) {
-    const auto span = partialView_.visibleSpanMm(partialViewInput(frame, chosen, obs), config_.partialView);
+void TargetTracker::rememberSpan(const Frame& frame, const BlobCandidate& chosen,
+                                 const TargetObservation& obs, bool first) {
+    const auto span =
+        partialView_.visibleSpanMm(partialViewInput(frame, chosen, obs), config_.partialView);
     if (!span || !span->allFinite() || span->minCoeff() <= 0.0) return;
-    sizeMm_ = first || sizeMm_.minCoeff() <= 0.0 ? span.value() : Eigen::Vector2d(0.9 * sizeMm_ + 0.1 * span.value());
+    sizeMm_ = first || sizeMm_.minCoeff() <= 0.0
+                  ? span.value()
+                  : Eigen::Vector2d(0.9 * sizeMm_ + 0.1 * span.value());
 }
 
-bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen, TargetObservation& obs) {
+bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen,
+                                        TargetObservation& obs) {
     if (sizeMm_.minCoeff() <= 0.0) return false;
     const auto est = partialView_.locate(partialViewInput(frame, chosen, obs), config_.partialView);
     if (!est) {
@@ -261,11 +271,13 @@ bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate&
     if (!filter_.update(est->centreMm, est->covarianceMm2)) return false;
     TargetQuality& q = obs.quality;
     q.positionFromEdges = true;
-    q.trueEdges = static_cast<int>(std::count(est->edges.begin(), est->edges.end(), EdgeKind::True));
+    q.trueEdges =
+        static_cast<int>(std::count(est->edges.begin(), est->edges.end(), EdgeKind::True));
     const bool both = est->majorConstrained && est->minorConstrained;
     if (both) {
         obs.pose.translation() = est->centreMm;
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(est->covarianceMm2.topLeftCorner<2, 2>());
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(
+            est->covarianceMm2.topLeftCorner<2, 2>());
         q.positionSigmaMm = std::sqrt(std::max(xy.eigenvalues().maxCoeff(), 0.0));
     } else {
         // One axis is fixed by an edge, the other is the filter's: report the fused estimate.
@@ -296,19 +308,21 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
     }
     if (click.x < 0 || click.y < 0 || click.x >= frame.cloud.cols || click.y >= frame.cloud.rows) {
         obs.reason = frameName(frame) + ": the click (" + std::to_string(click.x) + ", " +
-                     std::to_string(click.y) + ") is outside the " + std::to_string(frame.cloud.cols) +
-                     "x" + std::to_string(frame.cloud.rows) + " image";
+                     std::to_string(click.y) + ") is outside the " +
+                     std::to_string(frame.cloud.cols) + "x" + std::to_string(frame.cloud.rows) +
+                     " image";
         return obs;
     }
-    const auto height = growingWindowAverage(frame.cloud, click, config_.windowSizePx,
-                                             config_.maxWindowGrowthPx, SampleFilter{config_.zMaxMm, nullptr});
+    const auto height =
+        growingWindowAverage(frame.cloud, click, config_.windowSizePx, config_.maxWindowGrowthPx,
+                             SampleFilter{config_.zMaxMm, nullptr});
     if (!height) {
         obs.reason = frameName(frame) + ": " + height.error() + " (the click)";
         return obs;
     }
     findCandidates(frame, height->meanMm.z(), config_.bandHalfWidthMm, obs);
-    const AssociationResult a = associateByClick(candidates_, click, blobAnalyzer_.labels(),
-                                                 obs.explanation.candidates);
+    const AssociationResult a =
+        associateByClick(candidates_, click, blobAnalyzer_.labels(), obs.explanation.candidates);
     obs.explanation.decision = a.decision;
     if (a.chosen < 0) {
         obs.reason = frameName(frame) + ": " + a.decision;
@@ -343,7 +357,8 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
 
 TargetObservation TargetTracker::update(const Frame& frame) { return step(frame, nullptr); }
 
-TargetObservation TargetTracker::update(const Frame& frame, const Pose& cameraMotionSinceLastFrame) {
+TargetObservation TargetTracker::update(const Frame& frame,
+                                        const Pose& cameraMotionSinceLastFrame) {
     return step(frame, &cameraMotionSinceLastFrame);
 }
 
@@ -373,12 +388,13 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
     reference_.lastCentroidPx = lastCentroidPx_;
 
     findCandidates(frame, reference_.positionMm.z(), config_.bandHalfWidthMm, obs);
-    AssociationResult a = associateByPrediction(candidates_, reference_, config_, blobAnalyzer_.labels(),
-                                                obs.explanation.candidates);
+    AssociationResult a = associateByPrediction(candidates_, reference_, config_,
+                                                blobAnalyzer_.labels(), obs.explanation.candidates);
     if (a.merged) {
         // Grown into a neighbour inside the band: a band as narrow as the target's own depth
         // range often separates them (a plate on a support next to one on the table).
-        const double narrow = std::clamp(reference_.zHalfExtentMm + 2.0, 2.0, config_.bandHalfWidthMm);
+        const double narrow =
+            std::clamp(reference_.zHalfExtentMm + 2.0, 2.0, config_.bandHalfWidthMm);
         if (narrow < config_.bandHalfWidthMm) {
             const std::string first = a.decision;
             findCandidates(frame, reference_.positionMm.z(), narrow, obs);
@@ -406,12 +422,14 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             haveYaw_ = heldHaveYaw;
             yawRateRadS_ = heldYawRate;
             // A best guess, not fed to the filter: a wrong one would carry the track away.
-            obs.status = sinceMeasured > config_.gates.maxCoastS ? TargetStatus::Lost : TargetStatus::Ambiguous;
+            obs.status = sinceMeasured > config_.gates.maxCoastS ? TargetStatus::Lost
+                                                                 : TargetStatus::Ambiguous;
             obs.velocityMmS = filter_.velocity();
             obs.secondsSinceMeasured = sinceMeasured;
             if (obs.status == TargetStatus::Lost) {
                 state_ = TrackState::Lost;
-                obs.reason = "identity uncertain for " + secondsText(sinceMeasured) + ": " + a.decision;
+                obs.reason =
+                    "identity uncertain for " + secondsText(sinceMeasured) + ": " + a.decision;
                 fillPredicted(obs, obs.timestampS);
             }
             return finish(obs);
@@ -429,7 +447,8 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         if (!fromEdges) {
             const double sigma = config_.filter.measurementNoiseMm;
             const double hiddenShare = std::clamp(1.0 - a.areaRatio, 0.0, 1.0);
-            const double sigmaXy = xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
+            const double sigmaXy =
+                xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
             filter_.update(obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma));
             if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
             obs.quality.positionSigmaMm = xyMeasured ? sigmaXy : filter_.positionSigmaMm();
@@ -441,13 +460,15 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             // Follow slow changes of the visible size (tilt, a new reference after a partial view).
             const double z = obs.pose.translation().z();
             const double areaAtReference = candidates_[a.chosen].blob.areaPx *
-                                           (z / reference_.referenceDepthMm) * (z / reference_.referenceDepthMm);
+                                           (z / reference_.referenceDepthMm) *
+                                           (z / reference_.referenceDepthMm);
             reference_.referenceAreaPx = 0.9 * reference_.referenceAreaPx + 0.1 * areaAtReference;
             rememberSize(lastMeasurement_, false);
             // The known size changes slowly (tilt) and its measurement costs more than the rest
             // of the step: it is refreshed every kSpanRefreshFrames full views.
             constexpr int kSpanRefreshFrames = 10;
-            if (a.areaRatio >= 0.98 && obs.quality.isTrusted(PoseAxis::Yaw) && ++fullViewsSinceSpan_ >= kSpanRefreshFrames) {
+            if (a.areaRatio >= 0.98 && obs.quality.isTrusted(PoseAxis::Yaw) &&
+                ++fullViewsSinceSpan_ >= kSpanRefreshFrames) {
                 rememberSpan(frame, candidates_[a.chosen], obs, false);
                 fullViewsSinceSpan_ = 0;
             }

@@ -24,7 +24,7 @@
 namespace vgr {
 
 class TargetTracker {
-public:
+  public:
     // An invalid `config` leaves the defaults in place; configure() says what is wrong.
     explicit TargetTracker(const PerceptionConfig& config = {});
 
@@ -50,12 +50,13 @@ public:
     Result<SurfaceMeasurement> measureAtPixel(const Frame& frame, cv::Point2i pixel,
                                               int patchHalfPx = 15);
 
-private:
+  private:
     enum class TrackState { Idle, Tracking, Lost };
 
     TargetObservation step(const Frame& frame, const Pose* cameraMotion);
     TargetObservation baseObservation(const Frame& frame) const;
-    void findCandidates(const Frame& frame, double bandCentreMm, double bandHalfWidthMm, TargetObservation& obs);
+    void findCandidates(const Frame& frame, double bandCentreMm, double bandHalfWidthMm,
+                        TargetObservation& obs);
     void rememberSize(const SurfaceMeasurement& m, bool first);
     bool measureChosen(const Frame& frame, const BlobCandidate& chosen, double areaRatio,
                        TargetObservation& obs);
@@ -69,7 +70,8 @@ private:
                       bool first);
     // Feeds a partly hidden target's edge-based centre to the filter; false when it could not
     // be located (the filter then coasts in x, y).
-    bool measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen, TargetObservation& obs);
+    bool measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen,
+                             TargetObservation& obs);
     void advanceYaw(double timeS, const Pose* cameraMotion);
 
     PerceptionConfig config_;
@@ -83,7 +85,7 @@ private:
     std::vector<BlobCandidate> candidates_;
 
     TrackState state_ = TrackState::Idle;
-    TrackPrediction reference_;       // size, depth, last position of the target
+    TrackPrediction reference_;  // size, depth, last position of the target
     double lastMeasuredS_ = 0.0;
     Pose lastPose_ = Pose::Identity();  // camera frame of the last frame
     double lastRollRad_ = 0.0, lastPitchRad_ = 0.0, lastYawRad_ = 0.0;
@@ -91,8 +93,8 @@ private:
     // The yaw turns (a target on a curved path, on a turntable): its rate carries the yaw, and
     // with it the partial-view axes, through frames where it cannot be measured.
     double yawRateRadS_ = 0.0;
-    double stepTimeS_ = 0.0;   // of the previous frame
-    double stepDtS_ = 0.0;     // since the previous frame
+    double stepTimeS_ = 0.0;                            // of the previous frame
+    double stepDtS_ = 0.0;                              // since the previous frame
     Eigen::Vector2d sizeMm_ = Eigen::Vector2d::Zero();  // full length along major, minor axis
     int fullViewsSinceSpan_ = 0;
     cv::Point2d lastCentroidPx_;

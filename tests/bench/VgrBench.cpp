@@ -309,7 +309,7 @@ int main(int argc, char** argv) {
     std::printf("  %-22s %10.3f  %s\n", "  stage: measurement", measureMs,
                 "SurfaceMeasurer::onBlob on the target: window and plane fit");
     std::printf("  %-22s %10.3f  %s\n", "  stage: visible span", spanMs,
-                "PartialViewLocator::visibleSpanMm on the target, run each full-view frame");
+                "PartialViewLocator::visibleSpanMm on the target, every 10th full-view frame");
     std::printf("\n  ratios: perception/floor %.2f (target <= 3), pcl_organized/perception %.2f (target >= 1.5), "
                 "pcl_euclidean/perception %.0f (target >= 100)\n",
                 perceptionMs / floorMs, pclOrganizedMs / perceptionMs, pclEuclideanMs / perceptionMs);

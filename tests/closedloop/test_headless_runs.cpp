@@ -1,12 +1,11 @@
 // The headless runner as a user runs it: closed loops on the simulated cell, judged on the JSON
 // report it writes against the simulator's ground truth; and bad options refused clearly.
 
-#include <QtTest>
-
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QtTest>
 
 namespace {
 
@@ -20,7 +19,8 @@ Run runOperator(const QStringList& args, int timeoutMs = 600000) {
     QTemporaryDir dir;
     const QString reportPath = dir.filePath("report.json");
     QProcess p;
-    p.start(VGR_OPERATOR_EXE, QStringList{"--headless"} + args + QStringList{"--report", reportPath});
+    p.start(VGR_OPERATOR_EXE,
+            QStringList{"--headless"} + args + QStringList{"--report", reportPath});
     Run r;
     if (!p.waitForFinished(timeoutMs)) {
         p.kill();
@@ -45,9 +45,10 @@ double at(const QJsonObject& o, const QString& path) {
 
 class TestHeadlessRuns : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void stepWithDefaultGainsMeetsItsTargets() {
-        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "step", "--duration", "5"});
+        const Run r =
+            runOperator({"--scenario", "paper-tracking", "--mode", "step", "--duration", "5"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
         const QJsonObject step = r.report.value("step").toObject();
         qInfo("default x step 70 mm: rise %.3f s, overshoot %.2f %%, settling %.3f s, sse %.3f mm",
@@ -66,8 +67,8 @@ private slots:
     }
     void paperGainsAreAsSlowAsThePapers() {
         // The paper's rig: 18 % overshoot and about 3 s rise time. Its gains here rise as slowly.
-        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "step", "--gains", "paper",
-                                   "--duration", "12"});
+        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "step", "--gains",
+                                   "paper", "--duration", "12"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
         const QJsonObject step = r.report.value("step").toObject();
         qInfo("paper x step 70 mm: rise %.3f s, overshoot %.2f %%, settling %.3f s",
@@ -78,7 +79,8 @@ private slots:
         QVERIFY(step["rise_time_s"].toDouble() < 4.5);
     }
     void contourReachesTheEndAtTheSetDistance() {
-        const Run r = runOperator({"--scenario", "contour-car", "--mode", "contour", "--duration", "20"});
+        const Run r =
+            runOperator({"--scenario", "contour-car", "--mode", "contour", "--duration", "20"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
         qInfo("contour: standoff rms %.2f mm, tilt rms %.2f deg, speed %.1f mm/s",
               at(r.report, "error.standoff_mm.rms"), at(r.report, "error.tilt_deg.rms"),
@@ -95,13 +97,16 @@ private slots:
     // guard. The targets are stricter (locked >= 99 %, lateral RMS <= 3 mm, yaw RMS
     // <= 2 deg): full hides hold the robot still, since a missing measurement never moves it.
     void trackingKeepsTheTargetThroughOcclusion() {
-        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration", "30"});
+        const Run r =
+            runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration", "30"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo("track 100 mm/s: locked %.3f, lost %g, switches %g, lateral rms %.2f mm, standoff rms %.2f mm, "
-              "yaw rms %.2f deg",
-              at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
-              at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"),
-              at(r.report, "error.standoff_mm.rms"), at(r.report, "error.yaw_deg.rms"));
+        qInfo(
+            "track 100 mm/s: locked %.3f, lost %g, switches %g, lateral rms %.2f mm, standoff rms "
+            "%.2f mm, "
+            "yaw rms %.2f deg",
+            at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
+            at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"),
+            at(r.report, "error.standoff_mm.rms"), at(r.report, "error.yaw_deg.rms"));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.95);
@@ -112,11 +117,12 @@ private slots:
     // Five times the paper's speed: the identity holds; the lateral lag is far from the issue's
     // 10 mm RMS (about 46 mm), so only the identity and the lock are asserted.
     void fastTargetKeepsItsIdentity() {
-        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration", "12",
-                                   "--target-speed", "500"});
+        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration",
+                                   "12", "--target-speed", "500"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo("track 500 mm/s: locked %.3f, switches %g, lateral rms %.2f mm", at(r.report, "target.locked_fraction"),
-              at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"));
+        qInfo("track 500 mm/s: locked %.3f, switches %g, lateral rms %.2f mm",
+              at(r.report, "target.locked_fraction"), at(r.report, "target.identity_switches"),
+              at(r.report, "error.lateral_mm.rms"));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.95);
@@ -140,7 +146,8 @@ private slots:
         for (const Case& c : cases) {
             const Run r = runOperator(c.args, 60000);
             QVERIFY2(r.exitCode != 0, qPrintable(c.args.join(' ')));
-            QVERIFY2(r.stderrText.contains(c.says), qPrintable(c.args.join(' ') + " said: " + r.stderrText));
+            QVERIFY2(r.stderrText.contains(c.says),
+                     qPrintable(c.args.join(' ') + " said: " + r.stderrText));
         }
     }
     void badSceneFileNamesTheField() {

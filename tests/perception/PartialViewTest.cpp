@@ -6,9 +6,10 @@
 #include "core/perception/BlobAnalyzer.h"
 #include "core/perception/CloudPreprocessor.h"
 #include "core/perception/PartialViewLocator.h"
-#include "tests/perception/SyntheticScene.h"
 
 #include <QtTest>
+
+#include "tests/perception/SyntheticScene.h"
 
 #include <cmath>
 #include <numbers>
@@ -40,7 +41,8 @@ void printAndBlankTable(RenderedScene& r) {
     std::normal_distribution<double> noise(0.0, 1.2);
     cv::Mat cells(r.frame.left.rows / 8 + 1, r.frame.left.cols / 8 + 1, CV_8UC1);
     for (int v = 0; v < cells.rows; ++v)
-        for (int u = 0; u < cells.cols; ++u) cells.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(grey(rng));
+        for (int u = 0; u < cells.cols; ++u)
+            cells.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(grey(rng));
     for (int v = 0; v < r.frame.left.rows; ++v)
         for (int u = 0; u < r.frame.left.cols; ++u) {
             const bool onPlate = r.plateIndex.at<int>(v, u) >= 0;
@@ -96,7 +98,7 @@ double axisErrorDeg(double a, double b) {
 class PartialViewTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     // A nearer twin covers the target's high-x side: that edge borders the occluder, the
     // others the plain table; the centre comes from the low edge and the known length.
     void nearerOccluderCutsOneSide() {
@@ -119,7 +121,8 @@ private slots:
         QVERIFY2(est->edges[1] == EdgeKind::Occluded, toString(est->edges[1]));
         QVERIFY(est->majorConstrained && est->minorConstrained);
         QVERIFY2((est->centreMm - target.centreMm).head<2>().norm() < 1.5,
-                 qPrintable(QString("centre error %1 mm").arg((est->centreMm - target.centreMm).head<2>().norm())));
+                 qPrintable(QString("centre error %1 mm")
+                                .arg((est->centreMm - target.centreMm).head<2>().norm())));
     }
 
     // The right camera cannot see a band of the target (the occluder's stereo shadow, the
@@ -135,7 +138,8 @@ private slots:
         printAndBlankTable(p.rendered);
         // No depth over the low-x 45 mm of the plate (x < -15 mm at z = 600: u < 295).
         for (int v = 0; v < p.rendered.frame.cloud.rows; ++v)
-            for (int u = 0; u < 295; ++u) p.rendered.frame.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
+            for (int u = 0; u < 295; ++u)
+                p.rendered.frame.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
         prepare(p, 600.0);
         PartialViewLocator locator;
         const auto est = locator.locate(inputFor(p, target, 0.0), PartialViewSettings{});
@@ -191,8 +195,10 @@ private slots:
         QVERIFY2(est.ok(), est.ok() ? "" : est.error().c_str());
         qInfo("%s; image axis %.2f deg", est->summary.c_str(), est->imageAxisRad / kDeg);
         QVERIFY(est->axisFromEdges);
-        QVERIFY2(axisErrorDeg(est->imageAxisRad, target.yawRad) < 1.0,
-                 qPrintable(QString("axis error %1 deg").arg(axisErrorDeg(est->imageAxisRad, target.yawRad))));
+        QVERIFY2(
+            axisErrorDeg(est->imageAxisRad, target.yawRad) < 1.0,
+            qPrintable(
+                QString("axis error %1 deg").arg(axisErrorDeg(est->imageAxisRad, target.yawRad))));
         if (est->majorConstrained && est->minorConstrained)
             QVERIFY((est->centreMm - target.centreMm).head<2>().norm() < 2.0);
     }
