@@ -12,6 +12,7 @@
 #include "tests/perception/SyntheticScene.h"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -61,6 +62,19 @@ void prepare(Prepared& p, double bandCentreMm) {
     p.targetBlob = p.blobs.empty() ? -1 : static_cast<int>(best);
 }
 
+// Plates rendered over a table without depth, printed, with `cut` applied to the cloud before
+// the band-pass (a band the right camera cannot see), then the band and its blobs.
+void renderPrinted(Prepared& p, const std::vector<Plate>& plates,
+                   const std::function<void(cv::Mat&)>& cut = {}) {
+    SyntheticScene s;
+    s.tableDepthMm = 0.0;
+    s.plates = plates;
+    p.rendered = render(s);
+    printAndBlankTable(p.rendered);
+    if (cut) cut(p.rendered.frame.cloud);
+    prepare(p, plates.front().centreMm.z());
+}
+
 PartialViewInput inputFor(const Prepared& p, const Plate& target, double givenYawRad) {
     PartialViewInput in;
     in.cloud = &p.rendered.frame.cloud;
@@ -102,16 +116,11 @@ class PartialViewTest : public QObject {
     // A nearer twin covers the target's high-x side: that edge borders the occluder, the
     // others the plain table; the centre comes from the low edge and the known length.
     void nearerOccluderCutsOneSide() {
-        SyntheticScene s;
-        s.tableDepthMm = 0.0;
         const Plate target = targetPlate(0.0);
         Plate occluder = targetPlate(0.0);
         occluder.centreMm = {95.0, 0.0, 450.0};
-        s.plates = {target, occluder};
         Prepared p;
-        p.rendered = render(s);
-        printAndBlankTable(p.rendered);
-        prepare(p, 600.0);
+        renderPrinted(p, {target, occluder});
         QVERIFY(p.targetBlob >= 0);
         PartialViewLocator locator;
         const auto est = locator.locate(inputFor(p, target, 0.0), PartialViewSettings{});
@@ -129,18 +138,11 @@ class PartialViewTest : public QObject {
     // image's left edge): no depth there, but the left image shows the print. That band is
     // the target going on, not background.
     void stereoShadowIsNotATrueEdge() {
-        SyntheticScene s;
-        s.tableDepthMm = 0.0;
         const Plate target = targetPlate(0.0);
-        s.plates = {target};
         Prepared p;
-        p.rendered = render(s);
-        printAndBlankTable(p.rendered);
         // No depth over the low-x 45 mm of the plate (x < -15 mm at z = 600: u < 295).
-        for (int v = 0; v < p.rendered.frame.cloud.rows; ++v)
-            for (int u = 0; u < 295; ++u)
-                p.rendered.frame.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(0, 0, 0);
-        prepare(p, 600.0);
+        renderPrinted(p, {target},
+                      [](cv::Mat& cloud) { cloud.colRange(0, 295).setTo(cv::Scalar::all(0)); });
         PartialViewLocator locator;
         const auto est = locator.locate(inputFor(p, target, 0.0), PartialViewSettings{});
         QVERIFY2(est.ok(), est.ok() ? "" : est.error().c_str());
@@ -159,15 +161,10 @@ class PartialViewTest : public QObject {
 
     // Cut at the image border: that side is not a true edge either.
     void imageBorderCutsOneSide() {
-        SyntheticScene s;
-        s.tableDepthMm = 0.0;
         Plate target = targetPlate(0.0);
         target.centreMm = {-170.0, 0.0, 600.0};  // its low-x edge lies 53 px outside the image
-        s.plates = {target};
         Prepared p;
-        p.rendered = render(s);
-        printAndBlankTable(p.rendered);
-        prepare(p, 600.0);
+        renderPrinted(p, {target});
         PartialViewLocator locator;
         const auto est = locator.locate(inputFor(p, target, 0.0), PartialViewSettings{});
         QVERIFY2(est.ok(), est.ok() ? "" : est.error().c_str());
@@ -180,16 +177,11 @@ class PartialViewTest : public QObject {
     // A diagonal cut turns the visible part's own axes by tens of degrees; the true edges keep
     // the target's orientation, even from a held yaw 30 degrees off.
     void orientationFromTrueEdgesUnderADiagonalCut() {
-        SyntheticScene s;
-        s.tableDepthMm = 0.0;
         const Plate target = targetPlate(-12.0);
         Plate occluder = targetPlate(40.0);
         occluder.centreMm = {85.0, -60.0, 450.0};
-        s.plates = {target, occluder};
         Prepared p;
-        p.rendered = render(s);
-        printAndBlankTable(p.rendered);
-        prepare(p, 600.0);
+        renderPrinted(p, {target, occluder});
         PartialViewLocator locator;
         const auto est = locator.locate(inputFor(p, target, 18.0 * kDeg), PartialViewSettings{});
         QVERIFY2(est.ok(), est.ok() ? "" : est.error().c_str());
