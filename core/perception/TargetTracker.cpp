@@ -39,6 +39,12 @@ Eigen::Matrix3d orientationFrom(double pitchRad, double rollRad, double yawRad) 
     return r;
 }
 
+bool touchesImageBorder(const Blob& blob, const Frame& frame) {
+    const cv::Rect& b = blob.bbox;
+    return b.x <= 0 || b.y <= 0 || b.x + b.width >= frame.cloud.cols ||
+           b.y + b.height >= frame.cloud.rows;
+}
+
 }  // namespace
 
 TargetTracker::TargetTracker(const PerceptionConfig& config) {
@@ -66,6 +72,7 @@ void TargetTracker::reset() {
     stepTimeS_ = stepDtS_ = 0.0;
     sizeMm_.setZero();
     fullViewsSinceSpan_ = 0;
+    referenceCutByBorder_ = false;
     lastMeasuredS_ = 0.0;
 }
 
@@ -344,6 +351,7 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
     rememberSpan(frame, c, obs, true);
     stepTimeS_ = obs.timestampS;
     reference_.referenceAreaPx = c.blob.areaPx;
+    referenceCutByBorder_ = touchesImageBorder(c.blob, frame);
     reference_.referenceDepthMm = obs.pose.translation().z();
     filter_.initialize(obs.pose.translation(), obs.timestampS);
     lastPose_ = obs.pose;
@@ -462,8 +470,16 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             const double areaAtReference = candidates_[a.chosen].blob.areaPx *
                                            (z / reference_.referenceDepthMm) *
                                            (z / reference_.referenceDepthMm);
-            reference_.referenceAreaPx = 0.9 * reference_.referenceAreaPx + 0.1 * areaAtReference;
-            rememberSize(lastMeasurement_, false);
+            // A target selected while the image border cut it has a reference too small: it is
+            // taken whole from each larger view until the border no longer cuts it.
+            const bool growingFromBorder = referenceCutByBorder_ && a.areaRatio > 1.0;
+            const double blend = growingFromBorder ? 1.0 : 0.1;
+            reference_.referenceAreaPx =
+                (1.0 - blend) * reference_.referenceAreaPx + blend * areaAtReference;
+            rememberSize(lastMeasurement_, growingFromBorder);
+            if (growingFromBorder) rememberSpan(frame, candidates_[a.chosen], obs, true);
+            if (!touchesImageBorder(candidates_[a.chosen].blob, frame))
+                referenceCutByBorder_ = false;
             // The known size changes slowly (tilt) and its measurement costs more than the rest
             // of the step: it is refreshed every kSpanRefreshFrames full views.
             constexpr int kSpanRefreshFrames = 10;

@@ -97,6 +97,7 @@ class TargetTracker {
     double stepDtS_ = 0.0;                              // since the previous frame
     Eigen::Vector2d sizeMm_ = Eigen::Vector2d::Zero();  // full length along major, minor axis
     int fullViewsSinceSpan_ = 0;
+    bool referenceCutByBorder_ = false;  // selected while the image border cut the target
     cv::Point2d lastCentroidPx_;
 };
 
