@@ -56,6 +56,36 @@ float lambert(const Eigen::Vector3d& normalInBase, float albedo) {
     return static_cast<float>(255.0 * albedo * (0.3 + 0.7 * c));
 }
 
+// The image rectangle of a box's eight corners (lo..hi in the box frame, seen through
+// `boxInView`), over the corners in front of the camera, and how many are not.
+struct ProjectedBox {
+    int behind = 0;
+    double minU = std::numeric_limits<double>::max(), maxU = -minU, minV = minU, maxV = -minU;
+    double minZ = std::numeric_limits<double>::max();
+};
+
+ProjectedBox projectBox(const Intrinsics& k, const Pose& boxInView, const Eigen::Vector3d& lo,
+                        const Eigen::Vector3d& hi) {
+    ProjectedBox b;
+    for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                                     (c & 4) ? hi.z() : lo.z());
+        const Eigen::Vector3d p = boxInView * corner;
+        if (p.z() <= kNearMm) {
+            ++b.behind;
+            continue;
+        }
+        const double pu = k.fx * p.x() / p.z() + k.cx;
+        const double pv = k.fy * p.y() / p.z() + k.cy;
+        b.minU = std::min(b.minU, pu);
+        b.maxU = std::max(b.maxU, pu);
+        b.minV = std::min(b.minV, pv);
+        b.maxV = std::max(b.maxV, pv);
+        b.minZ = std::min(b.minZ, p.z());
+    }
+    return b;
+}
+
 }  // namespace
 
 struct StereoRenderer::ObjectLook {
@@ -177,29 +207,13 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
 
     // Screen-space bounding box of the eight corners; conservative if any is behind the camera.
     int u0 = 0, u1 = depth.cols - 1, v0 = 0, v1 = depth.rows - 1;
-    int behind = 0;
-    double minU = std::numeric_limits<double>::max(), maxU = -minU, minV = minU, maxV = -minU;
-    for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
-                                     (c & 4) ? hi.z() : lo.z());
-        const Eigen::Vector3d p = objectInView * corner;
-        if (p.z() <= kNearMm) {
-            ++behind;
-            continue;
-        }
-        const double pu = intrinsics_.fx * p.x() / p.z() + intrinsics_.cx;
-        const double pv = intrinsics_.fy * p.y() / p.z() + intrinsics_.cy;
-        minU = std::min(minU, pu);
-        maxU = std::max(maxU, pu);
-        minV = std::min(minV, pv);
-        maxV = std::max(maxV, pv);
-    }
-    if (behind == 8) return;
-    if (behind == 0) {
-        u0 = std::max(u0, static_cast<int>(std::floor(minU)) - 1);
-        u1 = std::min(u1, static_cast<int>(std::ceil(maxU)) + 1);
-        v0 = std::max(v0, static_cast<int>(std::floor(minV)) - 1);
-        v1 = std::min(v1, static_cast<int>(std::ceil(maxV)) + 1);
+    const ProjectedBox box = projectBox(intrinsics_, objectInView, lo, hi);
+    if (box.behind == 8) return;
+    if (box.behind == 0) {
+        u0 = std::max(u0, static_cast<int>(std::floor(box.minU)) - 1);
+        u1 = std::min(u1, static_cast<int>(std::ceil(box.maxU)) + 1);
+        v0 = std::max(v0, static_cast<int>(std::floor(box.minV)) - 1);
+        v1 = std::min(v1, static_cast<int>(std::ceil(box.maxV)) + 1);
     }
     if (u0 > u1 || v0 > v1) return;
     if (look.car) {
@@ -262,35 +276,16 @@ void StereoRenderer::nearestCarDepth(const CarBody& car, const Pose& carInView,
     nearest.setTo(std::numeric_limits<float>::infinity());
     constexpr double kStartMarginMm = 0.01;  // float rounding of the stored depth
     for (const CarBody::BoundTile& tile : car.boundTiles()) {
-        double minU = std::numeric_limits<double>::max(), maxU = -minU, minV = minU, maxV = -minU;
-        double minZ = std::numeric_limits<double>::max();
-        bool behind = false;
-        for (int c = 0; c < 8 && !behind; ++c) {
-            const Eigen::Vector3d corner((c & 1) ? tile.hi.x() : tile.lo.x(),
-                                         (c & 2) ? tile.hi.y() : tile.lo.y(),
-                                         (c & 4) ? tile.hi.z() : tile.lo.z());
-            const Eigen::Vector3d p = carInView * corner;
-            if (p.z() <= kNearMm) {
-                behind = true;
-                break;
-            }
-            const double pu = intrinsics_.fx * p.x() / p.z() + intrinsics_.cx;
-            const double pv = intrinsics_.fy * p.y() / p.z() + intrinsics_.cy;
-            minU = std::min(minU, pu);
-            maxU = std::max(maxU, pu);
-            minV = std::min(minV, pv);
-            maxV = std::max(maxV, pv);
-            minZ = std::min(minZ, p.z());
-        }
-        if (behind) {
+        const ProjectedBox box = projectBox(intrinsics_, carInView, tile.lo, tile.hi);
+        if (box.behind > 0) {
             nearest.setTo(static_cast<float>(kNearMm));
             return;
         }
-        const int u0 = std::max(region.x, static_cast<int>(std::floor(minU)) - 1);
-        const int u1 = std::min(region.br().x - 1, static_cast<int>(std::ceil(maxU)) + 1);
-        const int v0 = std::max(region.y, static_cast<int>(std::floor(minV)) - 1);
-        const int v1 = std::min(region.br().y - 1, static_cast<int>(std::ceil(maxV)) + 1);
-        const float start = static_cast<float>(std::max(kNearMm, minZ - kStartMarginMm));
+        const int u0 = std::max(region.x, static_cast<int>(std::floor(box.minU)) - 1);
+        const int u1 = std::min(region.br().x - 1, static_cast<int>(std::ceil(box.maxU)) + 1);
+        const int v0 = std::max(region.y, static_cast<int>(std::floor(box.minV)) - 1);
+        const int v1 = std::min(region.br().y - 1, static_cast<int>(std::ceil(box.maxV)) + 1);
+        const float start = static_cast<float>(std::max(kNearMm, box.minZ - kStartMarginMm));
         for (int v = v0; v <= v1; ++v) {
             float* row = carNearest_.ptr<float>(v);
             for (int u = u0; u <= u1; ++u) row[u] = std::min(row[u], start);
