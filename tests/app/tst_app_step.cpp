@@ -22,6 +22,10 @@ private slots:
         test::CellWindowFixture app("sim:paper-tracking");
         QVERIFY2(app.ok(), app.error().c_str());
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
+        // The operator clicks an image the window shows: its refresh may trail the first frame,
+        // and a click on an empty view selects nothing.
+        for (int i = 0; i < 100 && app.window().imageView()->image().isNull(); ++i) app.pump(0.05);
+        QVERIFY(!app.window().imageView()->image().isNull());
         // The operator picks the static step target first (without starting tracking): the
         // step is applied to the loop that holds the camera over it.
         app.window().modeBar()->setStartOnSelect(false);
@@ -51,10 +55,13 @@ private slots:
         const auto done = app.waitFor(
             [](const SessionSnapshot& s) { return s.stepRun && s.stepRun->complete; }, 12.0);
         QVERIFY2(done && done->stepRun && done->stepRun->complete,
-                 done ? qPrintable(QStringLiteral("not complete: %1: %2, %3 samples")
+                 done ? qPrintable(QStringLiteral("not complete: %1: %2, %3 samples; tracker: %4")
                                        .arg(toString(done->mode),
                                             QString::fromStdString(done->statusText))
-                                       .arg(done->stepRun ? int(done->stepRun->samples.size()) : -1))
+                                       .arg(done->stepRun ? int(done->stepRun->samples.size()) : -1)
+                                       .arg(done->observation
+                                                ? QString::fromStdString(done->observation->reason)
+                                                : QStringLiteral("no observation")))
                       : "no snapshot");
         app.pump(0.2);  // the window shows the completed run on its next refresh
         const StepRun& r = *done->stepRun;
