@@ -62,6 +62,25 @@ json telemetryLine(double t, const RobotState& robot, const ControlStage& contro
         const Vector6d c = poseToVector(out.command->targetToolInBase);
         line["command"] = {c[0], c[1], c[2], c[3], c[4], c[5]};
     }
+    // What the servo saw and did: the axes it regulates (tool frame), its loops' twist (tool
+    // frame) and the target-velocity feed-forward (base frame), to explain a run afterwards.
+    if (control.mode() == OperatorMode::Tracking || control.mode() == OperatorMode::ContourApproach ||
+        control.mode() == OperatorMode::ContourRunning) {
+        const auto list = [](const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; };
+        const PoseServo& servo = control.servo();
+        line["servo_measured"] = list(servo.measured());
+        line["servo_loops"] = list(servo.loopOutput());
+        line["servo_feed_forward"] = list(servo.feedForward());
+        Vector6d integral;
+        for (Axis a : kAllAxes) integral[static_cast<int>(a)] = servo.controller(a).integral();
+        line["servo_integral"] = list(integral);
+    }
+    if (const unsigned reasons = control.limiter().lastReasons(); reasons != 0 && out.command) {
+        json limited = json::array();
+        for (int r = 0; r < kLimitReasonCount; ++r)
+            if (reasons & (1u << r)) limited.push_back(toString(static_cast<LimitReason>(r)));
+        line["limited_by"] = limited;
+    }
     return line;
 }
 
@@ -240,6 +259,10 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                         line["visible_area_ratio"] = observation->quality.visibleAreaRatio;
                         line["trusted"] = observation->quality.trusted;
                         line["target_yaw_deg"] = observation->yawRad * 180.0 / std::numbers::pi;
+                        const Eigen::Vector3d& v = observation->velocityMmS;
+                        const Eigen::Vector3d& a = observation->accelerationMmS2;
+                        line["target_velocity_mm_s"] = {v.x(), v.y(), v.z()};  // camera axes
+                        line["target_acceleration_mm_s2"] = {a.x(), a.y(), a.z()};
                     }
                     if (truth) {
                         if (const sim::ObjectTruth* t = truth->find(targetName)) {
@@ -248,6 +271,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                             const Eigen::Vector3d axis =
                                 truth->cameraInBase.linear().transpose() * t->poseInBase.linear().col(0);
                             line["truth_yaw_deg"] = std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
+                            const Eigen::Vector3d v = truth->cameraInBase.linear().transpose() * t->velocityMmS;
+                            line["truth_velocity_mm_s"] = {v.x(), v.y(), v.z()};  // camera axes
                         }
                     }
                     s = recorder->appendTelemetry(line.dump());

@@ -72,6 +72,10 @@ Vector6d PoseServo::targetVelocityInBase(const ServoInput& in, const Pose& camer
     return v.allFinite() ? v : Vector6d::Zero();
 }
 
+double PoseServo::predictionHorizon(const ServoInput& in) const {
+    return std::clamp(in.observationAgeS + in.robotLatencyS, 0.0, options_.maxPredictionS);
+}
+
 Vector6d PoseServo::axisValues(const Pose& targetInTool) const {
     Eigen::Matrix3d r = targetInTool.linear();
     // A normal pointing at the camera is the same surface: flip it (rotate pi about the target x).
@@ -109,15 +113,18 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
 
     const Pose camera = cameraAtImage(in);
     const bool haveVelocity = in.velocityValid && in.targetVelocityInCamera.allFinite();
-    const Vector6d targetVelocity = haveVelocity ? targetVelocityInBase(in, camera) : Vector6d::Zero();
+    Vector6d targetVelocity = haveVelocity ? targetVelocityInBase(in, camera) : Vector6d::Zero();
+    const Eigen::Vector3d acceleration = camera.linear() * in.targetAccelerationInCamera;
+    const bool haveAcceleration = haveVelocity && acceleration.allFinite();
     bool anyOverride = false;
     for (const auto& o : overrides_) anyOverride = anyOverride || o.has_value();
 
     Pose targetInTool = in.targetInCamera;
     if (options_.latencyCompensation && !anyOverride && allFinite(camera)) {
-        const double horizon = std::clamp(in.observationAgeS + in.robotLatencyS, 0.0, options_.maxPredictionS);
+        const double horizon = predictionHorizon(in);
         Pose targetInBase = camera * in.targetInCamera;
         targetInBase.translation() += targetVelocity.head<3>() * horizon;
+        if (haveAcceleration) targetInBase.translation() += 0.5 * acceleration * horizon * horizon;
         targetInBase.linear() = expRotation(targetVelocity.tail<3>() * horizon) * targetInBase.linear();
         targetInTool = commanded.inverse(Eigen::Isometry) * targetInBase;
         compensated_ = true;
@@ -146,8 +153,11 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     twistInBase << rc * linear, rc * angular;
 
     if (options_.feedForward && haveVelocity) {
-        // Move with the target as a rigid body attached to it, then drop untrusted axes.
+        // Move with the target as a rigid body attached to it, at the velocity it will have when
+        // this command acts, then drop untrusted axes.
         const Eigen::Vector3d targetPosition = (camera * in.targetInCamera).translation();
+        if (haveAcceleration && options_.latencyCompensation && !anyOverride)
+            targetVelocity.head<3>() += acceleration * predictionHorizon(in);
         Vector6d ffBase;
         ffBase.head<3>() = targetVelocity.head<3>() +
                            targetVelocity.tail<3>().cross(commanded.translation() - targetPosition);

@@ -12,8 +12,11 @@
 // command is that twist (plus feed-forward) integrated from the current COMMANDED pose.
 //
 // Latency compensation (Smith-predictor style): the target's base-frame pose at the image time is
-// predicted forward by observation age + robot latency with its estimated velocity, and the loops
-// see it relative to the commanded pose, which is where the robot will be when the command acts.
+// predicted forward by observation age + robot latency with its estimated velocity and
+// acceleration, and the loops see it relative to the commanded pose, which is where the robot
+// will be when the command acts. The feed-forward is the target's velocity at that same moment:
+// on a curve, the velocity at the image time points along an old tangent, and at 500 mm/s on the
+// paper's loop that alone left the tool 40 mm behind.
 // It is suspended while an axis is overridden (relay tuning must see the real loop delay).
 //
 // Start tracking with reset(); enable() is for switching without a jump in the tool velocity.
@@ -37,6 +40,9 @@ struct ServoInput {
     // Apparent velocity as perception estimates it: rate of the target's camera-frame position
     // (mm/s) and angular velocity of its camera-frame orientation (rad/s), camera frame.
     Vector6d targetVelocityInCamera = Vector6d::Zero();
+    // The target's own acceleration (mm/s^2, camera axes), so the prediction bends with a turn
+    // and the feed-forward is the velocity the target will have when the command acts.
+    Eigen::Vector3d targetAccelerationInCamera = Eigen::Vector3d::Zero();
     bool velocityValid = false;
     std::array<bool, kAxisCount> trusted{true, true, true, true, true, true};
     double observationAgeS = 0.0;   // image time to now
@@ -96,6 +102,7 @@ public:
 private:
     Pose cameraAtImage(const ServoInput& in) const;
     Vector6d targetVelocityInBase(const ServoInput& in, const Pose& cameraAtImage) const;
+    double predictionHorizon(const ServoInput& in) const;
     Vector6d axisValues(const Pose& targetInTool) const;
 
     GainProfile gains_;

@@ -9,7 +9,7 @@ target_sources(vgr_core PRIVATE
   NonNegativeSelector.h NonNegativeSelector.cpp
   SurfaceSampler.h SurfaceSampler.cpp
   SurfaceMeasurer.h SurfaceMeasurer.cpp
-  ConstantVelocityFilter.h ConstantVelocityFilter.cpp
+  TargetMotionFilter.h TargetMotionFilter.cpp
   TargetAssociator.h TargetAssociator.cpp
   PartialViewLocator.h PartialViewLocator.cpp
   TargetTracker.h TargetTracker.cpp)

@@ -63,8 +63,10 @@ Status PerceptionConfig::validate() const {
     if (pv.textureMarginPx < 0 || pv.textureMarginPx > 20)
         return outOfRange("partialView.textureMarginPx", pv.textureMarginPx, "0..20");
     if (pv.plainRunPx < 1 || pv.plainRunPx > 50) return outOfRange("partialView.plainRunPx", pv.plainRunPx, "1..50");
-    if (!positive(filter.accelerationNoiseMmS2))
-        return outOfRange("filter.accelerationNoiseMmS2", filter.accelerationNoiseMmS2, "> 0");
+    if (!positive(filter.accelerationSigmaMmS2))
+        return outOfRange("filter.accelerationSigmaMmS2", filter.accelerationSigmaMmS2, "> 0");
+    if (!positive(filter.accelerationTimeS))
+        return outOfRange("filter.accelerationTimeS", filter.accelerationTimeS, "> 0");
     if (!positive(filter.measurementNoiseMm))
         return outOfRange("filter.measurementNoiseMm", filter.measurementNoiseMm, "> 0");
     if (!positive(filter.initialVelocitySigmaMmS))

@@ -63,7 +63,12 @@ struct PartialViewSettings {
 };
 
 struct TrackingFilterSettings {
-    double accelerationNoiseMmS2 = 800.0;  // white-noise acceleration of the target (1 sigma)
+    // The target's acceleration as a random process (TargetMotionFilter): its typical size
+    // (1 sigma) and how long it lasts. The paper's plate on its 500 mm/s loop turns at up to
+    // 5000 mm/s^2; a hand-moved plate changes its acceleration within a few tenths of a second.
+    // Larger values follow a turn sooner and coast a hidden target less steadily.
+    double accelerationSigmaMmS2 = 1500.0;
+    double accelerationTimeS = 0.3;
     double measurementNoiseMm = 1.5;       // position measurement noise (1 sigma)
     double initialVelocitySigmaMmS = 150.0;
 };

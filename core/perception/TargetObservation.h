@@ -89,6 +89,7 @@ struct TargetObservation {
     double pitchRad = 0.0;
     double yawRad = 0.0;
     Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();  // camera frame, from the filter
+    Eigen::Vector3d accelerationMmS2 = Eigen::Vector3d::Zero();  // camera frame, from the filter
     double heightMm = 0.0;  // camera z of the target: the band-pass centre for the next frame
     double secondsSinceMeasured = 0.0;
 

@@ -54,17 +54,17 @@ TargetTracker::TargetTracker(const PerceptionConfig& config) {
 Status TargetTracker::configure(const PerceptionConfig& config) {
     if (Status s = config.validate(); !s) return s;
     config_ = config;
-    filter_.configure(config.filter.accelerationNoiseMmS2, config.filter.measurementNoiseMm,
-                      config.filter.initialVelocitySigmaMmS);
+    filter_.configure(config.filter.accelerationSigmaMmS2, config.filter.accelerationTimeS,
+                      config.filter.measurementNoiseMm, config.filter.initialVelocitySigmaMmS);
     return Status::success();
 }
 
 void TargetTracker::reset() {
     state_ = TrackState::Idle;
     reference_ = TrackPrediction{};
-    filter_ = ConstantVelocityFilter{};
-    filter_.configure(config_.filter.accelerationNoiseMmS2, config_.filter.measurementNoiseMm,
-                      config_.filter.initialVelocitySigmaMmS);
+    filter_ = TargetMotionFilter{};
+    filter_.configure(config_.filter.accelerationSigmaMmS2, config_.filter.accelerationTimeS,
+                      config_.filter.measurementNoiseMm, config_.filter.initialVelocitySigmaMmS);
     lastPose_ = Pose::Identity();
     lastRollRad_ = lastPitchRad_ = lastYawRad_ = 0.0;
     haveYaw_ = false;
@@ -193,6 +193,7 @@ void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
     obs.pose = lastPose_;
     obs.pose.translation() = filter_.position();
     obs.velocityMmS = filter_.velocity();
+    obs.accelerationMmS2 = filter_.acceleration();
     obs.rollRad = lastRollRad_;
     obs.pitchRad = lastPitchRad_;
     obs.yawRad = lastYawRad_;
@@ -203,7 +204,7 @@ void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
 }
 
 TargetObservation TargetTracker::finish(TargetObservation obs) const {
-    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() &&
+    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() && obs.accelerationMmS2.allFinite() &&
                         std::isfinite(obs.rollRad) && std::isfinite(obs.pitchRad) &&
                         std::isfinite(obs.yawRad) && std::isfinite(obs.centroidPx.x) &&
                         std::isfinite(obs.centroidPx.y);
@@ -214,6 +215,7 @@ TargetObservation TargetTracker::finish(TargetObservation obs) const {
                      ": the measurement was not finite and was discarded";
         obs.pose = Pose::Identity();
         obs.velocityMmS.setZero();
+        obs.accelerationMmS2.setZero();
         obs.rollRad = obs.pitchRad = obs.yawRad = 0.0;
         obs.centroidPx = {};
         obs.quality.trusted = {};
@@ -430,9 +432,11 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             haveYaw_ = heldHaveYaw;
             yawRateRadS_ = heldYawRate;
             // A best guess, not fed to the filter: a wrong one would carry the track away.
+            filter_.forgetAcceleration();
             obs.status = sinceMeasured > config_.gates.maxCoastS ? TargetStatus::Lost
                                                                  : TargetStatus::Ambiguous;
             obs.velocityMmS = filter_.velocity();
+            obs.accelerationMmS2 = filter_.acceleration();
             obs.secondsSinceMeasured = sinceMeasured;
             if (obs.status == TargetStatus::Lost) {
                 state_ = TrackState::Lost;
@@ -457,11 +461,13 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             const double hiddenShare = std::clamp(1.0 - a.areaRatio, 0.0, 1.0);
             const double sigmaXy =
                 xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
+            if (!xyMeasured) filter_.forgetAcceleration();
             filter_.update(obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma));
             if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
             obs.quality.positionSigmaMm = xyMeasured ? sigmaXy : filter_.positionSigmaMm();
         }
         obs.velocityMmS = filter_.velocity();
+        obs.accelerationMmS2 = filter_.acceleration();
         obs.status = TargetStatus::Locked;
         const double maxRatio = 1.0 / config_.sizeGateRatio;
         if (a.areaRatio >= 0.9 && a.areaRatio <= maxRatio) {
@@ -496,6 +502,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
     }
 
     obs.quality = TargetQuality{};
+    filter_.forgetAcceleration();
     if (sinceMeasured <= config_.gates.maxCoastS) {
         obs.status = TargetStatus::Occluded;
         fillPredicted(obs, obs.timestampS);

@@ -9,7 +9,7 @@
 #include "core/common/Status.h"
 #include "core/geometry/Pose.h"
 #include "core/perception/BlobAnalyzer.h"
-#include "core/perception/ConstantVelocityFilter.h"
+#include "core/perception/TargetMotionFilter.h"
 #include "core/perception/PartialViewLocator.h"
 #include "core/perception/PerceptionConfig.h"
 #include "core/perception/SurfaceMeasurer.h"
@@ -78,7 +78,7 @@ class TargetTracker {
     BlobAnalyzer blobAnalyzer_;
     SurfaceMeasurer measurer_;
     PartialViewLocator partialView_;
-    ConstantVelocityFilter filter_;
+    TargetMotionFilter filter_;
 
     cv::Mat mask_;
     std::vector<Blob> blobs_;

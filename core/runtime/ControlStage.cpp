@@ -140,6 +140,7 @@ bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
     in.hasObservation = obs.measured();
     in.targetInCamera = obs.pose;
     in.targetVelocityInCamera.head<3>() = obs.velocityMmS;
+    in.targetAccelerationInCamera = obs.accelerationMmS2;
     in.velocityValid = obs.status == TargetStatus::Locked && obs.velocityMmS.allFinite();
     for (int i = 0; i < kAxisCount; ++i) in.trusted[i] = obs.quality.trusted[i];
     // A Locked target that is partly hidden reports the tracker's filtered x and y instead of

@@ -74,6 +74,7 @@ public:
     }
     std::uint64_t clampedCommands() const { return limiter_.clampedCommands(); }
     std::uint64_t watchdogHolds() const { return watchdog_.holdTicks(); }
+    const SafetyLimiter& limiter() const { return limiter_; }
     const PoseServo& servo() const { return servo_; }
     const ContourGuide& contour() const { return contour_; }
     const ContourGuidance& lastGuidance() const { return guidance_; }

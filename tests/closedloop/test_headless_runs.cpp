@@ -92,30 +92,27 @@ class TestHeadlessRuns : public QObject {
         // Constant speed along the surface: 50 mm/s by default.
         QVERIFY(std::abs(at(r.report, "path.speed_mm_s.mean") - 50.0) <= 5.0);
     }
-    // The moving target at 100 mm/s among its twins, passing under the turntable plates (hidden
-    // in part, and for a few frames in full). Asserted: what the tracking holds today, as a
-    // guard. The targets are stricter (locked >= 99 %, lateral RMS <= 3 mm, yaw RMS
-    // <= 2 deg): full hides hold the robot still, since a missing measurement never moves it.
+    // The moving target at 100 mm/s among its twins, hidden in part by the turntable plates.
+    // The figures for the paper's scene at the paper's speed, for the 60 s.
     void trackingKeepsTheTargetThroughOcclusion() {
         const Run r =
-            runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration", "30"});
+            runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration", "60"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo(
-            "track 100 mm/s: locked %.3f, lost %g, switches %g, lateral rms %.2f mm, standoff rms "
-            "%.2f mm, "
-            "yaw rms %.2f deg",
-            at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
-            at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"),
-            at(r.report, "error.standoff_mm.rms"), at(r.report, "error.yaw_deg.rms"));
+        qInfo("track 100 mm/s: locked %.3f, lost %g, switches %g, lateral rms %.2f mm, standoff rms "
+              "%.2f mm, yaw rms %.2f deg",
+              at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
+              at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"),
+              at(r.report, "error.standoff_mm.rms"), at(r.report, "error.yaw_deg.rms"));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
-        QVERIFY(at(r.report, "target.locked_fraction") >= 0.95);
+        QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 3.0);
         QVERIFY(at(r.report, "error.standoff_mm.rms") <= 2.0);
-        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 8.0);
-        QVERIFY(at(r.report, "error.yaw_deg.rms") <= 5.0);
+        QVERIFY(at(r.report, "error.yaw_deg.rms") <= 2.0);
     }
-    // Five times the paper's speed: the identity holds; the lateral lag is far from the issue's
-    // 10 mm RMS (about 46 mm), so only the identity and the lock are asserted.
+    // Five times the paper's speed: the identity holds. The lateral error (about 19 mm RMS) is
+    // not yet the 10 mm: the acceleration estimate lags the loop's tight turns. The
+    // guard keeps it from sliding back toward the 46 mm of a velocity-only feed-forward.
     void fastTargetKeepsItsIdentity() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration",
                                    "12", "--target-speed", "500"});
@@ -125,7 +122,8 @@ class TestHeadlessRuns : public QObject {
               at(r.report, "error.lateral_mm.rms"));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
-        QVERIFY(at(r.report, "target.locked_fraction") >= 0.95);
+        QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 25.0);
     }
     void badOptionsAreRefusedWithAMessage() {
         struct Case {

@@ -21,6 +21,7 @@ ServoInput ClosedLoop::input() const {
         in.targetInCamera = o->targetInCamera;
         in.targetVelocityInCamera = o->velocityInCamera;
         in.velocityValid = o->velocityValid;
+        if (reportAcceleration_) in.targetAccelerationInCamera = o->accelerationInCamera;
         in.observationAgeS = plant_.nowS() - o->captureS;
         in.toolAtImageKnown = true;
         in.toolInBaseAtImage = o->toolAtCapture;

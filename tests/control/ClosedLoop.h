@@ -19,6 +19,8 @@ public:
     void run(double durationS);
 
     double periodS() const { return period_; }
+    // Whether the servo is told the target's acceleration (as the tracker's filter estimates it).
+    void setReportAcceleration(bool on) { reportAcceleration_ = on; }
     const RobotCommand& lastCommand() const { return limiter_.lastSent(); }
     // The target as the camera last saw it, in the camera frame.
     Vector6d observedAxes() const;
@@ -28,6 +30,7 @@ private:
     PoseServo& servo_;
     SafetyLimiter& limiter_;
     double period_;
+    bool reportAcceleration_ = true;
 };
 
 // A step on one axis' set point of the servo, the others held, on the TestPlant with the target

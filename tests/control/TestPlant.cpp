@@ -55,6 +55,12 @@ void TestPlant::capture() {
     o.captureS = now_;
     o.targetInCamera = tool_.inverse(Eigen::Isometry) * target_(now_);
     o.toolAtCapture = tool_;
+    // What a tracker's motion filter estimates: the target's own acceleration (base frame,
+    // central difference of the trajectory), in camera axes.
+    constexpr double h = 1e-3;
+    const Eigen::Vector3d accelerationInBase = (target_(now_ + h).translation() - 2.0 * target_(now_).translation() +
+                                                target_(now_ - h).translation()) / (h * h);
+    o.accelerationInCamera = tool_.linear().transpose() * accelerationInBase;
     if (config_.positionNoiseMm > 0.0) {
         std::normal_distribution<double> noise(0.0, config_.positionNoiseMm);
         for (int i = 0; i < 3; ++i) o.targetInCamera.translation()[i] += noise(rng_);

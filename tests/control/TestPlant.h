@@ -34,6 +34,7 @@ struct PlantObservation {
     Pose targetInCamera = Pose::Identity();
     Vector6d velocityInCamera = Vector6d::Zero();  // finite difference of the last two frames
     bool velocityValid = false;
+    Eigen::Vector3d accelerationInCamera = Eigen::Vector3d::Zero();  // the target's own, camera axes
     Pose toolAtCapture = Pose::Identity();
     Vector6d toolVelocityAtCapture = Vector6d::Zero();  // mean over the last frame interval
 };

@@ -43,16 +43,32 @@ struct FollowResult {
     double maxLagMm = 0.0;
 };
 
-FollowResult follow(const ServoOptions& options, bool sinusoid) {
-    const auto target = [sinusoid](double t) {
-        const double x = sinusoid ? 60.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t) : 100.0 * t;  // mm
+enum class Path { Ramp, Sinusoid, Circle };
+
+FollowResult follow(const ServoOptions& options, Path path, bool withAcceleration = true) {
+    const bool sinusoid = path != Path::Ramp;
+    const auto target = [path](double t) {
+        if (path == Path::Circle) {  // 500 mm/s on a 100 mm radius: the paper's loop at 5x speed
+            const double w = 5.0;
+            return poseFromXyzRpy(100.0 * std::cos(w * t), 100.0 * std::sin(w * t), 0.0, std::numbers::pi, 0.0, 0.0);
+        }
+        const double x = path == Path::Sinusoid ? 60.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t) : 100.0 * t;  // mm
         return poseFromXyzRpy(x, 0.0, 0.0, std::numbers::pi, 0.0, 0.0);
     };
     TestPlant plant(PlantConfig{}, lookingDown(0.0, 0.0, 300.0), target);
     PoseServo servo(loadBuiltinGainProfile("default").value(), options);
     servo.setSetpoints(standoff(300.0));
-    SafetyLimiter limiter;
+    // The paper-tracking cell's limits (90 % of the simulated robot's), not the conservative
+    // defaults: at 500 mm/s the default speed limit alone would leave the tool behind.
+    SafetyLimits limits;
+    limits.workspaceMin = Eigen::Vector3d(-1000.0, -1000.0, 0.0);
+    limits.workspaceMax = Eigen::Vector3d(1000.0, 1000.0, 1200.0);
+    limits.maxLinearSpeed = 900.0;
+    limits.maxLinearAcceleration = 7200.0;
+    limits.maxLinearStepPerTick = 9.0;
+    SafetyLimiter limiter(limits);
     ClosedLoop loop(plant, servo, limiter);
+    loop.setReportAcceleration(withAcceleration);
     // The ramp starts from rest: the lag is measured over the first 2 s, where a PID alone lags
     // (its integrator removes a ramp's lag only in the long run).
     loop.run(sinusoid ? 2.0 : 0.0);
@@ -60,7 +76,8 @@ FollowResult follow(const ServoOptions& options, bool sinusoid) {
     int n = 0;
     for (int i = 0; i < (sinusoid ? 300 : 200); ++i) {
         loop.tick();
-        const double lag = std::abs(plant.trueTargetInTool().translation().x());
+        const Eigen::Vector3d offset = plant.trueTargetInTool().translation();
+        const double lag = path == Path::Circle ? offset.head<2>().norm() : std::abs(offset.x());
         r.meanLagMm += lag;
         r.maxLagMm = std::max(r.maxLagMm, lag);
         ++n;
@@ -145,8 +162,8 @@ private slots:
     }
 
     void feedForwardAndLatencyCompensationRemoveTheLag() {
-        const FollowResult none = follow({.feedForward = false, .latencyCompensation = false}, false);
-        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, false);
+        const FollowResult none = follow({.feedForward = false, .latencyCompensation = false}, Path::Ramp);
+        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, Path::Ramp);
         qInfo("ramp 100 mm/s: mean lag %.2f mm (PID alone), %.2f mm (feed-forward + latency compensation)",
               none.meanLagMm, both.meanLagMm);
         QVERIFY2(none.meanLagMm > 5.0, "the PID alone must show its lag, else the test proves nothing");
@@ -154,17 +171,33 @@ private slots:
         QVERIFY(both.maxLagMm < 0.5 * none.maxLagMm);
     }
 
-    // Without an acceleration estimate the feed-forward itself arrives late on a sinusoid, so the
-    // latency compensation (which predicts position only) adds little there: assert it does not
-    // make things worse, and that feed-forward does the bulk.
+    // On a sinusoid the target accelerates all the time: the feed-forward does the bulk, and the
+    // latency compensation helps only with the target's acceleration (without it, the
+    // velocity of the image time arrives late and predicting position alone adds little).
     void feedForwardOnASinusoid() {
-        const FollowResult none = follow({.feedForward = false, .latencyCompensation = false}, true);
-        const FollowResult ff = follow({.feedForward = true, .latencyCompensation = false}, true);
-        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, true);
-        qInfo("sinusoid 60 mm 0.5 Hz: max lag %.2f mm (PID), %.2f (feed-forward), %.2f (+ latency compensation)",
-              none.maxLagMm, ff.maxLagMm, both.maxLagMm);
+        const FollowResult none = follow({.feedForward = false, .latencyCompensation = false}, Path::Sinusoid);
+        const FollowResult ff = follow({.feedForward = true, .latencyCompensation = false}, Path::Sinusoid);
+        const FollowResult noAcceleration =
+            follow({.feedForward = true, .latencyCompensation = true}, Path::Sinusoid, false);
+        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, Path::Sinusoid);
+        qInfo("sinusoid 60 mm 0.5 Hz: max lag %.2f mm (PID), %.2f (feed-forward), %.2f (+ latency "
+              "compensation, velocity only), %.2f (with acceleration)",
+              none.maxLagMm, ff.maxLagMm, noAcceleration.maxLagMm, both.maxLagMm);
         QVERIFY(ff.maxLagMm < 0.5 * none.maxLagMm);
-        QVERIFY(both.maxLagMm <= ff.maxLagMm * 1.05);
+        QVERIFY(noAcceleration.maxLagMm <= ff.maxLagMm * 1.05);
+        QVERIFY(both.maxLagMm < 0.5 * noAcceleration.maxLagMm);
+    }
+
+    // A fast turn: the velocity of the image time points along an old tangent, so without the
+    // acceleration the tool trails on a wider circle.
+    void accelerationKeepsAFastTurn() {
+        const FollowResult noAcceleration =
+            follow({.feedForward = true, .latencyCompensation = true}, Path::Circle, false);
+        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, Path::Circle);
+        qInfo("circle 500 mm/s, radius 100 mm: mean offset %.2f mm (velocity only), %.2f mm (with acceleration)",
+              noAcceleration.meanLagMm, both.meanLagMm);
+        QVERIFY2(noAcceleration.meanLagMm > 5.0, "the turn must show the velocity-only lag");
+        QVERIFY(both.meanLagMm < 0.5 * noAcceleration.meanLagMm);
     }
 };
 

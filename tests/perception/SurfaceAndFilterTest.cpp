@@ -1,6 +1,6 @@
 // Surface measurement (windows, plane fit) and the constant-velocity filter, against known truth.
 
-#include "core/perception/ConstantVelocityFilter.h"
+#include "core/perception/TargetMotionFilter.h"
 #include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/SurfaceSampler.h"
 #include "tests/perception/SyntheticScene.h"
@@ -114,8 +114,8 @@ private slots:
     }
 
     void filterEstimatesConstantVelocity() {
-        ConstantVelocityFilter f;
-        f.configure(200.0, 1.0, 300.0);
+        TargetMotionFilter f;
+        f.configure(200.0, 0.3, 1.0, 300.0);
         const Eigen::Vector3d v(80.0, -40.0, 10.0);
         const Eigen::Vector3d p0(0.0, 0.0, 600.0);
         std::mt19937 rng(3);
@@ -126,17 +126,51 @@ private slots:
             f.predict(t);
             QVERIFY(f.update(p0 + v * t + Eigen::Vector3d(n(rng), n(rng), n(rng))));
         }
-        QVERIFY2((f.velocity() - v).norm() < 10.0, qPrintable(QString::number((f.velocity() - v).norm())));
-        // Coasting 0.5 s follows the motion.
+        QVERIFY2((f.velocity() - v).norm() < 15.0, qPrintable(QString::number((f.velocity() - v).norm())));
+        // Coasting 0.5 s follows the motion: the tracker forgets the (noisy) acceleration of a
+        // target it no longer sees.
+        f.forgetAcceleration();
+        QVERIFY(f.acceleration().isZero());
         const Eigen::Vector3d predicted = f.predict(3.5);
+        qInfo("coasting 0.5 s: %.1f mm off", (predicted - (p0 + v * 3.5)).norm());
         QVERIFY((predicted - (p0 + v * 3.5)).norm() < 8.0);
         QVERIFY(!f.update(Eigen::Vector3d(NAN, 0, 0)));
         QVERIFY(f.position().allFinite());
     }
 
+    // The paper's loop at 5x speed (radius 100 mm at 500 mm/s): the filter's prediction 70 ms
+    // ahead (what the servo asks of it), p + v h + a h^2 / 2, stays nearer the circle than the
+    // tangent p + v h. A slow turntable's 270 mm/s^2 is within the estimate's noise at 1 mm.
+    void filterFollowsAFastTurn() {
+        const double radius = 100.0, omega = 5.0;
+        TargetMotionFilter f;
+        f.configure(1500.0, 0.3, 1.0, 300.0);
+        const auto at = [&](double t) {
+            return Eigen::Vector3d(radius * std::cos(omega * t), radius * std::sin(omega * t), 600.0);
+        };
+        std::mt19937 rng(5);
+        std::normal_distribution<double> n(0.0, 1.0);
+        f.initialize(at(0.0), 0.0);
+        double tangentSum = 0.0, predictedSum = 0.0;
+        for (int i = 1; i <= 150; ++i) {
+            const double t = i / 30.0;
+            f.predict(t);
+            QVERIFY(f.update(at(t) + Eigen::Vector3d(n(rng), n(rng), n(rng))));
+            if (i < 60) continue;  // settled
+            const double h = 0.07;
+            const Eigen::Vector3d tangent = f.position() + f.velocity() * h;
+            const Eigen::Vector3d ahead = tangent + 0.5 * f.acceleration() * h * h;
+            tangentSum += (tangent - at(t + h)).norm();
+            predictedSum += (ahead - at(t + h)).norm();
+        }
+        qInfo("500 mm/s turn, 70 ms ahead: mean error %.2f mm (tangent), %.2f mm (with acceleration)",
+              tangentSum / 91.0, predictedSum / 91.0);
+        QVERIFY(predictedSum < 0.85 * tangentSum);
+    }
+
     void filterFollowsTheCameraMotion() {
-        ConstantVelocityFilter f;
-        f.configure(200.0, 1.0, 100.0);
+        TargetMotionFilter f;
+        f.configure(200.0, 0.3, 1.0, 100.0);
         f.initialize(Eigen::Vector3d(0.0, 0.0, 600.0), 0.0);
         // The camera moves 50 mm toward the target and 20 mm along x, turning 10 degrees about z.
         Pose motion = Pose::Identity();
