@@ -69,6 +69,7 @@ void RealtimeRuntime::selectTarget(cv::Point2i pixel) {
         contourPath_.reset();
         trackerProblem_.clear();
     }
+    pendingStartOnContour_ = false;
     tracking_.requestSelect(pixel);
     pendingStartOnLock_ = startOnSelect_.load();
 }
@@ -84,19 +85,31 @@ void RealtimeRuntime::setContourPoints(const ContourPoints& points) {
         contourPath_.reset();
         trackerProblem_.clear();
     }
+    pendingStartOnContour_ = false;  // a Start before a re-pick was for the old path
     if (points.hasEnd) tracking_.requestContour(points);
 }
 
+// The tracker thread measures the picked points on its next frame: a Start pressed in between
+// waits for that measurement (the contour starts as soon as the path has depth) instead of
+// refusing the operator; a pick that cannot be measured says why.
 void RealtimeRuntime::startContour() {
     std::optional<ContourPath> path;
+    bool waiting = false;
+    std::string problem;
     {
         std::lock_guard lock(contourMutex_);
         path = contourPath_;
+        waiting = contourPoints_ && contourPoints_->hasEnd && trackerProblem_.empty();
+        problem = trackerProblem_;
     }
     if (path)
         post(StartContour{*path});
+    else if (waiting)
+        pendingStartOnContour_ = true;
     else
-        post(FaultRequest{"contour: pick a start and an end point with depth first"});
+        post(FaultRequest{problem.empty()
+                              ? "contour: pick a start and an end point with depth first"
+                              : "contour: " + problem});
 }
 
 void RealtimeRuntime::startStepTest(Axis axis, double amplitude, double durationS) {
@@ -110,6 +123,7 @@ void RealtimeRuntime::stop() {
     if (robot_.stopNow) robot_.stopNow();
     stopRequested_ = true;
     pendingStartOnLock_ = false;
+    pendingStartOnContour_ = false;
 }
 
 GainProfile RealtimeRuntime::gains() const {
@@ -151,6 +165,10 @@ void RealtimeRuntime::trackerLoop() {
             if (result.contourPath) contourPath_ = result.contourPath;
             trackerProblem_ = result.problem;
         }
+        if (result.contourPath && pendingStartOnContour_.exchange(false))
+            post(StartContour{*result.contourPath});
+        if (!result.problem.empty() && pendingStartOnContour_.exchange(false))
+            post(FaultRequest{"contour: " + result.problem});
         if (pendingStartOnLock_ && result.observation->status == TargetStatus::Locked) {
             pendingStartOnLock_ = false;
             post(StartTracking{});
@@ -204,7 +222,8 @@ void RealtimeRuntime::controlLoop() {
         if (out.stopRobot) robot_.stopNow();
         if (out.command) {
             robot_.send(*out.command);
-            if (observation) latencyMs = 0.9 * latencyMs + 0.1 * 1000.0 * (nowS - observation->timestampS);
+            if (observation)
+                latencyMs = 0.9 * latencyMs + 0.1 * 1000.0 * (nowS - observation->timestampS);
         }
 
         // Loop figures on the wall clock.

@@ -116,6 +116,7 @@ private:
     std::string trackerProblem_;
     std::atomic<bool> startOnSelect_{true};
     std::atomic<bool> pendingStartOnLock_{false};
+    std::atomic<bool> pendingStartOnContour_{false};  // Start pressed before the path had depth
     std::atomic<bool> stopRequested_{false};
     std::atomic<bool> quit_{false};
     std::atomic<double> cameraFps_{0.0};

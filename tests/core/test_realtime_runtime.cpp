@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -20,11 +21,13 @@ using namespace std::chrono_literals;
 namespace {
 
 const auto kEpoch = std::chrono::steady_clock::now();
-double clockS() { return std::chrono::duration<double>(std::chrono::steady_clock::now() - kEpoch).count(); }
+double clockS() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - kEpoch).count();
+}
 
 // Follows commands exactly, like a perfect arm.
 class FakeRobot {
-public:
+  public:
     FakeRobot() { state_.toolInBase = poseFromXyzRpy(15, -10, 600, std::numbers::pi, 0, 0); }
     RobotState state() {
         std::lock_guard lock(mutex_);
@@ -59,7 +62,7 @@ public:
         return stopped_;
     }
 
-private:
+  private:
     std::mutex mutex_;
     RobotState state_;
     bool stopped_ = false;
@@ -99,11 +102,50 @@ Frame render(const Pose& camera, const Intrinsics& in, std::uint64_t seq) {
     return f;
 }
 
+// The runtime on the fake robot, with a camera thread rendering the plate at 30 frames/s.
+struct Rig {
+    FakeRobot robot;
+    Mailbox<Frame> frames;
+    Intrinsics in = smallCamera();
+    std::atomic<bool> quit{false};
+    std::thread camera;
+    std::unique_ptr<RealtimeRuntime> runtime;
+
+    Rig() {
+        camera = std::thread([this] {
+            std::uint64_t seq = 0;
+            while (!quit) {
+                frames.publish(std::make_shared<const Frame>(render(robot.pose(), in, ++seq)));
+                std::this_thread::sleep_for(33ms);
+            }
+        });
+        RuntimeSettings settings;
+        settings.gains = loadBuiltinGainProfile("default").value();
+        settings.control.standoffMm = 600.0;
+        settings.control.robotLatencyS = 0.0;
+        RobotPort port{clockS, [this] { return robot.state(); },
+                       [this](const RobotCommand& c) { return robot.send(c); },
+                       [this] { robot.stopNow(); }};
+        runtime = std::make_unique<RealtimeRuntime>(frames, in, port, settings);
+        runtime->start();
+    }
+    ~Rig() {
+        runtime->shutdown();
+        quit = true;
+        camera.join();
+    }
+    // Image pixel of a point on the table (base frame, mm).
+    cv::Point2i pixelOf(const Eigen::Vector3d& p) {
+        const Eigen::Vector3d o = robot.pose().inverse() * p;
+        return {int(in.cx + in.fx * o.x() / o.z()), int(in.cy + in.fy * o.y() / o.z())};
+    }
+};
+
 }  // namespace
 
 class TestRealtimeRuntime : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void selectTrackStopShutdown() {
         FakeRobot robot;
         Mailbox<Frame> frames;
@@ -130,8 +172,8 @@ private slots:
 
         // The plate is at the image position of the base origin.
         const Eigen::Vector3d o = robot.pose().inverse() * Eigen::Vector3d::Zero();
-        runtime.selectTarget(cv::Point2i(int(in.cx + in.fx * o.x() / o.z()),
-                                         int(in.cy + in.fy * o.y() / o.z())));
+        runtime.selectTarget(
+            cv::Point2i(int(in.cx + in.fx * o.x() / o.z()), int(in.cy + in.fy * o.y() / o.z())));
         bool tracking = false;
         for (int i = 0; i < 100 && !tracking; ++i) {
             std::this_thread::sleep_for(20ms);
@@ -162,6 +204,44 @@ private slots:
         QVERIFY(std::chrono::steady_clock::now() - t0 < 500ms);
         quit = true;
         camera.join();
+    }
+
+    // Start pressed right after the second contour pick, before the tracker thread has measured
+    // the points: the contour starts once they have depth, instead of refusing the operator.
+    void contourStartBeforeThePathIsMeasuredWaits() {
+        Rig rig;
+        std::this_thread::sleep_for(150ms);
+        ContourPoints points;
+        points.startPx = rig.pixelOf({-35.0, 0.0, 0.0});
+        points.endPx = rig.pixelOf({35.0, 0.0, 0.0});
+        points.hasEnd = true;
+        rig.runtime->setContourPoints(points);
+        rig.runtime->startContour();
+        bool running = false;
+        for (int i = 0; i < 100 && !running; ++i) {
+            std::this_thread::sleep_for(20ms);
+            const OperatorMode m = rig.runtime->snapshot()->mode;
+            QVERIFY2(m != OperatorMode::Fault, rig.runtime->snapshot()->statusText.c_str());
+            running = m == OperatorMode::ContourApproach || m == OperatorMode::ContourRunning;
+        }
+        QVERIFY2(running, rig.runtime->snapshot()->statusText.c_str());
+        rig.runtime->stop();
+        QVERIFY(rig.robot.stopped());
+    }
+
+    // Start with no contour picked says what is missing and moves nothing.
+    void contourStartWithoutPointsSaysWhy() {
+        Rig rig;
+        std::this_thread::sleep_for(100ms);
+        const Eigen::Vector3d before = rig.robot.pose().translation();
+        rig.runtime->startContour();
+        std::string status;
+        for (int i = 0; i < 50 && status.find("pick a start") == std::string::npos; ++i) {
+            std::this_thread::sleep_for(20ms);
+            status = rig.runtime->snapshot()->statusText;
+        }
+        QVERIFY2(status.find("pick a start and an end point") != std::string::npos, status.c_str());
+        QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
     }
 };
 
