@@ -50,30 +50,28 @@ std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector
     return cv::Point2i(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y())));
 }
 
+json toJson(const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; }
+json toJson(const Eigen::Vector3d& v) { return json{v.x(), v.y(), v.z()}; }
+
 json telemetryLine(double t, const RobotState& robot, const ControlStage& control,
                    const ControlOutput& out) {
-    const Vector6d pose = poseToVector(robot.toolInBase);
     json line{{"type", "tick"},
               {"t_s", t},
               {"mode", toString(control.mode())},
-              {"tool", {pose[0], pose[1], pose[2], pose[3], pose[4], pose[5]}},
+              {"tool", toJson(poseToVector(robot.toolInBase))},
               {"stop", out.stopRobot}};
-    if (out.command) {
-        const Vector6d c = poseToVector(out.command->targetToolInBase);
-        line["command"] = {c[0], c[1], c[2], c[3], c[4], c[5]};
-    }
+    if (out.command) line["command"] = toJson(poseToVector(out.command->targetToolInBase));
     // What the servo saw and did: the axes it regulates (tool frame), its loops' twist (tool
     // frame) and the target-velocity feed-forward (base frame), to explain a run afterwards.
     if (control.mode() == OperatorMode::Tracking || control.mode() == OperatorMode::ContourApproach ||
         control.mode() == OperatorMode::ContourRunning) {
-        const auto list = [](const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; };
         const PoseServo& servo = control.servo();
-        line["servo_measured"] = list(servo.measured());
-        line["servo_loops"] = list(servo.loopOutput());
-        line["servo_feed_forward"] = list(servo.feedForward());
+        line["servo_measured"] = toJson(servo.measured());
+        line["servo_loops"] = toJson(servo.loopOutput());
+        line["servo_feed_forward"] = toJson(servo.feedForward());
         Vector6d integral;
         for (Axis a : kAllAxes) integral[static_cast<int>(a)] = servo.controller(a).integral();
-        line["servo_integral"] = list(integral);
+        line["servo_integral"] = toJson(integral);
     }
     if (const unsigned reasons = control.limiter().lastReasons(); reasons != 0 && out.command) {
         json limited = json::array();
@@ -255,24 +253,22 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                               {"reason", observation->reason}};
                     if (observation->hasPose()) {
                         const Eigen::Vector3d p = observation->pose.translation();
-                        line["target_in_camera_mm"] = {p.x(), p.y(), p.z()};
+                        line["target_in_camera_mm"] = toJson(p);
                         line["visible_area_ratio"] = observation->quality.visibleAreaRatio;
                         line["trusted"] = observation->quality.trusted;
                         line["target_yaw_deg"] = observation->yawRad * 180.0 / std::numbers::pi;
-                        const Eigen::Vector3d& v = observation->velocityMmS;
-                        const Eigen::Vector3d& a = observation->accelerationMmS2;
-                        line["target_velocity_mm_s"] = {v.x(), v.y(), v.z()};  // camera axes
-                        line["target_acceleration_mm_s2"] = {a.x(), a.y(), a.z()};
+                        line["target_velocity_mm_s"] = toJson(observation->velocityMmS);  // camera axes
+                        line["target_acceleration_mm_s2"] = toJson(observation->accelerationMmS2);
                     }
                     if (truth) {
                         if (const sim::ObjectTruth* t = truth->find(targetName)) {
                             const Eigen::Vector3d p = truth->cameraInBase.inverse() * t->poseInBase.translation();
-                            line["truth_in_camera_mm"] = {p.x(), p.y(), p.z()};
+                            line["truth_in_camera_mm"] = toJson(p);
                             const Eigen::Vector3d axis =
                                 truth->cameraInBase.linear().transpose() * t->poseInBase.linear().col(0);
                             line["truth_yaw_deg"] = std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
-                            const Eigen::Vector3d v = truth->cameraInBase.linear().transpose() * t->velocityMmS;
-                            line["truth_velocity_mm_s"] = {v.x(), v.y(), v.z()};  // camera axes
+                            line["truth_velocity_mm_s"] =  // camera axes
+                                toJson(Eigen::Vector3d(truth->cameraInBase.linear().transpose() * t->velocityMmS));
                         }
                     }
                     s = recorder->appendTelemetry(line.dump());

@@ -72,10 +72,6 @@ Vector6d PoseServo::targetVelocityInBase(const ServoInput& in, const Pose& camer
     return v.allFinite() ? v : Vector6d::Zero();
 }
 
-double PoseServo::predictionHorizon(const ServoInput& in) const {
-    return std::clamp(in.observationAgeS + in.robotLatencyS, 0.0, options_.maxPredictionS);
-}
-
 Vector6d PoseServo::axisValues(const Pose& targetInTool) const {
     Eigen::Matrix3d r = targetInTool.linear();
     // A normal pointing at the camera is the same surface: flip it (rotate pi about the target x).
@@ -118,10 +114,11 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     const bool haveAcceleration = haveVelocity && acceleration.allFinite();
     bool anyOverride = false;
     for (const auto& o : overrides_) anyOverride = anyOverride || o.has_value();
+    const bool predicting = options_.latencyCompensation && !anyOverride;
+    const double horizon = std::clamp(in.observationAgeS + in.robotLatencyS, 0.0, options_.maxPredictionS);
 
     Pose targetInTool = in.targetInCamera;
-    if (options_.latencyCompensation && !anyOverride && allFinite(camera)) {
-        const double horizon = predictionHorizon(in);
+    if (predicting && allFinite(camera)) {
         Pose targetInBase = camera * in.targetInCamera;
         targetInBase.translation() += targetVelocity.head<3>() * horizon;
         if (haveAcceleration) targetInBase.translation() += 0.5 * acceleration * horizon * horizon;
@@ -156,8 +153,7 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
         // Move with the target as a rigid body attached to it, at the velocity it will have when
         // this command acts, then drop untrusted axes.
         const Eigen::Vector3d targetPosition = (camera * in.targetInCamera).translation();
-        if (haveAcceleration && options_.latencyCompensation && !anyOverride)
-            targetVelocity.head<3>() += acceleration * predictionHorizon(in);
+        if (haveAcceleration && predicting) targetVelocity.head<3>() += acceleration * horizon;
         Vector6d ffBase;
         ffBase.head<3>() = targetVelocity.head<3>() +
                            targetVelocity.tail<3>().cross(commanded.translation() - targetPosition);

@@ -102,7 +102,6 @@ public:
 private:
     Pose cameraAtImage(const ServoInput& in) const;
     Vector6d targetVelocityInBase(const ServoInput& in, const Pose& cameraAtImage) const;
-    double predictionHorizon(const ServoInput& in) const;
     Vector6d axisValues(const Pose& targetInTool) const;
 
     GainProfile gains_;

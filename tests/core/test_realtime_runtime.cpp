@@ -147,33 +147,12 @@ class TestRealtimeRuntime : public QObject {
     Q_OBJECT
   private slots:
     void selectTrackStopShutdown() {
-        FakeRobot robot;
-        Mailbox<Frame> frames;
-        const Intrinsics in = smallCamera();
-        std::atomic<bool> quit{false};
-        std::thread camera([&] {
-            std::uint64_t seq = 0;
-            while (!quit) {
-                frames.publish(std::make_shared<const Frame>(render(robot.pose(), in, ++seq)));
-                std::this_thread::sleep_for(33ms);
-            }
-        });
-
-        RuntimeSettings settings;
-        settings.gains = loadBuiltinGainProfile("default").value();
-        settings.control.standoffMm = 600.0;
-        settings.control.robotLatencyS = 0.0;
-        RobotPort port{clockS, [&] { return robot.state(); },
-                       [&](const RobotCommand& c) { return robot.send(c); },
-                       [&] { robot.stopNow(); }};
-        RealtimeRuntime runtime(frames, in, port, settings);
-        runtime.start();
+        Rig rig;
+        RealtimeRuntime& runtime = *rig.runtime;
         std::this_thread::sleep_for(150ms);
 
         // The plate is at the image position of the base origin.
-        const Eigen::Vector3d o = robot.pose().inverse() * Eigen::Vector3d::Zero();
-        runtime.selectTarget(
-            cv::Point2i(int(in.cx + in.fx * o.x() / o.z()), int(in.cy + in.fy * o.y() / o.z())));
+        runtime.selectTarget(rig.pixelOf(Eigen::Vector3d::Zero()));
         bool tracking = false;
         for (int i = 0; i < 100 && !tracking; ++i) {
             std::this_thread::sleep_for(20ms);
@@ -184,7 +163,7 @@ class TestRealtimeRuntime : public QObject {
         double lateral = 1e9;
         for (int i = 0; i < 150 && lateral > 2.0; ++i) {
             std::this_thread::sleep_for(20ms);
-            lateral = robot.pose().translation().head<2>().norm();
+            lateral = rig.robot.pose().translation().head<2>().norm();
         }
         QVERIFY2(lateral < 2.0, qPrintable(QString("lateral %1 mm").arg(lateral)));
         auto snap = runtime.snapshot();
@@ -194,16 +173,14 @@ class TestRealtimeRuntime : public QObject {
 
         // Stop reaches the robot from the caller's thread, at once.
         runtime.stop();
-        QVERIFY(robot.stopped());
-        const int commandsAtStop = robot.commands();
+        QVERIFY(rig.robot.stopped());
+        const int commandsAtStop = rig.robot.commands();
         std::this_thread::sleep_for(100ms);
-        QCOMPARE(robot.commands(), commandsAtStop);  // nothing after the stop
+        QCOMPARE(rig.robot.commands(), commandsAtStop);  // nothing after the stop
 
         const auto t0 = std::chrono::steady_clock::now();
-        runtime.shutdown();
+        runtime.shutdown();  // the rig's own shutdown then finds nothing left to join
         QVERIFY(std::chrono::steady_clock::now() - t0 < 500ms);
-        quit = true;
-        camera.join();
     }
 
     // Start pressed right after the second contour pick, before the tracker thread has measured
