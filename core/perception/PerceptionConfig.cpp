@@ -65,6 +65,8 @@ Status PerceptionConfig::validate() const {
     if (pv.plainRunPx < 1 || pv.plainRunPx > 50) return outOfRange("partialView.plainRunPx", pv.plainRunPx, "1..50");
     if (!positive(filter.accelerationSigmaMmS2))
         return outOfRange("filter.accelerationSigmaMmS2", filter.accelerationSigmaMmS2, "> 0");
+    if (!(filter.curvatureSigmaPerMm >= 0.0 && filter.curvatureSigmaPerMm <= 10.0))
+        return outOfRange("filter.curvatureSigmaPerMm", filter.curvatureSigmaPerMm, "0..10");
     if (!positive(filter.accelerationTimeS))
         return outOfRange("filter.accelerationTimeS", filter.accelerationTimeS, "> 0");
     if (!positive(filter.measurementNoiseMm))

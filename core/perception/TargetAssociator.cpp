@@ -120,9 +120,13 @@ AssociationResult associateByPrediction(const std::vector<BlobCandidate>& candid
         }
         const double expected = expectedAreaPx(pred, c.positionMm.z());
         e.areaRatio = expected > 0.0 ? c.blob.areaPx / expected : 0.0;
-        // A partly hidden target's visible centroid moves toward its visible part.
+        // A partly hidden target's visible centroid moves toward its visible part. The three
+        // allowances are independent errors and add in quadrature: their plain sum let a blob a
+        // fifth of the target's size pass 180 mm from a coasted prediction, where an identical
+        // neighbour may well be.
         const double occlusionShift = pred.halfDiagonalMm * std::clamp(1.0 - e.areaRatio, 0.0, 1.0);
-        e.gateRadiusMm = g.positionMm + predictionAllowance + occlusionShift;
+        e.gateRadiusMm = std::sqrt(g.positionMm * g.positionMm + predictionAllowance * predictionAllowance +
+                                   occlusionShift * occlusionShift);
         e.distanceMm = (c.positionMm - pred.positionMm).head<2>().norm();
         const double dz = std::abs(c.positionMm.z() - pred.positionMm.z());
         e.passedPosition = e.distanceMm <= e.gateRadiusMm;

@@ -3,9 +3,17 @@
 // acceleration (mm/s^2): the Singer model, in which the acceleration is a random process that
 // fades with a time constant. A target on a curve (a turntable, the loop of the paper's plate)
 // accelerates all the time; a velocity-only model then predicts along the tangent and its
-// velocity lags the turn, which the robot feels as a lag that grows with speed squared. While
-// no position arrives (the target hidden), the acceleration fades, so a coasting prediction
-// bends less and less instead of extrapolating a stale turn without end.
+// velocity lags the turn, which the robot feels as a lag that grows with speed squared.
+//
+// How hard the acceleration may change grows with the target's speed: on a path whose bends
+// have curvature k, a target at speed v accelerates by v^2 k, so a target five times as fast
+// turns 25 times as hard through the same bend. One fixed level is a compromise: low, it lags
+// the corners of a fast loop (the robot trails outside them); high, it passes the measurement
+// noise into a slow target's velocity (the robot jitters).
+//
+// While no position arrives (the target hidden), the acceleration fades, so a coasting
+// prediction bends less and less instead of extrapolating a stale turn without end; a target
+// that has turned steadily for the last second (a turntable) coasts along its arc instead.
 //
 // Because the camera rides on the robot, the state is moved into each new camera frame when the
 // camera's own motion between frames is known: velocity and acceleration are then the target's
@@ -15,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 
 namespace vgr {
@@ -24,8 +33,20 @@ class TargetMotionFilter {
     using State = Eigen::Matrix<double, 9, 1>;  // position, velocity, acceleration
     using Covariance = Eigen::Matrix<double, 9, 9>;
 
-    // accelerationSigma: how hard the target typically accelerates (1 sigma, mm/s^2);
-    // accelerationTimeS: how long an acceleration lasts (the Singer time constant).
+    struct Settings {
+        double accelerationSigmaMmS2 = 1500.0;  // how hard a target at rest may accelerate (1 sigma)
+        double curvatureSigmaPerMm = 0.0;       // adds curvature x speed^2 to that sigma
+        double accelerationTimeS = 0.3;         // how long an acceleration lasts (Singer)
+        double measurementNoiseMm = 1.5;        // 1 sigma
+        double initialVelocitySigmaMmS = 150.0;
+        // Coasting along an arc needs a turn this steady: the turn rates of the two halves of
+        // the last second may differ by this fraction of the rate, the speed by this fraction.
+        double steadyTurnTolerance = 0.3;
+        // An arc starts from a clean view at most this old.
+        double maxArcGapS = 0.6;
+    };
+    void configure(const Settings& settings);
+    // A fixed acceleration level (no curvature term).
     void configure(double accelerationSigmaMmS2, double accelerationTimeS,
                    double measurementNoiseMm, double initialVelocitySigmaMmS);
     void initialize(const Eigen::Vector3d& positionMm, double timeS);
@@ -35,17 +56,23 @@ class TargetMotionFilter {
     // current camera frame in the previous one (the camera's own motion).
     void applyCameraMotion(const Pose& currentInPrevious);
 
-    // The target is coasting (hidden, or its position not measured): its acceleration is set to
-    // zero and made unknown again. At 30 frames/s an acceleration estimate carries noise of a
-    // few hundred mm/s^2, harmless over the servo's 70 ms horizon but 15 mm after half a second
-    // of coasting; a hidden target is predicted at constant velocity instead.
+    // The target is coasting (hidden, or its position not measured). A target that had turned
+    // steadily for a second up to its last clean view keeps turning: it is predicted along its
+    // arc at its speed, from that view, until a measurement knows its position better than the
+    // arc does. Otherwise its
+    // acceleration is set to zero and made unknown again: at 30 frames/s an acceleration
+    // estimate carries noise of a few hundred mm/s^2, harmless over the servo's 70 ms horizon
+    // but 15 mm after half a second of coasting.
     void forgetAcceleration();
+    // Whether the target is coasting along a steady turn (see forgetAcceleration).
+    bool coastingOnArc() const { return arc_.active; }
 
     // Predicts to `timeS` (never backwards). Returns the predicted position.
     Eigen::Vector3d predict(double timeS);
     // Measurement update with a per-axis measurement sigma (mm); a partly hidden target's
     // centroid is biased in x and y, not in z. Returns false, and leaves the state, when the
-    // update would not be finite.
+    // update would not be finite. A measurement with the configured noise on every axis is a
+    // clean view of the whole target.
     bool update(const Eigen::Vector3d& measuredMm, const Eigen::Vector3d& sigmaMm);
     // The same with a full measurement covariance (mm^2): an estimate constrained along one
     // direction of the target only.
@@ -53,7 +80,7 @@ class TargetMotionFilter {
     bool update(const Eigen::Vector3d& measuredMm) {
         return update(measuredMm, measurementSigma());
     }
-    Eigen::Vector3d measurementSigma() const { return Eigen::Vector3d::Constant(std::sqrt(r_)); }
+    Eigen::Vector3d measurementSigma() const { return Eigen::Vector3d::Constant(settings_.measurementNoiseMm); }
 
     Eigen::Vector3d position() const { return x_.head<3>(); }
     Eigen::Vector3d velocity() const { return x_.segment<3>(3); }
@@ -65,12 +92,37 @@ class TargetMotionFilter {
     double timeS() const { return timeS_; }
 
   private:
+    // A steady turn: the axis and rate (rad/s) of the velocity's rotation.
+    struct Arc {
+        bool active = false;
+        Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+        double rate = 0.0;
+    };
+    // The estimates after the clean measurements (the whole target seen) of the last two
+    // seconds: a steady turn is one whose velocity turned at the same rate over both halves of
+    // the second before the last clean view. A target sliding under an occluder is measured
+    // with a growing bias first; its arc starts from the last clean view, not from that.
+    struct CleanSample {
+        double timeS = 0.0;
+        Eigen::Vector3d position = Eigen::Vector3d::Zero();
+        Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    };
+    static constexpr int kHistory = 64;
+
+    void predictSinger(double dt);
+    void predictOnArc(double dt);
+    const CleanSample* sampleNear(double timeS) const;
+    const CleanSample* newestSample() const;
+    void startArc(const Arc& arc, const CleanSample& from);
+    Arc steadyTurn() const;
+
+    Settings settings_;
     State x_ = State::Zero();
     Covariance p_ = Covariance::Identity();
-    double sigmaA_ = 1500.0;
-    double tauA_ = 0.3;
-    double r_ = 1.5 * 1.5;
-    double v0_ = 150.0;
+    std::array<CleanSample, kHistory> history_{};
+    int historySize_ = 0;
+    int historyNext_ = 0;
+    Arc arc_;
     double timeS_ = 0.0;
     bool initialized_ = false;
 };

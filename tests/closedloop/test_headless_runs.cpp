@@ -110,9 +110,11 @@ class TestHeadlessRuns : public QObject {
         QVERIFY(at(r.report, "error.standoff_mm.rms") <= 2.0);
         QVERIFY(at(r.report, "error.yaw_deg.rms") <= 2.0);
     }
-    // Five times the paper's speed: the identity holds. The lateral error (about 19 mm RMS) is
-    // not yet the 10 mm: the acceleration estimate lags the loop's tight turns. The
-    // guard keeps it from sliding back toward the 46 mm of a velocity-only feed-forward.
+    // Five times the paper's speed: the identity holds. The lateral error is about the issue's
+    // 10 mm RMS (9.8 to 10.1 over seeds 1 to 3), with no margin: the loop's tightest bend needs
+    // 6800 mm/s^2 and lasts four frames. The guard keeps it from sliding back toward the 19 mm
+    // of a fixed acceleration noise and a straight extrapolation, or the 46 mm of a
+    // velocity-only feed-forward.
     void fastTargetKeepsItsIdentity() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration",
                                    "12", "--target-speed", "500"});
@@ -123,7 +125,23 @@ class TestHeadlessRuns : public QObject {
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
-        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 25.0);
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 12.0);
+    }
+    // A turntable plate as the target, hidden each turn by the identical plate on the bridge
+    // above it, for the 60 s: no twin is ever taken for it. Its coast follows its arc
+    // (within about 12 mm over the 0.6 s it is hidden), but the robot holds while it is hidden,
+    // and it comes out where the left image has no stereo partner (the left 150 px at 600 mm):
+    // the track is lost there, not switched. A straight coast with the gate's allowances summed
+    // instead locked onto another identical plate 170 mm away.
+    void turntableTargetKeepsItsIdentity() {
+        const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--target",
+                                   "turntable-a", "--duration", "60"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        qInfo("turntable-a: locked %.3f, lost %g, switches %g, frames on a wrong object %g",
+              at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
+              at(r.report, "target.identity_switches"), at(r.report, "target.frames_on_wrong_object"));
+        QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
+        QCOMPARE(at(r.report, "target.frames_on_wrong_object"), 0.0);
     }
     void badOptionsAreRefusedWithAMessage() {
         struct Case {

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 using namespace vgr;
@@ -166,6 +167,125 @@ private slots:
         qInfo("500 mm/s turn, 70 ms ahead: mean error %.2f mm (tangent), %.2f mm (with acceleration)",
               tangentSum / 91.0, predictedSum / 91.0);
         QVERIFY(predictedSum < 0.85 * tangentSum);
+    }
+
+    // A fast target's acceleration changes faster: the curvature term raises the acceleration
+    // noise with speed squared. On a path of straights joined by tight bends (radius 40 mm, the
+    // paper loop's tightest is 37 mm) at 500 mm/s it predicts 70 ms ahead more closely than the
+    // fixed level; a slow straight target's velocity is a little noisier with it. (With a
+    // measurement noise near the configured 1.5 mm the balance turns: the term then costs more
+    // than it gains.)
+    void accelerationNoiseGrowsWithSpeed() {
+        // A rounded square: four 150 mm straights, four quarter bends of radius 40 mm.
+        const double side = 150.0, bend = 40.0, quarter = 0.5 * std::numbers::pi * bend;
+        const auto roundedSquare = [&](double s) {
+            s = std::fmod(s, 4.0 * (side + quarter));
+            Eigen::Vector2d p(0.0, 0.0), dir(1.0, 0.0);
+            for (int k = 0; k < 4; ++k) {
+                const Eigen::Vector2d left(-dir.y(), dir.x());
+                if (s <= side) return Eigen::Vector3d(p.x() + dir.x() * s, p.y() + dir.y() * s, 600.0);
+                p += dir * side;
+                s -= side;
+                const Eigen::Vector2d centre = p + left * bend;
+                const double a = std::min(s, quarter) / bend;
+                const Eigen::Vector2d q = centre - left * bend * std::cos(a) + dir * bend * std::sin(a);
+                if (s <= quarter) return Eigen::Vector3d(q.x(), q.y(), 600.0);
+                p = centre + dir * bend;
+                dir = left;
+                s -= quarter;
+            }
+            return Eigen::Vector3d(p.x(), p.y(), 600.0);
+        };
+        const auto run = [&](double curvature, double speed, bool straight) {
+            TargetMotionFilter::Settings settings;
+            settings.curvatureSigmaPerMm = curvature;
+            settings.initialVelocitySigmaMmS = 500.0;
+            // The measurement noise as configured for the cell (1.5 mm); the cell's centroids
+            // scatter by a few tenths of a millimetre (0.16 mm after the filter on a static plate).
+            TargetMotionFilter f;
+            f.configure(settings);
+            const auto at = [&](double t) {
+                return straight ? Eigen::Vector3d(speed * t, 0.0, 600.0) : roundedSquare(speed * t);
+            };
+            std::mt19937 rng(9);
+            std::normal_distribution<double> n(0.0, 0.3);
+            f.initialize(at(0.0), 0.0);
+            double predictionError = 0.0, velocityJitter = 0.0;
+            int counted = 0;
+            Eigen::Vector3d lastVelocity = Eigen::Vector3d::Zero();
+            for (int i = 1; i <= 240; ++i) {
+                const double t = i / 30.0;
+                f.predict(t);
+                f.update(at(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
+                if (i > 60) {
+                    const double h = 0.07;
+                    const Eigen::Vector3d ahead = f.position() + f.velocity() * h + 0.5 * f.acceleration() * h * h;
+                    predictionError += (ahead - at(t + h)).squaredNorm();
+                    velocityJitter += (f.velocity() - lastVelocity).norm();
+                    ++counted;
+                }
+                lastVelocity = f.velocity();
+            }
+            return std::pair{std::sqrt(predictionError / counted), velocityJitter / counted};
+        };
+        const double fixedTurn = run(0.0, 500.0, false).first;
+        const double scaledTurn = run(0.07, 500.0, false).first;
+        const double fixedJitter = run(0.0, 100.0, true).second;
+        const double scaledJitter = run(0.07, 100.0, true).second;
+        qInfo("500 mm/s through 40 mm bends, 70 ms ahead: RMS %.2f mm (fixed), %.2f mm (with speed); "
+              "100 mm/s line: velocity change %.1f / %.1f mm/s per frame",
+              fixedTurn, scaledTurn, fixedJitter, scaledJitter);
+        QVERIFY(scaledTurn < 0.85 * fixedTurn);
+        QVERIFY(scaledJitter < 1.4 * fixedJitter);
+    }
+
+    // A turntable plate (radius 110 mm, a turn in 4 s) slides under a cover: a few frames
+    // measured with a growing bias (inflated noise), then 0.8 s unseen. Coasting along its arc
+    // from the last clean view keeps the prediction near it; a straight coast leaves it far out.
+    void steadyTurnCoastsAlongItsArc() {
+        const double radius = 110.0, omega = 2.0 * std::numbers::pi / 4.0;
+        // The unsteady target turns twice as fast from 1.7 s on.
+        const auto angleAt = [&](double t, bool steady) { return omega * (t + (steady ? 0.0 : std::max(t - 1.7, 0.0))); };
+        const auto at = [&](double t, bool steady = true) {
+            return Eigen::Vector3d(radius * std::cos(angleAt(t, steady)), radius * std::sin(angleAt(t, steady)), 600.0);
+        };
+        const auto coast = [&](bool steady, double tolerance = 0.3) {
+            TargetMotionFilter::Settings settings;
+            settings.steadyTurnTolerance = tolerance;  // 0: never steady, always a straight coast
+            TargetMotionFilter f;
+            f.configure(settings);
+            std::mt19937 rng(4);
+            std::normal_distribution<double> n(0.0, 0.5);
+            f.initialize(at(0.0), 0.0);
+            int i = 1;
+            for (; i <= 75; ++i) {  // 2.5 s seen whole
+                const double t = i / 30.0;
+                f.predict(t);
+                f.update(at(t, steady) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
+            }
+            for (; i <= 84; ++i) {  // partly hidden: the centroid slides toward the visible part
+                const double t = i / 30.0;
+                f.predict(t);
+                f.update(at(t, steady) + Eigen::Vector3d(2.0 * (i - 75), 0.0, 0.0), Eigen::Vector3d(15.0, 15.0, 1.0));
+            }
+            double worst = 0.0;
+            for (; i <= 108; ++i) {  // hidden for 0.8 s
+                const double t = i / 30.0;
+                f.forgetAcceleration();
+                worst = std::max(worst, (f.predict(t) - at(t, steady)).norm());
+            }
+            return std::pair{worst, f.coastingOnArc()};
+        };
+        const auto [onArc, arcUsed] = coast(true);
+        const auto [straight, straightArc] = coast(true, 0.0);
+        const auto [unsteady, unsteadyArc] = coast(false);
+        qInfo("turntable hidden 0.8 s after 0.3 s partly hidden: worst prediction error %.1f mm along "
+              "the arc, %.1f mm straight on", onArc, straight);
+        QVERIFY(arcUsed && !straightArc);
+        QVERIFY2(onArc < 25.0, qPrintable(QString::number(onArc)));
+        QVERIFY(onArc < 0.3 * straight);
+        QVERIFY2(!unsteadyArc, "a turn whose rate doubled is not coasted along an arc");
+        Q_UNUSED(unsteady);
     }
 
     void filterFollowsTheCameraMotion() {

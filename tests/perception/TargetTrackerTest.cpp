@@ -297,9 +297,13 @@ private slots:
     void twoEqualCandidatesAreAmbiguous() {
         SyntheticScene s;
         s.plates = {plateAt(0.0, 0.0, 600.0)};
-        TargetTracker tracker;
+        // A gate wide enough to hold both of the objects below.
+        PerceptionConfig config;
+        config.gates.positionMm = 50.0;
+        TargetTracker tracker(config);
         QVERIFY(tracker.select(render(s).frame, clickOn(s, 0)).status == TargetStatus::Locked);
-        // The target is gone; two identical objects appear on either side of where it was.
+        // The target is gone; two identical objects appear on either side of where it was, both
+        // inside the position gate.
         s.plates = {plateAt(0.0, -45.0, 600.0), plateAt(0.0, 45.0, 600.0)};
         const TargetObservation o = tracker.update(render(s, 2, kDt).frame);
         QVERIFY2(o.status == TargetStatus::Ambiguous, qPrintable(describe(o)));
