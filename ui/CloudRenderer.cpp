@@ -123,6 +123,11 @@ struct CloudRenderer::Pipeline {
     // new frames keep the operator's rotation, zoom and pan.
     bool framePending = true;
     std::optional<Intrinsics> framedIntrinsics;
+    // Until the operator rotates, zooms or pans, the view keeps the cloud framed as the camera
+    // closes in or backs off (a 780 -> 600 mm approach otherwise leaves the cloud off centre and
+    // too small); once they have, it is theirs until Reset view.
+    bool operatorMovedView = false;
+    double framedDepthMm = 0.0;
     double typicalDepthMm = 600.0;
     // What resetView frames: the bulk of the cloud and the camera, not its outliers. A real
     // stereo cloud has a few mismatches metres away; framing those shrinks the cloud to a dot.
@@ -328,7 +333,12 @@ void CloudRenderer::setScene(const CloudScene& scene) {
     fillPolyline(p_->contour, scene.contourPathMm, false);
     p_->setFrustum(scene.intrinsics, std::max(100.0, p_->typicalDepthMm));
 
-    if (p_->pointCount > 0 && (p_->framePending || !p_->framedIntrinsics ||
+    // Re-framed when the bulk of the cloud moved by more than a tenth of its depth.
+    constexpr double kReframeDepthChange = 0.1;
+    const bool depthMoved =
+        !p_->operatorMovedView &&
+        std::abs(p_->typicalDepthMm - p_->framedDepthMm) > kReframeDepthChange * p_->framedDepthMm;
+    if (p_->pointCount > 0 && (p_->framePending || depthMoved || !p_->framedIntrinsics ||
                                !sameCamera(*p_->framedIntrinsics, scene.intrinsics))) {
         resetView();
         p_->framedIntrinsics = scene.intrinsics;
@@ -364,6 +374,8 @@ void CloudRenderer::resetView() {
     // ResetCamera fits a bounding sphere, which leaves a wide margin around a flat cloud.
     camera->Dolly(1.25);
     p_->renderer->ResetCameraClippingRange();
+    p_->operatorMovedView = false;
+    p_->framedDepthMm = d;
     // Reset before any cloud arrived: the first cloud still frames itself.
     p_->framePending = p_->pointCount == 0;
 }
@@ -374,12 +386,14 @@ void CloudRenderer::rotate(double azimuthDeg, double elevationDeg) {
     camera->Elevation(elevationDeg);
     camera->OrthogonalizeViewUp();
     p_->renderer->ResetCameraClippingRange();
+    p_->operatorMovedView = true;
 }
 
 void CloudRenderer::zoom(double factor) {
     if (!(factor > 0.0) || !std::isfinite(factor)) return;
     p_->renderer->GetActiveCamera()->Dolly(factor);
     p_->renderer->ResetCameraClippingRange();
+    p_->operatorMovedView = true;
 }
 
 void CloudRenderer::pan(double dxPixels, double dyPixels) {
@@ -406,6 +420,7 @@ void CloudRenderer::pan(double dxPixels, double dyPixels) {
     camera->SetPosition(newPosition.data());
     camera->SetFocalPoint(newFocal.data());
     p_->renderer->ResetCameraClippingRange();
+    p_->operatorMovedView = true;
 }
 
 QImage CloudRenderer::render() {

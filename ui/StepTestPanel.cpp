@@ -87,7 +87,10 @@ StepTestPanel::StepTestPanel(UiSettings& settings, QWidget* parent)
     metrics_->setHorizontalHeaderLabels({tr("Run"), tr("Axis"), tr("Step"), tr("Rise (s)"),
                                          tr("Overshoot (%)"), tr("Settling (s)"),
                                          tr("SS error"), tr("IAE")});
-    metrics_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    // Each column as wide as its header and values (equal shares cut "Overshoot (%)" short on
+    // a narrow panel); the last one takes what is left.
+    metrics_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    metrics_->horizontalHeader()->setStretchLastSection(true);
     metrics_->verticalHeader()->hide();
     metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     metrics_->setSelectionBehavior(QAbstractItemView::SelectRows);

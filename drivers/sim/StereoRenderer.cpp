@@ -1,11 +1,13 @@
 #include "drivers/sim/StereoRenderer.h"
 
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace vgr::sim {
 
@@ -220,48 +222,68 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
         nearestCarDepth(*look.car, objectInView, cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1));
     }
 
-    for (int v = v0; v <= v1; ++v) {
-        float* dRow = depth.ptr<float>(v);
-        float* sRow = shade.ptr<float>(v);
-        std::uint8_t* tRow = textured.ptr<std::uint8_t>(v);
-        const Eigen::Vector3d rowDir = a.col(1) * rayY_[static_cast<std::size_t>(v)] + a.col(2);
-        for (int u = u0; u <= u1; ++u) {
-            // The view-frame ray has z = 1, so the ray parameter is the depth.
-            const Eigen::Vector3d d = rowDir + a.col(0) * rayX_[static_cast<std::size_t>(u)];
-            const double current = dRow[u] > 0.0f ? dRow[u] : std::numeric_limits<double>::max();
-            if (look.car) {
-                const double nearest = carNearest_.at<float>(v, u);
-                if (!(nearest < current)) continue;  // no tile of the body on this ray, or behind
-                const auto t = look.car->intersect(origin, d, std::max(kNearMm, nearest), current);
-                if (!t) continue;
-                const Eigen::Vector3d p = origin + *t * d;
-                const float albedo = look.pattern ? look.pattern->albedo(p.x(), p.y()) : kPlainAlbedo;
-                dRow[u] = static_cast<float>(*t);
-                sRow[u] = lambert(objectToBase * look.car->normal(p.x(), p.y()), albedo);
-                tRow[u] = look.pattern ? 1 : 0;
-                continue;
-            }
-            double tNear = 0.0;
-            int face = -1;
-            if (!enterBox(origin, d, lo, hi, current, tNear, face)) continue;
-            Eigen::Vector3d n = Eigen::Vector3d::Zero();
-            n[face] = d[face] > 0.0 ? -1.0 : 1.0;
-            const bool top = face == 2 && n.z() > 0.0;
-            float albedo = kEdgeAlbedo;
-            bool isTextured = false;
-            if (top) {
-                if (look.pattern) {
-                    const Eigen::Vector3d p = origin + tNear * d;
-                    albedo = look.pattern->albedo(p.x(), p.y());
-                    isTextured = true;
-                } else {
-                    albedo = kPlainAlbedo;
+    // Rows are independent (each writes only its own row; the scene, the look and the car's
+    // bound depths are read only), so a car is cast in two halves at once: its ray march is
+    // what keeps the contour scene's camera under its frame rate on one core. A plain thread
+    // and its join, not cv::parallel_for_: the thread sanitizer cannot see that pool's
+    // synchronisation and reports every row.
+    const auto castRows = [&](int first, int last) {
+        for (int v = first; v <= last; ++v) {
+            float* dRow = depth.ptr<float>(v);
+            float* sRow = shade.ptr<float>(v);
+            std::uint8_t* tRow = textured.ptr<std::uint8_t>(v);
+            const Eigen::Vector3d rowDir = a.col(1) * rayY_[static_cast<std::size_t>(v)] + a.col(2);
+            for (int u = u0; u <= u1; ++u) {
+                // The view-frame ray has z = 1, so the ray parameter is the depth.
+                const Eigen::Vector3d d = rowDir + a.col(0) * rayX_[static_cast<std::size_t>(u)];
+                const double current =
+                    dRow[u] > 0.0f ? dRow[u] : std::numeric_limits<double>::max();
+                if (look.car) {
+                    const double nearest = carNearest_.at<float>(v, u);
+                    if (!(nearest < current))
+                        continue;  // no tile of the body on this ray, or behind
+                    const auto t =
+                        look.car->intersect(origin, d, std::max(kNearMm, nearest), current);
+                    if (!t) continue;
+                    const Eigen::Vector3d p = origin + *t * d;
+                    const float albedo =
+                        look.pattern ? look.pattern->albedo(p.x(), p.y()) : kPlainAlbedo;
+                    dRow[u] = static_cast<float>(*t);
+                    sRow[u] = lambert(objectToBase * look.car->normal(p.x(), p.y()), albedo);
+                    tRow[u] = look.pattern ? 1 : 0;
+                    continue;
                 }
+                double tNear = 0.0;
+                int face = -1;
+                if (!enterBox(origin, d, lo, hi, current, tNear, face)) continue;
+                Eigen::Vector3d n = Eigen::Vector3d::Zero();
+                n[face] = d[face] > 0.0 ? -1.0 : 1.0;
+                const bool top = face == 2 && n.z() > 0.0;
+                float albedo = kEdgeAlbedo;
+                bool isTextured = false;
+                if (top) {
+                    if (look.pattern) {
+                        const Eigen::Vector3d p = origin + tNear * d;
+                        albedo = look.pattern->albedo(p.x(), p.y());
+                        isTextured = true;
+                    } else {
+                        albedo = kPlainAlbedo;
+                    }
+                }
+                dRow[u] = static_cast<float>(tNear);
+                sRow[u] = lambert(objectToBase * n, albedo);
+                tRow[u] = isTextured ? 1 : 0;
             }
-            dRow[u] = static_cast<float>(tNear);
-            sRow[u] = lambert(objectToBase * n, albedo);
-            tRow[u] = isTextured ? 1 : 0;
         }
+    };
+    // A plate covers few pixels and casts in microseconds: a thread would cost more than it saves.
+    if (look.car && v1 - v0 >= 16) {
+        const int middle = v0 + (v1 - v0) / 2;
+        std::thread lower([&] { castRows(middle + 1, v1); });
+        castRows(v0, middle);
+        lower.join();
+    } else {
+        castRows(v0, v1);
     }
 }
 

@@ -222,6 +222,30 @@ private slots:
         QVERIFY(nonBackgroundFraction(view->lastRender()) > 0.1);
     }
 
+    // The robot brings the camera from 780 mm down to 300 mm: a view the operator has not
+    // touched follows, framing the nearer cloud as a new view would; a rotated one stays.
+    void anUntouchedViewFollowsTheCameraIn() {
+        view->setScene(scene);
+        view->renderNow();
+        CloudScene nearer = scene;
+        nearer.frame =
+            test::makePlateFrame(scene.intrinsics, test::SyntheticPlate{380.0, 300.0}, 2);
+        view->setScene(nearer);
+        view->renderNow();
+        QCOMPARE(view->lastRender(), freshRender(nearer, view->size()));
+
+        view->setScene(scene);
+        view->renderNow();
+        dragRotate(view, 80);
+        view->renderNow();
+        const auto before = view->renderer().project({40.0, -30.0, 720.0});
+        view->setScene(nearer);
+        view->renderNow();
+        const auto after = view->renderer().project({40.0, -30.0, 720.0});
+        QVERIFY(before && after);
+        QVERIFY2(QLineF(*before, *after).length() < 1e-6, "a rotated view was re-framed");
+    }
+
     void anotherCellIsFramedOnItsFirstCloud() {
         view->setScene(scene);
         view->renderNow();
