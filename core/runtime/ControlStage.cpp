@@ -121,12 +121,18 @@ ControlOutput ControlStage::stopNow(OperatorMode mode, const std::string& why) {
     return out;
 }
 
-ControlOutput ControlStage::holdOrStop(double nowS, double dt, WatchdogVerdict verdict) {
+ControlOutput ControlStage::holdOrStop(double nowS, double dt, WatchdogVerdict verdict,
+                                       const TargetObservation* observation) {
     if (verdict == WatchdogVerdict::Stop) {
-        const bool robotCause = watchdog_.cause() == StaleSource::RobotState;
-        return stopNow(OperatorMode::Fault, robotCause
-                                                ? "stopped: no fresh robot state"
-                                                : "stopped: no fresh observation from the camera");
+        if (watchdog_.cause() == StaleSource::RobotState)
+            return stopNow(OperatorMode::Fault, "stopped: no fresh robot state");
+        // Fresh frames that measured nothing are not a camera fault: say what was missing (a
+        // contour run off the surface, onto a plain table, has no depth under the centre).
+        const bool framesFresh = observation && ageOf(nowS, observation->timestampS) < kFreshFrameS;
+        if (framesFresh && !observation->reason.empty())
+            return stopNow(OperatorMode::Fault, "stopped: nothing measured in the camera's frames: " +
+                                                    observation->reason);
+        return stopNow(OperatorMode::Fault, "stopped: no fresh observation from the camera");
     }
     ControlOutput out;
     out.command = limiter_.brake(nowS, dt);
@@ -276,8 +282,8 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
             status_ = "tracking";
         }
     }
-    if (verdict != WatchdogVerdict::Run) return holdOrStop(nowS, dt, verdict);
-    if (needsTarget && !measured) return holdOrStop(nowS, dt, WatchdogVerdict::Hold);
+    if (verdict != WatchdogVerdict::Run) return holdOrStop(nowS, dt, verdict, observation.get());
+    if (needsTarget && !measured) return holdOrStop(nowS, dt, WatchdogVerdict::Hold, observation.get());
 
     ServoInput in;
     const TargetObservation empty;

@@ -81,7 +81,10 @@ public:
 
 private:
     void begin(OperatorMode mode, const RobotState& robot, double nowS, const char* status);
-    ControlOutput holdOrStop(double nowS, double dt, WatchdogVerdict verdict);
+    ControlOutput holdOrStop(double nowS, double dt, WatchdogVerdict verdict,
+                             const TargetObservation* observation);
+    // A frame younger than this is the camera working (the observation may still be empty).
+    static constexpr double kFreshFrameS = 0.25;
     ControlOutput stopNow(OperatorMode mode, const std::string& why);
     bool buildServoInput(double nowS, const RobotState& robot, const TargetObservation& obs,
                          ServoInput& in);

@@ -116,6 +116,22 @@ private slots:
         QCOMPARE(rig.stage->mode(), OperatorMode::Fault);
         QVERIFY(!rig.tick(rig.observation(50, 0, 0.01)).command);  // stays stopped
     }
+    // Frames keep coming but measure nothing (a contour run off the surface onto the plain
+    // table): the stop says what was missing, not that the camera went quiet.
+    void freshFramesThatMeasureNothingSayWhy() {
+        Rig rig;
+        rig.stage->startTracking(rig.robot, rig.now);
+        bool stopped = false;
+        for (int i = 0; i < 150 && !stopped; ++i) {
+            auto obs = std::make_shared<TargetObservation>(*rig.observation(0, 0, 0.02, TargetStatus::NoTarget));
+            obs->reason = "no depth under the image centre: no valid points";
+            stopped = rig.tick(obs).stopRobot;
+        }
+        QVERIFY(stopped);
+        const std::string status = rig.stage->statusText();
+        QVERIFY2(status.find("no depth under the image centre") != std::string::npos, status.c_str());
+        QVERIFY2(status.find("no fresh observation") == std::string::npos, status.c_str());
+    }
     void staleRobotStateStops() {
         Rig rig;
         rig.stage->startTracking(rig.robot, rig.now);
