@@ -143,7 +143,13 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     bool anyOverride = false;
     for (const auto& o : overrides_) anyOverride = anyOverride || o.has_value();
     const bool predicting = options_.latencyCompensation && !anyOverride;
-    const double horizon = std::clamp(in.observationAgeS + in.robotLatencyS, 0.0, options_.maxPredictionS);
+    // The loops compare the target with the last command sent, which left one tick ago and acts
+    // at (now - dt) + latency: that is the time to predict the target to. This command adds one
+    // tick of motion to it and so holds the target's pose of now + latency. Predicting to
+    // now + latency against the last command put the tool a tick ahead of the target (1.2 mm at
+    // 100 mm/s).
+    const double horizon =
+        std::clamp(in.observationAgeS + in.robotLatencyS - dt, 0.0, options_.maxPredictionS);
     // Where the target will be, and how fast it will move, when this command acts.
     const Extrapolation ahead = extrapolate(targetVelocity.head<3>(),
                                             haveAcceleration ? acceleration : Eigen::Vector3d::Zero(), horizon);

@@ -110,11 +110,9 @@ class TestHeadlessRuns : public QObject {
         QVERIFY(at(r.report, "error.standoff_mm.rms") <= 2.0);
         QVERIFY(at(r.report, "error.yaw_deg.rms") <= 2.0);
     }
-    // Five times the paper's speed: the identity holds. The lateral error is about the issue's
-    // 10 mm RMS (9.8 to 10.1 over seeds 1 to 3), with no margin: the loop's tightest bend needs
-    // 6800 mm/s^2 and lasts four frames. The guard keeps it from sliding back toward the 19 mm
-    // of a fixed acceleration noise and a straight extrapolation, or the 46 mm of a
-    // velocity-only feed-forward.
+    // Five times the paper's speed: the identity holds and the lateral error is within the
+    // issue's 10 mm RMS (8.5 to 8.8 mm over seeds 1 to 3; the loop's tightest bend needs
+    // 6800 mm/s^2 and lasts four frames). It was 46 mm with a velocity-only feed-forward.
     void fastTargetKeepsItsIdentity() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration",
                                    "12", "--target-speed", "500"});
@@ -125,7 +123,7 @@ class TestHeadlessRuns : public QObject {
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
-        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 12.0);
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 10.0);
     }
     // A turntable plate as the target, hidden each turn by the identical plate on the bridge
     // above it, for the 60 s: no twin is ever taken for it. Its coast follows its arc
