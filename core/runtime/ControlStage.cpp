@@ -229,6 +229,11 @@ void ControlStage::advanceContour(double nowS, const TargetObservation& obs, Ser
     }
     // Running: follow the surface under the image centre.
     guidance_ = contour_.follow(obs.pose, camera);
+    // That point is where the image centre was when the image was taken; the camera has moved on
+    // at the path speed since, and goes on until a stop acts: the end is called when the camera
+    // will be over it, not when an image a frame interval and a delivery late shows it there.
+    const double aheadMm = settings_.contourSpeedMmS * (ageOf(nowS, obs.timestampS) + settings_.robotLatencyS);
+    if (guidance_.progressMm + aheadMm >= guidance_.lengthMm) guidance_.reachedEnd = true;
     in.targetInCamera = guidance_.targetInCamera;
     // The virtual target travels along the path at the set speed: the servo predicts it over
     // the loop's latency and feeds its velocity forward, so the along-path motion is neither
