@@ -218,7 +218,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             if (started && truth) {
                 const bool pastSettle = now - startedAtS >= cfg.settleS;
                 if (contourMode) {
-                    if (control.mode() == OperatorMode::ContourRunning) {
+                    // The travel's figures: the settle over the end point is not travel.
+                    if (control.mode() == OperatorMode::ContourRunning && !control.contourSettling()) {
                         std::optional<double> range, tilt;
                         if (truth->centreDepthMm > 0.0) {
                             range = truth->centreDepthMm;

@@ -42,6 +42,7 @@ void ControlStage::begin(OperatorMode mode, const RobotState& robot, double nowS
     modeStartS_ = nowS;
     lastTickS_ = nowS;
     approachGoodSinceS_ = -1.0;
+    contourEndSinceS_ = -1.0;
     servo_.reset();
     servo_.setSetpoints(defaultSetpoints());
     // Bumpless: the limiter continues from where the robot is and how it moves.
@@ -303,13 +304,21 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
         case OperatorMode::ContourApproach:
         case OperatorMode::ContourRunning:
             advanceContour(nowS, haveObs ? *observation : empty, in);
-            if (mode_ == OperatorMode::ContourRunning && guidance_.reachedEnd) {
-                mode_ = OperatorMode::Idle;
-                status_ = "contour finished: reached the end point";
-                ControlOutput out;
-                out.command = limiter_.brake(nowS, dt);
-                limiter_.engageStop();
-                return out;
+            if (mode_ == OperatorMode::ContourRunning && (guidance_.reachedEnd || contourEndSinceS_ >= 0.0)) {
+                if (contourEndSinceS_ < 0.0) {
+                    contourEndSinceS_ = nowS;
+                    status_ = "contour: settling over the end point";
+                }
+                if (nowS - contourEndSinceS_ >= settings_.contourSettleS) {
+                    mode_ = OperatorMode::Idle;
+                    status_ = "contour finished: reached the end point";
+                    ControlOutput out;
+                    out.command = limiter_.brake(nowS, dt);
+                    limiter_.engageStop();
+                    return out;
+                }
+                // Settling: held over the surface under the centre, nothing along the path.
+                in.targetVelocityInCamera.setZero();
             }
             break;
         default:

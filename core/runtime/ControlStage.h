@@ -32,6 +32,10 @@ struct ControlSettings {
     double approachStandoffMm = 3.0;
     double approachAngleRad = 0.035;
     double approachDwellS = 0.3;     // ...held this long
+    // At the contour's end the loops go on this long with no motion along the path, finishing
+    // the camera's turn about the end point before the stop: a stop mid-turn (the camera orbits
+    // a curved surface at several times the path speed) swung the image centre 40 mm past it.
+    double contourSettleS = 0.3;
     ServoOptions servo;
 };
 
@@ -60,6 +64,9 @@ public:
                        const std::shared_ptr<const TargetObservation>& observation);
 
     OperatorMode mode() const { return mode_; }
+    // The contour reached its end and the loops are settling the camera over it (still
+    // ContourRunning, no motion along the path).
+    bool contourSettling() const { return mode_ == OperatorMode::ContourRunning && contourEndSinceS_ >= 0.0; }
     const std::string& statusText() const { return status_; }
     const ControlSettings& settings() const { return settings_; }
     // Builds the step-test and auto-tune snapshots (allocates): call after the command has been
@@ -111,6 +118,7 @@ private:
     double lastTickS_ = -1.0;
     double modeStartS_ = 0.0;
     double approachGoodSinceS_ = -1.0;
+    double contourEndSinceS_ = -1.0;  // when the running contour reached its end
     std::uint64_t lastObservationSeq_ = 0;
     int stepRunId_ = 0;
     double stepStartS_ = 0.0;

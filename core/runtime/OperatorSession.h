@@ -65,6 +65,7 @@ struct ContourPoints {
     cv::Point2i startPx;
     cv::Point2i endPx;
     bool hasEnd = false;
+    bool operator==(const ContourPoints&) const = default;
 };
 
 struct SessionSnapshot {

@@ -162,6 +162,11 @@ void RealtimeRuntime::trackerLoop() {
         perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * result.perceptionMs;
         if (result.contourPath || !result.problem.empty()) {
             std::lock_guard lock(contourMutex_);
+            // A path measured for points the operator has since re-picked (the frame was in
+            // work when the new click came) is not the path: the next frame measures the new one.
+            const bool current = result.contourPath && contourPoints_ &&
+                                 result.contourPath->pixels == *contourPoints_;
+            if (result.contourPath && !current) result.contourPath.reset();
             if (result.contourPath) contourPath_ = result.contourPath;
             trackerProblem_ = result.problem;
         }
