@@ -73,6 +73,9 @@ Status PerceptionConfig::validate() const {
         return outOfRange("filter.measurementNoiseMm", filter.measurementNoiseMm, "> 0");
     if (!positive(filter.initialVelocitySigmaMmS))
         return outOfRange("filter.initialVelocitySigmaMmS", filter.initialVelocitySigmaMmS, "> 0");
+    if (!positive(filter.steadyTurnTolerance))
+        return outOfRange("filter.steadyTurnTolerance", filter.steadyTurnTolerance, "> 0");
+    if (!positive(filter.maxArcGapS)) return outOfRange("filter.maxArcGapS", filter.maxArcGapS, "> 0");
     return Status::success();
 }
 

@@ -3,6 +3,7 @@
 // Defaults suit the paper's cell (plates of about 110 mm seen from 400 to 800 mm, 640x480).
 
 #include "core/common/Status.h"
+#include "core/perception/TargetMotionFilter.h"
 
 namespace vgr {
 
@@ -62,23 +63,6 @@ struct PartialViewSettings {
     int plainRunPx = 6;               // this many plain pixels in a row beyond an edge: background
 };
 
-struct TrackingFilterSettings {
-    // The target's acceleration as a random process (TargetMotionFilter): its typical size
-    // (1 sigma) at rest, growing with the speed squared times a curvature, and how long it
-    // lasts. The paper's plate on its loop accelerates at up to 270 mm/s^2 at 100 mm/s and
-    // 6800 mm/s^2 at 500 mm/s, and through the loop's tightest bend (37 mm radius) that changes
-    // within a tenth of a second; a hand-moved plate changes its acceleration within a few
-    // tenths of a second. Larger values follow a turn sooner and pass more measurement noise.
-    // The curvature was swept on the paper-tracking loop (0.04 to 0.12 per mm at 100 and
-    // 500 mm/s): 0.07 leaves the slow target as steady as a fixed level does and halves the
-    // fast target's lag.
-    double accelerationSigmaMmS2 = 1500.0;
-    double curvatureSigmaPerMm = 0.07;
-    double accelerationTimeS = 0.3;
-    double measurementNoiseMm = 1.5;       // position measurement noise (1 sigma)
-    double initialVelocitySigmaMmS = 150.0;
-};
-
 struct PerceptionConfig {
     double zMaxMm = 2000.0;          // deeper points are false correspondences: NaN
     double bandHalfWidthMm = 30.0;   // band-pass on z: height +- this
@@ -92,7 +76,7 @@ struct PerceptionConfig {
     AssociationGates gates;
     TrustThresholds trust;
     PartialViewSettings partialView;
-    TrackingFilterSettings filter;
+    TargetMotionFilter::Settings filter;  // the target's motion model (TargetMotionFilter)
     bool keepMaskInExplanation = true;  // copies the band-pass mask into each observation
 
     // Names the first field out of range.

@@ -32,6 +32,7 @@ void TargetMotionFilter::configure(double accelerationSigmaMmS2, double accelera
                                    double measurementNoiseMm, double initialVelocitySigmaMmS) {
     Settings s;
     s.accelerationSigmaMmS2 = accelerationSigmaMmS2;
+    s.curvatureSigmaPerMm = 0.0;
     s.accelerationTimeS = accelerationTimeS;
     s.measurementNoiseMm = measurementNoiseMm;
     s.initialVelocitySigmaMmS = initialVelocitySigmaMmS;

@@ -34,10 +34,19 @@ class TargetMotionFilter {
     using Covariance = Eigen::Matrix<double, 9, 9>;
 
     struct Settings {
-        double accelerationSigmaMmS2 = 1500.0;  // how hard a target at rest may accelerate (1 sigma)
-        double curvatureSigmaPerMm = 0.0;       // adds curvature x speed^2 to that sigma
-        double accelerationTimeS = 0.3;         // how long an acceleration lasts (Singer)
-        double measurementNoiseMm = 1.5;        // 1 sigma
+        // The target's acceleration as a random process: its typical size (1 sigma) at rest,
+        // growing with the speed squared times a curvature, and how long it lasts. The paper's
+        // plate on its loop accelerates at up to 270 mm/s^2 at 100 mm/s and 6800 mm/s^2 at
+        // 500 mm/s, and through the loop's tightest bend (37 mm radius) that changes within a
+        // tenth of a second; a hand-moved plate changes its acceleration within a few tenths of
+        // a second. Larger values follow a turn sooner and pass more measurement noise. The
+        // curvature was swept on the paper-tracking loop (0.04 to 0.12 per mm at 100 and
+        // 500 mm/s): 0.07 leaves the slow target as steady as a fixed level does and halves the
+        // fast target's lag.
+        double accelerationSigmaMmS2 = 1500.0;
+        double curvatureSigmaPerMm = 0.07;
+        double accelerationTimeS = 0.3;
+        double measurementNoiseMm = 1.5;  // position measurement noise (1 sigma)
         double initialVelocitySigmaMmS = 150.0;
         // Coasting along an arc needs a turn this steady: the turn rates of the two halves of
         // the last second may differ by this fraction of the rate, the speed by this fraction.

@@ -45,16 +45,6 @@ bool touchesImageBorder(const Blob& blob, const Frame& frame) {
            b.y + b.height >= frame.cloud.rows;
 }
 
-TargetMotionFilter::Settings filterSettings(const TrackingFilterSettings& f) {
-    TargetMotionFilter::Settings s;
-    s.accelerationSigmaMmS2 = f.accelerationSigmaMmS2;
-    s.curvatureSigmaPerMm = f.curvatureSigmaPerMm;
-    s.accelerationTimeS = f.accelerationTimeS;
-    s.measurementNoiseMm = f.measurementNoiseMm;
-    s.initialVelocitySigmaMmS = f.initialVelocitySigmaMmS;
-    return s;
-}
-
 }  // namespace
 
 TargetTracker::TargetTracker(const PerceptionConfig& config) {
@@ -64,7 +54,7 @@ TargetTracker::TargetTracker(const PerceptionConfig& config) {
 Status TargetTracker::configure(const PerceptionConfig& config) {
     if (Status s = config.validate(); !s) return s;
     config_ = config;
-    filter_.configure(filterSettings(config.filter));
+    filter_.configure(config.filter);
     return Status::success();
 }
 
@@ -72,7 +62,7 @@ void TargetTracker::reset() {
     state_ = TrackState::Idle;
     reference_ = TrackPrediction{};
     filter_ = TargetMotionFilter{};
-    filter_.configure(filterSettings(config_.filter));
+    filter_.configure(config_.filter);
     lastPose_ = Pose::Identity();
     lastRollRad_ = lastPitchRad_ = lastYawRad_ = 0.0;
     haveYaw_ = false;

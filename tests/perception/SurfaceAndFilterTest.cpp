@@ -251,6 +251,7 @@ private slots:
         };
         const auto coast = [&](bool steady, double tolerance = 0.3) {
             TargetMotionFilter::Settings settings;
+            settings.curvatureSigmaPerMm = 0.0;  // a fixed acceleration level
             settings.steadyTurnTolerance = tolerance;  // 0: never steady, always a straight coast
             TargetMotionFilter f;
             f.configure(settings);
