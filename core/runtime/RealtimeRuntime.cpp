@@ -162,13 +162,16 @@ void RealtimeRuntime::trackerLoop() {
         perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * result.perceptionMs;
         if (result.contourPath || !result.problem.empty()) {
             std::lock_guard lock(contourMutex_);
-            // A path measured for points the operator has since re-picked (the frame was in
-            // work when the new click came) is not the path: the next frame measures the new one.
-            const bool current = result.contourPath && contourPoints_ &&
-                                 result.contourPath->pixels == *contourPoints_;
-            if (result.contourPath && !current) result.contourPath.reset();
-            if (result.contourPath) contourPath_ = result.contourPath;
-            trackerProblem_ = result.problem;
+            // A contour result for points the operator has since re-picked (the frame was in
+            // work when the new click came) is neither the path nor its problem: the next frame
+            // measures the new points.
+            if (result.contourRequest && result.contourRequest != contourPoints_) {
+                result.contourPath.reset();
+                result.problem.clear();
+            } else {
+                if (result.contourPath) contourPath_ = result.contourPath;
+                trackerProblem_ = result.problem;
+            }
         }
         if (result.contourPath && pendingStartOnContour_.exchange(false))
             post(StartContour{*result.contourPath});

@@ -50,6 +50,7 @@ TrackingResult TrackingStage::process(const Frame& frame) {
         case Request::Contour:
             tracker_.reset();
             result = resolveContour(frame, points, cameraInBase);
+            result.contourRequest = points;
             mode_ = result.contourPath ? Mode::Surface : Mode::Idle;
             contourPath_ = result.contourPath;
             break;

@@ -30,6 +30,7 @@ struct TrackingResult {
     std::shared_ptr<const TargetObservation> observation;
     std::optional<ContourPath> contourPath;  // set on the frame that resolved contour points
     std::string problem;                     // why a request could not be done
+    std::optional<ContourPoints> contourRequest;  // the picked points a contour result is for
     double perceptionMs = 0.0;
 };
 
