@@ -31,28 +31,42 @@ CloudView::CloudView(QWidget* parent)
 CloudView::~CloudView() = default;
 
 void CloudView::setScene(const CloudScene& scene) {
-    renderer_->setScene(scene);
+    pendingScene_ = scene;  // a frame and a few vectors: the pass over the points waits
+    scheduleRender(kSceneRenderIntervalMs);
+}
+
+void CloudView::applyPendingScene() {
+    if (!pendingScene_) return;
+    renderer_->setScene(*pendingScene_);
+    pendingScene_.reset();
     hasPoints_ = renderer_->displayedPointCount() > 0;
-    scheduleRender();
+}
+
+CloudRenderer& CloudView::renderer() {
+    applyPendingScene();
+    return *renderer_;
 }
 
 void CloudView::resetView() {
+    applyPendingScene();
     renderer_->resetView();
     scheduleRender();
 }
 
 void CloudView::frameNextCloud() { renderer_->frameNextCloud(); }
 
-void CloudView::scheduleRender() {
+void CloudView::scheduleRender(int minIntervalMs) {
     dirty_ = true;
-    if (renderTimer_.isActive()) return;
-    const qint64 wait = kMinRenderIntervalMs - sinceLastRender_.elapsed();
-    renderTimer_.start(static_cast<int>(std::max<qint64>(0, wait)));
+    const int wait = static_cast<int>(std::max<qint64>(0, minIntervalMs - sinceLastRender_.elapsed()));
+    // A view change brings forward a render that a new cloud scheduled later.
+    if (renderTimer_.isActive() && renderTimer_.remainingTime() <= wait) return;
+    renderTimer_.start(wait);
 }
 
 void CloudView::renderNow() {
     if (!dirty_ || !isVisible()) return;
     dirty_ = false;
+    applyPendingScene();
     renderer_->setSize(size());
     lastRender_ = renderer_->render();
     ++renderCount_;

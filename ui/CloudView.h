@@ -1,8 +1,11 @@
 #pragma once
 // The point-cloud view: a CloudRenderer's off-screen picture painted by a plain QWidget.
 // Left drag rotates, right drag or the wheel zooms, middle drag (or Shift + left) pans.
-// Renders on demand and coalesced: at most once per kMinRenderIntervalMs, and only when the
-// scene or the view changed, so a burst of frames or mouse moves costs one render.
+// Renders on demand and coalesced, and only when the scene or the view changed: a new cloud is
+// kept until the next render (at most every kSceneRenderIntervalMs), so frames that arrive in
+// between cost nothing; the operator's rotate, zoom and pan render at most every
+// kMinRenderIntervalMs. The GUI shares the machine's cores with the camera and the tracker:
+// rebuilding and drawing every cloud at the camera's rate took most of a core.
 
 #include "ui/CloudScene.h"
 
@@ -12,6 +15,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 class QToolButton;
 
@@ -22,7 +26,8 @@ class CloudRenderer;
 class CloudView : public QWidget {
     Q_OBJECT
 public:
-    static constexpr int kMinRenderIntervalMs = 50;  // ≤ 20 renders a second
+    static constexpr int kMinRenderIntervalMs = 40;     // view changes: ≤ 25 renders a second
+    static constexpr int kSceneRenderIntervalMs = 100;  // new clouds: ≤ 10 a second
 
     explicit CloudView(QWidget* parent = nullptr);
     ~CloudView() override;
@@ -37,7 +42,8 @@ public:
     void renderNow();
     const QImage& lastRender() const { return lastRender_; }
     int renderCount() const { return renderCount_; }
-    CloudRenderer& renderer() { return *renderer_; }
+    // Brought up to date with the newest scene first.
+    CloudRenderer& renderer();
 
     QSize sizeHint() const override { return {560, 480}; }
     QSize minimumSizeHint() const override { return {240, 200}; }
@@ -52,9 +58,11 @@ protected:
     void wheelEvent(QWheelEvent* event) override;
 
 private:
-    void scheduleRender();
+    void scheduleRender(int minIntervalMs = kMinRenderIntervalMs);
+    void applyPendingScene();
 
     std::unique_ptr<CloudRenderer> renderer_;
+    std::optional<CloudScene> pendingScene_;
     QImage lastRender_;
     QTimer renderTimer_;
     QElapsedTimer sinceLastRender_;
