@@ -28,6 +28,7 @@ public:
     const OverlayLayers& layers() const { return layers_; }
     // A one-line state banner drawn over the top-left corner; empty text hides it.
     void setBanner(const QString& text, const QColor& background);
+    const QString& bannerText() const { return bannerText_; }
     void setInteraction(Interaction interaction) { interaction_ = interaction; }
     Interaction interaction() const { return interaction_; }
 

@@ -262,12 +262,24 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
     }
     image_->setOverlay(std::move(overlay));
 
-    const QString detail = QString::fromStdString(s.statusText);
+    // A run that holds for stale data says so where the operator looks: the robot stands or
+    // crawls while the mode still reads running.
+    const QString holding = holdWarning(s);
+    QString detail = QString::fromStdString(s.statusText);
+    if (!holding.isEmpty()) {
+        const QString held = tr("robot held %1 % of the time").arg(100.0 * s.holds.fraction, 0, 'f', 0);
+        const bool repeatsMode = detail.isEmpty() ||
+                                 detail.compare(modeLabel(s.mode), Qt::CaseInsensitive) == 0;
+        detail = repeatsMode ? held : QStringLiteral("%1; %2").arg(detail, held);
+    }
     modeBar_->setState(s.mode, detail);
     const bool alarming = s.mode == OperatorMode::TargetLost || s.mode == OperatorMode::Fault;
-    image_->setBanner(alarming ? QStringLiteral("%1: %2").arg(modeLabel(s.mode), detail)
-                               : QString(),
-                      modeColor(s.mode));
+    if (alarming)
+        image_->setBanner(QStringLiteral("%1: %2").arg(modeLabel(s.mode), detail), modeColor(s.mode));
+    else if (!holding.isEmpty())
+        image_->setBanner(holding, modeColor(OperatorMode::TargetLost));
+    else
+        image_->setBanner({}, modeColor(s.mode));
     status_->showSnapshot(s);
     tuning_->showSnapshot(s);
 

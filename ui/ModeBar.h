@@ -20,6 +20,10 @@ enum class PickMode { Track, Contour, Step };
 
 QString modeLabel(OperatorMode mode);
 QColor modeColor(OperatorMode mode);
+// "Robot held 40 % of the time: camera data 230 ms old (limit 150 ms)" while a moving mode holds
+// for stale data a fifth of the time or more; empty otherwise.
+QString holdWarning(const SessionSnapshot& snapshot);
+inline constexpr double kHoldWarningFraction = 0.2;
 
 class ModeBar : public QWidget {
     Q_OBJECT

@@ -23,6 +23,7 @@ double ageOf(double nowS, double stampS) {
 ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
                            const ControlSettings& settings, const PoseHistory& cameraPoses)
     : settings_(settings),
+      limits_(limits),
       cameraPoses_(cameraPoses),
       servo_(gains, settings.servo),
       limiter_(limits),
@@ -49,6 +50,7 @@ void ControlStage::begin(OperatorMode mode, const RobotState& robot, double nowS
     limiter_.clearStop();
     limiter_.reset(robot.toolInBase, robot.toolVelocity);
     watchdog_.reset();
+    holds_ = HoldSummary{};
     lossPolicy_.reset();
     step_.reset();
     autotuner_.reset();
@@ -138,6 +140,17 @@ ControlOutput ControlStage::holdOrStop(double nowS, double dt, WatchdogVerdict v
     ControlOutput out;
     out.command = limiter_.brake(nowS, dt);
     return out;
+}
+
+void ControlStage::noteHold(WatchdogVerdict verdict, double observationAgeS, double robotAgeS,
+                            double dt) {
+    const bool held = verdict == WatchdogVerdict::Hold;
+    holds_.fraction += ((held ? 1.0 : 0.0) - holds_.fraction) * std::min(1.0, dt / kHoldWindowS);
+    if (!held) return;
+    holds_.robotState = watchdog_.cause() == StaleSource::RobotState;
+    holds_.lastAgeMs = 1000.0 * std::min(holds_.robotState ? robotAgeS : observationAgeS, 1e6);
+    holds_.limitMs = 1000.0 * (holds_.robotState ? limits_.robotStateHoldAgeS
+                                                 : limits_.observationHoldAgeS);
 }
 
 bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
@@ -270,7 +283,9 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
                  (measured ? 0.0 : observation->secondsSinceMeasured);
     // Approaching a contour start needs no camera: the start point is known in the base frame.
     if (mode_ == OperatorMode::ContourApproach) obsAge = 0.0;
-    const WatchdogVerdict verdict = watchdog_.evaluate(obsAge, ageOf(nowS, robot.timestampS));
+    const double robotAge = ageOf(nowS, robot.timestampS);
+    const WatchdogVerdict verdict = watchdog_.evaluate(obsAge, robotAge);
+    noteHold(verdict, obsAge, robotAge, dt);
 
     // Target loss: only a measurement the tracker is sure of counts as seen.
     const bool needsTarget = mode_ != OperatorMode::ContourApproach;

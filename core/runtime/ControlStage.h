@@ -81,6 +81,7 @@ public:
     }
     std::uint64_t clampedCommands() const { return limiter_.clampedCommands(); }
     std::uint64_t watchdogHolds() const { return watchdog_.holdTicks(); }
+    const HoldSummary& holds() const { return holds_; }
     const SafetyLimiter& limiter() const { return limiter_; }
     const PoseServo& servo() const { return servo_; }
     const ContourGuide& contour() const { return contour_; }
@@ -93,6 +94,8 @@ private:
     // A frame younger than this is the camera working (the observation may still be empty).
     static constexpr double kFreshFrameS = 0.25;
     ControlOutput stopNow(OperatorMode mode, const std::string& why);
+    void noteHold(WatchdogVerdict verdict, double observationAgeS, double robotAgeS, double dt);
+    static constexpr double kHoldWindowS = 1.0;
     bool buildServoInput(double nowS, const RobotState& robot, const TargetObservation& obs,
                          ServoInput& in);
     void recordStep(double nowS, const TargetObservation& obs, bool newObservation);
@@ -102,6 +105,8 @@ private:
     double dtSince(double nowS);
 
     ControlSettings settings_;
+    SafetyLimits limits_;
+    HoldSummary holds_;
     const PoseHistory& cameraPoses_;
     PoseServo servo_;
     SafetyLimiter limiter_;

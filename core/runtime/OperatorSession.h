@@ -68,6 +68,15 @@ struct ContourPoints {
     bool operator==(const ContourPoints&) const = default;
 };
 
+// How much of the last second the watchdog held the robot for stale data, and why: a run that
+// holds often crawls or stands still while its mode still says running.
+struct HoldSummary {
+    double fraction = 0.0;         // of the control ticks, over about the last second
+    bool robotState = false;       // the robot's state was stale (else the camera's data)
+    double lastAgeMs = 0.0;        // age of the stale data at the last hold
+    double limitMs = 0.0;          // the hold age it exceeded
+};
+
 struct SessionSnapshot {
     OperatorMode mode = OperatorMode::Idle;
     std::string statusText;  // reason when lost or faulted; else a short description
@@ -81,6 +90,7 @@ struct SessionSnapshot {
     std::shared_ptr<const AutotuneRun> autotuneRun;   // the running or last auto-tune
     std::uint64_t clampedCommands = 0;
     std::uint64_t watchdogHolds = 0;
+    HoldSummary holds;
 };
 
 class OperatorSession {

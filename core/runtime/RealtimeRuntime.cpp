@@ -266,6 +266,7 @@ void RealtimeRuntime::controlLoop() {
             snap->autotuneRun = control_.autotuneRun();
             snap->clampedCommands = control_.clampedCommands() + robot.clampedCommands;
             snap->watchdogHolds = control_.watchdogHolds();
+            snap->holds = control_.holds();
             snapshots_.publish(std::move(snap));
         }
 

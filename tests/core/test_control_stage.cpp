@@ -116,6 +116,26 @@ private slots:
         QCOMPARE(rig.stage->mode(), OperatorMode::Fault);
         QVERIFY(!rig.tick(rig.observation(50, 0, 0.01)).command);  // stays stopped
     }
+    // A camera too slow for the hold age: every observation arrives 0.2 s old. The stage
+    // holds and says how often and why; fresh observations clear it within about a second.
+    void frequentHoldsAreSummarisedForTheOperator() {
+        Rig rig;
+        rig.stage->startTracking(rig.robot, rig.now);
+        for (int i = 0; i < 100; ++i) rig.tick(rig.observation(0, 0, 0.2));
+        const HoldSummary late = rig.stage->holds();
+        qInfo("0.2 s old observations: held %.0f %% of the ticks, data %.0f ms old, limit %.0f ms",
+              100 * late.fraction, late.lastAgeMs, late.limitMs);
+        QVERIFY(late.fraction > 0.6);
+        QVERIFY(!late.robotState);
+        QVERIFY(std::abs(late.lastAgeMs - 1000.0 * (0.2 + kTick)) < 1.0);  // made, then a tick
+        QCOMPARE(late.limitMs, 1000.0 * rig.limits.observationHoldAgeS);
+        QCOMPARE(rig.stage->mode(), OperatorMode::Tracking);  // held, not stopped
+        for (int i = 0; i < 300; ++i) rig.tick(rig.observation(0, 0, 0.02));
+        QVERIFY2(rig.stage->holds().fraction < 0.05,
+                 qPrintable(QString::number(rig.stage->holds().fraction)));
+        rig.stage->startTracking(rig.robot, rig.now);
+        QCOMPARE(rig.stage->holds().fraction, 0.0);
+    }
     // Frames keep coming but measure nothing (a contour run off the surface onto the plain
     // table): the stop says what was missing, not that the camera went quiet.
     void freshFramesThatMeasureNothingSayWhy() {

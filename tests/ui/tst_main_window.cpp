@@ -161,6 +161,30 @@ private slots:
         window->grab().save(test::screenshotPath("main_window_target_lost.png"));
     }
 
+    // A contour that holds for stale camera data most of the time says so in the state and on
+    // the image; brief holds do not.
+    void frequentHoldsAreShownToTheOperator() {
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->mode = OperatorMode::ContourRunning;
+        s->statusText = "contour running";
+        s->holds = HoldSummary{0.6, false, 230.0, 150.0};
+        session->publish(s);
+        window->refresh();
+        const QString state = window->modeBar()->stateText();
+        QVERIFY2(state == "Contour running — robot held 60 % of the time", qPrintable(state));
+        const QString banner = window->imageView()->bannerText();
+        QVERIFY2(banner == "Robot held 60 % of the time: camera data 230 ms old (limit 150 ms)",
+                 qPrintable(banner));
+        window->grab().save(test::screenshotPath("main_window_holding.png"));
+
+        auto brief = std::make_shared<SessionSnapshot>(*s);
+        brief->holds.fraction = 0.05;
+        session->publish(brief);
+        window->refresh();
+        QVERIFY(!window->modeBar()->stateText().contains("holding"));
+        QVERIFY(window->imageView()->bannerText().isEmpty());
+    }
+
     void stepModeStartRunsTheStepTest() {
         window->modeBar()->setPickMode(PickMode::Step);
         QTest::mouseClick(window->modeBar()->startButton(), Qt::LeftButton);
