@@ -182,10 +182,14 @@ private slots:
 
         // Approach, then about 330 mm at 50 mm/s; the runtime says when the end is reached.
         // A line every 2 s says how it goes (ground truth distance to the end, camera rate,
-        // watchdog holds), so a failure explains itself.
+        // watchdog holds), so a failure explains itself. The 14 s allowed are for motion: time
+        // the watchdog held the robot for stale camera data (a machine too busy for the real-
+        // time camera) is added, up to 45 s in all, and reported.
         bool sawRunning = false;
         double nextReportS = 0.0, fpsSum = 0.0;
         int fpsSamples = 0;
+        const std::uint64_t holdsAtStart = app.session().snapshot()->watchdogHolds;
+        double heldS = 0.0;
         QElapsedTimer running;
         running.start();
         const auto finished = app.waitFor(
@@ -194,22 +198,24 @@ private slots:
                 fpsSum += s.stats.cameraFps;
                 ++fpsSamples;
                 const double t = running.elapsed() / 1000.0;
+                heldS = static_cast<double>(s.watchdogHolds - holdsAtStart) /
+                        std::max(1.0, s.stats.controlRateHz);
                 if (t >= nextReportS) {
                     nextReportS += 2.0;
                     const auto on = surfaceUnderImageCentre(app.cell(), s);
                     qInfo("%4.1f s %s: %.0f mm from the end, %.0f mm/s, camera %.1f fps, "
-                          "latency %.0f ms, holds %llu, clamped %llu",
+                          "latency %.0f ms, held %.1f s, clamped %llu",
                           t, s.statusText.c_str(),
                           on ? planDistance(*on, defaults.contourEndMm) : -1.0,
                           s.robot.toolVelocity.head<3>().norm(), s.stats.cameraFps,
-                          s.stats.cameraToCommandLatencyMs,
-                          static_cast<unsigned long long>(s.watchdogHolds),
+                          s.stats.cameraToCommandLatencyMs, heldS,
                           static_cast<unsigned long long>(s.clampedCommands));
                 }
-                return s.mode != OperatorMode::ContourApproach &&
-                       s.mode != OperatorMode::ContourRunning;
+                const bool over = s.mode != OperatorMode::ContourApproach &&
+                                  s.mode != OperatorMode::ContourRunning;
+                return over || t - heldS > 14.0;
             },
-            14.0);
+            45.0);
         QVERIFY(finished);
         window.refresh();
         window.grab().save(test::screenshotPath("app_contour_finished.png"));
@@ -251,22 +257,13 @@ private slots:
         // (Not QCOMPARE on modes: QTest would free the static text of vgr::toString.)
         const bool reachedEnd = finished->mode == OperatorMode::Idle &&
                                 finished->statusText.find("reached the end") != std::string::npos;
-        // Known: the real-time car scene renders in ~90 ms a frame (drivers/sim), so its camera
-        // gives 6-11 fps instead of 30 and each observation is already near the watchdog's
-        // 0.15 s hold age when it arrives: the controller holds most ticks and the contour
-        // crawls. Expected to fail only then, and said with the numbers.
-        const bool cameraTooSlow = meanFps < 0.6 * app.cell().scene().camera.fps;
-        if (!reachedEnd && cameraTooSlow)
-            QEXPECT_FAIL("",
-                         qPrintable(QStringLiteral("the real-time camera gave %1 fps of %2; the "
-                                                   "watchdog held %3 ticks")
-                                        .arg(meanFps, 0, 'f', 1)
-                                        .arg(app.cell().scene().camera.fps)
-                                        .arg(finished->watchdogHolds)),
-                         Abort);
-        QVERIFY2(reachedEnd, qPrintable(QStringLiteral("%1: %2").arg(
-                                 toString(finished->mode),
-                                 QString::fromStdString(finished->statusText))));
+        QVERIFY2(reachedEnd,
+                 qPrintable(QStringLiteral("%1: %2 (camera %3 fps of %4; robot held %5 s)")
+                                .arg(toString(finished->mode),
+                                     QString::fromStdString(finished->statusText))
+                                .arg(meanFps, 0, 'f', 1)
+                                .arg(app.cell().scene().camera.fps)
+                                .arg(heldS, 0, 'f', 1)));
 
         // Stopped, and stopped at the end: the car's surface under the image centre is within
         // 20 mm (plan view) of the scene's end point and at its height, far from the start.
@@ -284,17 +281,6 @@ private slots:
               "(plan), %.1f mm from the start; whole test %.1f s",
               surface->x(), surface->y(), surface->z(), toEnd, fromStart, wall.elapsed() / 1000.0);
         QVERIFY(fromStart > 150.0);
-        // With the camera short of its rate the controller alternates holds and bursts (over
-        // 700 mm/s seen on a 50 mm/s contour), so the end is detected late and overrun (37 mm
-        // seen): expected to fail only then.
-        if (cameraTooSlow && !(toEnd < 20.0))
-            QEXPECT_FAIL("",
-                         qPrintable(QStringLiteral("stopped %1 mm past the end with the camera at "
-                                                   "%2 fps of %3")
-                                        .arg(toEnd, 0, 'f', 1)
-                                        .arg(meanFps, 0, 'f', 1)
-                                        .arg(app.cell().scene().camera.fps)),
-                         Abort);
         QVERIFY(toEnd < 20.0);
         QVERIFY(std::abs(surface->z() - defaults.contourEndMm.z()) < 20.0);
     }
