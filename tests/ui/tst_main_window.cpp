@@ -2,10 +2,12 @@
 // and pan, STOP works from the button, Esc and Space (even with a text field focused, and
 // from a dialog), the state and loop figures are shown, settings are remembered.
 #include "FakeOperatorSession.h"
+#include "ModalDialog.h"
 #include "ScreenshotDir.h"
 #include "core/perception/TargetObservation.h"
 #include "ui/CloudRenderer.h"
 #include "ui/CloudView.h"
+#include "ui/DriverDialog.h"
 #include "ui/ImageView.h"
 #include "ui/LoopStatusBar.h"
 #include "ui/MainWindow.h"
@@ -19,8 +21,10 @@
 #include <QDialog>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QListWidget>
 #include <QToolButton>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -183,6 +187,27 @@ private slots:
         window->refresh();
         QVERIFY(!window->modeBar()->stateText().contains("holding"));
         QVERIFY(window->imageView()->bannerText().isEmpty());
+    }
+
+    // Cell -> Connect to...: the dialog offers the cells, the choice is asked of the app and
+    // remembered for the next start.
+    void connectToFromTheMenuSwitchesAndRemembers() {
+        QAction* connectTo = nullptr;
+        for (QAction* a : window->findChildren<QAction*>())
+            if (a->text().remove('&').startsWith("Connect to")) connectTo = a;
+        QVERIFY(connectTo);
+        QSignalSpy requested(window.get(), &MainWindow::driverChangeRequested);
+        QObject guard;
+        test::whenDialogOpens<ui::DriverDialog>(&guard, [](ui::DriverDialog& d) {
+            d.findChild<QListWidget*>()->setCurrentRow(1);
+            d.accept();
+        });
+        connectTo->trigger();
+        QCOMPARE(requested.count(), 1);
+        QCOMPARE(requested.at(0).at(0).toString(), QString("sim:contour-car"));
+        store->sync();
+        QCOMPARE(QSettings(dir.filePath("ui.ini"), QSettings::IniFormat).value("cell/driverUri").toString(),
+                 QString("sim:contour-car"));
     }
 
     void stepModeStartRunsTheStepTest() {
