@@ -19,6 +19,7 @@ class StalenessWatchdog {
 public:
     explicit StalenessWatchdog(const SafetyLimits& limits = {}) : limits_(limits) {}
     void setLimits(const SafetyLimits& limits) { limits_ = limits; }
+    const SafetyLimits& limits() const { return limits_; }
 
     // Ages in seconds; a negative or non-finite age counts as infinitely old.
     WatchdogVerdict evaluate(double observationAgeS, double robotStateAgeS);

@@ -23,7 +23,6 @@ double ageOf(double nowS, double stampS) {
 ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
                            const ControlSettings& settings, const PoseHistory& cameraPoses)
     : settings_(settings),
-      limits_(limits),
       cameraPoses_(cameraPoses),
       servo_(gains, settings.servo),
       limiter_(limits),
@@ -149,8 +148,8 @@ void ControlStage::noteHold(WatchdogVerdict verdict, double observationAgeS, dou
     if (!held) return;
     holds_.robotState = watchdog_.cause() == StaleSource::RobotState;
     holds_.lastAgeMs = 1000.0 * std::min(holds_.robotState ? robotAgeS : observationAgeS, 1e6);
-    holds_.limitMs = 1000.0 * (holds_.robotState ? limits_.robotStateHoldAgeS
-                                                 : limits_.observationHoldAgeS);
+    const SafetyLimits& limits = watchdog_.limits();
+    holds_.limitMs = 1000.0 * (holds_.robotState ? limits.robotStateHoldAgeS : limits.observationHoldAgeS);
 }
 
 bool ControlStage::buildServoInput(double nowS, const RobotState& robot,

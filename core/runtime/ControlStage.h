@@ -105,7 +105,6 @@ private:
     double dtSince(double nowS);
 
     ControlSettings settings_;
-    SafetyLimits limits_;
     HoldSummary holds_;
     const PoseHistory& cameraPoses_;
     PoseServo servo_;

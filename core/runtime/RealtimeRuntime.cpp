@@ -107,9 +107,8 @@ void RealtimeRuntime::startContour() {
     else if (waiting)
         pendingStartOnContour_ = true;
     else
-        post(FaultRequest{problem.empty()
-                              ? "contour: pick a start and an end point with depth first"
-                              : "contour: " + problem});
+        post(FaultRequest{problem.empty() ? "contour: pick a start and an end point with depth first"
+                                          : problem});  // the tracker's problems name the contour
 }
 
 void RealtimeRuntime::startStepTest(Axis axis, double amplitude, double durationS) {
@@ -176,7 +175,7 @@ void RealtimeRuntime::trackerLoop() {
         if (result.contourPath && pendingStartOnContour_.exchange(false))
             post(StartContour{*result.contourPath});
         if (!result.problem.empty() && pendingStartOnContour_.exchange(false))
-            post(FaultRequest{"contour: " + result.problem});
+            post(FaultRequest{result.problem});
         if (pendingStartOnLock_ && result.observation->status == TargetStatus::Locked) {
             pendingStartOnLock_ = false;
             post(StartTracking{});

@@ -206,6 +206,27 @@ class TestRealtimeRuntime : public QObject {
         QVERIFY(rig.robot.stopped());
     }
 
+    // Start pressed on a pick the tracker cannot use (both points on one pixel): the operator
+    // reads the tracker's reason and nothing moves.
+    void contourStartOnAnUnusablePickSaysTheTrackersReason() {
+        Rig rig;
+        std::this_thread::sleep_for(150ms);
+        const Eigen::Vector3d before = rig.robot.pose().translation();
+        ContourPoints points;
+        points.startPx = points.endPx = rig.pixelOf({0.0, 0.0, 0.0});
+        points.hasEnd = true;
+        rig.runtime->setContourPoints(points);
+        rig.runtime->startContour();
+        std::string status;
+        for (int i = 0; i < 100 && status.find("5 mm") == std::string::npos; ++i) {
+            std::this_thread::sleep_for(20ms);
+            status = rig.runtime->snapshot()->statusText;
+        }
+        QCOMPARE(status, std::string("contour: start and end are less than 5 mm apart"));
+        QVERIFY(rig.runtime->snapshot()->mode == OperatorMode::Idle);
+        QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
+    }
+
     // Start with no contour picked says what is missing and moves nothing.
     void contourStartWithoutPointsSaysWhy() {
         Rig rig;
