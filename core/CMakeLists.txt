@@ -11,6 +11,7 @@ target_sources(vgr_core PRIVATE
   common/Status.h
   camera/Frame.h
   geometry/Pose.h geometry/Pose.cpp
+  geometry/SteadyTurn.h geometry/SteadyTurn.cpp
   robot/RobotTypes.h robot/RobotTypes.cpp
   runtime/Mailbox.h
   runtime/OperatorSession.h runtime/OperatorSession.cpp

@@ -1,5 +1,7 @@
 #include "core/control/PoseServo.h"
 
+#include "core/geometry/SteadyTurn.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -33,14 +35,13 @@ Extrapolation extrapolate(const Eigen::Vector3d& v, const Eigen::Vector3d& a, do
     const double tangential = a.dot(along);
     const Eigen::Vector3d normalPart = a - tangential * along;
     const double w = normalPart.norm() / speed;  // turn rate, rad/s
-    const double angle = w * h;
-    if (angle < 1e-9) return straight;
-    const Eigen::Vector3d normal = normalPart.normalized();
-    const Eigen::Vector3d arc = speed * (std::sin(angle) / w * along + (1.0 - std::cos(angle)) / w * normal);
+    if (w * h < 1e-9) return straight;
+    const Eigen::Vector3d axis = along.cross(normalPart.normalized());
+    const TurnMotion arc = turnAtSteadyRate(v, axis, w, h);
     // The speed changes along the arc: half the turn is the mean direction of that change.
-    const Eigen::Vector3d halfway = std::cos(0.5 * angle) * along + std::sin(0.5 * angle) * normal;
-    const Eigen::Vector3d after = std::cos(angle) * along + std::sin(angle) * normal;
-    return {arc + 0.5 * tangential * h * h * halfway, (speed + tangential * h) * after};
+    const Eigen::Vector3d halfway = turnAtSteadyRate(along, axis, w, 0.5 * h).velocity;
+    return {arc.displacement + 0.5 * tangential * h * h * halfway,
+            arc.velocity * ((speed + tangential * h) / speed)};
 }
 
 }  // namespace

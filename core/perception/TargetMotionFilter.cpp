@@ -1,5 +1,7 @@
 #include "core/perception/TargetMotionFilter.h"
 
+#include "core/geometry/SteadyTurn.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -167,20 +169,13 @@ void TargetMotionFilter::predictSinger(double dt) {
 }
 
 void TargetMotionFilter::predictOnArc(double dt) {
-    // The uncertainty grows as the Singer model's does; the mean turns at the steady rate:
-    // p + sin(w t) / w v + (1 - cos(w t)) / w (n x v), the velocity turned by w t about n.
+    // The uncertainty grows as the Singer model's does; the mean turns at the steady rate.
     const State before = x_;
     predictSinger(dt);
-    const Eigen::Vector3d& n = arc_.axis;
-    const double w = arc_.rate;
-    const Eigen::Vector3d v = before.segment<3>(3);
-    const Eigen::Vector3d vAlongAxis = n * n.dot(v);
-    const Eigen::Vector3d vInPlane = v - vAlongAxis;
-    const double angle = w * dt;
-    x_.head<3>() = before.head<3>() + vAlongAxis * dt + std::sin(angle) / w * vInPlane +
-                   (1.0 - std::cos(angle)) / w * n.cross(vInPlane);
-    x_.segment<3>(3) = Eigen::AngleAxisd(angle, n).toRotationMatrix() * v;
-    x_.tail<3>() = w * n.cross(Eigen::Vector3d(x_.segment<3>(3)));
+    const TurnMotion turn = turnAtSteadyRate(before.segment<3>(3), arc_.axis, arc_.rate, dt);
+    x_.head<3>() = before.head<3>() + turn.displacement;
+    x_.segment<3>(3) = turn.velocity;
+    x_.tail<3>() = arc_.rate * arc_.axis.cross(turn.velocity);
 }
 
 Eigen::Vector3d TargetMotionFilter::predict(double timeS) {
