@@ -164,11 +164,14 @@ void ModeBar::updateForMode() {
     }
 }
 
-void ModeBar::setState(OperatorMode mode, const QString& detail) {
+void ModeBar::setState(OperatorMode mode, const QString& detail, const QString& note) {
     // "Tracking — tracking" says nothing twice: a detail that only repeats the mode is dropped.
     const bool repeats = detail.compare(modeLabel(mode), Qt::CaseInsensitive) == 0;
-    const QString text = detail.isEmpty() || repeats ? modeLabel(mode)
-                                          : QStringLiteral("%1 — %2").arg(modeLabel(mode), detail);
+    QStringList parts;
+    if (!detail.isEmpty() && !repeats) parts << detail;
+    if (!note.isEmpty()) parts << note;
+    const QString text = parts.isEmpty() ? modeLabel(mode)
+                                         : QStringLiteral("%1 — %2").arg(modeLabel(mode), parts.join("; "));
     state_->setText(text);
     state_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; font-size: 16px;"
                                          " font-weight: bold; padding: 8px 12px;"

@@ -32,7 +32,9 @@ public:
 
     PickMode pickMode() const { return pickMode_; }
     void setPickMode(PickMode mode);
-    void setState(OperatorMode mode, const QString& detail);
+    // "Mode — detail; note": a detail that only repeats the mode is left out; `note` is an
+    // addition to it (how often the robot is held).
+    void setState(OperatorMode mode, const QString& detail, const QString& note = {});
     void setStartOnSelect(bool startAtOnce);
     bool startOnSelect() const;
     void setCanMovePlate(bool can);
