@@ -265,14 +265,16 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
     // A run that holds for stale data says so where the operator looks: the robot stands or
     // crawls while the mode still reads running.
     const QString holding = holdWarning(s);
-    const QString held = holding.isEmpty() ? QString()
-                                           : tr("robot held %1 % of the time").arg(100.0 * s.holds.fraction, 0, 'f', 0);
+    const QString held =
+        holding.isEmpty()
+            ? QString()
+            : tr("robot held %1 % of the time").arg(100.0 * s.holds.fraction, 0, 'f', 0);
     const QString detail = QString::fromStdString(s.statusText);
     modeBar_->setState(s.mode, detail, held);
     const bool alarming = s.mode == OperatorMode::TargetLost || s.mode == OperatorMode::Fault;
     if (alarming)
-        image_->setBanner(QStringLiteral("%1: %2").arg(modeLabel(s.mode),
-                                                       held.isEmpty() ? detail : detail + "; " + held),
+        image_->setBanner(QStringLiteral("%1: %2").arg(
+                              modeLabel(s.mode), held.isEmpty() ? detail : detail + "; " + held),
                           modeColor(s.mode));
     else if (!holding.isEmpty())
         image_->setBanner(holding, modeColor(OperatorMode::TargetLost));

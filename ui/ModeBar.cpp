@@ -170,8 +170,9 @@ void ModeBar::setState(OperatorMode mode, const QString& detail, const QString& 
     QStringList parts;
     if (!detail.isEmpty() && !repeats) parts << detail;
     if (!note.isEmpty()) parts << note;
-    const QString text = parts.isEmpty() ? modeLabel(mode)
-                                         : QStringLiteral("%1 — %2").arg(modeLabel(mode), parts.join("; "));
+    const QString text = parts.isEmpty()
+                             ? modeLabel(mode)
+                             : QStringLiteral("%1 — %2").arg(modeLabel(mode), parts.join("; "));
     state_->setText(text);
     state_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; font-size: 16px;"
                                          " font-weight: bold; padding: 8px 12px;"
