@@ -63,7 +63,8 @@ json telemetryLine(double t, const RobotState& robot, const ControlStage& contro
     if (out.command) line["command"] = toJson(poseToVector(out.command->targetToolInBase));
     // What the servo saw and did: the axes it regulates (tool frame), its loops' twist (tool
     // frame) and the target-velocity feed-forward (base frame), to explain a run afterwards.
-    if (control.mode() == OperatorMode::Tracking || control.mode() == OperatorMode::ContourApproach ||
+    if (control.mode() == OperatorMode::Tracking ||
+        control.mode() == OperatorMode::ContourApproach ||
         control.mode() == OperatorMode::ContourRunning) {
         const PoseServo& servo = control.servo();
         line["servo_measured"] = toJson(servo.measured());
@@ -219,7 +220,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                 const bool pastSettle = now - startedAtS >= cfg.settleS;
                 if (contourMode) {
                     // The travel's figures: the settle over the end point is not travel.
-                    if (control.mode() == OperatorMode::ContourRunning && !control.contourSettling()) {
+                    if (control.mode() == OperatorMode::ContourRunning &&
+                        !control.contourSettling()) {
                         std::optional<double> range, tilt;
                         if (truth->centreDepthMm > 0.0) {
                             range = truth->centreDepthMm;
@@ -258,7 +260,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                         line["visible_area_ratio"] = observation->quality.visibleAreaRatio;
                         line["trusted"] = observation->quality.trusted;
                         line["target_yaw_deg"] = observation->yawRad * 180.0 / std::numbers::pi;
-                        line["target_velocity_mm_s"] = toJson(observation->velocityMmS);  // camera axes
+                        line["target_velocity_mm_s"] =
+                            toJson(observation->velocityMmS);  // camera axes
                         line["target_acceleration_mm_s2"] = toJson(observation->accelerationMmS2);
                     }
                     if (truth) {
@@ -269,7 +272,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                                 truth->cameraInBase.linear().transpose() * t->poseInBase.linear().col(0);
                             line["truth_yaw_deg"] = std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
                             line["truth_velocity_mm_s"] =  // camera axes
-                                toJson(Eigen::Vector3d(truth->cameraInBase.linear().transpose() * t->velocityMmS));
+                                toJson(Eigen::Vector3d(truth->cameraInBase.linear().transpose() *
+                                                       t->velocityMmS));
                         }
                     }
                     s = recorder->appendTelemetry(line.dump());

@@ -57,7 +57,8 @@ void CloudView::frameNextCloud() { renderer_->frameNextCloud(); }
 
 void CloudView::scheduleRender(int minIntervalMs) {
     dirty_ = true;
-    const int wait = static_cast<int>(std::max<qint64>(0, minIntervalMs - sinceLastRender_.elapsed()));
+    const int wait =
+        static_cast<int>(std::max<qint64>(0, minIntervalMs - sinceLastRender_.elapsed()));
     // A view change brings forward a render that a new cloud scheduled later.
     if (renderTimer_.isActive() && renderTimer_.remainingTime() <= wait) return;
     renderTimer_.start(wait);

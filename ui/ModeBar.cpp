@@ -39,13 +39,15 @@ QColor modeColor(OperatorMode mode) {
 
 QString holdWarning(const SessionSnapshot& s) {
     const bool moving = s.mode == OperatorMode::Tracking || s.mode == OperatorMode::TargetLost ||
-                        s.mode == OperatorMode::ContourRunning || s.mode == OperatorMode::StepTest ||
-                        s.mode == OperatorMode::AutoTune;
+                        s.mode == OperatorMode::ContourRunning ||
+                        s.mode == OperatorMode::StepTest || s.mode == OperatorMode::AutoTune;
     if (!moving || s.holds.fraction < kHoldWarningFraction) return {};
-    const QString source = s.holds.robotState ? ModeBar::tr("robot state") : ModeBar::tr("camera data");
-    const QString age = s.holds.lastAgeMs > 1e4
-                            ? ModeBar::tr("no %1").arg(source)
-                            : ModeBar::tr("%1 %2 ms old").arg(source).arg(s.holds.lastAgeMs, 0, 'f', 0);
+    const QString source =
+        s.holds.robotState ? ModeBar::tr("robot state") : ModeBar::tr("camera data");
+    const QString age =
+        s.holds.lastAgeMs > 1e4
+            ? ModeBar::tr("no %1").arg(source)
+            : ModeBar::tr("%1 %2 ms old").arg(source).arg(s.holds.lastAgeMs, 0, 'f', 0);
     return ModeBar::tr("Robot held %1 % of the time: %2 (limit %3 ms)")
         .arg(100.0 * s.holds.fraction, 0, 'f', 0)
         .arg(age)

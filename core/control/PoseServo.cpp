@@ -152,8 +152,9 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     const double horizon =
         std::clamp(in.observationAgeS + in.robotLatencyS - dt, 0.0, options_.maxPredictionS);
     // Where the target will be, and how fast it will move, when this command acts.
-    const Extrapolation ahead = extrapolate(targetVelocity.head<3>(),
-                                            haveAcceleration ? acceleration : Eigen::Vector3d::Zero(), horizon);
+    const Extrapolation ahead =
+        extrapolate(targetVelocity.head<3>(),
+                    haveAcceleration ? acceleration : Eigen::Vector3d::Zero(), horizon);
 
     Pose targetInTool = in.targetInCamera;
     if (predicting && allFinite(camera)) {

@@ -75,7 +75,8 @@ Status PerceptionConfig::validate() const {
         return outOfRange("filter.initialVelocitySigmaMmS", filter.initialVelocitySigmaMmS, "> 0");
     if (!positive(filter.steadyTurnTolerance))
         return outOfRange("filter.steadyTurnTolerance", filter.steadyTurnTolerance, "> 0");
-    if (!positive(filter.maxArcGapS)) return outOfRange("filter.maxArcGapS", filter.maxArcGapS, "> 0");
+    if (!positive(filter.maxArcGapS))
+        return outOfRange("filter.maxArcGapS", filter.maxArcGapS, "> 0");
     return Status::success();
 }
 

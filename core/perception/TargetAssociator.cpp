@@ -125,8 +125,9 @@ AssociationResult associateByPrediction(const std::vector<BlobCandidate>& candid
         // fifth of the target's size pass 180 mm from a coasted prediction, where an identical
         // neighbour may well be.
         const double occlusionShift = pred.halfDiagonalMm * std::clamp(1.0 - e.areaRatio, 0.0, 1.0);
-        e.gateRadiusMm = std::sqrt(g.positionMm * g.positionMm + predictionAllowance * predictionAllowance +
-                                   occlusionShift * occlusionShift);
+        e.gateRadiusMm =
+            std::sqrt(g.positionMm * g.positionMm + predictionAllowance * predictionAllowance +
+                      occlusionShift * occlusionShift);
         e.distanceMm = (c.positionMm - pred.positionMm).head<2>().norm();
         const double dz = std::abs(c.positionMm.z() - pred.positionMm.z());
         e.passedPosition = e.distanceMm <= e.gateRadiusMm;

@@ -77,7 +77,8 @@ void TargetMotionFilter::applyCameraMotion(const Pose& currentInPrevious) {
 const TargetMotionFilter::CleanSample* TargetMotionFilter::sampleNear(double timeS) const {
     const CleanSample* best = nullptr;
     for (int i = 0; i < historySize_; ++i)
-        if (!best || std::abs(history_[i].timeS - timeS) < std::abs(best->timeS - timeS)) best = &history_[i];
+        if (!best || std::abs(history_[i].timeS - timeS) < std::abs(best->timeS - timeS))
+            best = &history_[i];
     return best && std::abs(best->timeS - timeS) < 0.1 ? best : nullptr;
 }
 
@@ -181,8 +182,10 @@ void TargetMotionFilter::predictOnArc(double dt) {
 Eigen::Vector3d TargetMotionFilter::predict(double timeS) {
     const double dt = std::clamp(timeS - timeS_, 0.0, 10.0);
     if (dt > 0.0) {
-        if (arc_.active) predictOnArc(dt);
-        else predictSinger(dt);
+        if (arc_.active)
+            predictOnArc(dt);
+        else
+            predictSinger(dt);
     }
     timeS_ = std::max(timeS_, timeS);
     return x_.head<3>();
@@ -211,7 +214,8 @@ bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d&
     if (arc_.active && r.trace() < p_.topLeftCorner<3, 3>().trace()) arc_ = Arc{};
     x_ = x;
     p_ = p;
-    const double clean = 3.0 * settings_.measurementNoiseMm * settings_.measurementNoiseMm * (1.0 + 1e-9);
+    const double clean =
+        3.0 * settings_.measurementNoiseMm * settings_.measurementNoiseMm * (1.0 + 1e-9);
     if (r.trace() <= clean) {
         history_[historyNext_] = {timeS_, position(), velocity()};
         historyNext_ = (historyNext_ + 1) % kHistory;

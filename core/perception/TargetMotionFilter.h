@@ -89,7 +89,9 @@ class TargetMotionFilter {
     bool update(const Eigen::Vector3d& measuredMm) {
         return update(measuredMm, measurementSigma());
     }
-    Eigen::Vector3d measurementSigma() const { return Eigen::Vector3d::Constant(settings_.measurementNoiseMm); }
+    Eigen::Vector3d measurementSigma() const {
+        return Eigen::Vector3d::Constant(settings_.measurementNoiseMm);
+    }
 
     Eigen::Vector3d position() const { return x_.head<3>(); }
     Eigen::Vector3d velocity() const { return x_.segment<3>(3); }

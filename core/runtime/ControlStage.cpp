@@ -132,8 +132,9 @@ ControlOutput ControlStage::holdOrStop(double nowS, double dt, WatchdogVerdict v
         // contour run off the surface, onto a plain table, has no depth under the centre).
         const bool framesFresh = observation && ageOf(nowS, observation->timestampS) < kFreshFrameS;
         if (framesFresh && !observation->reason.empty())
-            return stopNow(OperatorMode::Fault, "stopped: nothing measured in the camera's frames: " +
-                                                    observation->reason);
+            return stopNow(
+                OperatorMode::Fault,
+                "stopped: nothing measured in the camera's frames: " + observation->reason);
         return stopNow(OperatorMode::Fault, "stopped: no fresh observation from the camera");
     }
     ControlOutput out;
@@ -149,7 +150,8 @@ void ControlStage::noteHold(WatchdogVerdict verdict, double observationAgeS, dou
     holds_.robotState = watchdog_.cause() == StaleSource::RobotState;
     holds_.lastAgeMs = 1000.0 * std::min(holds_.robotState ? robotAgeS : observationAgeS, 1e6);
     const SafetyLimits& limits = watchdog_.limits();
-    holds_.limitMs = 1000.0 * (holds_.robotState ? limits.robotStateHoldAgeS : limits.observationHoldAgeS);
+    holds_.limitMs =
+        1000.0 * (holds_.robotState ? limits.robotStateHoldAgeS : limits.observationHoldAgeS);
 }
 
 bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
@@ -245,7 +247,8 @@ void ControlStage::advanceContour(double nowS, const TargetObservation& obs, Ser
     // That point is where the image centre was when the image was taken; the camera has moved on
     // at the path speed since, and goes on until a stop acts: the end is called when the camera
     // will be over it, not when an image a frame interval and a delivery late shows it there.
-    const double aheadMm = settings_.contourSpeedMmS * (ageOf(nowS, obs.timestampS) + settings_.robotLatencyS);
+    const double aheadMm =
+        settings_.contourSpeedMmS * (ageOf(nowS, obs.timestampS) + settings_.robotLatencyS);
     if (guidance_.progressMm + aheadMm >= guidance_.lengthMm) guidance_.reachedEnd = true;
     in.targetInCamera = guidance_.targetInCamera;
     // The virtual target travels along the path at the set speed: the servo predicts it over
@@ -303,7 +306,8 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
         }
     }
     if (verdict != WatchdogVerdict::Run) return holdOrStop(nowS, dt, verdict, observation.get());
-    if (needsTarget && !measured) return holdOrStop(nowS, dt, WatchdogVerdict::Hold, observation.get());
+    if (needsTarget && !measured)
+        return holdOrStop(nowS, dt, WatchdogVerdict::Hold, observation.get());
 
     ServoInput in;
     const TargetObservation empty;
@@ -318,7 +322,8 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
         case OperatorMode::ContourApproach:
         case OperatorMode::ContourRunning:
             advanceContour(nowS, haveObs ? *observation : empty, in);
-            if (mode_ == OperatorMode::ContourRunning && (guidance_.reachedEnd || contourEndSinceS_ >= 0.0)) {
+            if (mode_ == OperatorMode::ContourRunning &&
+                (guidance_.reachedEnd || contourEndSinceS_ >= 0.0)) {
                 if (contourEndSinceS_ < 0.0) {
                     contourEndSinceS_ = nowS;
                     status_ = "contour: settling over the end point";

@@ -66,7 +66,9 @@ public:
     OperatorMode mode() const { return mode_; }
     // The contour reached its end and the loops are settling the camera over it (still
     // ContourRunning, no motion along the path).
-    bool contourSettling() const { return mode_ == OperatorMode::ContourRunning && contourEndSinceS_ >= 0.0; }
+    bool contourSettling() const {
+        return mode_ == OperatorMode::ContourRunning && contourEndSinceS_ >= 0.0;
+    }
     const std::string& statusText() const { return status_; }
     const ControlSettings& settings() const { return settings_; }
     // Builds the step-test and auto-tune snapshots (allocates): call after the command has been

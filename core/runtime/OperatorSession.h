@@ -71,10 +71,10 @@ struct ContourPoints {
 // How much of the last second the watchdog held the robot for stale data, and why: a run that
 // holds often crawls or stands still while its mode still says running.
 struct HoldSummary {
-    double fraction = 0.0;         // of the control ticks, over about the last second
-    bool robotState = false;       // the robot's state was stale (else the camera's data)
-    double lastAgeMs = 0.0;        // age of the stale data at the last hold
-    double limitMs = 0.0;          // the hold age it exceeded
+    double fraction = 0.0;    // of the control ticks, over about the last second
+    bool robotState = false;  // the robot's state was stale (else the camera's data)
+    double lastAgeMs = 0.0;   // age of the stale data at the last hold
+    double limitMs = 0.0;     // the hold age it exceeded
 };
 
 struct SessionSnapshot {

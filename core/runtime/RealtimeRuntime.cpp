@@ -107,8 +107,9 @@ void RealtimeRuntime::startContour() {
     else if (waiting)
         pendingStartOnContour_ = true;
     else
-        post(FaultRequest{problem.empty() ? "contour: pick a start and an end point with depth first"
-                                          : problem});  // the tracker's problems name the contour
+        post(FaultRequest{problem.empty()
+                              ? "contour: pick a start and an end point with depth first"
+                              : problem});  // the tracker's problems name the contour
 }
 
 void RealtimeRuntime::startStepTest(Axis axis, double amplitude, double durationS) {

@@ -1,6 +1,5 @@
 #include "drivers/sim/StereoRenderer.h"
 
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 

@@ -203,13 +203,14 @@ private slots:
                 if (t >= nextReportS) {
                     nextReportS += 2.0;
                     const auto on = surfaceUnderImageCentre(app.cell(), s);
-                    qInfo("%4.1f s %s: %.0f mm from the end, %.0f mm/s, camera %.1f fps, "
-                          "latency %.0f ms, held %.1f s, clamped %llu",
-                          t, s.statusText.c_str(),
-                          on ? planDistance(*on, defaults.contourEndMm) : -1.0,
-                          s.robot.toolVelocity.head<3>().norm(), s.stats.cameraFps,
-                          s.stats.cameraToCommandLatencyMs, heldS,
-                          static_cast<unsigned long long>(s.clampedCommands));
+                    qInfo(
+                        "%4.1f s %s: %.0f mm from the end, %.0f mm/s, camera %.1f fps, "
+                        "latency %.0f ms, held %.1f s, clamped %llu",
+                        t, s.statusText.c_str(),
+                        on ? planDistance(*on, defaults.contourEndMm) : -1.0,
+                        s.robot.toolVelocity.head<3>().norm(), s.stats.cameraFps,
+                        s.stats.cameraToCommandLatencyMs, heldS,
+                        static_cast<unsigned long long>(s.clampedCommands));
                 }
                 const bool over = s.mode != OperatorMode::ContourApproach &&
                                   s.mode != OperatorMode::ContourRunning;

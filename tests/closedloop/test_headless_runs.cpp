@@ -137,7 +137,8 @@ class TestHeadlessRuns : public QObject {
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
         qInfo("turntable-a: locked %.3f, lost %g, switches %g, frames on a wrong object %g",
               at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
-              at(r.report, "target.identity_switches"), at(r.report, "target.frames_on_wrong_object"));
+              at(r.report, "target.identity_switches"),
+              at(r.report, "target.frames_on_wrong_object"));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.frames_on_wrong_object"), 0.0);
     }

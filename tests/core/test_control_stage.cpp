@@ -143,13 +143,15 @@ private slots:
         rig.stage->startTracking(rig.robot, rig.now);
         bool stopped = false;
         for (int i = 0; i < 150 && !stopped; ++i) {
-            auto obs = std::make_shared<TargetObservation>(*rig.observation(0, 0, 0.02, TargetStatus::NoTarget));
+            auto obs = std::make_shared<TargetObservation>(
+                *rig.observation(0, 0, 0.02, TargetStatus::NoTarget));
             obs->reason = "no depth under the image centre: no valid points";
             stopped = rig.tick(obs).stopRobot;
         }
         QVERIFY(stopped);
         const std::string status = rig.stage->statusText();
-        QVERIFY2(status.find("no depth under the image centre") != std::string::npos, status.c_str());
+        QVERIFY2(status.find("no depth under the image centre") != std::string::npos,
+                 status.c_str());
         QVERIFY2(status.find("no fresh observation") == std::string::npos, status.c_str());
     }
     void staleRobotStateStops() {

@@ -51,10 +51,12 @@ private slots:
     void steadyTurnFollowsItsCircle() {
         const double w = std::numbers::pi / 2.0;  // rad/s: a quarter turn in 1 s
         const double r = 100.0 / w;
-        const vgr::TurnMotion t = vgr::turnAtSteadyRate({100.0, 0.0, 20.0}, Eigen::Vector3d::UnitZ(), w, 1.0);
+        const vgr::TurnMotion t =
+            vgr::turnAtSteadyRate({100.0, 0.0, 20.0}, Eigen::Vector3d::UnitZ(), w, 1.0);
         QVERIFY((t.displacement - Eigen::Vector3d(r, r, 20.0)).norm() < 1e-9);
         QVERIFY((t.velocity - Eigen::Vector3d(0.0, 100.0, 20.0)).norm() < 1e-9);
-        const vgr::TurnMotion straight = vgr::turnAtSteadyRate({100.0, 0.0, 0.0}, Eigen::Vector3d::UnitZ(), 0.0, 0.5);
+        const vgr::TurnMotion straight =
+            vgr::turnAtSteadyRate({100.0, 0.0, 0.0}, Eigen::Vector3d::UnitZ(), 0.0, 0.5);
         QVERIFY((straight.displacement - Eigen::Vector3d(50.0, 0.0, 0.0)).norm() < 1e-12);
         QVERIFY((straight.velocity - Eigen::Vector3d(100.0, 0.0, 0.0)).norm() < 1e-12);
     }

@@ -1,12 +1,12 @@
 // Surface measurement (windows, plane fit) and the constant-velocity filter, against known truth.
 
-#include "core/perception/TargetMotionFilter.h"
 #include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/SurfaceSampler.h"
-#include "tests/perception/SyntheticScene.h"
+#include "core/perception/TargetMotionFilter.h"
 
 #include <QtTest>
 
+#include "tests/perception/SyntheticScene.h"
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -183,12 +183,14 @@ private slots:
             Eigen::Vector2d p(0.0, 0.0), dir(1.0, 0.0);
             for (int k = 0; k < 4; ++k) {
                 const Eigen::Vector2d left(-dir.y(), dir.x());
-                if (s <= side) return Eigen::Vector3d(p.x() + dir.x() * s, p.y() + dir.y() * s, 600.0);
+                if (s <= side)
+                    return Eigen::Vector3d(p.x() + dir.x() * s, p.y() + dir.y() * s, 600.0);
                 p += dir * side;
                 s -= side;
                 const Eigen::Vector2d centre = p + left * bend;
                 const double a = std::min(s, quarter) / bend;
-                const Eigen::Vector2d q = centre - left * bend * std::cos(a) + dir * bend * std::sin(a);
+                const Eigen::Vector2d q =
+                    centre - left * bend * std::cos(a) + dir * bend * std::sin(a);
                 if (s <= quarter) return Eigen::Vector3d(q.x(), q.y(), 600.0);
                 p = centre + dir * bend;
                 dir = left;
@@ -219,7 +221,8 @@ private slots:
                 f.update(at(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
                 if (i > 60) {
                     const double h = 0.07;
-                    const Eigen::Vector3d ahead = f.position() + f.velocity() * h + 0.5 * f.acceleration() * h * h;
+                    const Eigen::Vector3d ahead =
+                        f.position() + f.velocity() * h + 0.5 * f.acceleration() * h * h;
                     predictionError += (ahead - at(t + h)).squaredNorm();
                     velocityJitter += (f.velocity() - lastVelocity).norm();
                     ++counted;
@@ -232,9 +235,10 @@ private slots:
         const double scaledTurn = run(0.07, 500.0, false).first;
         const double fixedJitter = run(0.0, 100.0, true).second;
         const double scaledJitter = run(0.07, 100.0, true).second;
-        qInfo("500 mm/s through 40 mm bends, 70 ms ahead: RMS %.2f mm (fixed), %.2f mm (with speed); "
-              "100 mm/s line: velocity change %.1f / %.1f mm/s per frame",
-              fixedTurn, scaledTurn, fixedJitter, scaledJitter);
+        qInfo(
+            "500 mm/s through 40 mm bends, 70 ms ahead: RMS %.2f mm (fixed), %.2f mm (with speed); "
+            "100 mm/s line: velocity change %.1f / %.1f mm/s per frame",
+            fixedTurn, scaledTurn, fixedJitter, scaledJitter);
         QVERIFY(scaledTurn < 0.85 * fixedTurn);
         QVERIFY(scaledJitter < 1.4 * fixedJitter);
     }
@@ -245,13 +249,16 @@ private slots:
     void steadyTurnCoastsAlongItsArc() {
         const double radius = 110.0, omega = 2.0 * std::numbers::pi / 4.0;
         // The unsteady target turns twice as fast from 1.7 s on.
-        const auto angleAt = [&](double t, bool steady) { return omega * (t + (steady ? 0.0 : std::max(t - 1.7, 0.0))); };
+        const auto angleAt = [&](double t, bool steady) {
+            return omega * (t + (steady ? 0.0 : std::max(t - 1.7, 0.0)));
+        };
         const auto at = [&](double t, bool steady = true) {
-            return Eigen::Vector3d(radius * std::cos(angleAt(t, steady)), radius * std::sin(angleAt(t, steady)), 600.0);
+            return Eigen::Vector3d(radius * std::cos(angleAt(t, steady)),
+                                   radius * std::sin(angleAt(t, steady)), 600.0);
         };
         const auto coast = [&](bool steady, double tolerance = 0.3) {
             TargetMotionFilter::Settings settings;
-            settings.curvatureSigmaPerMm = 0.0;  // a fixed acceleration level
+            settings.curvatureSigmaPerMm = 0.0;        // a fixed acceleration level
             settings.steadyTurnTolerance = tolerance;  // 0: never steady, always a straight coast
             TargetMotionFilter f;
             f.configure(settings);
@@ -267,7 +274,8 @@ private slots:
             for (; i <= 84; ++i) {  // partly hidden: the centroid slides toward the visible part
                 const double t = i / 30.0;
                 f.predict(t);
-                f.update(at(t, steady) + Eigen::Vector3d(2.0 * (i - 75), 0.0, 0.0), Eigen::Vector3d(15.0, 15.0, 1.0));
+                f.update(at(t, steady) + Eigen::Vector3d(2.0 * (i - 75), 0.0, 0.0),
+                         Eigen::Vector3d(15.0, 15.0, 1.0));
             }
             double worst = 0.0;
             for (; i <= 108; ++i) {  // hidden for 0.8 s
@@ -280,8 +288,11 @@ private slots:
         const auto [onArc, arcUsed] = coast(true);
         const auto [straight, straightArc] = coast(true, 0.0);
         const auto [unsteady, unsteadyArc] = coast(false);
-        qInfo("turntable hidden 0.8 s after 0.3 s partly hidden: worst prediction error %.1f mm along "
-              "the arc, %.1f mm straight on", onArc, straight);
+        qInfo(
+            "turntable hidden 0.8 s after 0.3 s partly hidden: worst prediction error %.1f mm "
+            "along "
+            "the arc, %.1f mm straight on",
+            onArc, straight);
         QVERIFY(arcUsed && !straightArc);
         QVERIFY2(onArc < 25.0, qPrintable(QString::number(onArc)));
         QVERIFY(onArc < 0.3 * straight);

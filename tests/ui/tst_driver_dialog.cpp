@@ -1,7 +1,6 @@
 // Driver selection: asked on a first start, remembered in QSettings between runs, asked again
 // on request; a typed URI overrides the list.
 
-#include "ModalDialog.h"
 #include "ui/DriverDialog.h"
 
 #include <QApplication>
@@ -13,6 +12,8 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
+
+#include "ModalDialog.h"
 
 #include <functional>
 
@@ -35,7 +36,7 @@ void pickRow(DriverDialog& dialog, int row) {
 
 class DriverDialogTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void firstStartAsksThenTheChoiceIsRemembered() {
         QTemporaryDir dir;
         QObject guard;
@@ -89,7 +90,8 @@ private slots:
     }
 
     void urisAreDescribedForPeople() {
-        QCOMPARE(describeDriverUri("sim:paper-tracking"), QString("Simulated cell — scene paper-tracking"));
+        QCOMPARE(describeDriverUri("sim:paper-tracking"),
+                 QString("Simulated cell — scene paper-tracking"));
         QCOMPARE(describeDriverUri("sim:"), QString("Simulated cell — default scene"));
         QCOMPARE(describeDriverUri("playback:recordings/run1"),
                  QString("Playback of recording recordings/run1"));

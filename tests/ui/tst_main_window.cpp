@@ -1,9 +1,6 @@
 // The main window against a fake session: clicks become the right session calls under zoom
 // and pan, STOP works from the button, Esc and Space (even with a text field focused, and
 // from a dialog), the state and loop figures are shown, settings are remembered.
-#include "FakeOperatorSession.h"
-#include "ModalDialog.h"
-#include "ScreenshotDir.h"
 #include "core/perception/TargetObservation.h"
 #include "ui/CloudRenderer.h"
 #include "ui/CloudView.h"
@@ -20,14 +17,18 @@
 #include <QApplication>
 #include <QDialog>
 #include <QLineEdit>
-#include <QPushButton>
 #include <QListWidget>
-#include <QToolButton>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
+
+#include "FakeOperatorSession.h"
+#include "ModalDialog.h"
+#include "ScreenshotDir.h"
 
 using namespace vgr;
 using vgr::ui::ImageView;
@@ -206,7 +207,9 @@ private slots:
         QCOMPARE(requested.count(), 1);
         QCOMPARE(requested.at(0).at(0).toString(), QString("sim:contour-car"));
         store->sync();
-        QCOMPARE(QSettings(dir.filePath("ui.ini"), QSettings::IniFormat).value("cell/driverUri").toString(),
+        QCOMPARE(QSettings(dir.filePath("ui.ini"), QSettings::IniFormat)
+                     .value("cell/driverUri")
+                     .toString(),
                  QString("sim:contour-car"));
     }
 
