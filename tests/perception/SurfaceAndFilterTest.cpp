@@ -290,8 +290,7 @@ private slots:
         const auto [unsteady, unsteadyArc] = coast(false);
         qInfo(
             "turntable hidden 0.8 s after 0.3 s partly hidden: worst prediction error %.1f mm "
-            "along "
-            "the arc, %.1f mm straight on",
+            "along the arc, %.1f mm straight on",
             onArc, straight);
         QVERIFY(arcUsed && !straightArc);
         QVERIFY2(onArc < 25.0, qPrintable(QString::number(onArc)));
