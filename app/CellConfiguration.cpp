@@ -11,12 +11,10 @@ Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const
     c.gains = gains.value();
     // The loops tick at 100 Hz; a profile tuned at another rate resamples itself (AxisController).
     c.control.rateHz = 100.0;
-    // Contour following orbits the surface at the set distance, so a slope swings the tool by
-    // the standoff times the slope's angle: it runs closer by default.
-    const double standoff = options.mode == RunMode::Contour && options.headless
-                                ? kDefaultContourStandoffMm
-                                : kDefaultStandoffMm;
-    c.control.standoffMm = options.standoffMm.value_or(standoff);
+    // A set distance given on the command line is the one for every mode; otherwise contours run
+    // closer than tracking (ControlSettings).
+    if (options.standoffMm)
+        c.control.standoffMm = c.control.contourStandoffMm = *options.standoffMm;
     c.control.robotLatencyS = scene.robot.latencyS;
 
     // The cell's limits: the robot's workspace, and speeds a little inside what it can do, so

@@ -24,9 +24,6 @@ struct CellConfiguration {
     double contourPreviewS = 0.25;
 };
 
-inline constexpr double kDefaultStandoffMm = 600.0;
-inline constexpr double kDefaultContourStandoffMm = 350.0;
-
 Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const sim::Scene& scene);
 nlohmann::json cameraJson(const sim::Scene& scene);
 

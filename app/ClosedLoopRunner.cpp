@@ -123,8 +123,9 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             return fail(2, "--record: " + s.message());
     }
 
-    RunReport report(RunReportInput{scene.name, toString(options.mode), options.gains, options.seed,
-                                    cfg.control.standoffMm, cfg.settleS});
+    RunReport report(RunReportInput{
+        scene.name, toString(options.mode), options.gains, options.seed,
+        contourMode ? cfg.control.contourStandoffMm : cfg.control.standoffMm, cfg.settleS});
     const double tickS = 1.0 / cfg.control.rateHz;
     const Axis stepAxis = axisFromName(options.stepAxis).value_or(Axis::X);
     const bool stepRotational = !isLinear(stepAxis);

@@ -31,7 +31,9 @@ ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
 
 Vector6d ControlStage::defaultSetpoints() const {
     Vector6d s = Vector6d::Zero();
-    s[2] = settings_.standoffMm;
+    const bool contour =
+        mode_ == OperatorMode::ContourApproach || mode_ == OperatorMode::ContourRunning;
+    s[2] = contour ? settings_.contourStandoffMm : settings_.standoffMm;
     return s;
 }
 

@@ -25,6 +25,11 @@ namespace vgr {
 struct ControlSettings {
     double rateHz = 100.0;
     double standoffMm = 600.0;       // set distance from the lens to the target surface
+    // Contour following orbits the surface at its set distance, so a slope swings the tool by
+    // the distance times the slope's angle: from 600 mm the car's windscreen (48 degrees) swings
+    // it back and forth by 450 mm, into the arm's speed limit, and the image centre then sweeps
+    // past the path. It runs closer.
+    double contourStandoffMm = 350.0;
     double contourSpeedMmS = 50.0;
     double robotLatencyS = 0.030;    // command to motion, as the robot reports or is configured
     double stepSettleS = 1.0;        // held before a step, so the step starts from rest

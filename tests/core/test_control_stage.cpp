@@ -116,6 +116,19 @@ private slots:
         QCOMPARE(rig.stage->mode(), OperatorMode::Fault);
         QVERIFY(!rig.tick(rig.observation(50, 0, 0.01)).command);  // stays stopped
     }
+    // Contours run at their own, closer set distance (the windscreen swing from 600 mm drove the
+    // arm into its speed limit); tracking and step tests keep theirs.
+    void contoursRunAtTheirOwnDistance() {
+        Rig rig;
+        ContourPath path;
+        path.startMm = Eigen::Vector3d(0, 0, 0);
+        path.endMm = Eigen::Vector3d(100, 0, 0);
+        rig.stage->startContour(path, rig.robot, rig.now);
+        QCOMPARE(rig.stage->servo().setpoints()[2], rig.settings.contourStandoffMm);
+        rig.stage->startTracking(rig.robot, rig.now);
+        QCOMPARE(rig.stage->servo().setpoints()[2], rig.settings.standoffMm);
+        QVERIFY(rig.settings.contourStandoffMm < rig.settings.standoffMm);
+    }
     // A camera too slow for the hold age: every observation arrives 0.2 s old. The stage
     // holds and says how often and why; fresh observations clear it within about a second.
     void frequentHoldsAreSummarisedForTheOperator() {
