@@ -4,7 +4,8 @@
 
 namespace vgr::app {
 
-Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const sim::Scene& scene) {
+Result<CellConfiguration> makeCellConfiguration(const AppOptions& options,
+                                                const sim::Scene& scene) {
     CellConfiguration c;
     auto gains = loadGainProfile(options.gains);
     if (!gains) return Result<CellConfiguration>::failure("--gains: " + gains.error());
@@ -34,10 +35,14 @@ Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const
 
 nlohmann::json cameraJson(const sim::Scene& scene) {
     const auto& cam = scene.camera;
-    return {{"width", cam.width},           {"height", cam.height},
-            {"fx", cam.focalPx},            {"fy", cam.focalPx},
-            {"cx", (cam.width - 1) / 2.0},  {"cy", (cam.height - 1) / 2.0},
-            {"baseline_mm", cam.baselineMm}, {"fps", cam.fps}};
+    return {{"width", cam.width},
+            {"height", cam.height},
+            {"fx", cam.focalPx},
+            {"fy", cam.focalPx},
+            {"cx", (cam.width - 1) / 2.0},
+            {"cy", (cam.height - 1) / 2.0},
+            {"baseline_mm", cam.baselineMm},
+            {"fps", cam.fps}};
 }
 
 }  // namespace vgr::app

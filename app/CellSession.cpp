@@ -35,10 +35,12 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
     if (!config) return R::failure(config.error());
 
     if (d.cell) {
-        if (Status s = d.cell->startRealtime(); !s) return R::failure("simulated cell: " + s.message());
+        if (Status s = d.cell->startRealtime(); !s)
+            return R::failure("simulated cell: " + s.message());
     }
     if (Status s = d.robot->connect(); !s && d.cell) return R::failure("robot: " + s.message());
-    if (Status s = d.robot->setEnabled(true); !s && d.cell) return R::failure("robot: " + s.message());
+    if (Status s = d.robot->setEnabled(true); !s && d.cell)
+        return R::failure("robot: " + s.message());
     if (Status s = d.camera->start(); !s) return R::failure("camera: " + s.message());
 
     RobotPort port;

@@ -12,9 +12,10 @@
 namespace vgr::app {
 
 class CellSession {
-public:
+  public:
     // Builds and starts everything, or says what failed; nothing is left running on failure.
-    static Result<std::unique_ptr<CellSession>> open(const std::string& uri, const AppOptions& options);
+    static Result<std::unique_ptr<CellSession>> open(const std::string& uri,
+                                                     const AppOptions& options);
     ~CellSession();
 
     OperatorSession& session() { return *runtime_; }
@@ -22,7 +23,7 @@ public:
     // The simulated cell behind the drivers (its ground truth), or nullptr for real hardware.
     const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
 
-private:
+  private:
     CellSession() = default;
     void installHandTarget();
 

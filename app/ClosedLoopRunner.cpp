@@ -47,7 +47,8 @@ bool clearOfNearerObjects(const sim::CellTruth& truth, const sim::ObjectTruth& t
 std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector3d& p) {
     const auto px = cell.project(p);
     if (!px) return std::nullopt;
-    return cv::Point2i(static_cast<int>(std::lround(px->x())), static_cast<int>(std::lround(px->y())));
+    return cv::Point2i(static_cast<int>(std::lround(px->x())),
+                       static_cast<int>(std::lround(px->y())));
 }
 
 json toJson(const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; }
@@ -105,7 +106,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
 
     const bool contourMode = options.mode == RunMode::Contour;
     const bool stepMode = options.mode == RunMode::Step;
-    const std::string targetName = stepMode ? scene.defaults.stepTarget : scene.defaults.trackTarget;
+    const std::string targetName =
+        stepMode ? scene.defaults.stepTarget : scene.defaults.trackTarget;
     if (!contourMode && cell.truthAt(0.0).find(targetName) == nullptr)
         return fail(2, "scene '" + scene.name + "' names no " +
                            (stepMode ? "step_target" : "track_target") + " to run on");
@@ -116,8 +118,10 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     std::optional<RecordingWriter> recorder;
     if (!options.recordDir.empty()) {
         recorder.emplace();
-        json session{{"application", "vgr-operator " VGR_VERSION}, {"scenario", scene.name},
-                     {"mode", toString(options.mode)}, {"seed", options.seed},
+        json session{{"application", "vgr-operator " VGR_VERSION},
+                     {"scenario", scene.name},
+                     {"mode", toString(options.mode)},
+                     {"seed", options.seed},
                      {"camera", cameraJson(scene)}};
         if (Status s = recorder->open(options.recordDir, session.dump(2)); !s)
             return fail(2, "--record: " + s.message());
@@ -226,7 +230,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                         std::optional<double> range, tilt;
                         if (truth->centreDepthMm > 0.0) {
                             range = truth->centreDepthMm;
-                            tilt = std::acos(std::clamp(-truth->centreNormalInCamera.z(), -1.0, 1.0));
+                            tilt =
+                                std::acos(std::clamp(-truth->centreNormalInCamera.z(), -1.0, 1.0));
                         }
                         report.addContourFrame(*truth, contourPath->startMm, contourPath->endMm,
                                                range, tilt);
@@ -240,7 +245,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                     const Pose inCamera = truth->cameraInBase.inverse() * t->poseInBase;
                     double measured = 0.0;
                     if (stepRotational) {
-                        measured = rpyFromRotation(inCamera.linear())[static_cast<int>(stepAxis) - 3];
+                        measured =
+                            rpyFromRotation(inCamera.linear())[static_cast<int>(stepAxis) - 3];
                     } else {
                         measured = inCamera.translation()[static_cast<int>(stepAxis)];
                         if (stepAxis == Axis::Z) measured -= cfg.control.standoffMm;
@@ -251,7 +257,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             if (recorder) {
                 Status s = recorder->writeFrame(*frame);
                 if (s) {
-                    json line{{"type", "frame"}, {"sequence", frame->sequence},
+                    json line{{"type", "frame"},
+                              {"sequence", frame->sequence},
                               {"t_s", frame->timestampS},
                               {"status", toString(observation->status)},
                               {"reason", observation->reason}};
@@ -267,11 +274,13 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                     }
                     if (truth) {
                         if (const sim::ObjectTruth* t = truth->find(targetName)) {
-                            const Eigen::Vector3d p = truth->cameraInBase.inverse() * t->poseInBase.translation();
+                            const Eigen::Vector3d p =
+                                truth->cameraInBase.inverse() * t->poseInBase.translation();
                             line["truth_in_camera_mm"] = toJson(p);
-                            const Eigen::Vector3d axis =
-                                truth->cameraInBase.linear().transpose() * t->poseInBase.linear().col(0);
-                            line["truth_yaw_deg"] = std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
+                            const Eigen::Vector3d axis = truth->cameraInBase.linear().transpose() *
+                                                         t->poseInBase.linear().col(0);
+                            line["truth_yaw_deg"] =
+                                std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
                             line["truth_velocity_mm_s"] =  // camera axes
                                 toJson(Eigen::Vector3d(truth->cameraInBase.linear().transpose() *
                                                        t->velocityMmS));
@@ -294,7 +303,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         if (out.command) robot->send(*out.command);
         control.refreshSnapshots(now);
         if (recorder) {
-            if (Status s = recorder->appendTelemetry(telemetryLine(now, state, control, out).dump());
+            if (Status s =
+                    recorder->appendTelemetry(telemetryLine(now, state, control, out).dump());
                 !s)
                 return fail(4, "--record: " + s.message());
         }
@@ -303,19 +313,26 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     }
 
     report.setDuration(cell.now(), frames);
-    report.setSafety(control.clampedCommands(), control.watchdogHolds(), robot->state().clampedCommands);
+    report.setSafety(control.clampedCommands(), control.watchdogHolds(),
+                     robot->state().clampedCommands);
     report.setFinalStatus(control.statusText());
     if (contourMode) report.setPathEnd(control.lastGuidance().reachedEnd);
     if (stepMode) {
         const auto run = control.stepRun();
-        if (!run || !run->complete) return fail(5, "the step test did not complete: " + control.statusText());
+        if (!run || !run->complete)
+            return fail(5, "the step test did not complete: " + control.statusText());
         report.setStep(options.stepAxis, stepAmplitudeUser,
                        computeStepMetrics(stepTruth, 0.0, stepAmplitude), run->metrics);
     }
     robot->stopNow();
     camera->stop();
-    if (recorder) recorder->close(json{{"scenario", scene.name}, {"frames", frames},
-                                       {"camera", cameraJson(scene)}, {"complete", true}}.dump(2));
+    if (recorder)
+        recorder->close(json{
+            {"scenario", scene.name},
+            {"frames", frames},
+            {"camera", cameraJson(scene)},
+            {"complete",
+             true}}.dump(2));
 
     const std::string text = report.toJson();
     if (!options.reportPath.empty()) {

@@ -9,10 +9,14 @@ namespace vgr::app {
 
 const char* toString(RunMode mode) {
     switch (mode) {
-        case RunMode::Watch: return "watch";
-        case RunMode::Track: return "track";
-        case RunMode::Contour: return "contour";
-        case RunMode::Step: return "step";
+        case RunMode::Watch:
+            return "watch";
+        case RunMode::Track:
+            return "track";
+        case RunMode::Contour:
+            return "contour";
+        case RunMode::Step:
+            return "step";
     }
     return "?";
 }
@@ -20,8 +24,9 @@ const char* toString(RunMode mode) {
 namespace {
 
 ParseOutcome fail(const QString& message) {
-    return ParseOutcome{std::nullopt, 2,
-                        ("vgr-operator: " + message + "\nTry 'vgr-operator --help'.").toStdString()};
+    return ParseOutcome{
+        std::nullopt, 2,
+        ("vgr-operator: " + message + "\nTry 'vgr-operator --help'.").toStdString()};
 }
 
 std::optional<double> toNumber(const QString& text) {
@@ -58,15 +63,13 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption seed("seed", "Random seed of the simulated cell.", "N");
     const QCommandLineOption targetSpeed("target-speed", "Speed of the scene's moving target.",
                                          "MM_PER_S");
-    const QCommandLineOption gains("gains", "Gain profile: built-in name or JSON file.",
-                                   "PROFILE");
+    const QCommandLineOption gains("gains", "Gain profile: built-in name or JSON file.", "PROFILE");
     const QCommandLineOption report("report", "Write the run's JSON report to FILE.", "FILE");
     const QCommandLineOption record("record", "Record the frames seen into a new folder DIR.",
                                     "DIR");
     const QCommandLineOption target("target", "Track this scene object instead of the default.",
                                     "NAME");
-    const QCommandLineOption stepAxis("step-axis", "Step test axis: x y z roll pitch yaw.",
-                                      "AXIS");
+    const QCommandLineOption stepAxis("step-axis", "Step test axis: x y z roll pitch yaw.", "AXIS");
     const QCommandLineOption stepAmplitude("step-amplitude",
                                            "Step amplitude, mm (x y z) or degrees.", "A");
     const QCommandLineOption standoff("standoff", "Set distance camera to target, mm.", "MM");
@@ -74,14 +77,13 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption contour("contour", "Contour start and end pixels.", "X1,Y1:X2,Y2");
     const QCommandLineOption screenshot("screenshot", "GUI: save the window to FILE.", "FILE");
     const QCommandLineOption quitAfter("quit-after", "GUI: quit after S seconds.", "S");
-    p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed,
-                  gains, report, record, target, stepAxis, stepAmplitude, standoff,
-                  select, contour, screenshot, quitAfter});
+    p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed, gains,
+                  report, record, target, stepAxis, stepAmplitude, standoff, select, contour,
+                  screenshot, quitAfter});
 
     if (!p.parse(arguments)) return fail(p.errorText());
     if (p.isSet("help")) return ParseOutcome{std::nullopt, 0, p.helpText().toStdString()};
-    if (p.isSet("version"))
-        return ParseOutcome{std::nullopt, 0, "vgr-operator " VGR_VERSION};
+    if (p.isSet("version")) return ParseOutcome{std::nullopt, 0, "vgr-operator " VGR_VERSION};
     if (!p.positionalArguments().isEmpty())
         return fail("unexpected argument '" + p.positionalArguments().first() + "'");
 
@@ -93,11 +95,16 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     if (p.isSet(mode)) {
         const QString m = p.value(mode);
         o.modeGiven = true;
-        if (m == "track") o.mode = RunMode::Track;
-        else if (m == "contour") o.mode = RunMode::Contour;
-        else if (m == "step") o.mode = RunMode::Step;
-        else if (m == "watch") o.mode = RunMode::Watch;
-        else return fail("--mode '" + m + "': expected track, contour, step or watch");
+        if (m == "track")
+            o.mode = RunMode::Track;
+        else if (m == "contour")
+            o.mode = RunMode::Contour;
+        else if (m == "step")
+            o.mode = RunMode::Step;
+        else if (m == "watch")
+            o.mode = RunMode::Watch;
+        else
+            return fail("--mode '" + m + "': expected track, contour, step or watch");
     }
     auto positive = [&](const QCommandLineOption& opt, double max,
                         std::optional<double>& out) -> std::optional<ParseOutcome> {
@@ -134,8 +141,8 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     if (p.isSet(stepAxis)) {
         const QString a = p.value(stepAxis);
         static const QStringList axes{"x", "y", "z", "roll", "pitch", "yaw"};
-        if (!axes.contains(a)) return fail("--step-axis '" + a + "': expected one of " +
-                                           axes.join(", "));
+        if (!axes.contains(a))
+            return fail("--step-axis '" + a + "': expected one of " + axes.join(", "));
         o.stepAxis = a.toStdString();
     }
     if (p.isSet(select)) {

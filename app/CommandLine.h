@@ -17,8 +17,8 @@ struct PixelPair {
 struct AppOptions {
     bool headless = false;
     bool listScenes = false;
-    std::string scenario;          // built-in name or scene file; empty = remembered / default
-    std::string driver;            // driver URI; overrides scenario when given
+    std::string scenario;  // built-in name or scene file; empty = remembered / default
+    std::string driver;    // driver URI; overrides scenario when given
     RunMode mode = RunMode::Track;
     bool modeGiven = false;
     double durationS = 20.0;
@@ -27,7 +27,7 @@ struct AppOptions {
     std::string gains = "default";
     std::string reportPath;
     std::string recordDir;
-    std::string targetName;        // overrides the scene's default target
+    std::string targetName;  // overrides the scene's default target
     std::string stepAxis = "x";
     std::optional<double> stepAmplitude;  // mm or degrees
     std::optional<double> standoffMm;

@@ -44,12 +44,15 @@ void scheduleScriptedClicks(ui::MainWindow& window, OperatorSession* const* sess
         timer->deleteLater();
         if (options.selectPx) {
             window.modeBar()->setPickMode(ui::PickMode::Track);
-            emit window.imageView()->pixelClicked(QPoint(options.selectPx->first, options.selectPx->second));
+            emit window.imageView()->pixelClicked(
+                QPoint(options.selectPx->first, options.selectPx->second));
         }
         if (options.contourPx) {
             window.modeBar()->setPickMode(ui::PickMode::Contour);
-            emit window.imageView()->pixelClicked(QPoint(options.contourPx->x1, options.contourPx->y1));
-            emit window.imageView()->pixelClicked(QPoint(options.contourPx->x2, options.contourPx->y2));
+            emit window.imageView()->pixelClicked(
+                QPoint(options.contourPx->x1, options.contourPx->y1));
+            emit window.imageView()->pixelClicked(
+                QPoint(options.contourPx->x2, options.contourPx->y2));
             // The contour's 3D points are resolved on the next frame; then Start runs it.
             QTimer::singleShot(300, &window, [&window] { emit window.modeBar()->startClicked(); });
         }
@@ -93,8 +96,9 @@ int runGui(const AppOptions& options) {
     if (!opened) {
         std::fprintf(stderr, "vgr-operator: %s\n", opened.error().c_str());
         if (scripted) return 2;
-        QMessageBox::critical(nullptr, "vgr-operator", QString::fromStdString(opened.error()) +
-                                                           "\n\nOpening the simulated cell instead.");
+        QMessageBox::critical(
+            nullptr, "vgr-operator",
+            QString::fromStdString(opened.error()) + "\n\nOpening the simulated cell instead.");
         opened = CellSession::open(std::string("sim:") + kDefaultScenario, options);
         if (!opened) return 2;
     }
@@ -119,8 +123,8 @@ int runGui(const AppOptions& options) {
                          cell = std::move(reopened).value();
                          current = &cell->session();
                          window.setSession(current);
-                         window.setWindowTitle(QString("vgr-operator — %1")
-                                                   .arg(QString::fromStdString(cell->uri())));
+                         window.setWindowTitle(
+                             QString("vgr-operator — %1").arg(QString::fromStdString(cell->uri())));
                      });
     window.resize(1500, 920);
     window.show();

@@ -67,8 +67,8 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
     std::optional<RecordingWriter> recorder;
     if (!options.recordDir.empty()) {
         recorder.emplace();
-        const Status s = recorder->open(options.recordDir,
-                                        sessionJson(options, cell.scene(), 0, false).dump(2));
+        const Status s =
+            recorder->open(options.recordDir, sessionJson(options, cell.scene(), 0, false).dump(2));
         if (!s) {
             std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
             return 2;
@@ -84,8 +84,8 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
             if (!recorder) continue;
             Status s = recorder->writeFrame(*frame);
             if (s) {
-                json line{{"type", "frame"}, {"sequence", frame->sequence},
-                          {"t_s", frame->timestampS}};
+                json line{
+                    {"type", "frame"}, {"sequence", frame->sequence}, {"t_s", frame->timestampS}};
                 if (auto truth = cell.truthOfFrame(frame->sequence))
                     line["truth"] = truthJson(*truth);
                 s = recorder->appendTelemetry(line.dump());

@@ -22,7 +22,7 @@ struct RunReportInput {
 };
 
 class RunReport {
-public:
+  public:
     explicit RunReport(RunReportInput input) : in_(std::move(input)) {}
 
     // Per frame, once tracking (or contour running) has started.
@@ -49,7 +49,7 @@ public:
     std::string toJson() const;
     int identitySwitches() const { return identitySwitches_; }
 
-private:
+  private:
     RunReportInput in_;
     int frames_ = 0;
     double simDurationS_ = 0.0;

@@ -15,7 +15,7 @@ using FrameMailbox = Mailbox<Frame>;
 using ErrorHandler = std::function<void(const std::string& message)>;
 
 class Camera {
-public:
+  public:
     virtual ~Camera() = default;
 
     virtual Status start() = 0;  // begins delivering frames into frames()

@@ -9,7 +9,7 @@ namespace {
 
 // The robot side of a camera-only source (a playback): it never moves, and says why.
 class NoRobot final : public Robot {
-public:
+  public:
     explicit NoRobot(std::string why) : why_(std::move(why)) {}
     Status connect() override { return Status::failure(why_); }
     void disconnect() override {}
@@ -20,7 +20,7 @@ public:
     std::string describe() const override { return "no robot (" + why_ + ")"; }
     void setErrorHandler(std::function<void(const std::string&)>) override {}
 
-private:
+  private:
     std::string why_;
 };
 

@@ -11,7 +11,7 @@
 namespace vgr {
 
 class Robot {
-public:
+  public:
     virtual ~Robot() = default;
 
     virtual Status connect() = 0;

@@ -18,7 +18,7 @@ namespace vgr::ui {
 
 class AutotunePanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit AutotunePanel(QWidget* parent = nullptr);
 
     // Returns true when the run is new or changed since the last call.
@@ -26,11 +26,11 @@ public:
     QString resultText() const;
     QPushButton* applyButton() const { return apply_; }
 
-signals:
+  signals:
     void autotuneRequested(vgr::Axis axis);
     void applyRequested(vgr::Axis axis, const vgr::PidGains& gains);
 
-private:
+  private:
     QComboBox* axis_ = nullptr;
     QPushButton* start_ = nullptr;
     QProgressBar* progress_ = nullptr;

@@ -1,5 +1,8 @@
 #include "ui/CloudRenderer.h"
 
+#include <QColor>
+
+#include <Eigen/Geometry>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -18,10 +21,6 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <QColor>
-
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,8 +36,7 @@ bool isMeasured(const cv::Vec3f& p) {
 }
 
 // A poly data of vertices (one cell per point), optionally with a scalar per point.
-void fillVertices(vtkPolyData* poly, const std::vector<cv::Vec3f>& points,
-                  vtkFloatArray* scalars) {
+void fillVertices(vtkPolyData* poly, const std::vector<cv::Vec3f>& points, vtkFloatArray* scalars) {
     vtkNew<vtkPoints> pts;
     pts->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
     vtkNew<vtkCellArray> verts;
@@ -238,8 +236,8 @@ void CloudRenderer::setScene(const CloudScene& scene) {
     vtkNew<vtkFloatArray> depth;
     double zMin = 0.0;
     double zMax = 0.0;
-    const bool hasCloud = scene.frame && !scene.frame->cloud.empty() &&
-                          scene.frame->cloud.type() == CV_32FC3;
+    const bool hasCloud =
+        scene.frame && !scene.frame->cloud.empty() && scene.frame->cloud.type() == CV_32FC3;
     if (hasCloud) {
         const cv::Mat& cloud = scene.frame->cloud;
         const bool hasMask = !scene.targetMask.empty() && scene.targetMask.type() == CV_8UC1 &&

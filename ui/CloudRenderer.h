@@ -15,7 +15,7 @@
 namespace vgr::ui {
 
 class CloudRenderer {
-public:
+  public:
     // Clouds larger than this are subsampled on a regular grid for display.
     static constexpr int kMaxDisplayedPoints = 60000;
     // The grid pitch (1 = every point) used for a cloud with this many measured points.
@@ -37,7 +37,7 @@ public:
     // Frames the next cloud that has points (another cell was connected).
     void frameNextCloud();
     void rotate(double azimuthDeg, double elevationDeg);
-    void zoom(double factor);                 // > 1 moves closer
+    void zoom(double factor);                    // > 1 moves closer
     void pan(double dxPixels, double dyPixels);  // the scene follows the mouse
 
     QImage render();
@@ -47,7 +47,7 @@ public:
     std::optional<QPointF> project(const Eigen::Vector3d& pointMm) const;
     static QColor backgroundColor();
 
-private:
+  private:
     struct Pipeline;
     std::unique_ptr<Pipeline> p_;
 };

@@ -17,7 +17,7 @@ namespace vgr::ui {
 struct TargetPlane {
     Eigen::Vector3d centreMm = Eigen::Vector3d::Zero();
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit length
-    double sizeMm = 110.0;  // edge of the square drawn for the plane
+    double sizeMm = 110.0;                              // edge of the square drawn for the plane
 };
 
 struct CloudScene {

@@ -15,9 +15,10 @@ namespace vgr::ui {
 CloudView::CloudView(QWidget* parent)
     : QWidget(parent), renderer_(std::make_unique<CloudRenderer>()) {
     setAttribute(Qt::WA_OpaquePaintEvent);
-    setToolTip(tr("Point cloud, coloured by depth; target points in magenta, its plane and "
-                  "normal in yellow, the contour path in green. Left drag: rotate; right drag "
-                  "or wheel: zoom; middle drag or Shift + left drag: pan."));
+    setToolTip(
+        tr("Point cloud, coloured by depth; target points in magenta, its plane and "
+           "normal in yellow, the contour path in green. Left drag: rotate; right drag "
+           "or wheel: zoom; middle drag or Shift + left drag: pan."));
     renderTimer_.setSingleShot(true);
     connect(&renderTimer_, &QTimer::timeout, this, &CloudView::renderNow);
     sinceLastRender_.start();

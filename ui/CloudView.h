@@ -25,30 +25,30 @@ class CloudRenderer;
 
 class CloudView : public QWidget {
     Q_OBJECT
-public:
-  static constexpr int kMinRenderIntervalMs = 40;     // view changes: ≤ 25 renders a second
-  static constexpr int kSceneRenderIntervalMs = 100;  // new clouds: ≤ 10 a second
+  public:
+    static constexpr int kMinRenderIntervalMs = 40;     // view changes: ≤ 25 renders a second
+    static constexpr int kSceneRenderIntervalMs = 100;  // new clouds: ≤ 10 a second
 
-  explicit CloudView(QWidget* parent = nullptr);
-  ~CloudView() override;
+    explicit CloudView(QWidget* parent = nullptr);
+    ~CloudView() override;
 
-  void setScene(const CloudScene& scene);
-  // Re-frames on the current cloud (the "Reset view" button).
-  void resetView();
-  // Re-frames on the next cloud with points: the app calls it when another cell connects.
-  void frameNextCloud();
-  // Renders now if something changed (tests and screenshots; the timer does it otherwise).
-  // A hidden view (another tab in front) does not render; it catches up when shown.
-  void renderNow();
-  const QImage& lastRender() const { return lastRender_; }
-  int renderCount() const { return renderCount_; }
-  // Brought up to date with the newest scene first.
-  CloudRenderer& renderer();
+    void setScene(const CloudScene& scene);
+    // Re-frames on the current cloud (the "Reset view" button).
+    void resetView();
+    // Re-frames on the next cloud with points: the app calls it when another cell connects.
+    void frameNextCloud();
+    // Renders now if something changed (tests and screenshots; the timer does it otherwise).
+    // A hidden view (another tab in front) does not render; it catches up when shown.
+    void renderNow();
+    const QImage& lastRender() const { return lastRender_; }
+    int renderCount() const { return renderCount_; }
+    // Brought up to date with the newest scene first.
+    CloudRenderer& renderer();
 
-  QSize sizeHint() const override { return {560, 480}; }
-  QSize minimumSizeHint() const override { return {240, 200}; }
+    QSize sizeHint() const override { return {560, 480}; }
+    QSize minimumSizeHint() const override { return {240, 200}; }
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void showEvent(QShowEvent* event) override;
@@ -57,21 +57,21 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
-private:
-  void scheduleRender(int minIntervalMs = kMinRenderIntervalMs);
-  void applyPendingScene();
+  private:
+    void scheduleRender(int minIntervalMs = kMinRenderIntervalMs);
+    void applyPendingScene();
 
-  std::unique_ptr<CloudRenderer> renderer_;
-  std::optional<CloudScene> pendingScene_;
-  QImage lastRender_;
-  QTimer renderTimer_;
-  QElapsedTimer sinceLastRender_;
-  QToolButton* resetButton_ = nullptr;
-  bool dirty_ = true;
-  bool hasPoints_ = false;
-  int renderCount_ = 0;
-  QPoint lastPos_;
-  Qt::MouseButtons buttons_;
+    std::unique_ptr<CloudRenderer> renderer_;
+    std::optional<CloudScene> pendingScene_;
+    QImage lastRender_;
+    QTimer renderTimer_;
+    QElapsedTimer sinceLastRender_;
+    QToolButton* resetButton_ = nullptr;
+    bool dirty_ = true;
+    bool hasPoints_ = false;
+    int renderCount_ = 0;
+    QPoint lastPos_;
+    Qt::MouseButtons buttons_;
 };
 
 }  // namespace vgr::ui

@@ -46,8 +46,9 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     auto* customRow = new QHBoxLayout;
     custom_ = new QLineEdit(this);
     custom_->setPlaceholderText(tr("or type a driver URI, e.g. sim:/path/scene.json"));
-    custom_->setToolTip(tr("sim:NAME_OR_FILE, playback:DIR, egm:HOST:PORT. Overrides the list "
-                           "when not empty"));
+    custom_->setToolTip(
+        tr("sim:NAME_OR_FILE, playback:DIR, egm:HOST:PORT. Overrides the list "
+           "when not empty"));
     if (!current.isEmpty() && !uris.contains(current)) custom_->setText(current);
     auto* browse = new QPushButton(tr("Scene file…"), this);
     browse->setToolTip(tr("Pick a scene JSON file for the simulated cell"));
@@ -82,8 +83,8 @@ QString DriverDialog::selectedUri() const {
 }
 
 void DriverDialog::browseSceneFile() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Scene file"), {},
-                                                      tr("Scenes (*.json)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Scene file"), {}, tr("Scenes (*.json)"));
     if (!path.isEmpty()) custom_->setText(QStringLiteral("sim:") + path);
 }
 

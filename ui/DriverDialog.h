@@ -19,11 +19,11 @@ QString describeDriverUri(const QString& uri);
 
 class DriverDialog : public QDialog {
     Q_OBJECT
-public:
+  public:
     DriverDialog(const QStringList& uris, const QString& current, QWidget* parent = nullptr);
     QString selectedUri() const;
 
-private:
+  private:
     void browseSceneFile();
 
     QListWidget* list_ = nullptr;

@@ -14,7 +14,7 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // Gains such as Ki = 0.001 (the paper's value) need more than the default two decimals.
 class GainDelegate : public QStyledItemDelegate {
-public:
+  public:
     using QStyledItemDelegate::QStyledItemDelegate;
     QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&,
                           const QModelIndex&) const override {
@@ -33,8 +33,8 @@ public:
 }  // namespace
 
 GainTable::GainTable(QWidget* parent) : QTableWidget(kAxisCount, ColumnCount, parent) {
-    setHorizontalHeaderLabels({tr("Kp"), tr("Ki"), tr("Kd"), tr("D filter (s)"),
-                               tr("Output limit"), tr("Rate limit")});
+    setHorizontalHeaderLabels(
+        {tr("Kp"), tr("Ki"), tr("Kd"), tr("D filter (s)"), tr("Output limit"), tr("Rate limit")});
     const QStringList tips{
         tr("Proportional gain: command per unit of error"),
         tr("Integral gain: removes steady-state error"),
@@ -45,16 +45,17 @@ GainTable::GainTable(QWidget* parent) : QTableWidget(kAxisCount, ColumnCount, pa
     for (int c = 0; c < ColumnCount; ++c) horizontalHeaderItem(c)->setToolTip(tips[c]);
     QStringList rows;
     for (Axis a : kAllAxes)
-        rows << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(axisName(a).data(),
-                                                                 int(axisName(a).size())),
-                                              isLinear(a) ? tr("mm") : tr("deg"));
+        rows << QStringLiteral("%1 (%2)").arg(
+            QString::fromLatin1(axisName(a).data(), int(axisName(a).size())),
+            isLinear(a) ? tr("mm") : tr("deg"));
     setVerticalHeaderLabels(rows);
     setItemDelegate(new GainDelegate(this));
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     setAlternatingRowColors(true);
-    setToolTip(tr("Gains of the six loops. Double-click a cell to edit; the change applies to "
-                  "the running loops at once"));
+    setToolTip(
+        tr("Gains of the six loops. Double-click a cell to edit; the change applies to "
+           "the running loops at once"));
     for (int r = 0; r < kAxisCount; ++r)
         for (int c = 0; c < ColumnCount; ++c) {
             auto* item = new QTableWidgetItem;
@@ -74,7 +75,7 @@ void GainTable::setProfile(const GainProfile& profile) {
     updating_ = true;
     for (int r = 0; r < kAxisCount; ++r) {
         const PidGains& g = profile.axes[static_cast<size_t>(r)];
-        const double values[ColumnCount] = {g.kp, g.ki, g.kd, g.derivativeFilterS,
+        const double values[ColumnCount] = {g.kp,          g.ki,       g.kd, g.derivativeFilterS,
                                             g.outputLimit, g.rateLimit};
         for (int c = 0; c < ColumnCount; ++c)
             item(r, c)->setData(Qt::EditRole, values[c] * displayScale(r, c));
@@ -91,8 +92,8 @@ void GainTable::onItemChanged(QTableWidgetItem* changed) {
     bool ok = false;
     const double shown = changed->data(Qt::EditRole).toDouble(&ok);
     PidGains& g = profile_.axes[static_cast<size_t>(r)];
-    double* fields[ColumnCount] = {&g.kp, &g.ki, &g.kd, &g.derivativeFilterS, &g.outputLimit,
-                                   &g.rateLimit};
+    double* fields[ColumnCount] = {&g.kp,          &g.ki,       &g.kd, &g.derivativeFilterS,
+                                   &g.outputLimit, &g.rateLimit};
     if (!ok || !std::isfinite(shown) || shown < 0.0) {
         // Put the last good value back rather than send a bad gain to a moving robot.
         updating_ = true;

@@ -11,7 +11,7 @@ namespace vgr::ui {
 
 class GainTable : public QTableWidget {
     Q_OBJECT
-public:
+  public:
     enum Column { Kp = 0, Ki, Kd, DerivativeFilter, OutputLimit, RateLimit, ColumnCount };
 
     explicit GainTable(QWidget* parent = nullptr);
@@ -19,11 +19,11 @@ public:
     void setProfile(const GainProfile& profile);
     GainProfile profile() const;
 
-signals:
+  signals:
     // The operator changed a value; the whole profile, ready to send to the session.
     void gainsEdited(const vgr::GainProfile& profile);
 
-private:
+  private:
     double displayScale(int row, int column) const;
     void onItemChanged(QTableWidgetItem* item);
 

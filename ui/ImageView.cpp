@@ -30,8 +30,9 @@ ImageView::ImageView(QWidget* parent) : QWidget(parent) {
     setMouseTracking(false);
     setFocusPolicy(Qt::ClickFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
-    setToolTip(tr("Left image. Click to pick. Wheel: zoom about the cursor; right or middle "
-                  "drag: pan; right double-click: fit the whole image."));
+    setToolTip(
+        tr("Left image. Click to pick. Wheel: zoom about the cursor; right or middle "
+           "drag: pan; right double-click: fit the whole image."));
 }
 
 void ImageView::setImage(const QImage& image) {
@@ -75,8 +76,8 @@ void ImageView::setBanner(const QString& text, const QColor& background) {
 
 double ImageView::scale() const {
     if (image_.isNull() || width() <= 0 || height() <= 0) return 1.0;
-    const double fit = std::min(double(width()) / image_.width(),
-                                double(height()) / image_.height());
+    const double fit =
+        std::min(double(width()) / image_.width(), double(height()) / image_.height());
     return fit * zoom_;
 }
 
@@ -89,9 +90,7 @@ QPointF ImageView::widgetToImage(QPointF widgetPos) const {
     return (widgetPos - offset()) / scale();
 }
 
-QPointF ImageView::imageToWidget(QPointF imagePos) const {
-    return imagePos * scale() + offset();
-}
+QPointF ImageView::imageToWidget(QPointF imagePos) const { return imagePos * scale() + offset(); }
 
 std::optional<QPoint> ImageView::pixelAt(QPoint widgetPos) const {
     if (image_.isNull()) return std::nullopt;
@@ -111,9 +110,7 @@ void ImageView::setView(double zoom, QPointF imageCentre) {
     emit viewChanged();
 }
 
-void ImageView::resetView() {
-    setView(1.0, QPointF(image_.width() / 2.0, image_.height() / 2.0));
-}
+void ImageView::resetView() { setView(1.0, QPointF(image_.width() / 2.0, image_.height() / 2.0)); }
 
 void ImageView::clampCentre() {
     centre_.setX(std::clamp(centre_.x(), 0.0, double(std::max(image_.width(), 0))));
@@ -128,8 +125,8 @@ void ImageView::paintEvent(QPaintEvent*) {
         painter.drawText(rect(), Qt::AlignCenter, tr("No image from the camera yet"));
         return;
     }
-    const QRectF target(imageToWidget({0, 0}), imageToWidget(QPointF(image_.width(),
-                                                                     image_.height())));
+    const QRectF target(imageToWidget({0, 0}),
+                        imageToWidget(QPointF(image_.width(), image_.height())));
     // Smooth when shrinking; nearest when magnifying so single pixels stay visible.
     painter.setRenderHint(QPainter::SmoothPixmapTransform, scale() < 1.0);
     painter.drawImage(target, image_);
@@ -222,7 +219,8 @@ void ImageView::drawBlobs(QPainter& painter) const {
     painter.setFont(small);
     for (const OverlayBlob& blob : overlay_.blobs) {
         const QColor color = blob.chosen ? kChosenGreen : kBlobYellow;
-        const QRectF box(imageToWidget(blob.bbox.topLeft()), imageToWidget(blob.bbox.bottomRight()));
+        const QRectF box(imageToWidget(blob.bbox.topLeft()),
+                         imageToWidget(blob.bbox.bottomRight()));
         painter.setPen(QPen(color, 1.5, blob.chosen ? Qt::SolidLine : Qt::DashLine));
         painter.setBrush(Qt::NoBrush);
         painter.drawRect(box);

@@ -2,7 +2,8 @@
 // The live left image with its overlays: crosshair at the image centre (where the robot must
 // keep the target), red border around the identified target, and toggleable layers (band-pass
 // mask, candidate blobs, prediction, measured axes). Wheel zooms about the cursor, right or
-// middle drag pans, a right or middle double-click fits. A left click is delivered as an image pixel.
+// middle drag pans, a right or middle double-click fits. A left click is delivered as an image
+// pixel.
 
 #include "ui/ImageOverlay.h"
 
@@ -15,7 +16,7 @@ namespace vgr::ui {
 
 class ImageView : public QWidget {
     Q_OBJECT
-public:
+  public:
     enum class Interaction { Pick, DragHandTarget };
 
     explicit ImageView(QWidget* parent = nullptr);
@@ -46,12 +47,12 @@ public:
     QSize sizeHint() const override { return {800, 600}; }
     QSize minimumSizeHint() const override { return {320, 240}; }
 
-signals:
+  signals:
     void pixelClicked(QPoint imagePixel);
     void handTargetDragged(QPoint imagePixel);
     void viewChanged();
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -59,7 +60,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
-private:
+  private:
     double scale() const;
     QPointF offset() const;
     void clampCentre();

@@ -12,10 +12,14 @@ const char* kBad = "color: #ff6b6b; font-weight: bold;";
 
 QString robotModeLabel(RobotMode mode) {
     switch (mode) {
-        case RobotMode::Disconnected: return LoopStatusBar::tr("disconnected");
-        case RobotMode::Idle: return LoopStatusBar::tr("idle");
-        case RobotMode::Moving: return LoopStatusBar::tr("moving");
-        case RobotMode::Fault: return LoopStatusBar::tr("fault");
+        case RobotMode::Disconnected:
+            return LoopStatusBar::tr("disconnected");
+        case RobotMode::Idle:
+            return LoopStatusBar::tr("idle");
+        case RobotMode::Moving:
+            return LoopStatusBar::tr("moving");
+        case RobotMode::Fault:
+            return LoopStatusBar::tr("fault");
     }
     return {};
 }
@@ -24,8 +28,8 @@ QString robotModeLabel(RobotMode mode) {
 
 LoopStatusBar::LoopStatusBar(QStatusBar* bar) : QObject(bar), bar_(bar) {
     camera_ = addField(tr("Frames per second delivered by the camera"), tr("Camera 000.0 fps"));
-    perception_ = addField(tr("Time perception took for the newest frame"),
-                           tr("Perception 000.0 ms"));
+    perception_ =
+        addField(tr("Time perception took for the newest frame"), tr("Perception 000.0 ms"));
     control_ = addField(tr("Control loop rate and its jitter (standard deviation of the period)"),
                         tr("Control 0000.0 Hz ± 00.00 ms"));
     latency_ = addField(tr("From image capture to the robot command computed from it"),
@@ -64,8 +68,8 @@ void LoopStatusBar::showSnapshot(const SessionSnapshot& s) {
 }
 
 QString LoopStatusBar::summary() const {
-    return QStringList{camera_->text(), perception_->text(), control_->text(), latency_->text(),
-                       robot_->text(), counters_->text()}
+    return QStringList{camera_->text(),  perception_->text(), control_->text(),
+                       latency_->text(), robot_->text(),      counters_->text()}
         .join(QStringLiteral(" | "));
 }
 

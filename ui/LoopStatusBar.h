@@ -13,12 +13,12 @@ namespace vgr::ui {
 
 class LoopStatusBar : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit LoopStatusBar(QStatusBar* bar);
     void showSnapshot(const SessionSnapshot& snapshot);
     QString summary() const;  // all fields as one line (tests, logs)
 
-private:
+  private:
     QLabel* addField(const QString& tip, const QString& widest);
 
     QStatusBar* bar_;

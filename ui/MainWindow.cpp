@@ -79,7 +79,8 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     connect(showCloud, &QAction::triggered, this, [this] { sideTabs_->setCurrentWidget(cloud_); });
     QAction* showTuning = view->addAction(tr("Tuning panel"));
     showTuning->setShortcut(QKeySequence(tr("Ctrl+T")));
-    connect(showTuning, &QAction::triggered, this, [this] { sideTabs_->setCurrentWidget(tuning_); });
+    connect(showTuning, &QAction::triggered, this,
+            [this] { sideTabs_->setCurrentWidget(tuning_); });
     // Back to the cloud tab: show the newest cloud at once, not on the next frame.
     connect(sideTabs_, &QTabWidget::currentChanged, this, [this] {
         if (lastSnapshot_ && cloudStale_ && cloud_->isVisible()) updateViews(*lastSnapshot_);
@@ -160,8 +161,9 @@ void MainWindow::buildOverlayToolBar() {
     } layers[] = {
         {tr("Band-pass mask"), tr("Show the pixels inside the height band around the target"),
          tr("Ctrl+1"), &OverlayLayers::bandPassMask},
-        {tr("Candidates"), tr("Show every candidate blob with its id, score and why the chosen "
-                              "one won"),
+        {tr("Candidates"),
+         tr("Show every candidate blob with its id, score and why the chosen "
+            "one won"),
          tr("Ctrl+2"), &OverlayLayers::blobs},
         {tr("Prediction"), tr("Show where the target is predicted while it is not seen"),
          tr("Ctrl+3"), &OverlayLayers::predicted},
@@ -229,8 +231,10 @@ void MainWindow::setSession(OperatorSession* session) {
     clearContour();
     cloud_->frameNextCloud();  // another cell: its cloud can be anywhere
     modeBar_->setCanMovePlate(session_ && session_->canDragHandTarget());
-    if (session_) tuning_->setGains(session_->gains());
-    else modeBar_->setState(OperatorMode::Idle, tr("not connected"));
+    if (session_)
+        tuning_->setGains(session_->gains());
+    else
+        modeBar_->setState(OperatorMode::Idle, tr("not connected"));
 }
 
 void MainWindow::refresh() {
@@ -254,8 +258,10 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
     if (selectedPixel_ && modeBar_->pickMode() == PickMode::Track)
         overlay.selectedPixel = QPointF(*selectedPixel_);
     std::optional<ContourPoints> contour;
-    if (contourPicks_ > 0) contour = shownContour();
-    else if (s.contour) contour = s.contour;
+    if (contourPicks_ > 0)
+        contour = shownContour();
+    else if (s.contour)
+        contour = s.contour;
     if (contour) {
         overlay.contourStart = toQt(contour->startPx);
         if (contour->hasEnd) overlay.contourEnd = toQt(contour->endPx);
@@ -294,8 +300,8 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
         scene.intrinsics = s.intrinsics;
         if (s.observation) addObservationToCloudScene(*s.observation, s.intrinsics, scene);
         if (contour && contour->hasEnd && s.frame)
-            scene.contourPathMm = contourPathOnCloud(
-                s.frame->cloud, contour->startPx, contour->endPx);
+            scene.contourPathMm =
+                contourPathOnCloud(s.frame->cloud, contour->startPx, contour->endPx);
         cloud_->setScene(scene);
     }
     shownFrame_ = s.frame;
@@ -343,8 +349,8 @@ Pose MainWindow::cameraAtShownFrame() const {
 
 std::optional<Eigen::Vector3d> MainWindow::anchorNow(cv::Point2i pixel) const {
     if (!lastSnapshot_ || !lastSnapshot_->frame) return std::nullopt;
-    return anchorPickedPixel(*lastSnapshot_->frame, lastSnapshot_->intrinsics,
-                             cameraAtShownFrame(), pixel);
+    return anchorPickedPixel(*lastSnapshot_->frame, lastSnapshot_->intrinsics, cameraAtShownFrame(),
+                             pixel);
 }
 
 std::optional<cv::Point2i> MainWindow::shownPixel(const std::optional<Eigen::Vector3d>& anchor,
@@ -360,8 +366,10 @@ ContourPoints MainWindow::shownContour() const {
     if (const auto s = shownPixel(contourStartInBase_, contour_.startPx)) shown.startPx = *s;
     if (contour_.hasEnd) {
         const auto e = shownPixel(contourEndInBase_, contour_.endPx);
-        if (e) shown.endPx = *e;
-        else shown.hasEnd = false;
+        if (e)
+            shown.endPx = *e;
+        else
+            shown.hasEnd = false;
     }
     return shown;
 }

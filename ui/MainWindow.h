@@ -1,9 +1,9 @@
 #pragma once
 // The operator window: a thin composition of the image view, the cloud view, the mode bar with
-// STOP, the tuning panel (a tab beside the cloud) and the status bar. It reads the session's newest snapshot on a
-// coalescing timer (≤ 30 Hz) and forwards operator actions to the session, whose calls never
-// block. It owns no worker and knows no driver: the app builds the session and, when the
-// operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
+// STOP, the tuning panel (a tab beside the cloud) and the status bar. It reads the session's newest
+// snapshot on a coalescing timer (≤ 30 Hz) and forwards operator actions to the session, whose
+// calls never block. It owns no worker and knows no driver: the app builds the session and, when
+// the operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
 
 #include "core/runtime/OperatorSession.h"
 #include "core/runtime/PoseHistory.h"
@@ -31,7 +31,7 @@ class TuningPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     static constexpr int kRefreshIntervalMs = 33;  // ≤ 30 Hz, whatever the camera rate
 
     MainWindow(OperatorSession& session, QSettings& store, QStringList driverUris,
@@ -56,13 +56,13 @@ public:
     ContourPoints shownContour() const;
     bool hasPendingContour() const { return contourPicks_ > 0; }
 
-signals:
+  signals:
     void driverChangeRequested(const QString& uri);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void buildMenus();
     void buildOverlayToolBar();
     void onImageClicked(QPoint pixel);
@@ -102,7 +102,7 @@ private:
     std::optional<Eigen::Vector3d> contourStartInBase_;
     std::optional<Eigen::Vector3d> contourEndInBase_;
     PoseHistory cameraPoses_{90};  // 3 s of snapshots at 30 Hz
-    int contourPicks_ = 0;  // 0 none, 1 start only, 2 start and end
+    int contourPicks_ = 0;         // 0 none, 1 start only, 2 start and end
     bool contourDirty_ = true;
     bool cloudStale_ = false;  // new data arrived while the cloud tab was hidden
 };

@@ -11,28 +11,42 @@ namespace vgr::ui {
 
 QString modeLabel(OperatorMode mode) {
     switch (mode) {
-        case OperatorMode::Idle: return ModeBar::tr("Idle");
-        case OperatorMode::Tracking: return ModeBar::tr("Tracking");
-        case OperatorMode::TargetLost: return ModeBar::tr("Target lost");
-        case OperatorMode::ContourApproach: return ModeBar::tr("Contour: approaching start");
-        case OperatorMode::ContourRunning: return ModeBar::tr("Contour running");
-        case OperatorMode::StepTest: return ModeBar::tr("Step test");
-        case OperatorMode::AutoTune: return ModeBar::tr("Auto-tune");
-        case OperatorMode::Fault: return ModeBar::tr("FAULT");
+        case OperatorMode::Idle:
+            return ModeBar::tr("Idle");
+        case OperatorMode::Tracking:
+            return ModeBar::tr("Tracking");
+        case OperatorMode::TargetLost:
+            return ModeBar::tr("Target lost");
+        case OperatorMode::ContourApproach:
+            return ModeBar::tr("Contour: approaching start");
+        case OperatorMode::ContourRunning:
+            return ModeBar::tr("Contour running");
+        case OperatorMode::StepTest:
+            return ModeBar::tr("Step test");
+        case OperatorMode::AutoTune:
+            return ModeBar::tr("Auto-tune");
+        case OperatorMode::Fault:
+            return ModeBar::tr("FAULT");
     }
     return ModeBar::tr("Unknown");
 }
 
 QColor modeColor(OperatorMode mode) {
     switch (mode) {
-        case OperatorMode::Idle: return {88, 92, 98};
-        case OperatorMode::Tracking: return {36, 140, 70};
-        case OperatorMode::TargetLost: return {200, 120, 20};
+        case OperatorMode::Idle:
+            return {88, 92, 98};
+        case OperatorMode::Tracking:
+            return {36, 140, 70};
+        case OperatorMode::TargetLost:
+            return {200, 120, 20};
         case OperatorMode::ContourApproach:
-        case OperatorMode::ContourRunning: return {40, 110, 190};
+        case OperatorMode::ContourRunning:
+            return {40, 110, 190};
         case OperatorMode::StepTest:
-        case OperatorMode::AutoTune: return {130, 80, 180};
-        case OperatorMode::Fault: return {200, 30, 30};
+        case OperatorMode::AutoTune:
+            return {130, 80, 180};
+        case OperatorMode::Fault:
+            return {200, 30, 30};
     }
     return {88, 92, 98};
 }
@@ -86,14 +100,14 @@ ModeBar::ModeBar(QWidget* parent) : QWidget(parent) {
         layout->addWidget(b);
     }
     modes_->button(static_cast<int>(PickMode::Track))->setChecked(true);
-    connect(modes_, &QButtonGroup::idClicked, this, [this](int id) {
-        setPickMode(static_cast<PickMode>(id));
-    });
+    connect(modes_, &QButtonGroup::idClicked, this,
+            [this](int id) { setPickMode(static_cast<PickMode>(id)); });
 
     startOnSelect_ = new QCheckBox(tr("Start on click"), this);
-    startOnSelect_->setToolTip(tr("Checked: tracking starts as soon as the target is clicked "
-                                  "(as in the paper). Unchecked: a click only selects; Start "
-                                  "begins tracking"));
+    startOnSelect_->setToolTip(
+        tr("Checked: tracking starts as soon as the target is clicked "
+           "(as in the paper). Unchecked: a click only selects; Start "
+           "begins tracking"));
     startOnSelect_->setChecked(true);
     connect(startOnSelect_, &QCheckBox::toggled, this, &ModeBar::startOnSelectToggled);
     layout->addWidget(startOnSelect_);
@@ -109,16 +123,18 @@ ModeBar::ModeBar(QWidget* parent) : QWidget(parent) {
     movePlate_->setText(tr("Move plate"));
     movePlate_->setCheckable(true);
     movePlate_->setMinimumHeight(40);
-    movePlate_->setToolTip(tr("Simulated cell: drag on the image to move the hand-held target, "
-                              "as the operator moved the Perspex plate in the paper"));
+    movePlate_->setToolTip(
+        tr("Simulated cell: drag on the image to move the hand-held target, "
+           "as the operator moved the Perspex plate in the paper"));
     connect(movePlate_, &QToolButton::toggled, this, &ModeBar::movePlateToggled);
     layout->addWidget(movePlate_);
 
     start_ = new QPushButton(tr("Start"), this);
     start_->setMinimumSize(110, 44);
-    start_->setStyleSheet("QPushButton { background: #2e7d46; color: white; font-weight: bold;"
-                          " border-radius: 4px; } QPushButton:disabled { background: #3b4a40;"
-                          " color: #8a948c; }");
+    start_->setStyleSheet(
+        "QPushButton { background: #2e7d46; color: white; font-weight: bold;"
+        " border-radius: 4px; } QPushButton:disabled { background: #3b4a40;"
+        " color: #8a948c; }");
     connect(start_, &QPushButton::clicked, this, &ModeBar::startClicked);
     layout->addWidget(start_);
 
@@ -132,9 +148,10 @@ ModeBar::ModeBar(QWidget* parent) : QWidget(parent) {
     stop_->setMinimumSize(190, 56);
     stop_->setFocusPolicy(Qt::NoFocus);  // Space must stop, never press a focused button
     stop_->setToolTip(tr("Stop the robot now (Esc or Space). Always available"));
-    stop_->setStyleSheet("QPushButton { background: #c62828; color: white; font-size: 22px;"
-                         " font-weight: bold; border: 2px solid #ff8a80; border-radius: 6px; }"
-                         " QPushButton:pressed { background: #8e0000; }");
+    stop_->setStyleSheet(
+        "QPushButton { background: #c62828; color: white; font-size: 22px;"
+        " font-weight: bold; border: 2px solid #ff8a80; border-radius: 6px; }"
+        " QPushButton:pressed { background: #8e0000; }");
     connect(stop_, &QPushButton::pressed, this, &ModeBar::stopClicked);
     layout->addWidget(stop_);
 

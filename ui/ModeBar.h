@@ -27,7 +27,7 @@ inline constexpr double kHoldWarningFraction = 0.2;
 
 class ModeBar : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit ModeBar(QWidget* parent = nullptr);
 
     PickMode pickMode() const { return pickMode_; }
@@ -46,7 +46,7 @@ public:
     QPushButton* startButton() const { return start_; }
     QToolButton* movePlateButton() const { return movePlate_; }
 
-signals:
+  signals:
     void pickModeChanged(vgr::ui::PickMode mode);
     void startClicked();
     void stopClicked();
@@ -54,7 +54,7 @@ signals:
     void movePlateToggled(bool on);
     void startOnSelectToggled(bool startAtOnce);
 
-private:
+  private:
     void updateForMode();
 
     PickMode pickMode_ = PickMode::Track;

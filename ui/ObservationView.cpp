@@ -17,9 +17,7 @@ const CandidateExplanation* chosenCandidate(const TargetObservation& o) {
     return nullptr;
 }
 
-QString scoreReason(const CandidateExplanation& c) {
-    return QString::fromStdString(c.reason);
-}
+QString scoreReason(const CandidateExplanation& c) { return QString::fromStdString(c.reason); }
 
 }  // namespace
 

@@ -14,7 +14,7 @@ namespace vgr::ui {
 void addObservationToOverlay(const TargetObservation& observation, const Intrinsics& intrinsics,
                              ImageOverlay& overlay);
 // Target points (band-pass mask inside the chosen blob) and the plane at the target pose.
-void addObservationToCloudScene(const TargetObservation& observation,
-                                const Intrinsics& intrinsics, CloudScene& scene);
+void addObservationToCloudScene(const TargetObservation& observation, const Intrinsics& intrinsics,
+                                CloudScene& scene);
 
 }  // namespace vgr::ui

@@ -12,7 +12,7 @@
 namespace vgr::ui {
 namespace {
 
-const QColor kRunColours[] = {QColor(255, 105, 180), QColor(255, 179, 71), QColor(119, 221, 119),
+const QColor kRunColours[] = {QColor(255, 105, 180), QColor(255, 179, 71),  QColor(119, 221, 119),
                               QColor(173, 216, 255), QColor(255, 120, 100), QColor(200, 160, 255)};
 
 QList<QPointF> toPoints(const std::vector<ResponseSample>& samples, double scale, bool setpoint) {
@@ -42,8 +42,9 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
     setChart(chart);
     rescale();
     setRenderHint(QPainter::Antialiasing);
-    setToolTip(tr("Set point (dashed) and measured response of step tests. Earlier runs stay "
-                  "until Clear"));
+    setToolTip(
+        tr("Set point (dashed) and measured response of step tests. Earlier runs stay "
+           "until Clear"));
 }
 
 QLineSeries* StepChart::addSeries(const QString& name, const QColor& color, Qt::PenStyle style,
@@ -63,13 +64,13 @@ void StepChart::showRun(const StepRun& run) {
     auto it = runs_.find(run.id);
     if (it == runs_.end()) {
         const QColor c = kRunColours[colourIndex_++ % std::size(kRunColours)];
-        const QString axis = QString::fromLatin1(axisName(run.axis).data(),
-                                                 int(axisName(run.axis).size()));
+        const QString axis =
+            QString::fromLatin1(axisName(run.axis).data(), int(axisName(run.axis).size()));
         RunSeries series;
         series.setpoint = addSeries(tr("#%1 %2 set point").arg(run.id).arg(axis), c.darker(130),
                                     Qt::DashLine, 1.5);
-        series.response = addSeries(tr("#%1 %2 response").arg(run.id).arg(axis), c,
-                                    Qt::SolidLine, 2.0);
+        series.response =
+            addSeries(tr("#%1 %2 response").arg(run.id).arg(axis), c, Qt::SolidLine, 2.0);
         it = runs_.insert(run.id, series);
     }
     it->setpoint->replace(toPoints(run.samples, k, true));
@@ -80,7 +81,8 @@ void StepChart::showRun(const StepRun& run) {
 
 void StepChart::showPredicted(Axis axis, const std::vector<ResponseSample>& samples) {
     if (!predicted_)
-        predicted_ = addSeries(tr("predicted (auto-tune)"), QColor(240, 240, 240), Qt::DotLine, 2.0);
+        predicted_ =
+            addSeries(tr("predicted (auto-tune)"), QColor(240, 240, 240), Qt::DotLine, 2.0);
     predicted_->replace(toPoints(samples, displayScale(axis), false));
     rescale();
 }

@@ -15,7 +15,7 @@ namespace vgr::ui {
 
 class StepChart : public QChartView {
     Q_OBJECT
-public:
+  public:
     explicit StepChart(QWidget* parent = nullptr);
 
     // Adds the run, or updates its curves when a run with this id is already shown.
@@ -27,7 +27,7 @@ public:
     int pointCount(int runId) const;  // response points drawn for a run; -1 when not shown
     bool savePng(const QString& path);
 
-private:
+  private:
     struct RunSeries {
         QLineSeries* setpoint = nullptr;
         QLineSeries* response = nullptr;

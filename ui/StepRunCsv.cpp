@@ -7,7 +7,9 @@
 namespace vgr::ui {
 
 double displayScale(Axis axis) { return isLinear(axis) ? 1.0 : 180.0 / std::numbers::pi; }
-QString displayUnit(Axis axis) { return isLinear(axis) ? QStringLiteral("mm") : QStringLiteral("deg"); }
+QString displayUnit(Axis axis) {
+    return isLinear(axis) ? QStringLiteral("mm") : QStringLiteral("deg");
+}
 
 QString stepRunToCsv(const StepRun& run) {
     const double k = displayScale(run.axis);
@@ -31,8 +33,8 @@ Status writeStepRunCsv(const StepRun& run, const QString& path) {
                                file.errorString().toStdString());
     const QByteArray bytes = stepRunToCsv(run).toUtf8();
     if (file.write(bytes) != bytes.size() || !file.commit())
-        return Status::failure("writing " + path.toStdString() + " failed: " +
-                               file.errorString().toStdString());
+        return Status::failure("writing " + path.toStdString() +
+                               " failed: " + file.errorString().toStdString());
     return Status::success();
 }
 

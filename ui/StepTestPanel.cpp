@@ -85,8 +85,8 @@ StepTestPanel::StepTestPanel(UiSettings& settings, QWidget* parent)
 
     metrics_ = new QTableWidget(0, 8, this);
     metrics_->setHorizontalHeaderLabels({tr("Run"), tr("Axis"), tr("Step"), tr("Rise (s)"),
-                                         tr("Overshoot (%)"), tr("Settling (s)"),
-                                         tr("SS error"), tr("IAE")});
+                                         tr("Overshoot (%)"), tr("Settling (s)"), tr("SS error"),
+                                         tr("IAE")});
     // Each column as wide as its header and values (equal shares cut "Overshoot (%)" short on
     // a narrow panel); the last one takes what is left.
     metrics_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -96,9 +96,10 @@ StepTestPanel::StepTestPanel(UiSettings& settings, QWidget* parent)
     metrics_->setSelectionBehavior(QAbstractItemView::SelectRows);
     metrics_->setSelectionMode(QAbstractItemView::SingleSelection);
     metrics_->setMaximumHeight(120);
-    metrics_->setToolTip(tr("Metrics of completed runs: rise time 10–90 %, overshoot beyond the "
-                            "set point, settling into a 2 % band, steady-state error over the "
-                            "last 10 % of the record, integral of absolute error"));
+    metrics_->setToolTip(
+        tr("Metrics of completed runs: rise time 10–90 %, overshoot beyond the "
+           "set point, settling into a 2 % band, steady-state error over the "
+           "last 10 % of the record, integral of absolute error"));
     layout->addWidget(metrics_);
 
     connect(axis_, &QComboBox::currentIndexChanged, this, &StepTestPanel::onAxisChanged);
@@ -219,8 +220,9 @@ void StepTestPanel::chooseCsvPath() {
         emit messageChanged(tr("No step run to export yet"), true);
         return;
     }
-    const QString suggested = QDir(settings_.exportFolder).filePath(
-        QStringLiteral("step-%1-%2.csv").arg(run->id).arg(axisText(run->axis)));
+    const QString suggested =
+        QDir(settings_.exportFolder)
+            .filePath(QStringLiteral("step-%1-%2.csv").arg(run->id).arg(axisText(run->axis)));
     const QString path = QFileDialog::getSaveFileName(this, tr("Export step run"), suggested,
                                                       tr("CSV files (*.csv)"));
     if (path.isEmpty()) return;

@@ -31,7 +31,7 @@ bool stepStartedAtRest(const StepRun& run);
 
 class StepTestPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit StepTestPanel(UiSettings& settings, QWidget* parent = nullptr);
 
     void showStepRun(const std::shared_ptr<const StepRun>& run);
@@ -48,15 +48,15 @@ public:
     Status exportCsv(const QString& path) const;
     bool exportPng(const QString& path);
 
-public slots:
+  public slots:
     void requestRun();  // emits stepTestRequested with the panel's parameters
     void clearRuns();
 
-signals:
+  signals:
     void stepTestRequested(vgr::Axis axis, double amplitude, double durationS);
     void messageChanged(const QString& text, bool isError);
 
-private:
+  private:
     void onAxisChanged();
     void addMetricsRow(const StepRun& run);
     void chooseCsvPath();

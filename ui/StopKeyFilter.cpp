@@ -22,8 +22,7 @@ StopKeyFilter::StopKeyFilter(std::function<void()> stop, QObject* parent)
 
 bool StopKeyFilter::isPropagationOfLast(QObject* watched, const QKeyEvent* event) const {
     // An ignored key event climbs to the parents as the same object; one press, one stop.
-    if (event != lastEvent_ || event->timestamp() != lastTimestamp_ || !lastReceiver_)
-        return false;
+    if (event != lastEvent_ || event->timestamp() != lastTimestamp_ || !lastReceiver_) return false;
     for (QObject* o = lastReceiver_->parent(); o; o = o->parent())
         if (o == watched) return true;
     return false;

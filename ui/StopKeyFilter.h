@@ -14,13 +14,13 @@ namespace vgr::ui {
 
 class StopKeyFilter : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit StopKeyFilter(std::function<void()> stop, QObject* parent = nullptr);
 
-protected:
+  protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
-private:
+  private:
     bool isPropagationOfLast(QObject* watched, const QKeyEvent* event) const;
 
     std::function<void()> stop_;

@@ -13,8 +13,8 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QResizeEvent>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QVBoxLayout>
 
 namespace vgr::ui {
@@ -32,8 +32,9 @@ TuningPanel::TuningPanel(UiSettings& settings, QWidget* parent)
     auto* profileRow = new QHBoxLayout;
     profiles_ = new QComboBox(gainsBox);
     profiles_->addItems({QStringLiteral("default"), QStringLiteral("paper")});
-    profiles_->setToolTip(tr("Built-in profiles; \"paper\" holds the gains of the reference "
-                             "paper (Kp 0.2, Ki 0.001, Kd 0.11)"));
+    profiles_->setToolTip(
+        tr("Built-in profiles; \"paper\" holds the gains of the reference "
+           "paper (Kp 0.2, Ki 0.001, Kd 0.11)"));
     auto* useBuiltin = new QPushButton(tr("Use"), gainsBox);
     useBuiltin->setToolTip(tr("Load the chosen built-in profile into the running loops"));
     auto* load = new QPushButton(tr("Load…"), gainsBox);
@@ -137,18 +138,17 @@ Status TuningPanel::saveProfile(const QString& path) {
 }
 
 void TuningPanel::chooseFileToLoad() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load gain profile"),
-                                                      settings_.gainProfileFolder,
-                                                      tr("Gain profiles (*.json)"));
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Load gain profile"), settings_.gainProfileFolder, tr("Gain profiles (*.json)"));
     if (path.isEmpty()) return;
     settings_.gainProfileFolder = QFileInfo(path).absolutePath();
     loadProfile(path);
 }
 
 void TuningPanel::chooseFileToSave() {
-    const QString suggested = QDir(settings_.gainProfileFolder)
-                                  .filePath(QString::fromStdString(table_->profile().name) +
-                                            QStringLiteral(".json"));
+    const QString suggested =
+        QDir(settings_.gainProfileFolder)
+            .filePath(QString::fromStdString(table_->profile().name) + QStringLiteral(".json"));
     QString path = QFileDialog::getSaveFileName(this, tr("Save gain profile"), suggested,
                                                 tr("Gain profiles (*.json)"));
     if (path.isEmpty()) return;
@@ -165,8 +165,8 @@ void TuningPanel::showMessage(const QString& text, bool isError) {
 QString TuningPanel::message() const { return message_->text(); }
 
 void TuningPanel::resizeEvent(QResizeEvent* event) {
-    const auto direction =
-        event->size().width() < kSideBySideMinWidth ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight;
+    const auto direction = event->size().width() < kSideBySideMinWidth ? QBoxLayout::TopToBottom
+                                                                       : QBoxLayout::LeftToRight;
     if (columns_->direction() != direction) columns_->setDirection(direction);
     QWidget::resizeEvent(event);
 }

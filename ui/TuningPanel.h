@@ -21,7 +21,7 @@ struct UiSettings;
 
 class TuningPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     static constexpr int kSideBySideMinWidth = 900;  // px; narrower stacks gains over steps
 
     explicit TuningPanel(UiSettings& settings, QWidget* parent = nullptr);
@@ -39,16 +39,16 @@ public:
     AutotunePanel* autotune() const { return autotune_; }
     QString message() const;
 
-signals:
+  signals:
     void gainsChanged(const vgr::GainProfile& profile);
     void stepTestRequested(vgr::Axis axis, double amplitude, double durationS);
     void autotuneRequested(vgr::Axis axis);
 
-protected:
+  protected:
     // Side by side when wide (a bottom dock); stacked when narrow (a tab beside the image).
     void resizeEvent(QResizeEvent* event) override;
 
-private:
+  private:
     void showMessage(const QString& text, bool isError);
     void chooseFileToLoad();
     void chooseFileToSave();

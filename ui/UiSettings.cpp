@@ -7,8 +7,7 @@ namespace vgr::ui {
 UiSettings loadUiSettings(const QSettings& store) {
     UiSettings s;
     s.driverUri = store.value("cell/driverUri", s.driverUri).toString();
-    s.startTrackingOnSelect =
-        store.value("track/startOnSelect", s.startTrackingOnSelect).toBool();
+    s.startTrackingOnSelect = store.value("track/startOnSelect", s.startTrackingOnSelect).toBool();
     s.gainProfileFolder = store.value("tuning/profileFolder", s.gainProfileFolder).toString();
     s.exportFolder = store.value("tuning/exportFolder", s.exportFolder).toString();
     s.stepAmplitudeMm = store.value("tuning/stepAmplitudeMm", s.stepAmplitudeMm).toDouble();

@@ -9,7 +9,7 @@
 namespace vgr {
 
 class Status {
-public:
+  public:
     static Status success() { return Status{}; }
     static Status failure(std::string message) { return Status{std::move(message)}; }
 
@@ -20,7 +20,7 @@ public:
         return message_ ? *message_ : kEmpty;
     }
 
-private:
+  private:
     Status() = default;
     explicit Status(std::string message) : message_(std::move(message)) {}
     std::optional<std::string> message_;
@@ -28,7 +28,7 @@ private:
 
 template <class T>
 class Result {
-public:
+  public:
     Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
     static Result failure(std::string message) { return Result{Failure{std::move(message)}}; }
 
@@ -42,7 +42,7 @@ public:
     const std::string& error() const { return error_; }
     Status status() const { return ok() ? Status::success() : Status::failure(error_); }
 
-private:
+  private:
     struct Failure {
         std::string message;
     };

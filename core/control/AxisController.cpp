@@ -106,7 +106,8 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
     const double candidate = integral_ + g.ki * error * dt;
     const double unlimited = p + candidate + d;
     double limitedOutput = unlimited;
-    if (g.outputLimit > 0.0) limitedOutput = std::clamp(limitedOutput, -g.outputLimit, g.outputLimit);
+    if (g.outputLimit > 0.0)
+        limitedOutput = std::clamp(limitedOutput, -g.outputLimit, g.outputLimit);
     if (g.rateLimit > 0.0) {
         const double step = g.rateLimit * dt;
         limitedOutput = std::clamp(limitedOutput, output_ - step, output_ + step);

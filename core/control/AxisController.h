@@ -24,7 +24,7 @@
 namespace vgr {
 
 class AxisController {
-public:
+  public:
     static constexpr double kBumplessBleedS = 0.5;
 
     explicit AxisController(const PidGains& gains = {}, double computeRateHz = 0.0);
@@ -51,7 +51,7 @@ public:
     // Updates refused because an input was not finite (they held the axis instead).
     unsigned long rejectedInputs() const { return rejectedInputs_; }
 
-private:
+  private:
     double compute(double setpoint, double measurement, double dt);
 
     PidGains gains_;
@@ -63,8 +63,8 @@ private:
     double referenceLowPass_ = 0.0;
     bool referencePrimed_ = false;
     double output_ = 0.0;
-    bool primed_ = false;          // filtered_ holds a measurement
-    bool bumplessPending_ = false; // next compute aligns the output to output_
+    bool primed_ = false;           // filtered_ holds a measurement
+    bool bumplessPending_ = false;  // next compute aligns the output to output_
     bool limited_ = false;
     unsigned long rejectedInputs_ = 0;
 };

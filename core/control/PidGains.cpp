@@ -15,8 +15,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kAxisKeys[] = {"kp", "ki", "kd", "derivativeFilterS", "outputLimit",
-                                     "rateLimit", "setpointWeight"};
+constexpr const char* kAxisKeys[] = {
+    "kp", "ki", "kd", "derivativeFilterS", "outputLimit", "rateLimit", "setpointWeight"};
 
 Status readNonNegative(const json& obj, const char* key, const std::string& where, double& out) {
     const auto it = obj.find(key);
@@ -41,10 +41,13 @@ Status parseAxis(const json& obj, const std::string& where, PidGains& g) {
                                    "\" (expected kp, ki, kd, derivativeFilterS, outputLimit, "
                                    "rateLimit, setpointWeight)");
     }
-    for (auto [key, field] :
-         {std::pair{"kp", &g.kp}, {"ki", &g.ki}, {"kd", &g.kd},
-          {"derivativeFilterS", &g.derivativeFilterS}, {"outputLimit", &g.outputLimit},
-          {"rateLimit", &g.rateLimit}, {"setpointWeight", &g.setpointWeight}}) {
+    for (auto [key, field] : {std::pair{"kp", &g.kp},
+                              {"ki", &g.ki},
+                              {"kd", &g.kd},
+                              {"derivativeFilterS", &g.derivativeFilterS},
+                              {"outputLimit", &g.outputLimit},
+                              {"rateLimit", &g.rateLimit},
+                              {"setpointWeight", &g.setpointWeight}}) {
         if (Status s = readNonNegative(obj, key, where, *field); !s) return s;
     }
     if (g.setpointWeight > 1.0)
@@ -82,7 +85,8 @@ Result<GainProfile> parseGainProfile(const std::string& jsonText, const std::str
     p.sampledAtRate = unit == "perSample";
     if (const auto it = doc.find("sampledAtRate"); it != doc.end()) {
         if (!it->is_boolean())
-            return Result<GainProfile>::failure(sourceName + ": sampledAtRate: expected true or false");
+            return Result<GainProfile>::failure(sourceName +
+                                                ": sampledAtRate: expected true or false");
         p.sampledAtRate = it->get<bool>();
     }
     const auto axes = doc.find("axes");
@@ -98,7 +102,8 @@ Result<GainProfile> parseGainProfile(const std::string& jsonText, const std::str
         const auto it = axes->find(std::string(axisName(a)));
         if (it == axes->end()) return Result<GainProfile>::failure(where + ": missing");
         PidGains g;
-        if (Status s = parseAxis(*it, where, g); !s) return Result<GainProfile>::failure(s.message());
+        if (Status s = parseAxis(*it, where, g); !s)
+            return Result<GainProfile>::failure(s.message());
         if (unit == "perSample") {
             g.kp *= p.rateHz;
             g.ki *= p.rateHz * p.rateHz;
@@ -111,7 +116,8 @@ Result<GainProfile> parseGainProfile(const std::string& jsonText, const std::str
 
 Result<GainProfile> loadGainProfileFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Result<GainProfile>::failure(path + ": cannot open the gain profile for reading");
+    if (!in)
+        return Result<GainProfile>::failure(path + ": cannot open the gain profile for reading");
     std::ostringstream text;
     text << in.rdbuf();
     return parseGainProfile(text.str(), path);
@@ -119,7 +125,8 @@ Result<GainProfile> loadGainProfileFile(const std::string& path) {
 
 Result<GainProfile> loadBuiltinGainProfile(const std::string& name) {
     for (const BuiltinGainProfileText& p : builtinGainProfileTexts())
-        if (p.name == name) return parseGainProfile(std::string(p.json), "built-in gains '" + name + "'");
+        if (p.name == name)
+            return parseGainProfile(std::string(p.json), "built-in gains '" + name + "'");
     std::string known;
     for (const BuiltinGainProfileText& p : builtinGainProfileTexts())
         known += (known.empty() ? "" : ", ") + std::string(p.name);
@@ -151,13 +158,14 @@ std::string gainProfileToJson(const GainProfile& profile) {
                                           {"rateLimit", g.rateLimit},
                                           {"setpointWeight", g.setpointWeight}};
     }
-    const json doc = {{"name", profile.name},
-                      {"description", profile.description},
-                      {"units", "output = velocity (mm/s, rad/s) per unit error: kp 1/s, ki 1/s^2, kd 1"},
-                      {"gainUnit", "continuous"},
-                      {"rateHz", profile.rateHz},
-                      {"sampledAtRate", profile.sampledAtRate},
-                      {"axes", axes}};
+    const json doc = {
+        {"name", profile.name},
+        {"description", profile.description},
+        {"units", "output = velocity (mm/s, rad/s) per unit error: kp 1/s, ki 1/s^2, kd 1"},
+        {"gainUnit", "continuous"},
+        {"rateHz", profile.rateHz},
+        {"sampledAtRate", profile.sampledAtRate},
+        {"axes", axes}};
     return doc.dump(2) + "\n";
 }
 

@@ -23,13 +23,15 @@ struct PidGains {
     double derivativeFilterS = 0.02;  // time constant of the low-pass on the measured derivative
     double outputLimit = 0.0;         // |u| limit in the axis' output unit; 0 = none
     double rateLimit = 0.0;           // |du/dt| limit; 0 = none
-    double setpointWeight = 1.0;      // b: share of a set-point change the loop acts on at once (see AxisController)
+    double setpointWeight =
+        1.0;  // b: share of a set-point change the loop acts on at once (see AxisController)
 };
 
 struct GainProfile {
     std::string name;
     std::string description;
-    double rateHz = 100.0;  // control rate the gains were tuned at; the loops compute at most this often
+    double rateHz =
+        100.0;  // control rate the gains were tuned at; the loops compute at most this often
     // True for per-sample profiles: the loops compute only at rateHz and hold their output in
     // between, as the sampled loop the gains were found on. False: every control tick.
     bool sampledAtRate = false;

@@ -17,7 +17,9 @@ UltimatePoint ultimatePoint(const IntegratingPlantModel& m) {
     UltimatePoint u;
     if (m.deadTimeS <= 0.0 || m.gain <= 0.0) return u;  // a lag alone never reaches -180 degrees
     // Phase -pi/2 - atan(w T) - w theta falls monotonically: bisect for -pi.
-    const auto excessPhase = [&](double w) { return std::atan(w * m.lagS) + w * m.deadTimeS - std::numbers::pi / 2; };
+    const auto excessPhase = [&](double w) {
+        return std::atan(w * m.lagS) + w * m.deadTimeS - std::numbers::pi / 2;
+    };
     double lo = 0.0, hi = std::numbers::pi / (2.0 * m.deadTimeS);  // theta alone reaches it here
     for (int i = 0; i < 200; ++i) {
         const double mid = 0.5 * (lo + hi);
@@ -58,7 +60,8 @@ std::vector<ResponseSample> predictStep(const PidGains& gains, const Integrating
         delayLine[head] = command;
         head = (head + 1) % delayLine.size();
         const double delayed = delayLine[head];  // written delaySteps steps ago
-        lagged += m.lagS > 0.0 ? (delayed - lagged) * kSimDtS / (m.lagS + kSimDtS) : (delayed - lagged);
+        lagged +=
+            m.lagS > 0.0 ? (delayed - lagged) * kSimDtS / (m.lagS + kSimDtS) : (delayed - lagged);
         position += m.gain * lagged * kSimDtS;
     }
     return out;

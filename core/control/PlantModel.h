@@ -19,8 +19,8 @@ struct IntegratingPlantModel {
 std::complex<double> frequencyResponse(const IntegratingPlantModel& model, double omega);
 
 struct UltimatePoint {
-    bool found = false;  // false when the phase never reaches -180 degrees
-    double gain = 0.0;   // Ku
+    bool found = false;    // false when the phase never reaches -180 degrees
+    double gain = 0.0;     // Ku
     double periodS = 0.0;  // Tu
 };
 UltimatePoint ultimatePoint(const IntegratingPlantModel& model);

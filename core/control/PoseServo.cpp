@@ -96,7 +96,8 @@ Vector6d PoseServo::targetVelocityInBase(const ServoInput& in, const Pose& camer
     const Eigen::Vector3d offset = r * in.targetInCamera.translation();  // camera to target, base
     Vector6d v;
     // Rigid-body kinematics: the target moves with the camera plus its apparent motion.
-    v.head<3>() = cam.head<3>() + cam.tail<3>().cross(offset) + r * in.targetVelocityInCamera.head<3>();
+    v.head<3>() =
+        cam.head<3>() + cam.tail<3>().cross(offset) + r * in.targetVelocityInCamera.head<3>();
     v.tail<3>() = cam.tail<3>() + r * in.targetVelocityInCamera.tail<3>();
     return v.allFinite() ? v : Vector6d::Zero();
 }
@@ -104,11 +105,12 @@ Vector6d PoseServo::targetVelocityInBase(const ServoInput& in, const Pose& camer
 Vector6d PoseServo::axisValues(const Pose& targetInTool) const {
     Eigen::Matrix3d r = targetInTool.linear();
     // A normal pointing at the camera is the same surface: flip it (rotate pi about the target x).
-    if (r(2, 2) < 0.0) r = r * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    if (r(2, 2) < 0.0)
+        r = r * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()).toRotationMatrix();
     const Eigen::Vector3d wanted = setpoints_.tail<3>();
     const Eigen::Vector3d a = rotationVector(r);
-    const Eigen::Vector3d b =
-        rotationVector(r * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+    const Eigen::Vector3d b = rotationVector(
+        r * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix());
     Vector6d v;
     v.head<3>() = targetInTool.translation();
     v.tail<3>() = (a - wanted).norm() <= (b - wanted).norm() ? a : b;
@@ -123,7 +125,8 @@ void PoseServo::rejectLastIntegration() {
 RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     RobotCommand cmd;
     cmd.timestampS = in.timestampS;
-    const Pose commanded = allFinite(in.commandedToolInBase) ? in.commandedToolInBase : in.measuredToolInBase;
+    const Pose commanded =
+        allFinite(in.commandedToolInBase) ? in.commandedToolInBase : in.measuredToolInBase;
     cmd.targetToolInBase = commanded;
     loopOutput_.setZero();
     feedForward_.setZero();
@@ -160,7 +163,8 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
     if (predicting && allFinite(camera)) {
         Pose targetInBase = camera * in.targetInCamera;
         targetInBase.translation() += ahead.displacement;
-        targetInBase.linear() = expRotation(targetVelocity.tail<3>() * horizon) * targetInBase.linear();
+        targetInBase.linear() =
+            expRotation(targetVelocity.tail<3>() * horizon) * targetInBase.linear();
         targetInTool = commanded.inverse(Eigen::Isometry) * targetInBase;
         compensated_ = true;
     }

@@ -45,8 +45,8 @@ struct ServoInput {
     Eigen::Vector3d targetAccelerationInCamera = Eigen::Vector3d::Zero();
     bool velocityValid = false;
     std::array<bool, kAxisCount> trusted{true, true, true, true, true, true};
-    double observationAgeS = 0.0;   // image time to now
-    double robotLatencyS = 0.0;     // command issued to robot moving
+    double observationAgeS = 0.0;  // image time to now
+    double robotLatencyS = 0.0;    // command issued to robot moving
     // Where the camera was, and how it moved, when the image was taken. When unknown, the pose
     // is extrapolated back from the measured pose and the current velocity.
     bool toolAtImageKnown = false;
@@ -65,7 +65,7 @@ struct ServoOptions {
 };
 
 class PoseServo {
-public:
+  public:
     explicit PoseServo(const GainProfile& gains = {}, const ServoOptions& options = {});
 
     void setGains(const GainProfile& gains);  // keeps loop state
@@ -91,15 +91,15 @@ public:
 
     // Telemetry of the last update.
     const Vector6d& measured() const { return measured_; }
-    const Vector6d& loopOutput() const { return loopOutput_; }      // tool frame
-    const Vector6d& feedForward() const { return feedForward_; }    // base frame
+    const Vector6d& loopOutput() const { return loopOutput_; }    // tool frame
+    const Vector6d& feedForward() const { return feedForward_; }  // base frame
     bool compensated() const { return compensated_; }
     const AxisController& controller(Axis a) const { return loops_[static_cast<int>(a)]; }
     // The value the loop of `a` regulates, and its set point (loop sign convention).
     double loopMeasurement(Axis a) const { return -measured_[static_cast<int>(a)]; }
     double loopSetpoint(Axis a) const { return -setpoints_[static_cast<int>(a)]; }
 
-private:
+  private:
     Pose cameraAtImage(const ServoInput& in) const;
     Vector6d targetVelocityInBase(const ServoInput& in, const Pose& cameraAtImage) const;
     Vector6d axisValues(const Pose& targetInTool) const;

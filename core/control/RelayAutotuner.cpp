@@ -22,7 +22,8 @@ IntegratingPlantModel identifyFromFrequencyPoint(std::complex<double> response, 
         m.gain = omega * magnitude;  // the cycle says the gain is higher than assumed
     }
     // arg G = -pi/2 - atan(w T) - w theta.
-    m.deadTimeS = std::max(0.0, (-std::numbers::pi / 2 - phase - std::atan(omega * m.lagS)) / omega);
+    m.deadTimeS =
+        std::max(0.0, (-std::numbers::pi / 2 - phase - std::atan(omega * m.lagS)) / omega);
     return m;
 }
 
@@ -54,10 +55,12 @@ void RelayAutotuner::start(double setpoint) {
     running_ = true;
     done_ = false;
     result_ = RelayAutotuneResult{};
-    if (!(config_.relayAmplitude > 0.0) || !(config_.hysteresis >= 0.0) || !(config_.timeoutS > 0.0) ||
-        config_.cyclesToMeasure < 1 || config_.cyclesToSkip < 0 || !std::isfinite(setpoint))
-        fail("relay auto-tune: invalid configuration (relay amplitude and timeout must be > 0, "
-             "hysteresis >= 0, at least one cycle to measure, finite set point)");
+    if (!(config_.relayAmplitude > 0.0) || !(config_.hysteresis >= 0.0) ||
+        !(config_.timeoutS > 0.0) || config_.cyclesToMeasure < 1 || config_.cyclesToSkip < 0 ||
+        !std::isfinite(setpoint))
+        fail(
+            "relay auto-tune: invalid configuration (relay amplitude and timeout must be > 0, "
+            "hysteresis >= 0, at least one cycle to measure, finite set point)");
 }
 
 void RelayAutotuner::fail(std::string message) {
@@ -83,13 +86,15 @@ double RelayAutotuner::update(double measurement, double dt) {
     elapsedS_ += dt;
     const double error = setpoint_ - measurement;
     if (std::abs(error) > config_.maxExcursion) {
-        fail("relay auto-tune: the axis left the allowed excursion (" + std::to_string(config_.maxExcursion) +
+        fail("relay auto-tune: the axis left the allowed excursion (" +
+             std::to_string(config_.maxExcursion) +
              "): check the loop sign, or lower the relay amplitude");
         return 0.0;
     }
     if (elapsedS_ > config_.timeoutS) {
         fail("relay auto-tune: no steady oscillation within " + std::to_string(config_.timeoutS) +
-             " s (" + std::to_string(cycles_) + " cycles): check that the axis moves and its "
+             " s (" + std::to_string(cycles_) +
+             " cycles): check that the axis moves and its "
              "measurement is trusted, or raise the relay amplitude above the hysteresis");
         return 0.0;
     }
@@ -115,7 +120,8 @@ double RelayAutotuner::update(double measurement, double dt) {
         if (lastRiseS_ >= 0.0) {
             ++cycles_;
             const double period = elapsedS_ - lastRiseS_;
-            if (cycles_ > config_.cyclesToSkip && previousPeriodS_ > 0.0 && std::abs(harmonicU_) > 0.0) {
+            if (cycles_ > config_.cyclesToSkip && previousPeriodS_ > 0.0 &&
+                std::abs(harmonicU_) > 0.0) {
                 sumPeriod_ += period;
                 sumAmplitude_ += 0.5 * (cycleMax_ - cycleMin_);
                 sumResponse_ += harmonicY_ / harmonicU_;
@@ -142,17 +148,20 @@ void RelayAutotuner::finish() {
     result_.relayPeriodS = period;
     if (!(a > config_.hysteresis) || !(period > 0.0)) {
         result_.ok = false;
-        result_.message = "relay auto-tune: the oscillation is no larger than the hysteresis band: "
-                          "lower the hysteresis or raise the relay amplitude";
+        result_.message =
+            "relay auto-tune: the oscillation is no larger than the hysteresis band: "
+            "lower the hysteresis or raise the relay amplitude";
         output_ = 0.0;
         return;
     }
     result_.response = sumResponse_ / static_cast<double>(measured_);
-    result_.model = identifyFromFrequencyPoint(result_.response, 2.0 * std::numbers::pi / period, config_.plantGain);
+    result_.model = identifyFromFrequencyPoint(result_.response, 2.0 * std::numbers::pi / period,
+                                               config_.plantGain);
     const UltimatePoint u = ultimatePoint(result_.model);
     if (!u.found) {
         result_.ok = false;
-        result_.message = "relay auto-tune: the identified plant has no dead time, so no ultimate point";
+        result_.message =
+            "relay auto-tune: the identified plant has no dead time, so no ultimate point";
         output_ = 0.0;
         return;
     }

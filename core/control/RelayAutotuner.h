@@ -32,28 +32,28 @@
 namespace vgr {
 
 struct RelayAutotuneConfig {
-    double relayAmplitude = 20.0;     // d, axis output units (mm/s or rad/s)
-    double hysteresis = 0.3;          // h, axis units (mm or rad); above the measurement noise
-    int cyclesToSkip = 2;             // transient cycles ignored
-    int cyclesToMeasure = 6;          // cycles averaged
+    double relayAmplitude = 20.0;  // d, axis output units (mm/s or rad/s)
+    double hysteresis = 0.3;       // h, axis units (mm or rad); above the measurement noise
+    int cyclesToSkip = 2;          // transient cycles ignored
+    int cyclesToMeasure = 6;       // cycles averaged
     double timeoutS = 20.0;
-    double maxExcursion = 50.0;       // |error| beyond this aborts (mm or rad)
-    double plantGain = 1.0;           // K
-    double lambda = 2.0;              // tau_c / theta'; larger is slower and more robust
-    double setpointWeight = 0.7;      // b, see above
+    double maxExcursion = 50.0;          // |error| beyond this aborts (mm or rad)
+    double plantGain = 1.0;              // K
+    double lambda = 2.0;                 // tau_c / theta'; larger is slower and more robust
+    double setpointWeight = 0.7;         // b, see above
     double minDerivativeFilterS = 0.03;  // the camera's staircase must not reach the derivative
-    double outputLimit = 0.0;         // copied into the proposed gains
+    double outputLimit = 0.0;            // copied into the proposed gains
     double rateLimit = 0.0;
 };
 
 struct RelayAutotuneResult {
     bool ok = false;
-    std::string message;              // why it failed
+    std::string message;                 // why it failed
     double relayAmplitudeOfCycle = 0.0;  // a
-    double relayPeriodS = 0.0;        // period of the limit cycle
-    std::complex<double> response;    // G(jw) at w = 2 pi / relayPeriodS
-    double ultimateGain = 0.0;        // Ku of the identified model
-    double ultimatePeriodS = 0.0;     // Tu of the identified model
+    double relayPeriodS = 0.0;           // period of the limit cycle
+    std::complex<double> response;       // G(jw) at w = 2 pi / relayPeriodS
+    double ultimateGain = 0.0;           // Ku of the identified model
+    double ultimatePeriodS = 0.0;        // Tu of the identified model
     IntegratingPlantModel model;
     PidGains proposed;
 };
@@ -61,10 +61,11 @@ struct RelayAutotuneResult {
 // SIMC gains for a model, as described above.
 PidGains proposeGains(const IntegratingPlantModel& model, const RelayAutotuneConfig& config);
 // Fits the model to one point G(jw) of the frequency response, for a plant gain K.
-IntegratingPlantModel identifyFromFrequencyPoint(std::complex<double> response, double omega, double plantGain);
+IntegratingPlantModel identifyFromFrequencyPoint(std::complex<double> response, double omega,
+                                                 double plantGain);
 
 class RelayAutotuner {
-public:
+  public:
     explicit RelayAutotuner(const RelayAutotuneConfig& config = {}) : config_(config) {}
 
     void start(double setpoint);
@@ -76,7 +77,7 @@ public:
     double progress() const;
     const RelayAutotuneResult& result() const { return result_; }
 
-private:
+  private:
     void fail(std::string message);
     void finish();
 
@@ -84,9 +85,9 @@ private:
     double setpoint_ = 0.0;
     double output_ = 0.0;
     double elapsedS_ = 0.0;
-    double lastRiseS_ = -1.0;     // time of the last switch to +d
+    double lastRiseS_ = -1.0;  // time of the last switch to +d
     double cycleMax_ = 0.0, cycleMin_ = 0.0;
-    int cycles_ = 0;              // complete cycles seen
+    int cycles_ = 0;  // complete cycles seen
     double sumPeriod_ = 0.0, sumAmplitude_ = 0.0;
     double previousPeriodS_ = 0.0;
     std::complex<double> harmonicY_, harmonicU_, sumResponse_;

@@ -34,16 +34,26 @@ Eigen::Vector3d towardZero(const Eigen::Vector3d& v, double step) {
 
 const char* toString(LimitReason reason) {
     switch (reason) {
-    case LimitReason::NonFinite: return "non-finite value";
-    case LimitReason::NotInitialised: return "limiter not initialised";
-    case LimitReason::Workspace: return "workspace box";
-    case LimitReason::LinearSpeed: return "linear speed";
-    case LimitReason::AngularSpeed: return "angular speed";
-    case LimitReason::LinearAcceleration: return "linear acceleration";
-    case LimitReason::AngularAcceleration: return "angular acceleration";
-    case LimitReason::LinearStep: return "linear correction per tick";
-    case LimitReason::AngularStep: return "angular correction per tick";
-    case LimitReason::Stop: return "stop";
+        case LimitReason::NonFinite:
+            return "non-finite value";
+        case LimitReason::NotInitialised:
+            return "limiter not initialised";
+        case LimitReason::Workspace:
+            return "workspace box";
+        case LimitReason::LinearSpeed:
+            return "linear speed";
+        case LimitReason::AngularSpeed:
+            return "angular speed";
+        case LimitReason::LinearAcceleration:
+            return "linear acceleration";
+        case LimitReason::AngularAcceleration:
+            return "angular acceleration";
+        case LimitReason::LinearStep:
+            return "linear correction per tick";
+        case LimitReason::AngularStep:
+            return "angular correction per tick";
+        case LimitReason::Stop:
+            return "stop";
     }
     return "unknown";
 }
@@ -62,8 +72,10 @@ void SafetyLimiter::reset(const Pose& toolInBase, const Vector6d& velocityInBase
     last_ = RobotCommand{};
     if (isFinite(toolInBase)) last_.targetToolInBase = toolInBase;
     const bool finiteVelocity = velocityInBase.allFinite();
-    lastLinearVelocity_ = finiteVelocity ? Eigen::Vector3d(velocityInBase.head<3>()) : Eigen::Vector3d::Zero();
-    lastAngularVelocity_ = finiteVelocity ? Eigen::Vector3d(velocityInBase.tail<3>()) : Eigen::Vector3d::Zero();
+    lastLinearVelocity_ =
+        finiteVelocity ? Eigen::Vector3d(velocityInBase.head<3>()) : Eigen::Vector3d::Zero();
+    lastAngularVelocity_ =
+        finiteVelocity ? Eigen::Vector3d(velocityInBase.tail<3>()) : Eigen::Vector3d::Zero();
     clampNorm(lastLinearVelocity_, limits_.maxLinearSpeed);
     clampNorm(lastAngularVelocity_, limits_.maxAngularSpeed);
     last_.velocityFeedForward << lastLinearVelocity_, lastAngularVelocity_;
@@ -82,7 +94,8 @@ bool SafetyLimiter::insideBox(const Eigen::Vector3d& p) const {
 
 Eigen::Vector3d SafetyLimiter::limitLinear(const Eigen::Vector3d& desired, double dt) {
     const Eigen::Vector3d last = last_.targetToolInBase.translation();
-    const Eigen::Vector3d target = desired.cwiseMax(limits_.workspaceMin).cwiseMin(limits_.workspaceMax);
+    const Eigen::Vector3d target =
+        desired.cwiseMax(limits_.workspaceMin).cwiseMin(limits_.workspaceMax);
     if (target != desired) note(LimitReason::Workspace);
 
     Eigen::Vector3d v = (target - last) / dt;
@@ -90,7 +103,8 @@ Eigen::Vector3d SafetyLimiter::limitLinear(const Eigen::Vector3d& desired, doubl
     // Brake before a wall rather than hit it: the box is a constraint on the whole trajectory.
     const double a = limits_.maxLinearAcceleration;
     for (int i = 0; i < 3; ++i) {
-        const double room = v[i] > 0.0 ? limits_.workspaceMax[i] - last[i] : last[i] - limits_.workspaceMin[i];
+        const double room =
+            v[i] > 0.0 ? limits_.workspaceMax[i] - last[i] : last[i] - limits_.workspaceMin[i];
         const double cap = brakingSpeed(room, a, dt);
         if (std::abs(v[i]) > cap) {
             v[i] = std::copysign(cap, v[i]);
@@ -159,8 +173,10 @@ RobotCommand SafetyLimiter::brakeFromLast(double timestampS, double dt) {
     Eigen::Vector3d v = towardZero(lastLinearVelocity_, limits_.maxLinearAcceleration * dt);
     const Eigen::Vector3d last = last_.targetToolInBase.translation();
     for (int i = 0; i < 3; ++i) {
-        const double room = v[i] > 0.0 ? limits_.workspaceMax[i] - last[i] : last[i] - limits_.workspaceMin[i];
-        if (std::abs(v[i]) > std::max(room, 0.0) / dt) v[i] = std::copysign(std::max(room, 0.0) / dt, v[i]);
+        const double room =
+            v[i] > 0.0 ? limits_.workspaceMax[i] - last[i] : last[i] - limits_.workspaceMin[i];
+        if (std::abs(v[i]) > std::max(room, 0.0) / dt)
+            v[i] = std::copysign(std::max(room, 0.0) / dt, v[i]);
     }
     Eigen::Vector3d w = towardZero(lastAngularVelocity_, limits_.maxAngularAcceleration * dt);
     Eigen::Vector3d linearStep = v * dt;
@@ -172,7 +188,8 @@ RobotCommand SafetyLimiter::brakeFromLast(double timestampS, double dt) {
 
 RobotCommand SafetyLimiter::limit(const RobotCommand& desired, double dt) {
     lastReasons_ = 0;
-    const bool finiteInput = isFinite(desired.targetToolInBase) && desired.velocityFeedForward.allFinite() &&
+    const bool finiteInput = isFinite(desired.targetToolInBase) &&
+                             desired.velocityFeedForward.allFinite() &&
                              std::isfinite(desired.timestampS);
     if (!initialised_) {
         note(LimitReason::NotInitialised);
@@ -184,7 +201,8 @@ RobotCommand SafetyLimiter::limit(const RobotCommand& desired, double dt) {
         } else {
             // No history to limit against: start from the desired pose, inside the box, at rest.
             Pose start = desired.targetToolInBase;
-            start.translation() = start.translation().cwiseMax(limits_.workspaceMin).cwiseMin(limits_.workspaceMax);
+            start.translation() =
+                start.translation().cwiseMax(limits_.workspaceMin).cwiseMin(limits_.workspaceMax);
             reset(start);
         }
         ++clampedCommands_;

@@ -30,7 +30,7 @@ inline constexpr int kLimitReasonCount = 10;
 const char* toString(LimitReason reason);
 
 class SafetyLimiter {
-public:
+  public:
     explicit SafetyLimiter(const SafetyLimits& limits = {});
 
     // Invalid limits are refused and the old ones kept.
@@ -57,7 +57,7 @@ public:
     // Bit (1 << reason) for each reason that limited the last command.
     unsigned lastReasons() const { return lastReasons_; }
 
-private:
+  private:
     double sanitiseDt(double dt) const;
     RobotCommand brakeFromLast(double timestampS, double dt);
     void note(LimitReason r) { lastReasons_ |= 1u << static_cast<int>(r); }

@@ -15,12 +15,12 @@ struct SafetyLimits {
     // Workspace box of the tool position, base frame, mm.
     Eigen::Vector3d workspaceMin{-800.0, -800.0, 0.0};
     Eigen::Vector3d workspaceMax{800.0, 800.0, 1200.0};
-    double maxLinearSpeed = 500.0;        // mm/s
-    double maxAngularSpeed = 1.5;         // rad/s
+    double maxLinearSpeed = 500.0;          // mm/s
+    double maxAngularSpeed = 1.5;           // rad/s
     double maxLinearAcceleration = 4000.0;  // mm/s^2
     double maxAngularAcceleration = 15.0;   // rad/s^2
-    double maxLinearStepPerTick = 10.0;   // mm, whatever the tick length
-    double maxAngularStepPerTick = 0.03;  // rad
+    double maxLinearStepPerTick = 10.0;     // mm, whatever the tick length
+    double maxAngularStepPerTick = 0.03;    // rad
     // Watchdog: ages beyond which the controller holds, then stops (s).
     double observationHoldAgeS = 0.15;
     double observationStopAgeS = 1.0;

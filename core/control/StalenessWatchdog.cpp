@@ -14,9 +14,12 @@ double sanitiseAge(double age) {
 
 const char* toString(WatchdogVerdict verdict) {
     switch (verdict) {
-    case WatchdogVerdict::Run: return "run";
-    case WatchdogVerdict::Hold: return "hold";
-    case WatchdogVerdict::Stop: return "stop";
+        case WatchdogVerdict::Run:
+            return "run";
+        case WatchdogVerdict::Hold:
+            return "hold";
+        case WatchdogVerdict::Stop:
+            return "stop";
     }
     return "unknown";
 }
@@ -35,7 +38,8 @@ WatchdogVerdict StalenessWatchdog::evaluate(double observationAgeS, double robot
     }
     if (stopped_) return WatchdogVerdict::Stop;
     if (robot > limits_.robotStateHoldAgeS || obs > limits_.observationHoldAgeS) {
-        cause_ = robot > limits_.robotStateHoldAgeS ? StaleSource::RobotState : StaleSource::Observation;
+        cause_ =
+            robot > limits_.robotStateHoldAgeS ? StaleSource::RobotState : StaleSource::Observation;
         ++holdTicks_;
         return WatchdogVerdict::Hold;
     }

@@ -16,7 +16,7 @@ const char* toString(WatchdogVerdict verdict);
 enum class StaleSource { None, Observation, RobotState };
 
 class StalenessWatchdog {
-public:
+  public:
     explicit StalenessWatchdog(const SafetyLimits& limits = {}) : limits_(limits) {}
     void setLimits(const SafetyLimits& limits) { limits_ = limits; }
     const SafetyLimits& limits() const { return limits_; }
@@ -30,7 +30,7 @@ public:
     StaleSource cause() const { return cause_; }
     std::uint64_t holdTicks() const { return holdTicks_; }
 
-private:
+  private:
     SafetyLimits limits_;
     bool stopped_ = false;
     StaleSource cause_ = StaleSource::None;

@@ -47,7 +47,8 @@ StepMetrics computeStepMetrics(const std::vector<ResponseSample>& samples, doubl
     for (const ResponseSample& s : samples) peak = std::max(peak, (s.measured - initial) / step);
     m.overshootPct = std::max(0.0, peak - 1.0) * 100.0;
 
-    // Settling: the last moment the response is outside the 2 % band, interpolated to the band edge.
+    // Settling: the last moment the response is outside the 2 % band, interpolated to the band
+    // edge.
     const double band = 0.02 * std::abs(step);
     m.settled = std::abs(samples.back().measured - finalSetpoint) <= band;
     m.settlingTimeS = 0.0;

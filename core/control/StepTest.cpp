@@ -9,7 +9,9 @@ StepTest::StepTest(Axis axis, double amplitude, double durationS, double sampleR
     : axis_(axis),
       amplitude_(std::isfinite(amplitude) ? amplitude : 0.0),
       durationS_(std::isfinite(durationS) ? std::clamp(durationS, 0.0, 600.0) : 0.0) {
-    const double rate = (std::isfinite(sampleRateHz) && sampleRateHz > 0.0) ? std::min(sampleRateHz, 10000.0) : 100.0;
+    const double rate = (std::isfinite(sampleRateHz) && sampleRateHz > 0.0)
+                            ? std::min(sampleRateHz, 10000.0)
+                            : 100.0;
     // Room for jittery ticks: 1.5 times the nominal count.
     samples_.reserve(static_cast<std::size_t>(durationS_ * rate * 1.5) + 16);
 }

@@ -12,7 +12,7 @@
 namespace vgr {
 
 class StepTest {
-public:
+  public:
     // sampleRateHz: how often record() will be called (sizes the storage).
     StepTest(Axis axis, double amplitude, double durationS, double sampleRateHz = 100.0);
 
@@ -29,7 +29,7 @@ public:
     const std::vector<ResponseSample>& samples() const { return samples_; }
     StepMetrics metrics() const;
 
-private:
+  private:
     Axis axis_;
     double amplitude_;
     double durationS_;

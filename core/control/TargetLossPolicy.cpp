@@ -7,10 +7,14 @@ namespace vgr {
 
 const char* toString(TargetLossState state) {
     switch (state) {
-    case TargetLossState::Tracking: return "tracking";
-    case TargetLossState::Holding: return "holding";
-    case TargetLossState::Lost: return "lost";
-    case TargetLossState::Stopped: return "stopped";
+        case TargetLossState::Tracking:
+            return "tracking";
+        case TargetLossState::Holding:
+            return "holding";
+        case TargetLossState::Lost:
+            return "lost";
+        case TargetLossState::Stopped:
+            return "stopped";
     }
     return "unknown";
 }
@@ -33,9 +37,12 @@ TargetLossState TargetLossPolicy::update(bool targetSeen, double nowS) {
         lostSinceS_ = std::isfinite(nowS) ? nowS : 0.0;
     }
     if (std::isfinite(nowS)) lostForS_ = std::max(0.0, nowS - lostSinceS_);
-    if (lostForS_ > stopAfterS_) state_ = TargetLossState::Stopped;
-    else if (lostForS_ > holdS_) state_ = TargetLossState::Lost;
-    else state_ = TargetLossState::Holding;
+    if (lostForS_ > stopAfterS_)
+        state_ = TargetLossState::Stopped;
+    else if (lostForS_ > holdS_)
+        state_ = TargetLossState::Lost;
+    else
+        state_ = TargetLossState::Holding;
     return state_;
 }
 

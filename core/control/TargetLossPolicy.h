@@ -11,7 +11,7 @@ enum class TargetLossState { Tracking, Holding, Lost, Stopped };
 const char* toString(TargetLossState state);
 
 class TargetLossPolicy {
-public:
+  public:
     TargetLossPolicy(double holdS, double stopAfterS);
     explicit TargetLossPolicy(const SafetyLimits& limits = {})
         : TargetLossPolicy(limits.targetLossHoldS, limits.targetLossStopAfterS) {}
@@ -24,7 +24,7 @@ public:
     double holdS() const { return holdS_; }
     double stopAfterS() const { return stopAfterS_; }
 
-private:
+  private:
     double holdS_;
     double stopAfterS_;
     TargetLossState state_ = TargetLossState::Tracking;

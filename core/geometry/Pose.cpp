@@ -35,7 +35,9 @@ Pose poseFromXyzRpy(double x, double y, double z, double roll, double pitch, dou
     return p;
 }
 
-Pose poseFromVector(const Vector6d& v) { return poseFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]); }
+Pose poseFromVector(const Vector6d& v) {
+    return poseFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
+}
 
 Vector6d poseToVector(const Pose& p) {
     Vector6d v;

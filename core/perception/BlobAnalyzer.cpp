@@ -34,7 +34,8 @@ void BlobAnalyzer::fillHoles(const RowRuns& runs, int maxHolePx) {
     for (int l = 1; l < n; ++l) {
         ComponentStats& h = holeStats_[l];
         const cv::Rect b = h.bbox;
-        const bool touchesBorder = b.x == 0 || b.y == 0 || b.x + b.width == cols || b.y + b.height == rows;
+        const bool touchesBorder =
+            b.x == 0 || b.y == 0 || b.x + b.width == cols || b.y + b.height == rows;
         if (touchesBorder || h.area > maxHolePx) h.area = 0;  // not filled
         holeFilled_[l] = h.area > 0 ? 1 : 0;
     }
@@ -51,7 +52,8 @@ void BlobAnalyzer::fillHoles(const RowRuns& runs, int maxHolePx) {
                 const Run& next = runs.runs[k];
                 bool join = next.begin == current.end;  // touching runs: no gap between them
                 if (!join) {
-                    join = holeFilled_[holeLabeller_.labelOfRun(static_cast<std::size_t>(gap))] != 0;
+                    join =
+                        holeFilled_[holeLabeller_.labelOfRun(static_cast<std::size_t>(gap))] != 0;
                     if (join) holePx += next.begin - current.end;
                     ++gap;
                 }
@@ -87,13 +89,15 @@ Status BlobAnalyzer::analyze(const cv::Mat& mask, const BlobSettings& settings,
                              std::vector<Blob>& blobs) {
     if (mask.empty() || mask.type() != CV_8UC1) {
         blobs.clear();
-        return Status::failure("blob analysis: the band-pass mask must be a non-empty CV_8UC1 image");
+        return Status::failure(
+            "blob analysis: the band-pass mask must be a non-empty CV_8UC1 image");
     }
     maskRuns_.encode(mask);
     return analyze(maskRuns_, settings, blobs);
 }
 
-Status BlobAnalyzer::analyze(const RowRuns& runs, const BlobSettings& settings, std::vector<Blob>& blobs) {
+Status BlobAnalyzer::analyze(const RowRuns& runs, const BlobSettings& settings,
+                             std::vector<Blob>& blobs) {
     blobs.clear();
     if (runs.size.width <= 0 || runs.size.height <= 0 ||
         runs.rowFirst.size() != static_cast<std::size_t>(runs.size.height) + 1)

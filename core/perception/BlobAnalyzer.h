@@ -17,13 +17,13 @@
 namespace vgr {
 
 struct Blob {
-    int id = 0;      // 1, 2, ... bottom-left to top-right
-    int label = 0;   // value of this blob in BlobAnalyzer::labels()
+    int id = 0;     // 1, 2, ... bottom-left to top-right
+    int label = 0;  // value of this blob in BlobAnalyzer::labels()
     cv::Rect bbox;
-    double areaPx = 0.0;       // after hole filling
-    int filledHolePx = 0;      // pixels added by hole filling
-    cv::Point2d centroidPx;    // of the filled blob
-    double majorAxisRad = 0.0; // orientation of the major axis, from +x toward +y, (-pi/2, pi/2]
+    double areaPx = 0.0;         // after hole filling
+    int filledHolePx = 0;        // pixels added by hole filling
+    cv::Point2d centroidPx;      // of the filled blob
+    double majorAxisRad = 0.0;   // orientation of the major axis, from +x toward +y, (-pi/2, pi/2]
     double majorLengthPx = 0.0;  // full length of the equivalent ellipse's axes
     double minorLengthPx = 0.0;
     double elongation() const { return minorLengthPx > 0.0 ? majorLengthPx / minorLengthPx : 0.0; }
@@ -35,7 +35,7 @@ struct BlobSettings {
 };
 
 class BlobAnalyzer {
-public:
+  public:
     // Labels `mask` (CV_8UC1, nonzero = in band) and fills `blobs`. Buffers are reused across
     // calls. Fails only on a mask of the wrong type.
     Status analyze(const cv::Mat& mask, const BlobSettings& settings, std::vector<Blob>& blobs);
@@ -50,7 +50,7 @@ public:
     // Writes the filled blob (255) into `out`, the size of its bbox.
     void filledBlobMask(const Blob& blob, cv::Mat& out) const;
 
-private:
+  private:
     // filledRuns_ = runs with the holes of at most maxHolePx filled, and the hole pixels each
     // filled run took in, from the runs alone: the background's runs are the gaps between them.
     void fillHoles(const RowRuns& runs, int maxHolePx);
@@ -61,12 +61,12 @@ private:
 
     RunLengthLabeller labeller_;
     RunLengthLabeller holeLabeller_;
-    RowRuns maskRuns_;        // runs of a mask given to analyze(mask)
-    RowRuns background_;      // the gaps between the runs, and the row ends
-    RowRuns filledRuns_;      // the runs with small holes filled
+    RowRuns maskRuns_;    // runs of a mask given to analyze(mask)
+    RowRuns background_;  // the gaps between the runs, and the row ends
+    RowRuns filledRuns_;  // the runs with small holes filled
     std::vector<int> holePxOfFilledRun_;
-    std::vector<char> holeFilled_;   // per background component
-    std::vector<Run> paintedRuns_;   // what labels_ holds, to clear it next time
+    std::vector<char> holeFilled_;  // per background component
+    std::vector<Run> paintedRuns_;  // what labels_ holds, to clear it next time
     std::vector<ComponentStats> componentStats_;
     std::vector<ComponentStats> holeStats_;
     std::vector<int> filledPerLabel_;

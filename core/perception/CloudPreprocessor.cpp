@@ -8,9 +8,11 @@ namespace vgr {
 Status checkCloud(const cv::Mat& cloud, const cv::Mat& left, const std::string& where) {
     if (cloud.empty()) return Status::failure(where + ": the point cloud is empty");
     if (cloud.type() != CV_32FC3)
-        return Status::failure(where + ": the point cloud must be CV_32FC3 (x, y, z in mm), got type " +
+        return Status::failure(where +
+                               ": the point cloud must be CV_32FC3 (x, y, z in mm), got type " +
                                std::to_string(cloud.type()));
-    if (cloud.dims != 2) return Status::failure(where + ": the point cloud must be 2-D (organized)");
+    if (cloud.dims != 2)
+        return Status::failure(where + ": the point cloud must be 2-D (organized)");
     if (!left.empty() && left.size() != cloud.size())
         return Status::failure(where + ": the left image is " + std::to_string(left.cols) + "x" +
                                std::to_string(left.rows) + " but the point cloud is " +

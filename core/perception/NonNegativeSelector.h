@@ -12,12 +12,12 @@
 namespace vgr {
 
 class NonNegativeSelector {
-public:
+  public:
     // `values` is not modified. With a negative or NaN value among them (never for distances),
     // falls back to std::nth_element on a copy, with its result. Requires k < values.size().
     float kth(const std::vector<float>& values, std::size_t k);
 
-private:
+  private:
     std::vector<std::uint32_t> histogram_;
     std::vector<float> bin_;
 };

@@ -7,8 +7,10 @@ namespace vgr {
 
 const char* toString(OrientationMethod method) {
     switch (method) {
-    case OrientationMethod::PlaneFit: return "plane-fit";
-    case OrientationMethod::PaperWindows: return "paper-windows";
+        case OrientationMethod::PlaneFit:
+            return "plane-fit";
+        case OrientationMethod::PaperWindows:
+            return "paper-windows";
     }
     return "unknown";
 }
@@ -16,8 +18,8 @@ const char* toString(OrientationMethod method) {
 namespace {
 
 Status outOfRange(const char* field, double value, const char* allowed) {
-    return Status::failure(std::string("perception config: ") + field + " = " + std::to_string(value) +
-                           " is out of range (" + allowed + ")");
+    return Status::failure(std::string("perception config: ") + field + " = " +
+                           std::to_string(value) + " is out of range (" + allowed + ")");
 }
 
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
@@ -55,14 +57,18 @@ Status PerceptionConfig::validate() const {
     if (!positive(pv.edgeBandMm)) return outOfRange("partialView.edgeBandMm", pv.edgeBandMm, "> 0");
     if (!(pv.maxOccludedEdgeShare >= 0.0 && pv.maxOccludedEdgeShare < 1.0))
         return outOfRange("partialView.maxOccludedEdgeShare", pv.maxOccludedEdgeShare, "0..1");
-    if (!positive(pv.edgeSigmaMm)) return outOfRange("partialView.edgeSigmaMm", pv.edgeSigmaMm, "> 0");
-    if (!positive(pv.sizeSigmaMm)) return outOfRange("partialView.sizeSigmaMm", pv.sizeSigmaMm, "> 0");
+    if (!positive(pv.edgeSigmaMm))
+        return outOfRange("partialView.edgeSigmaMm", pv.edgeSigmaMm, "> 0");
+    if (!positive(pv.sizeSigmaMm))
+        return outOfRange("partialView.sizeSigmaMm", pv.sizeSigmaMm, "> 0");
     if (!(pv.maxSpanRatio > 1.0 && pv.maxSpanRatio < 2.0))
         return outOfRange("partialView.maxSpanRatio", pv.maxSpanRatio, "1 < r < 2");
-    if (!positive(pv.minTextureStdGrey)) return outOfRange("partialView.minTextureStdGrey", pv.minTextureStdGrey, "> 0");
+    if (!positive(pv.minTextureStdGrey))
+        return outOfRange("partialView.minTextureStdGrey", pv.minTextureStdGrey, "> 0");
     if (pv.textureMarginPx < 0 || pv.textureMarginPx > 20)
         return outOfRange("partialView.textureMarginPx", pv.textureMarginPx, "0..20");
-    if (pv.plainRunPx < 1 || pv.plainRunPx > 50) return outOfRange("partialView.plainRunPx", pv.plainRunPx, "1..50");
+    if (pv.plainRunPx < 1 || pv.plainRunPx > 50)
+        return outOfRange("partialView.plainRunPx", pv.plainRunPx, "1..50");
     if (!positive(filter.accelerationSigmaMmS2))
         return outOfRange("filter.accelerationSigmaMmS2", filter.accelerationSigmaMmS2, "> 0");
     if (!(filter.curvatureSigmaPerMm >= 0.0 && filter.curvatureSigmaPerMm <= 10.0))

@@ -13,9 +13,9 @@ enum class OrientationMethod { PlaneFit, PaperWindows };
 const char* toString(OrientationMethod method);
 
 struct PlaneFitSettings {
-    int maxPoints = 2500;             // the blob is subsampled evenly down to this many points
-    int minPoints = 30;               // fewer valid points and the fit is not attempted
-    int iterations = 3;               // refits after rejecting outliers
+    int maxPoints = 2500;                // the blob is subsampled evenly down to this many points
+    int minPoints = 30;                  // fewer valid points and the fit is not attempted
+    int iterations = 3;                  // refits after rejecting outliers
     double minOutlierThresholdMm = 1.5;  // outliers: beyond max(this, 3 robust sigmas)
     double maxTrustedResidualMm = 4.0;   // RMS residual above which pitch/roll are not trusted
 };
@@ -34,13 +34,13 @@ struct AssociationGates {
 };
 
 struct TrustThresholds {
-    double minVisibleForPosition = 0.95;    // x, y: a partly hidden blob's centroid is biased
+    double minVisibleForPosition = 0.95;  // x, y: a partly hidden blob's centroid is biased
     // The major axis changes with the visible shape; below this, the yaw comes from the true
     // edges (PartialViewLocator) or is held.
     double minVisibleForYaw = 0.95;
-    double minElongationForYaw = 1.08;      // major/minor axis length; below: axis undefined
-    double minVisibleForOrientation = 0.35; // pitch, roll from the plane fit
-    double minSpanMm = 15.0;                // the fitted points must span this much both ways
+    double minElongationForYaw = 1.08;       // major/minor axis length; below: axis undefined
+    double minVisibleForOrientation = 0.35;  // pitch, roll from the plane fit
+    double minSpanMm = 15.0;                 // the fitted points must span this much both ways
 };
 
 // A partly hidden target's centre from the true edges of its visible part (PartialViewLocator).
@@ -50,34 +50,35 @@ struct PartialViewSettings {
     // as the disparity difference between occluder and target (about 50 px for a plate 150 mm
     // above a target 600 mm away with a 90 mm baseline and f = 1000 px).
     int occluderSearchPx = 90;
-    double edgeBandMm = 2.0;          // pixels this close to the extreme belong to the edge
+    double edgeBandMm = 2.0;            // pixels this close to the extreme belong to the edge
     double maxOccludedEdgeShare = 0.2;  // more of an edge's pixels border the occluder: not true
-    double edgeSigmaMm = 1.0;         // 1-sigma of one true edge's position
-    double sizeSigmaMm = 1.0;         // 1-sigma of the known length
-    double maxSpanRatio = 1.12;       // a visible span longer than this x the known length: not the target
+    double edgeSigmaMm = 1.0;           // 1-sigma of one true edge's position
+    double sizeSigmaMm = 1.0;           // 1-sigma of the known length
+    double maxSpanRatio =
+        1.12;  // a visible span longer than this x the known length: not the target
     // Beyond an edge, a pixel without depth whose 5x5 neighbourhood in the left image varies by
     // more than this (grey-level standard deviation) is the target continuing unseen by depth.
     // Plain surfaces with sensor noise stay near 1-2; the printed target is far above.
     double minTextureStdGrey = 4.0;
-    int textureMarginPx = 4;          // pixels next to the edge see the edge itself: skipped
-    int plainRunPx = 6;               // this many plain pixels in a row beyond an edge: background
+    int textureMarginPx = 4;  // pixels next to the edge see the edge itself: skipped
+    int plainRunPx = 6;       // this many plain pixels in a row beyond an edge: background
 };
 
 struct PerceptionConfig {
-    double zMaxMm = 2000.0;          // deeper points are false correspondences: NaN
-    double bandHalfWidthMm = 30.0;   // band-pass on z: height +- this
-    int minBlobAreaPx = 150;         // blobs smaller than this are removed
-    int holeFillPx = 2000;           // holes up to this area inside a blob are filled
-    int windowSizePx = 5;            // the paper's sampling window (odd)
-    int maxWindowGrowthPx = 25;      // a window grows by one pixel each side up to this
-    double sizeGateRatio = 0.6;      // the paper's size gate: area within [r, 1/r] x reference
+    double zMaxMm = 2000.0;         // deeper points are false correspondences: NaN
+    double bandHalfWidthMm = 30.0;  // band-pass on z: height +- this
+    int minBlobAreaPx = 150;        // blobs smaller than this are removed
+    int holeFillPx = 2000;          // holes up to this area inside a blob are filled
+    int windowSizePx = 5;           // the paper's sampling window (odd)
+    int maxWindowGrowthPx = 25;     // a window grows by one pixel each side up to this
+    double sizeGateRatio = 0.6;     // the paper's size gate: area within [r, 1/r] x reference
     OrientationMethod orientation = OrientationMethod::PlaneFit;
     PlaneFitSettings planeFit;
     AssociationGates gates;
     TrustThresholds trust;
     PartialViewSettings partialView;
     TargetMotionFilter::Settings filter;  // the target's motion model (TargetMotionFilter)
-    bool keepMaskInExplanation = true;  // copies the band-pass mask into each observation
+    bool keepMaskInExplanation = true;    // copies the band-pass mask into each observation
 
     // Names the first field out of range.
     Status validate() const;

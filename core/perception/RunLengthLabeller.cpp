@@ -17,11 +17,14 @@ void RunLengthLabeller::unite(int a, int b) {
     b = find(b);
     if (a == b) return;
     // The smaller index stays root, so a component's root is its first run in raster order.
-    if (a < b) parent_[b] = a;
-    else parent_[a] = b;
+    if (a < b)
+        parent_[b] = a;
+    else
+        parent_[a] = b;
 }
 
-int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels, std::vector<ComponentStats>& stats) {
+int RunLengthLabeller::label(const cv::Mat& mask, cv::Mat& labels,
+                             std::vector<ComponentStats>& stats) {
     const int n = labelRuns(mask, stats);
     labels.create(mask.size(), CV_32S);
     labels.setTo(0);
@@ -39,7 +42,8 @@ void RunLengthLabeller::paintLabels(cv::Mat& labels) const {
     CV_Assert(labels.type() == CV_32S && labels.size() == runs_->size);
     const std::vector<Run>& runs = runs_->runs;
     for (std::size_t i = 0; i < runs.size(); ++i)
-        std::fill_n(labels.ptr<int>(runs[i].row) + runs[i].begin, runs[i].end - runs[i].begin, runLabel_[i]);
+        std::fill_n(labels.ptr<int>(runs[i].row) + runs[i].begin, runs[i].end - runs[i].begin,
+                    runLabel_[i]);
 }
 
 int RunLengthLabeller::labelRuns(const RowRuns& rowRuns, std::vector<ComponentStats>& stats) {
@@ -58,8 +62,10 @@ int RunLengthLabeller::labelRuns(const RowRuns& rowRuns, std::vector<ComponentSt
         // Two runs of adjacent rows touch (4-connected) when they share a column.
         while (a < aEnd && b < bEnd) {
             if (runs[a].begin < runs[b].end && runs[b].begin < runs[a].end) unite(a, b);
-            if (runs[a].end < runs[b].end) ++a;
-            else ++b;
+            if (runs[a].end < runs[b].end)
+                ++a;
+            else
+                ++b;
         }
     }
 
@@ -88,7 +94,9 @@ int RunLengthLabeller::labelRuns(const RowRuns& rowRuns, std::vector<ComponentSt
         const double first = run.begin, last = run.end - 1.0, y = run.row;
         const double sx = 0.5 * (first + last) * n;
         // Sum of x^2 over [first, last] = S(last) - S(first - 1), S(k) = k(k+1)(2k+1)/6.
-        const double sxx = (last * (last + 1.0) * (2.0 * last + 1.0) - (first - 1.0) * first * (2.0 * first - 1.0)) / 6.0;
+        const double sxx = (last * (last + 1.0) * (2.0 * last + 1.0) -
+                            (first - 1.0) * first * (2.0 * first - 1.0)) /
+                           6.0;
         s.sumX += sx;
         s.sumY += y * n;
         s.sumXX += sxx;

@@ -24,7 +24,7 @@ struct ComponentStats {
 };
 
 class RunLengthLabeller {
-public:
+  public:
     using Run = vgr::Run;
 
     // Labels `mask` (CV_8UC1, nonzero = foreground) into `labels` (CV_32S, 0 = background,
@@ -44,7 +44,7 @@ public:
     // left as they are.
     void paintLabels(cv::Mat& labels) const;
 
-private:
+  private:
     int find(int i);
     void unite(int a, int b);
 

@@ -54,10 +54,11 @@ void SurfaceMeasurer::slantByMethod(const cv::Mat& cloud, const SampleFilter& fi
 }
 
 Result<SurfaceMeasurement> SurfaceMeasurer::atPixel(const cv::Mat& cloud, cv::Point2i pixel,
-                                                    const PerceptionConfig& config, int patchHalfPx) {
+                                                    const PerceptionConfig& config,
+                                                    int patchHalfPx) {
     const SampleFilter filter{config.zMaxMm, nullptr};
-    const auto window = growingWindowAverage(cloud, pixel, config.windowSizePx,
-                                             config.maxWindowGrowthPx, filter);
+    const auto window =
+        growingWindowAverage(cloud, pixel, config.windowSizePx, config.maxWindowGrowthPx, filter);
     if (!window) return Result<SurfaceMeasurement>::failure(window.error());
     SurfaceMeasurement m;
     m.pixel = pixel;
@@ -80,11 +81,11 @@ Result<SurfaceMeasurement> SurfaceMeasurer::onBlob(const cv::Mat& cloud, const c
     SurfaceMeasurement m;
     m.pixel = cv::Point2i(static_cast<int>(std::lround(blob.centroidPx.x)),
                           static_cast<int>(std::lround(blob.centroidPx.y)));
-    const auto plane = planeFitter_.fit(cloud, blob.bbox, &labels, blob.label, filter,
-                                        planeFitOptions(config));
+    const auto plane =
+        planeFitter_.fit(cloud, blob.bbox, &labels, blob.label, filter, planeFitOptions(config));
     copyPlane(plane, m);
-    const auto window = growingWindowAverage(cloud, m.pixel, config.windowSizePx,
-                                             config.maxWindowGrowthPx, filter);
+    const auto window =
+        growingWindowAverage(cloud, m.pixel, config.windowSizePx, config.maxWindowGrowthPx, filter);
     if (window) {
         m.positionMm = window->meanMm;
         m.windowPoints = window->validPoints;

@@ -39,7 +39,7 @@ struct SurfaceMeasurement {
 };
 
 class SurfaceMeasurer {
-public:
+  public:
     // At a bare pixel: the position window, and the slant over a square patch of
     // (2 * patchHalfPx + 1)^2 pixels (plane fit) or the paper's adjacent windows. Fails with the
     // reason when the pixel is outside the cloud or no depth is near it.
@@ -52,9 +52,10 @@ public:
                                       const cv::Mat& labels, const Blob& blob,
                                       const PerceptionConfig& config);
 
-private:
-    void slantByMethod(const cv::Mat& cloud, const SampleFilter& filter, const PerceptionConfig& config,
-                       const Result<PlaneFitResult>& plane, SurfaceMeasurement& m);
+  private:
+    void slantByMethod(const cv::Mat& cloud, const SampleFilter& filter,
+                       const PerceptionConfig& config, const Result<PlaneFitResult>& plane,
+                       SurfaceMeasurement& m);
     PlaneFitter planeFitter_;
 };
 

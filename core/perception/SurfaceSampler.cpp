@@ -35,8 +35,10 @@ WindowSample averageWindow(const cv::Mat& cloud, cv::Point2i centre, int halfSiz
                            const SampleFilter& filter) {
     WindowSample s;
     s.halfSizePx = halfSize;
-    const int r0 = std::max(centre.y - halfSize, 0), r1 = std::min(centre.y + halfSize, cloud.rows - 1);
-    const int c0 = std::max(centre.x - halfSize, 0), c1 = std::min(centre.x + halfSize, cloud.cols - 1);
+    const int r0 = std::max(centre.y - halfSize, 0),
+              r1 = std::min(centre.y + halfSize, cloud.rows - 1);
+    const int c0 = std::max(centre.x - halfSize, 0),
+              c1 = std::min(centre.x + halfSize, cloud.cols - 1);
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     cv::Vec3f p;
     for (int r = r0; r <= r1; ++r)
@@ -51,7 +53,8 @@ WindowSample averageWindow(const cv::Mat& cloud, cv::Point2i centre, int halfSiz
 
 Result<WindowSample> growingWindowAverage(const cv::Mat& cloud, cv::Point2i centre, int windowSize,
                                           int maxGrowthPx, const SampleFilter& filter) {
-    if (cloud.empty() || centre.x < 0 || centre.y < 0 || centre.x >= cloud.cols || centre.y >= cloud.rows)
+    if (cloud.empty() || centre.x < 0 || centre.y < 0 || centre.x >= cloud.cols ||
+        centre.y >= cloud.rows)
         return Result<WindowSample>::failure("pixel " + pixelText(centre) + " is outside the " +
                                              std::to_string(cloud.cols) + "x" +
                                              std::to_string(cloud.rows) + " cloud");
@@ -60,8 +63,9 @@ Result<WindowSample> growingWindowAverage(const cv::Mat& cloud, cv::Point2i cent
         WindowSample s = averageWindow(cloud, centre, h, filter);
         if (s.validPoints > 0) return s;
     }
-    return Result<WindowSample>::failure("no valid depth within " + std::to_string(h0 + maxGrowthPx) +
-                                         " px of pixel " + pixelText(centre));
+    return Result<WindowSample>::failure("no valid depth within " +
+                                         std::to_string(h0 + maxGrowthPx) + " px of pixel " +
+                                         pixelText(centre));
 }
 
 Result<SlantEstimate> windowSlant(const cv::Mat& cloud, cv::Point2i centre, int windowSize,
@@ -101,7 +105,8 @@ Result<SlantEstimate> windowSlant(const cv::Mat& cloud, cv::Point2i centre, int 
     e.normal = Eigen::Vector3d(coef(1), coef(2), -1.0).normalized();
     e.residualMm = std::sqrt((A * coef - Z).squaredNorm() / rows);
     if (!std::isfinite(e.pitchRad) || !std::isfinite(e.rollRad) || !e.normal.allFinite())
-        return Result<SlantEstimate>::failure("slant at pixel " + pixelText(centre) + " is not finite");
+        return Result<SlantEstimate>::failure("slant at pixel " + pixelText(centre) +
+                                              " is not finite");
     return e;
 }
 
@@ -112,7 +117,8 @@ double PlaneFitter::medianAbsDistance(const Eigen::Vector3d& point, const Eigen:
     return selector_.kth(scratch_, scratch_.size() / 2);
 }
 
-void PlaneFitter::consensusPlane(double thresholdMm, Eigen::Vector3d& point, Eigen::Vector3d& normal) const {
+void PlaneFitter::consensusPlane(double thresholdMm, Eigen::Vector3d& point,
+                                 Eigen::Vector3d& normal) const {
     // Deterministic: a fixed sequence of triples, scored on an even subset of the points.
     constexpr int kHypotheses = 48;
     constexpr std::size_t kScored = 400;
@@ -146,17 +152,20 @@ void PlaneFitter::consensusPlane(double thresholdMm, Eigen::Vector3d& point, Eig
 }
 
 Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& roiIn,
-                                        const cv::Mat* labels, int label, const SampleFilter& filter,
+                                        const cv::Mat* labels, int label,
+                                        const SampleFilter& filter,
                                         const PlaneFitOptions& options) {
     const cv::Rect roi = roiIn & cv::Rect(0, 0, cloud.cols, cloud.rows);
     if (roi.area() <= 0) return Result<PlaneFitResult>::failure("plane fit: empty region");
     const int maxPoints = std::max(options.maxPoints, 3);
-    const int stride = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(roi.area()) / maxPoints)));
+    const int stride =
+        std::max(1, static_cast<int>(std::sqrt(static_cast<double>(roi.area()) / maxPoints)));
     points_.clear();
     for (int r = roi.y; r < roi.y + roi.height; r += stride) {
         const cv::Vec3f* row = cloud.ptr<cv::Vec3f>(r);
         const int* lab = labels != nullptr && label > 0 ? labels->ptr<int>(r) : nullptr;
-        const std::uint8_t* m = filter.mask != nullptr ? filter.mask->ptr<std::uint8_t>(r) : nullptr;
+        const std::uint8_t* m =
+            filter.mask != nullptr ? filter.mask->ptr<std::uint8_t>(r) : nullptr;
         for (int c = roi.x; c < roi.x + roi.width; c += stride) {
             if (lab != nullptr && lab[c] != label) continue;
             if (m != nullptr && m[c] == 0) continue;
@@ -167,9 +176,9 @@ Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& ro
     PlaneFitResult res;
     res.points = static_cast<int>(points_.size());
     if (res.points < std::max(options.minPoints, 3))
-        return Result<PlaneFitResult>::failure("plane fit: only " + std::to_string(res.points) +
-                                               " valid points (need " +
-                                               std::to_string(std::max(options.minPoints, 3)) + ")");
+        return Result<PlaneFitResult>::failure(
+            "plane fit: only " + std::to_string(res.points) + " valid points (need " +
+            std::to_string(std::max(options.minPoints, 3)) + ")");
 
     // Start from a sample-consensus plane, so that gross outliers (false matches, a neighbour's
     // edge) cannot tilt the first least-squares fit; then alternate robust rejection and refits.
@@ -180,13 +189,15 @@ Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& ro
     for (int it = 0; it <= std::max(options.iterations, 0); ++it) {
         distances_.resize(points_.size());
         for (std::size_t i = 0; i < points_.size(); ++i)
-            distances_[i] = static_cast<float>(std::abs(normal.dot(points_[i].cast<double>() - mean)));
+            distances_[i] =
+                static_cast<float>(std::abs(normal.dot(points_[i].cast<double>() - mean)));
         const double median = selector_.kth(distances_, distances_.size() / 2);
         const double threshold = std::max(options.minOutlierThresholdMm, 3.0 * 1.4826 * median);
         inliers_.clear();
         for (std::size_t i = 0; i < points_.size(); ++i)
             if (distances_[i] <= threshold) inliers_.push_back(points_[i]);
-        if (static_cast<int>(inliers_.size()) < std::max(options.minPoints, 3)) break;  // keep the last
+        if (static_cast<int>(inliers_.size()) < std::max(options.minPoints, 3))
+            break;  // keep the last
         if (it > 0 && inliers_.size() == lastInliers) break;
         lastInliers = inliers_.size();
         Eigen::Vector3d m = Eigen::Vector3d::Zero();
@@ -235,10 +246,9 @@ Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& ro
     if (!normal.allFinite() || !mean.allFinite() || !std::isfinite(res.residualMm))
         return Result<PlaneFitResult>::failure("plane fit: not finite");
     if (normal.z() > -0.05)
-        return Result<PlaneFitResult>::failure("plane fit: the surface is seen edge-on (normal " +
-                                               std::to_string(normal.x()) + ", " +
-                                               std::to_string(normal.y()) + ", " +
-                                               std::to_string(normal.z()) + ")");
+        return Result<PlaneFitResult>::failure(
+            "plane fit: the surface is seen edge-on (normal " + std::to_string(normal.x()) + ", " +
+            std::to_string(normal.y()) + ", " + std::to_string(normal.z()) + ")");
     return res;
 }
 

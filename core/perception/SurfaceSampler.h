@@ -38,8 +38,8 @@ Result<WindowSample> growingWindowAverage(const cv::Mat& cloud, cv::Point2i cent
                                           int maxGrowthPx, const SampleFilter& filter);
 
 struct SlantEstimate {
-    double pitchRad = 0.0;  // atan(dz/dx)
-    double rollRad = 0.0;   // atan(dz/dy)
+    double pitchRad = 0.0;                                     // atan(dz/dx)
+    double rollRad = 0.0;                                      // atan(dz/dy)
     Eigen::Vector3d normal = Eigen::Vector3d(0.0, 0.0, -1.0);  // toward the camera
     int windowsUsed = 0;
     double residualMm = 0.0;  // RMS misfit of the window means to their plane
@@ -57,8 +57,8 @@ struct PlaneFitResult {
     Eigen::Vector3d normal = Eigen::Vector3d(0.0, 0.0, -1.0);  // unit, toward the camera
     double pitchRad = 0.0;
     double rollRad = 0.0;
-    double residualMm = 0.0;   // RMS distance of inliers
-    int points = 0;            // points offered to the fit
+    double residualMm = 0.0;  // RMS distance of inliers
+    int points = 0;           // points offered to the fit
     int inliers = 0;
     double majorSpanMm = 0.0;  // extent of the inliers along their two principal directions
     double minorSpanMm = 0.0;  // (sqrt(12 * variance): a rectangle's side length)
@@ -75,13 +75,14 @@ struct PlaneFitOptions {
 // principal direction of the covariance) with iterative rejection of points farther than
 // max(minOutlierThreshold, 3 * 1.4826 * MAD). Buffers are reused.
 class PlaneFitter {
-public:
+  public:
     // Points: the valid cloud points inside `roi` where labels == label (labels CV_32S), or, with
     // label <= 0, every point accepted by `filter` inside `roi`.
     Result<PlaneFitResult> fit(const cv::Mat& cloud, const cv::Rect& roi, const cv::Mat* labels,
-                               int label, const SampleFilter& filter, const PlaneFitOptions& options);
+                               int label, const SampleFilter& filter,
+                               const PlaneFitOptions& options);
 
-private:
+  private:
     void consensusPlane(double thresholdMm, Eigen::Vector3d& point, Eigen::Vector3d& normal) const;
     double medianAbsDistance(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
 

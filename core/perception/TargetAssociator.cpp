@@ -138,22 +138,26 @@ AssociationResult associateByPrediction(const std::vector<BlobCandidate>& candid
         const double heightCost = (dz / (g.heightMm / 3.0)) * (dz / (g.heightMm / 3.0));
         // Larger than the target counts against it; smaller is what occlusion does and is paid
         // for through the wider gate.
-        const double sizeCost = e.areaRatio > 1.0 ? 9.0 * std::pow(std::log(e.areaRatio) / lnMax, 2) : 0.0;
+        const double sizeCost =
+            e.areaRatio > 1.0 ? 9.0 * std::pow(std::log(e.areaRatio) / lnMax, 2) : 0.0;
         e.cost = positionCost + heightCost + sizeCost;
 
         if (!e.passedSize) {
-            e.reason = format("size gate: area %.2f x the target's expected area (allowed %.2f..%.2f)",
-                              e.areaRatio, g.minVisibleAreaRatio, maxRatio);
-            if (e.areaRatio > maxRatio && e.passedHeight && labelAt(labels, cv::Point2i(pred.lastCentroidPx), c.blob.label))
+            e.reason =
+                format("size gate: area %.2f x the target's expected area (allowed %.2f..%.2f)",
+                       e.areaRatio, g.minVisibleAreaRatio, maxRatio);
+            if (e.areaRatio > maxRatio && e.passedHeight &&
+                labelAt(labels, cv::Point2i(pred.lastCentroidPx), c.blob.label))
                 merged = static_cast<int>(i);
         } else if (!e.passedPosition) {
-            e.reason = format("position gate: %.1f mm from the prediction (gate %.1f mm)", e.distanceMm,
-                              e.gateRadiusMm);
+            e.reason = format("position gate: %.1f mm from the prediction (gate %.1f mm)",
+                              e.distanceMm, e.gateRadiusMm);
         } else if (!e.passedHeight) {
-            e.reason = format("height gate: %.1f mm from the predicted height (gate %.1f mm)", dz, g.heightMm);
+            e.reason = format("height gate: %.1f mm from the predicted height (gate %.1f mm)", dz,
+                              g.heightMm);
         } else {
-            e.reason = format("in all gates, cost %.2f (%.1f mm from the prediction, area x%.2f)", e.cost,
-                              e.distanceMm, e.areaRatio);
+            e.reason = format("in all gates, cost %.2f (%.1f mm from the prediction, area x%.2f)",
+                              e.cost, e.distanceMm, e.areaRatio);
             likelihoodSum += std::exp(-0.5 * e.cost);
             if (e.cost < bestCost) {
                 second = best;
@@ -176,10 +180,12 @@ AssociationResult associateByPrediction(const std::vector<BlobCandidate>& candid
             r.areaRatio = explained[merged].areaRatio;
             r.identityShare = 0.5;
             r.identityConfidence = 0.25;
-            r.decision = "blob " + std::to_string(candidates[merged].blob.id) +
-                         format(" covers the target's last position but is %.2f x its size: the target "
-                                "has merged with a neighbour at the same height",
-                                r.areaRatio);
+            r.decision =
+                "blob " + std::to_string(candidates[merged].blob.id) +
+                format(
+                    " covers the target's last position but is %.2f x its size: the target "
+                    "has merged with a neighbour at the same height",
+                    r.areaRatio);
             explained[merged].chosen = true;
             explained[merged].reason = r.decision;
             return r;
@@ -196,8 +202,8 @@ AssociationResult associateByPrediction(const std::vector<BlobCandidate>& candid
     r.areaRatio = explained[best].areaRatio;
     r.ambiguous = r.identityShare < g.minIdentityShare;
     r.decision = "blob " + std::to_string(candidates[best].blob.id) +
-                 format(" fits the prediction best (%.1f mm away, share %.2f)", explained[best].distanceMm,
-                        r.identityShare);
+                 format(" fits the prediction best (%.1f mm away, share %.2f)",
+                        explained[best].distanceMm, r.identityShare);
     if (r.ambiguous)
         r.decision += ", but blob " + std::to_string(candidates[second].blob.id) +
                       format(" fits nearly as well (%.1f mm away, share %.2f): identity uncertain",

@@ -25,21 +25,21 @@ struct BlobCandidate {
 
 struct TrackPrediction {
     Eigen::Vector3d positionMm = Eigen::Vector3d::Zero();
-    double sigmaMm = 0.0;              // 1-sigma position uncertainty of the prediction
-    double referenceAreaPx = 0.0;      // the target's full area at referenceDepthMm
+    double sigmaMm = 0.0;          // 1-sigma position uncertainty of the prediction
+    double referenceAreaPx = 0.0;  // the target's full area at referenceDepthMm
     double referenceDepthMm = 0.0;
-    double halfDiagonalMm = 50.0;      // the target's size on its surface
-    double zHalfExtentMm = 0.0;        // half the target's own depth range (tilt), plus noise
-    cv::Point2d lastCentroidPx;        // where it was last seen
+    double halfDiagonalMm = 50.0;  // the target's size on its surface
+    double zHalfExtentMm = 0.0;    // half the target's own depth range (tilt), plus noise
+    cv::Point2d lastCentroidPx;    // where it was last seen
 };
 
 struct AssociationResult {
-    int chosen = -1;          // index into the candidates, or -1
-    bool ambiguous = false;   // a best guess exists (chosen) but is not safe to act on
-    bool merged = false;      // the chosen blob is the target grown into a same-height neighbour
+    int chosen = -1;         // index into the candidates, or -1
+    bool ambiguous = false;  // a best guess exists (chosen) but is not safe to act on
+    bool merged = false;     // the chosen blob is the target grown into a same-height neighbour
     double identityShare = 0.0;
     double identityConfidence = 0.0;
-    double areaRatio = 0.0;   // of the chosen one
+    double areaRatio = 0.0;  // of the chosen one
     std::string decision;
 };
 

@@ -29,12 +29,12 @@ const char* toString(TargetStatus status);
 enum class PoseAxis { X = 0, Y, Z, Roll, Pitch, Yaw };
 
 struct TargetQuality {
-    int validPoints = 0;            // valid points of the blob used for the measurement
-    double planeResidualMm = 0.0;   // RMS distance of the inliers to the fitted plane
+    int validPoints = 0;           // valid points of the blob used for the measurement
+    double planeResidualMm = 0.0;  // RMS distance of the inliers to the fitted plane
     int planeInliers = 0;
-    double visibleAreaRatio = 0.0;  // blob area / the target's expected area at this depth
+    double visibleAreaRatio = 0.0;    // blob area / the target's expected area at this depth
     double identityConfidence = 0.0;  // 0..1: how sure we are that this is the selected object
-    int windowGrowthPx = 0;         // how far the 5x5 position window had to grow
+    int windowGrowthPx = 0;           // how far the 5x5 position window had to grow
     // A partly hidden target: x, y from the true edges of its visible part and its known size.
     bool positionFromEdges = false;
     int trueEdges = 0;              // of its four edges (major low/high, minor low/high)
@@ -44,31 +44,31 @@ struct TargetQuality {
 };
 
 struct CandidateExplanation {
-    int id = 0;                        // blob label, ordered bottom-left to top-right from 1
+    int id = 0;  // blob label, ordered bottom-left to top-right from 1
     cv::Rect bbox;
     cv::Point2d centroidPx;
     double areaPx = 0.0;
     Eigen::Vector3d positionMm = Eigen::Vector3d::Zero();  // 5x5 window at the centroid
     bool hasPosition = false;
-    double areaRatio = 0.0;            // area / expected area of the target at this depth
-    double distanceMm = 0.0;           // to the prediction (tracking) ...
-    double distancePx = 0.0;           // ... or to the click (selection)
+    double areaRatio = 0.0;   // area / expected area of the target at this depth
+    double distanceMm = 0.0;  // to the prediction (tracking) ...
+    double distancePx = 0.0;  // ... or to the click (selection)
     double gateRadiusMm = 0.0;
     bool passedSize = false;
     bool passedPosition = false;
     bool passedHeight = false;
-    double cost = 0.0;                 // smaller is better; only meaningful when all gates pass
-    double likelihoodShare = 0.0;      // share of the summed likelihoods of gated candidates
+    double cost = 0.0;             // smaller is better; only meaningful when all gates pass
+    double likelihoodShare = 0.0;  // share of the summed likelihoods of gated candidates
     bool chosen = false;
-    std::string reason;                // why it won or what excluded it
+    std::string reason;  // why it won or what excluded it
 };
 
 struct TargetExplanation {
-    cv::Mat bandPassMask;              // CV_8UC1, 255 inside the band (empty when not kept)
+    cv::Mat bandPassMask;  // CV_8UC1, 255 inside the band (empty when not kept)
     double bandCentreMm = 0.0;
     double bandHalfWidthMm = 0.0;
     std::vector<CandidateExplanation> candidates;
-    std::string decision;              // one sentence: what was chosen and why
+    std::string decision;  // one sentence: what was chosen and why
 };
 
 struct TargetObservation {
@@ -88,7 +88,7 @@ struct TargetObservation {
     double rollRad = 0.0;
     double pitchRad = 0.0;
     double yawRad = 0.0;
-    Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();  // camera frame, from the filter
+    Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();       // camera frame, from the filter
     Eigen::Vector3d accelerationMmS2 = Eigen::Vector3d::Zero();  // camera frame, from the filter
     double heightMm = 0.0;  // camera z of the target: the band-pass centre for the next frame
     double secondsSinceMeasured = 0.0;

@@ -202,10 +202,10 @@ void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
 }
 
 TargetObservation TargetTracker::finish(TargetObservation obs) const {
-    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() && obs.accelerationMmS2.allFinite() &&
-                        std::isfinite(obs.rollRad) && std::isfinite(obs.pitchRad) &&
-                        std::isfinite(obs.yawRad) && std::isfinite(obs.centroidPx.x) &&
-                        std::isfinite(obs.centroidPx.y);
+    const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() &&
+                        obs.accelerationMmS2.allFinite() && std::isfinite(obs.rollRad) &&
+                        std::isfinite(obs.pitchRad) && std::isfinite(obs.yawRad) &&
+                        std::isfinite(obs.centroidPx.x) && std::isfinite(obs.centroidPx.y);
     if (!finite) {
         // The contract is never a NaN pose: say so instead.
         obs.status = TargetStatus::NoTarget;

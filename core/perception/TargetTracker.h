@@ -9,11 +9,11 @@
 #include "core/common/Status.h"
 #include "core/geometry/Pose.h"
 #include "core/perception/BlobAnalyzer.h"
-#include "core/perception/TargetMotionFilter.h"
 #include "core/perception/PartialViewLocator.h"
 #include "core/perception/PerceptionConfig.h"
 #include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/TargetAssociator.h"
+#include "core/perception/TargetMotionFilter.h"
 #include "core/perception/TargetObservation.h"
 
 #include <opencv2/core/mat.hpp>

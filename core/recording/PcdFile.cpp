@@ -80,10 +80,9 @@ Result<cv::Mat> readOrganizedPcd(const std::string& path) {
     const PcdHeader& h = header.value();
     const bool xyzFloat = h.fields.size() >= 3 && h.fields[0] == "x" && h.fields[1] == "y" &&
                           h.fields[2] == "z" && h.sizes.size() == h.fields.size() &&
-                          h.types.size() == h.fields.size() && h.sizes[0] == 4 &&
-                          h.sizes[1] == 4 && h.sizes[2] == 4 && h.types[0] == 'F';
-    if (!xyzFloat)
-        return Result<cv::Mat>::failure(path + ": expected float fields 'x y z' first");
+                          h.types.size() == h.fields.size() && h.sizes[0] == 4 && h.sizes[1] == 4 &&
+                          h.sizes[2] == 4 && h.types[0] == 'F';
+    if (!xyzFloat) return Result<cv::Mat>::failure(path + ": expected float fields 'x y z' first");
     if (h.width <= 0 || h.height <= 1)
         return Result<cv::Mat>::failure(path + ": not an organized cloud (WIDTH " +
                                         std::to_string(h.width) + ", HEIGHT " +

@@ -30,8 +30,9 @@ Status writeFileAtomically(const std::string& path, const std::string& text) {
 Status RecordingWriter::open(const std::string& dir, const std::string& sessionJson) {
     std::error_code ec;
     if (fs::exists(fs::path(dir) / "session.json", ec))
-        return Status::failure(dir + ": already holds a recording (session.json); choose a new "
-                                     "folder so nothing is overwritten");
+        return Status::failure(dir +
+                               ": already holds a recording (session.json); choose a new "
+                               "folder so nothing is overwritten");
     fs::create_directories(fs::path(dir) / "frames", ec);
     if (ec) return Status::failure(dir + ": cannot create the folder: " + ec.message());
     dir_ = dir;

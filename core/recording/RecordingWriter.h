@@ -16,7 +16,7 @@
 namespace vgr {
 
 class RecordingWriter {
-public:
+  public:
     // Creates DIR (and DIR/frames); refuses a folder that already holds a recording.
     Status open(const std::string& dir, const std::string& sessionJson);
     Status writeFrame(const Frame& frame);
@@ -26,7 +26,7 @@ public:
     int framesWritten() const { return framesWritten_; }
     const std::string& dir() const { return dir_; }
 
-private:
+  private:
     std::string dir_;
     std::ofstream telemetry_;
     int framesWritten_ = 0;

@@ -13,7 +13,7 @@ const char* toString(RobotMode mode);
 
 struct RobotState {
     double timestampS = 0.0;
-    Pose toolInBase = Pose::Identity();  // tool = left camera optical centre
+    Pose toolInBase = Pose::Identity();        // tool = left camera optical centre
     Vector6d toolVelocity = Vector6d::Zero();  // mm/s and rad/s, base frame
     RobotMode mode = RobotMode::Disconnected;
     bool enabled = false;

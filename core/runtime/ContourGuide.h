@@ -22,7 +22,7 @@ struct ContourGuidance {
 };
 
 class ContourGuide {
-public:
+  public:
     void start(const ContourPath& path, double speedMmS);
     const ContourPath& path() const { return path_; }
     double lengthMm() const;
@@ -33,9 +33,10 @@ public:
     // measured from `cameraInBaseAtImage`.
     ContourGuidance follow(const Pose& surfaceInCamera, const Pose& cameraInBaseAtImage) const;
 
-private:
+  private:
     Eigen::Vector3d planDirection() const;  // unit, horizontal, start to end
-    Pose surfaceFrame(const Eigen::Vector3d& originInBase, const Eigen::Vector3d& normalInBase) const;
+    Pose surfaceFrame(const Eigen::Vector3d& originInBase,
+                      const Eigen::Vector3d& normalInBase) const;
 
     ContourPath path_;
     double speedMmS_ = 0.0;

@@ -81,8 +81,8 @@ void ControlStage::startAutotune(Axis axis, const RobotState& robot, double nowS
     config.outputLimit = current.outputLimit;
     config.rateLimit = current.rateLimit;
     if (rotational(axis)) {
-        config.relayAmplitude = 0.15;   // rad/s
-        config.hysteresis = 0.004;      // rad
+        config.relayAmplitude = 0.15;  // rad/s
+        config.hysteresis = 0.004;     // rad
         config.maxExcursion = 0.35;
     }
     autotuner_.emplace(config);
@@ -277,8 +277,8 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     const bool haveObs = observation != nullptr;
     const bool newObs = haveObs && observation->frameSequence != lastObservationSeq_;
     if (haveObs) lastObservationSeq_ = observation->frameSequence;
-    const bool measured = haveObs && observation->measured() &&
-                          observation->status == TargetStatus::Locked;
+    const bool measured =
+        haveObs && observation->measured() && observation->status == TargetStatus::Locked;
 
     // Ages: of the last real measurement, and of the robot state.
     double obsAge = 1e9;
@@ -296,8 +296,9 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     if (needsTarget) {
         const TargetLossState loss = lossPolicy_.update(measured, nowS);
         if (loss == TargetLossState::Stopped)
-            return stopNow(OperatorMode::TargetLost,
-                           "target lost: " + (haveObs ? observation->reason : std::string("no observation")));
+            return stopNow(
+                OperatorMode::TargetLost,
+                "target lost: " + (haveObs ? observation->reason : std::string("no observation")));
         if (loss == TargetLossState::Lost && mode_ != OperatorMode::TargetLost) {
             // The reason is written once, on entering the state: no string built every tick.
             mode_ = OperatorMode::TargetLost;
@@ -349,11 +350,13 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     const RobotCommand desired = servo_.update(in, dt);
     ControlOutput out;
     out.command = limiter_.limit(desired, dt);
-    constexpr unsigned kMotionLimits =
-        1u << static_cast<int>(LimitReason::LinearSpeed) | 1u << static_cast<int>(LimitReason::AngularSpeed) |
-        1u << static_cast<int>(LimitReason::LinearAcceleration) |
-        1u << static_cast<int>(LimitReason::AngularAcceleration) | 1u << static_cast<int>(LimitReason::LinearStep) |
-        1u << static_cast<int>(LimitReason::AngularStep) | 1u << static_cast<int>(LimitReason::Workspace);
+    constexpr unsigned kMotionLimits = 1u << static_cast<int>(LimitReason::LinearSpeed) |
+                                       1u << static_cast<int>(LimitReason::AngularSpeed) |
+                                       1u << static_cast<int>(LimitReason::LinearAcceleration) |
+                                       1u << static_cast<int>(LimitReason::AngularAcceleration) |
+                                       1u << static_cast<int>(LimitReason::LinearStep) |
+                                       1u << static_cast<int>(LimitReason::AngularStep) |
+                                       1u << static_cast<int>(LimitReason::Workspace);
     if (limiter_.lastReasons() & kMotionLimits) servo_.rejectLastIntegration();
     if (step_ && step_->finished(nowS)) {
         mode_ = OperatorMode::Tracking;
@@ -387,7 +390,8 @@ void ControlStage::refreshSnapshots(double nowS) {
                 run->ultimateGain = r.ultimateGain;
                 run->ultimatePeriodS = r.ultimatePeriodS;
                 const double amplitude = isLinear(autotuneAxis_) ? 70.0 : 0.17;
-                run->predictedStep = predictStep(r.proposed, r.model, amplitude, 2.5, settings_.rateHz);
+                run->predictedStep =
+                    predictStep(r.proposed, r.model, amplitude, 2.5, settings_.rateHz);
             } else {
                 run->message = r.message;
             }

@@ -24,7 +24,7 @@ namespace vgr {
 
 struct ControlSettings {
     double rateHz = 100.0;
-    double standoffMm = 600.0;       // set distance from the lens to the target surface
+    double standoffMm = 600.0;  // set distance from the lens to the target surface
     // Contour following orbits the surface at its set distance, so a slope swings the tool by
     // the distance times the slope's angle: from 600 mm the car's windscreen (48 degrees) swings
     // it back and forth by 450 mm, into the arm's speed limit, and the image centre then sweeps
@@ -36,7 +36,7 @@ struct ControlSettings {
     double approachLateralMm = 2.0;  // contour approach done within these errors...
     double approachStandoffMm = 3.0;
     double approachAngleRad = 0.035;
-    double approachDwellS = 0.3;     // ...held this long
+    double approachDwellS = 0.3;  // ...held this long
     // At the contour's end the loops go on this long with no motion along the path, finishing
     // the camera's turn about the end point before the stop: a stop mid-turn (the camera orbits
     // a curved surface at several times the path speed) swung the image centre 40 mm past it.
@@ -50,7 +50,7 @@ struct ControlOutput {
 };
 
 class ControlStage {
-public:
+  public:
     ControlStage(const GainProfile& gains, const SafetyLimits& limits,
                  const ControlSettings& settings, const PoseHistory& cameraPoses);
 
@@ -94,7 +94,7 @@ public:
     const ContourGuide& contour() const { return contour_; }
     const ContourGuidance& lastGuidance() const { return guidance_; }
 
-private:
+  private:
     void begin(OperatorMode mode, const RobotState& robot, double nowS, const char* status);
     ControlOutput holdOrStop(double nowS, double dt, WatchdogVerdict verdict,
                              const TargetObservation* observation);

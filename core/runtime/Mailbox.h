@@ -14,7 +14,7 @@ namespace vgr {
 
 template <class T>
 class Mailbox {
-public:
+  public:
     using Ptr = std::shared_ptr<const T>;
 
     void publish(Ptr value) {
@@ -60,7 +60,7 @@ public:
         closed_ = false;
     }
 
-private:
+  private:
     mutable std::mutex mutex_;
     mutable std::condition_variable changed_;
     Ptr value_;

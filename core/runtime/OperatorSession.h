@@ -86,21 +86,21 @@ struct SessionSnapshot {
     RobotState robot;
     LoopStats stats;
     std::optional<ContourPoints> contour;
-    std::shared_ptr<const StepRun> stepRun;           // the running or last step test
-    std::shared_ptr<const AutotuneRun> autotuneRun;   // the running or last auto-tune
+    std::shared_ptr<const StepRun> stepRun;          // the running or last step test
+    std::shared_ptr<const AutotuneRun> autotuneRun;  // the running or last auto-tune
     std::uint64_t clampedCommands = 0;
     std::uint64_t watchdogHolds = 0;
     HoldSummary holds;
 };
 
 class OperatorSession {
-public:
+  public:
     virtual ~OperatorSession() = default;
 
     virtual std::shared_ptr<const SessionSnapshot> snapshot() const = 0;
 
-    virtual void selectTarget(cv::Point2i pixel) = 0;   // track mode; starts per settings
-    virtual void startTracking() = 0;                   // when selection does not start it
+    virtual void selectTarget(cv::Point2i pixel) = 0;  // track mode; starts per settings
+    virtual void startTracking() = 0;                  // when selection does not start it
     virtual void setContourPoints(const ContourPoints& points) = 0;
     virtual void startContour() = 0;
     virtual void startStepTest(Axis axis, double amplitude, double durationS) = 0;

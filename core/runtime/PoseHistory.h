@@ -13,7 +13,7 @@
 namespace vgr {
 
 class PoseHistory {
-public:
+  public:
     explicit PoseHistory(std::size_t capacity = 512);
 
     void push(double timeS, const Pose& pose);  // times must not go backwards
@@ -23,7 +23,7 @@ public:
     void clear();
     bool empty() const;
 
-private:
+  private:
     struct Sample {
         double timeS = 0.0;
         Pose pose = Pose::Identity();

@@ -38,7 +38,7 @@ struct RuntimeSettings {
 };
 
 class RealtimeRuntime final : public OperatorSession {
-public:
+  public:
     RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, RobotPort robot,
                     RuntimeSettings settings);
     ~RealtimeRuntime() override;
@@ -67,7 +67,7 @@ public:
     }
     void setStartTrackingOnSelect(bool on) { startOnSelect_ = on; }
 
-private:
+  private:
     struct StartTracking {};
     struct StartContour {
         ContourPath path;

@@ -8,8 +8,8 @@ namespace vgr {
 double percentile(std::vector<double> values, double q) {
     if (values.empty()) return 0.0;
     q = std::clamp(q, 0.0, 1.0);
-    const auto rank = static_cast<std::size_t>(
-        std::ceil(q * static_cast<double>(values.size())) - 1.0 + 1e-9);
+    const auto rank =
+        static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())) - 1.0 + 1e-9);
     const std::size_t k = std::min(rank, values.size() - 1);
     std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
     return values[k];

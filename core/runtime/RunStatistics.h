@@ -24,7 +24,7 @@ double percentile(std::vector<double> values, double q);
 // number of ticks per second (a smoothed 1/dt jumps to thousands of Hz on them). Right from
 // the second tick; the buffer is allocated once, so tick() is safe inside a control loop.
 class LoopRateMeter {
-public:
+  public:
     explicit LoopRateMeter(double windowS = 1.0, std::size_t maxTicksInWindow = 2048);
     void tick(double timeS);  // a time going backwards restarts the measurement
     double rateHz() const;    // 0 until two ticks are in the window
@@ -33,7 +33,7 @@ public:
     std::size_t ticksInWindow() const { return count_; }
     void reset();
 
-private:
+  private:
     double at(std::size_t i) const;  // i-th oldest tick in the window
     double windowS_;
     std::vector<double> times_;  // ring buffer

@@ -100,8 +100,8 @@ TrackingResult TrackingStage::resolveContour(const Frame& frame, const ContourPo
     auto start = tracker_.measureAtPixel(frame, points.startPx);
     auto end = tracker_.measureAtPixel(frame, points.endPx);
     if (!start || !end) {
-        result.problem = "contour: " + (!start ? "start point: " + start.error()
-                                               : "end point: " + end.error());
+        result.problem =
+            "contour: " + (!start ? "start point: " + start.error() : "end point: " + end.error());
         return result;
     }
     ContourPath path;

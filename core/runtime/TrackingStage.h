@@ -28,14 +28,14 @@ struct ContourPath {
 
 struct TrackingResult {
     std::shared_ptr<const TargetObservation> observation;
-    std::optional<ContourPath> contourPath;  // set on the frame that resolved contour points
-    std::string problem;                     // why a request could not be done
+    std::optional<ContourPath> contourPath;       // set on the frame that resolved contour points
+    std::string problem;                          // why a request could not be done
     std::optional<ContourPoints> contourRequest;  // the picked points a contour result is for
     double perceptionMs = 0.0;
 };
 
 class TrackingStage {
-public:
+  public:
     explicit TrackingStage(const PerceptionConfig& config, const PoseHistory& cameraPoses);
 
     // Operator requests; thread-safe, applied on the next frame.
@@ -53,13 +53,14 @@ public:
         focalPx_ = focalPx;
     }
 
-private:
+  private:
     enum class Request { None, Select, Contour, Forget };
     enum class Mode { Idle, Target, Surface };
 
     TrackingResult resolveContour(const Frame& frame, const ContourPoints& points,
                                   const std::optional<Pose>& cameraInBase);
-    TargetObservation surfaceObservation(const Frame& frame, const std::optional<Pose>& cameraInBase);
+    TargetObservation surfaceObservation(const Frame& frame,
+                                         const std::optional<Pose>& cameraInBase);
 
     TargetTracker tracker_;
     const PoseHistory& cameraPoses_;

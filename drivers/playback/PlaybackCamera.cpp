@@ -2,9 +2,8 @@
 
 #include "core/recording/PcdFile.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -41,7 +40,8 @@ Result<std::shared_ptr<PlaybackCamera>> PlaybackCamera::open(const std::string& 
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(fs::path(dir) / "frames", ec)) {
         if (entry.path().extension() == ".pcd")
-            camera->framePaths_.push_back((entry.path().parent_path() / entry.path().stem()).string());
+            camera->framePaths_.push_back(
+                (entry.path().parent_path() / entry.path().stem()).string());
     }
     if (ec) return R::failure(dir + "/frames: " + ec.message());
     if (camera->framePaths_.empty()) return R::failure(dir + "/frames: no .pcd frames");
@@ -66,7 +66,8 @@ Result<Frame> PlaybackCamera::readFrame(std::size_t index) const {
     if (f.left.empty()) return Result<Frame>::failure(base + ".png: missing or unreadable");
     if (f.left.size() != f.cloud.size())
         return Result<Frame>::failure(base + ": image and cloud sizes differ");
-    if (fs::exists(base + "_right.png")) f.right = cv::imread(base + "_right.png", cv::IMREAD_GRAYSCALE);
+    if (fs::exists(base + "_right.png"))
+        f.right = cv::imread(base + "_right.png", cv::IMREAD_GRAYSCALE);
     return f;
 }
 

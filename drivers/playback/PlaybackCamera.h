@@ -13,7 +13,7 @@
 namespace vgr {
 
 class PlaybackCamera final : public Camera {
-public:
+  public:
     // Reads session.json and lists the frames; fails with a message naming what is missing.
     static Result<std::shared_ptr<PlaybackCamera>> open(const std::string& dir);
     ~PlaybackCamera() override;
@@ -30,7 +30,7 @@ public:
     // Reads frame `index` (0-based) from disk; used by the playback thread and by tests.
     Result<Frame> readFrame(std::size_t index) const;
 
-private:
+  private:
     PlaybackCamera() = default;
     void run();
     void reportError(const std::string& message);

@@ -63,8 +63,10 @@ CarBody::CarBody(const Eigen::Vector3d& sizeMm)
         for (int c = 0; c + 1 < columns_; ++c) {
             const float* row0 = &grid_[static_cast<std::size_t>(r * columns_ + c)];
             const float* row1 = row0 + columns_;
-            const double gx = std::max(std::abs(row0[1] - row0[0]), std::abs(row1[1] - row1[0])) / cellMm_;
-            const double gy = std::max(std::abs(row1[0] - row0[0]), std::abs(row1[1] - row0[1])) / cellMm_;
+            const double gx =
+                std::max(std::abs(row0[1] - row0[0]), std::abs(row1[1] - row1[0])) / cellMm_;
+            const double gy =
+                std::max(std::abs(row1[0] - row0[0]), std::abs(row1[1] - row0[1])) / cellMm_;
             const int tc = static_cast<int>(c * cellMm_ / tileMm_);
             const int tr = static_cast<int>(r * cellMm_ / tileMm_);
             float& m = tileMax[static_cast<std::size_t>(tr * tileColumns_ + tc)];
@@ -120,7 +122,8 @@ void CarBody::buildBoundTiles() {
 }
 
 double CarBody::localSlope(double x, double y) const {
-    const int c = std::clamp(static_cast<int>((x + halfLength_) * inverseTile_), 0, tileColumns_ - 1);
+    const int c =
+        std::clamp(static_cast<int>((x + halfLength_) * inverseTile_), 0, tileColumns_ - 1);
     const int r = std::clamp(static_cast<int>((y + halfWidth_) * inverseTile_), 0, tileRows_ - 1);
     return tileSlope_[static_cast<std::size_t>(r * tileColumns_ + c)];
 }
@@ -198,7 +201,13 @@ std::optional<double> CarBody::intersect(const Eigen::Vector3d& o, const Eigen::
                 const double m = a + (b - a) * fa / (fa - fb);
                 const double fm = gapAt(m, h);
                 if (std::abs(fm) <= kHitToleranceMm) return hitOrGround(m, h);
-                if (fm > 0.0) { a = m; fa = fm; } else { b = m; fb = fm; }
+                if (fm > 0.0) {
+                    a = m;
+                    fa = fm;
+                } else {
+                    b = m;
+                    fb = fm;
+                }
             }
             return hitOrGround(b, h);
         }

@@ -13,7 +13,7 @@
 namespace vgr::sim {
 
 class CarBody {
-public:
+  public:
     explicit CarBody(const Eigen::Vector3d& sizeMm);
 
     // Height above the footprint at (x, y) in the car frame; 0 outside the footprint. Inline:
@@ -38,8 +38,8 @@ public:
                                     double tMin, double tMax) const;
 
     // A coarse bound of the body: the footprint cut into square tiles, each with the lowest
-    // and highest points of the surface over it. A ray that hits the body at (x, y) passes through the box
-    // of the tile holding (x, y), so the tiles' projected boxes bound where and how near a
+    // and highest points of the surface over it. A ray that hits the body at (x, y) passes through
+    // the box of the tile holding (x, y), so the tiles' projected boxes bound where and how near a
     // camera can see the body. Tiles whose surface stays at the feathered ground level
     // (which the march counts as a miss) are left out.
     struct BoundTile {
@@ -51,7 +51,7 @@ public:
     // The analytic profile the grid samples, for tests: height at (x, y) in the car frame.
     static double shapeHeight(double x, double y, const Eigen::Vector3d& sizeMm);
 
-private:
+  private:
     Eigen::Vector3d size_;
     double halfLength_;
     double halfWidth_;

@@ -72,7 +72,8 @@ ObjectState ObjectMotionModel::at(double t) const {
     ObjectState s;
     s.pose = rest_;
     switch (motion_.kind) {
-        case MotionKind::Static: break;
+        case MotionKind::Static:
+            break;
         case MotionKind::Turntable: {
             const double sign = motion_.clockwise ? -1.0 : 1.0;
             const double omega = sign * kTwoPi / motion_.periodS;
@@ -85,7 +86,8 @@ ObjectState ObjectMotionModel::at(double t) const {
             s.pose.linear() =
                 Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                 rest_.linear();
-            s.velocityMmS = omega * motion_.radiusMm * Eigen::Vector3d(-radial.y(), radial.x(), 0.0);
+            s.velocityMmS =
+                omega * motion_.radiusMm * Eigen::Vector3d(-radial.y(), radial.x(), 0.0);
             break;
         }
         case MotionKind::LinearActuator: {

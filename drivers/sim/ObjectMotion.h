@@ -10,17 +10,17 @@
 namespace vgr::sim {
 
 struct ObjectState {
-    Pose pose = Pose::Identity();                            // base frame
-    Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();   // of the pose origin
+    Pose pose = Pose::Identity();                           // base frame
+    Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();  // of the pose origin
 };
 
 class ObjectMotionModel {
-public:
+  public:
     explicit ObjectMotionModel(const SceneObject& object);
     ObjectState at(double timeS) const;
     double pathLengthMm() const { return pathLength_; }  // scripted path loop; 0 otherwise
 
-private:
+  private:
     // Closed uniform Catmull-Rom curve through the waypoints: point and derivative.
     struct CurveSegment {
         Eigen::Vector3d p0, p1, p2, p3;  // control points around the segment

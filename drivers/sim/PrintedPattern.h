@@ -9,7 +9,7 @@
 namespace vgr::sim {
 
 class PrintedPattern {
-public:
+  public:
     // Covers `lengthMm` x `widthMm` centred on the origin, in square blocks of `blockMm`.
     PrintedPattern(int seed, double lengthMm, double widthMm, double blockMm = 3.0);
 
@@ -22,7 +22,7 @@ public:
         return blocks_[static_cast<std::size_t>(iy * columns_ + ix)];
     }
 
-private:
+  private:
     double halfLength_;
     double halfWidth_;
     double inverseBlock_;

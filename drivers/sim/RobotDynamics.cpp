@@ -33,15 +33,17 @@ Eigen::Vector3d limitNorm(const Eigen::Vector3d& v, double limit) {
 
 }  // namespace
 
-RobotDynamics::RobotDynamics(const RobotModel& model) : model_(model), pose_(model.initialToolInBase) {}
+RobotDynamics::RobotDynamics(const RobotModel& model)
+    : model_(model), pose_(model.initialToolInBase) {}
 
 double RobotDynamics::approachSpeed(double distance, double maxSpeed, double maxAccel) {
     const double a = kDecelerationMargin * maxAccel;
     const double tau = kTrackingTimeConstantS;
     // v = e / tau needs deceleration e / tau^2, within `a` up to e = a tau^2; beyond it the
     // braking curve sqrt(2 a (e - a tau^2 / 2)) joins it with the same value and slope.
-    const double speed = distance <= a * tau * tau ? distance / tau
-                                                   : std::sqrt(2.0 * a * distance - a * a * tau * tau);
+    const double speed = distance <= a * tau * tau
+                             ? distance / tau
+                             : std::sqrt(2.0 * a * distance - a * a * tau * tau);
     return std::min(speed, maxSpeed);
 }
 
@@ -49,21 +51,24 @@ RobotDynamics::Admission RobotDynamics::submit(const RobotCommand& command, doub
     Admission result;
     if (!isFinite(command.targetToolInBase) || !command.velocityFeedForward.allFinite() ||
         !std::isfinite(command.timestampS)) {
-        result.status = Status::failure("simulated robot: command rejected: the target pose or "
-                                        "its feed-forward velocity is not finite");
+        result.status = Status::failure(
+            "simulated robot: command rejected: the target pose or "
+            "its feed-forward velocity is not finite");
         return result;
     }
     const Eigen::Matrix3d r = command.targetToolInBase.linear();
     if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
         r.determinant() < 0.0) {
-        result.status = Status::failure("simulated robot: command rejected: the target "
-                                        "orientation is not a rotation matrix");
+        result.status = Status::failure(
+            "simulated robot: command rejected: the target "
+            "orientation is not a rotation matrix");
         return result;
     }
     Queued q{receivedS + model_.latencyS, command};
     std::string reasons;
     const Eigen::Vector3d p = command.targetToolInBase.translation();
-    const Eigen::Vector3d clampedP = p.cwiseMax(model_.workspaceMinMm).cwiseMin(model_.workspaceMaxMm);
+    const Eigen::Vector3d clampedP =
+        p.cwiseMax(model_.workspaceMinMm).cwiseMin(model_.workspaceMaxMm);
     if (clampedP != p) {
         reasons += "target " + format(p) + " mm is outside the workspace box " +
                    format(model_.workspaceMinMm) + "-" + format(model_.workspaceMaxMm) +
@@ -101,10 +106,12 @@ void RobotDynamics::brake() {
 void RobotDynamics::brakeStep(double dt) {
     const double dv = model_.maxLinearAccelMmS2 * dt;
     const double n = linearVelocity_.norm();
-    linearVelocity_ = n <= dv ? Eigen::Vector3d::Zero() : Eigen::Vector3d(linearVelocity_ * ((n - dv) / n));
+    linearVelocity_ =
+        n <= dv ? Eigen::Vector3d::Zero() : Eigen::Vector3d(linearVelocity_ * ((n - dv) / n));
     const double dw = model_.maxAngularAccelRadS2 * dt;
     const double m = angularVelocity_.norm();
-    angularVelocity_ = m <= dw ? Eigen::Vector3d::Zero() : Eigen::Vector3d(angularVelocity_ * ((m - dw) / m));
+    angularVelocity_ =
+        m <= dw ? Eigen::Vector3d::Zero() : Eigen::Vector3d(angularVelocity_ * ((m - dw) / m));
 }
 
 void RobotDynamics::step(double startS, double dt) {
@@ -122,10 +129,9 @@ void RobotDynamics::step(double startS, double dt) {
         const Eigen::Vector3d ffAngular = c.velocityFeedForward.tail<3>();
 
         // Translation.
-        const Eigen::Vector3d target =
-            (c.targetToolInBase.translation() + ffLinear * age)
-                .cwiseMax(model_.workspaceMinMm)
-                .cwiseMin(model_.workspaceMaxMm);
+        const Eigen::Vector3d target = (c.targetToolInBase.translation() + ffLinear * age)
+                                           .cwiseMax(model_.workspaceMinMm)
+                                           .cwiseMin(model_.workspaceMaxMm);
         const Eigen::Vector3d e = target - pose_.translation();
         const double distance = e.norm();
         Eigen::Vector3d desired = feedForward ? ffLinear : Eigen::Vector3d::Zero();
@@ -146,11 +152,13 @@ void RobotDynamics::step(double startS, double dt) {
         const double angleError = er.norm();
         Eigen::Vector3d desiredW = feedForward ? ffAngular : Eigen::Vector3d::Zero();
         if (angleError > 1e-12) {
-            desiredW += er / angleError * approachSpeed(angleError, model_.maxAngularSpeedRadS,
-                                                        model_.maxAngularAccelRadS2);
+            desiredW +=
+                er / angleError *
+                approachSpeed(angleError, model_.maxAngularSpeedRadS, model_.maxAngularAccelRadS2);
         }
         desiredW = limitNorm(desiredW, model_.maxAngularSpeedRadS);
-        angularVelocity_ += limitNorm(desiredW - angularVelocity_, model_.maxAngularAccelRadS2 * dt);
+        angularVelocity_ +=
+            limitNorm(desiredW - angularVelocity_, model_.maxAngularAccelRadS2 * dt);
     }
 
     // Integrate; the workspace box is a hard wall as well.
@@ -164,8 +172,9 @@ void RobotDynamics::step(double startS, double dt) {
     pose_.translation() = p;
     const double angle = angularVelocity_.norm() * dt;
     if (angle > 0.0) {
-        pose_.linear() = Eigen::AngleAxisd(angle, angularVelocity_.normalized()).toRotationMatrix() *
-                         pose_.linear();
+        pose_.linear() =
+            Eigen::AngleAxisd(angle, angularVelocity_.normalized()).toRotationMatrix() *
+            pose_.linear();
         if (++stepsSinceOrthonormalize_ >= 1000) {
             pose_.linear() = Eigen::Quaterniond(pose_.linear()).normalized().toRotationMatrix();
             stepsSinceOrthonormalize_ = 0;

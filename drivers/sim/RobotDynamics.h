@@ -17,7 +17,7 @@
 namespace vgr::sim {
 
 class RobotDynamics {
-public:
+  public:
     explicit RobotDynamics(const RobotModel& model);
 
     struct Admission {
@@ -44,7 +44,7 @@ public:
     // speed from which the acceleration limit can still stop in that distance, capped.
     static double approachSpeed(double distance, double maxSpeed, double maxAccel);
 
-private:
+  private:
     struct Queued {
         double effectiveS;
         RobotCommand command;

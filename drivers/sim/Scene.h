@@ -48,7 +48,7 @@ struct SceneObject {
                                    // footprint centre)
     double mountHeightMm = 0.0;    // height of the support under it (stand, Perspex, turntable)
     Motion motion;
-    int patternSeed = 1;  // identical seeds give identical-looking objects
+    int patternSeed = 1;          // identical seeds give identical-looking objects
     double patternBlockMm = 3.0;  // added: size of the printed pattern's blocks
 };
 
@@ -58,10 +58,10 @@ struct CameraModel {
     double focalPx = 1000.0;
     double baselineMm = 90.0;
     double fps = 30.0;
-    double disparityNoisePx = 0.08;       // 1-sigma; depth noise grows with z^2
-    double falseMatchRate = 0.0005;       // fraction of pixels with a wrong, far correspondence
-    double textureThreshold = 6.0;        // local contrast below which stereo finds no depth
-    double deliveryLatencyS = 0.010;      // capture to delivery
+    double disparityNoisePx = 0.08;   // 1-sigma; depth noise grows with z^2
+    double falseMatchRate = 0.0005;   // fraction of pixels with a wrong, far correspondence
+    double textureThreshold = 6.0;    // local contrast below which stereo finds no depth
+    double deliveryLatencyS = 0.010;  // capture to delivery
     bool renderRight = true;
 };
 
@@ -78,8 +78,8 @@ struct RobotModel {
 
 // Points in the image the scene file proposes for the operator's clicks.
 struct SceneDefaults {
-    std::string trackTarget;   // name of the object tracked by default
-    std::string stepTarget;    // a static object for step tests
+    std::string trackTarget;  // name of the object tracked by default
+    std::string stepTarget;   // a static object for step tests
     Eigen::Vector3d contourStartMm = Eigen::Vector3d::Zero();  // base frame
     Eigen::Vector3d contourEndMm = Eigen::Vector3d::Zero();
     bool hasContour = false;

@@ -16,8 +16,8 @@ std::string formatNumber(double v) {
 }  // namespace
 
 void SceneErrors::add(const std::string& path, const std::string& problem) {
-    messages_.push_back(source_ + ": " + (path.empty() ? std::string("(top level)") : path) +
-                        ": " + problem);
+    messages_.push_back(source_ + ": " + (path.empty() ? std::string("(top level)") : path) + ": " +
+                        problem);
 }
 
 std::string SceneErrors::joined() const {
@@ -109,9 +109,9 @@ int SceneJsonReader::integer(const char* key, int fallback, NumberRange range, b
     const nlohmann::json* v = lookup(key, required);
     if (!v) return fallback;
     if (!v->is_number_integer()) {
-        errors_.add(childPath(key), "wrong type: expected an integer, got " +
-                                        (v->is_number() ? std::string("a fractional number")
-                                                        : jsonTypeName(*v)));
+        errors_.add(childPath(key),
+                    "wrong type: expected an integer, got " +
+                        (v->is_number() ? std::string("a fractional number") : jsonTypeName(*v)));
         return fallback;
     }
     const auto d = toNumber(*v, childPath(key), range);
@@ -157,8 +157,8 @@ int SceneJsonReader::choice(const char* key, const std::vector<std::string>& all
 }
 
 std::optional<std::vector<double>> SceneJsonReader::numbers(const char* key, std::size_t minCount,
-                                                            std::size_t maxCount,
-                                                            NumberRange range, bool required) {
+                                                            std::size_t maxCount, NumberRange range,
+                                                            bool required) {
     const nlohmann::json* v = lookup(key, required);
     if (!v) return std::nullopt;
     const std::string path = childPath(key);

@@ -3,9 +3,8 @@
 // every problem with the field's JSON path (e.g. `objects[3].motion.period_s`), so a bad file
 // is answered with all that is wrong with it at once.
 
-#include <nlohmann/json.hpp>
-
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include <optional>
 #include <set>
@@ -16,14 +15,14 @@ namespace vgr::sim {
 
 // Collected problems of one scene source; each message already names the source and the field.
 class SceneErrors {
-public:
+  public:
     explicit SceneErrors(std::string source) : source_(std::move(source)) {}
     void add(const std::string& path, const std::string& problem);
     bool empty() const { return messages_.empty(); }
     std::string joined() const;  // one problem per line
     const std::string& source() const { return source_; }
 
-private:
+  private:
     std::string source_;
     std::vector<std::string> messages_;
 };
@@ -43,7 +42,7 @@ struct NumberRange {
 };
 
 class SceneJsonReader {
-public:
+  public:
     // `node` must be a JSON object; check with expectObject() first.
     SceneJsonReader(const nlohmann::json& node, std::string path, SceneErrors& errors);
 
@@ -79,7 +78,7 @@ public:
     const std::string& path() const { return path_; }
     SceneErrors& errors() { return errors_; }
 
-private:
+  private:
     const nlohmann::json* lookup(const char* key, bool required);
     std::optional<double> toNumber(const nlohmann::json& v, const std::string& path,
                                    NumberRange range);

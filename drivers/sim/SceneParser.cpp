@@ -49,8 +49,8 @@ void readTable(SceneJsonReader& top, Scene& scene) {
     scene.tableHeightMm = r.number("height_mm", 0.0, NumberRange::closed(-2000.0, 2000.0));
     scene.tableSizeMm = r.vector2("size_mm", scene.tableSizeMm, NumberRange::positive());
     scene.tableCenterMm = r.vector2("center_mm", scene.tableCenterMm, NumberRange::any());
-    scene.tableSurface = r.choice("surface", {"plain", "printed"}, 0) == 1 ? Surface::Printed
-                                                                            : Surface::Plain;
+    scene.tableSurface =
+        r.choice("surface", {"plain", "printed"}, 0) == 1 ? Surface::Printed : Surface::Plain;
     scene.tablePatternSeed = r.integer("pattern_seed", 0, NumberRange::closed(0, 1e9));
     r.rejectUnknownKeys();
 }
@@ -99,16 +99,18 @@ void readRobot(SceneJsonReader& top, Scene& scene) {
     }
     robot.workspaceMinMm = r.vector3("workspace_min_mm", robot.workspaceMinMm, NumberRange::any());
     robot.workspaceMaxMm = r.vector3("workspace_max_mm", robot.workspaceMaxMm, NumberRange::any());
-    robot.maxLinearSpeedMmS = r.number("max_linear_speed_mm_s", robot.maxLinearSpeedMmS,
-                                       {0.0, 10000.0, true, false});
-    robot.maxLinearAccelMmS2 = r.number("max_linear_accel_mm_s2", robot.maxLinearAccelMmS2,
-                                        {0.0, 100000.0, true, false});
+    robot.maxLinearSpeedMmS =
+        r.number("max_linear_speed_mm_s", robot.maxLinearSpeedMmS, {0.0, 10000.0, true, false});
+    robot.maxLinearAccelMmS2 =
+        r.number("max_linear_accel_mm_s2", robot.maxLinearAccelMmS2, {0.0, 100000.0, true, false});
     robot.maxAngularSpeedRadS =
         r.number("max_angular_speed_deg_s", robot.maxAngularSpeedRadS / kDeg,
-                 {0.0, 2000.0, true, false}) * kDeg;
+                 {0.0, 2000.0, true, false}) *
+        kDeg;
     robot.maxAngularAccelRadS2 =
         r.number("max_angular_accel_deg_s2", robot.maxAngularAccelRadS2 / kDeg,
-                 {0.0, 50000.0, true, false}) * kDeg;
+                 {0.0, 50000.0, true, false}) *
+        kDeg;
     robot.latencyS = r.number("latency_s", robot.latencyS, NumberRange::closed(0.0, 1.0));
     r.rejectUnknownKeys();
 
@@ -127,8 +129,8 @@ void readRobot(SceneJsonReader& top, Scene& scene) {
     }
 }
 
-void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o,
-                double restTopZ, bool& positionFromMotion) {
+void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o, double restTopZ,
+                bool& positionFromMotion) {
     positionFromMotion = false;
     const json* node = obj.child("motion");
     if (!node) return;
@@ -140,10 +142,11 @@ void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o
         r.choice("kind", {"static", "turntable", "linear_actuator", "scripted_path"}, 0, true);
     m.kind = static_cast<MotionKind>(kind);
     switch (m.kind) {
-        case MotionKind::Static: break;
+        case MotionKind::Static:
+            break;
         case MotionKind::Turntable: {
-            const Eigen::Vector2d c = r.vector2("center_mm", Eigen::Vector2d::Zero(),
-                                                NumberRange::any(), true);
+            const Eigen::Vector2d c =
+                r.vector2("center_mm", Eigen::Vector2d::Zero(), NumberRange::any(), true);
             m.centerMm = Eigen::Vector3d(c.x(), c.y(), restTopZ);
             m.radiusMm = r.number("radius_mm", 0.0, NumberRange::closed(0.0, 5000.0), true);
             m.periodS = r.number("period_s", 4.0, {0.0, 3600.0, true, false}, true);
@@ -171,8 +174,10 @@ void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o
                 break;
             }
             if (!wp->is_array()) {
-                r.errors().add(wpPath, "wrong type: expected an array of [x, y] or "
-                                       "[x, y, mount_height] points, got " + jsonTypeName(*wp));
+                r.errors().add(wpPath,
+                               "wrong type: expected an array of [x, y] or "
+                               "[x, y, mount_height] points, got " +
+                                   jsonTypeName(*wp));
                 break;
             }
             if (wp->size() < 2) {
@@ -184,24 +189,28 @@ void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o
                 const json& p = (*wp)[i];
                 const std::string pPath = indexed(wpPath, i);
                 if (!p.is_array() || p.size() < 2 || p.size() > 3) {
-                    r.errors().add(pPath, "wrong type: expected [x, y] or [x, y, mount_height] "
-                                          "in mm, got " + jsonTypeName(p) +
-                                          (p.is_array() ? " of length " + std::to_string(p.size())
-                                                        : std::string()));
+                    r.errors().add(pPath,
+                                   "wrong type: expected [x, y] or [x, y, mount_height] "
+                                   "in mm, got " +
+                                       jsonTypeName(p) +
+                                       (p.is_array() ? " of length " + std::to_string(p.size())
+                                                     : std::string()));
                     continue;
                 }
                 Eigen::Vector3d q(0.0, 0.0, restTopZ);
                 bool ok = true;
                 for (std::size_t k = 0; k < p.size(); ++k) {
                     if (!p[k].is_number() || !std::isfinite(p[k].get<double>())) {
-                        r.errors().add(indexed(pPath, k), "wrong type: expected a number, got " +
-                                                              jsonTypeName(p[k]));
+                        r.errors().add(indexed(pPath, k),
+                                       "wrong type: expected a number, got " + jsonTypeName(p[k]));
                         ok = false;
                         continue;
                     }
                     const double v = p[k].get<double>();
-                    if (k < 2) q[static_cast<Eigen::Index>(k)] = v;
-                    else q.z() = restTopZ - o.mountHeightMm + v;  // its own mount height
+                    if (k < 2)
+                        q[static_cast<Eigen::Index>(k)] = v;
+                    else
+                        q.z() = restTopZ - o.mountHeightMm + v;  // its own mount height
                 }
                 if (ok) m.waypointsMm.push_back(q);
             }
@@ -224,8 +233,8 @@ void readObject(const json& node, const std::string& path, Scene& scene, SceneEr
     o.name = r.string("name", "", true);
     if (r.has("name") && o.name.empty()) errors.add(path + ".name", "out of range: empty name");
     o.shape = r.choice("shape", {"plate", "car"}, 0) == 1 ? ObjectShape::Car : ObjectShape::Plate;
-    o.surface = r.choice("surface", {"printed", "plain"}, 0) == 1 ? Surface::Plain
-                                                                  : Surface::Printed;
+    o.surface =
+        r.choice("surface", {"printed", "plain"}, 0) == 1 ? Surface::Plain : Surface::Printed;
     const Eigen::Vector3d defaultSize = o.shape == ObjectShape::Car
                                             ? Eigen::Vector3d(400.0, 180.0, 120.0)
                                             : Eigen::Vector3d(110.0, 110.0, 2.0);
@@ -248,9 +257,10 @@ void readObject(const json& node, const std::string& path, Scene& scene, SceneEr
     if (positionFromMotion) {
         if (r.has("position_mm")) {
             r.child("position_mm");
-            errors.add(positionPath, "not allowed with this motion kind: the position follows "
-                                     "from the motion (turntable centre, radius and phase, or "
-                                     "the first waypoint)");
+            errors.add(positionPath,
+                       "not allowed with this motion kind: the position follows "
+                       "from the motion (turntable centre, radius and phase, or "
+                       "the first waypoint)");
         }
         if (o.motion.kind == MotionKind::Turntable) {
             position.head<2>() = o.motion.centerMm.head<2>() +
@@ -260,8 +270,8 @@ void readObject(const json& node, const std::string& path, Scene& scene, SceneEr
             position = o.motion.waypointsMm.front();
         }
     } else {
-        const Eigen::Vector2d xy = r.vector2("position_mm", Eigen::Vector2d::Zero(),
-                                             NumberRange::any(), true);
+        const Eigen::Vector2d xy =
+            r.vector2("position_mm", Eigen::Vector2d::Zero(), NumberRange::any(), true);
         position.head<2>() = xy;
     }
     o.pose = poseFromXyzRpy(position.x(), position.y(), position.z(), roll, pitch, yaw);
@@ -303,8 +313,9 @@ void readDefaults(SceneJsonReader& top, Scene& scene) {
         for (const auto& o : scene.objects) {
             if (o.name == name) return name;
         }
-        r.errors().add(r.childPath(key), "unknown object '" + name + "' (no entry in objects "
-                                         "has this name)");
+        r.errors().add(r.childPath(key), "unknown object '" + name +
+                                             "' (no entry in objects "
+                                             "has this name)");
         return std::string();
     };
     d.trackTarget = objectName("track_target");
@@ -334,9 +345,8 @@ Result<Scene> parseScene(const std::string& jsonText, const std::string& sourceN
         if (const auto pos = what.find("syntax error"); pos != std::string::npos) {
             what = what.substr(pos);
         }
-        return Result<Scene>::failure(sourceName + ": line " + std::to_string(line) +
-                                      ", column " + std::to_string(column) +
-                                      ": not valid JSON: " + what);
+        return Result<Scene>::failure(sourceName + ": line " + std::to_string(line) + ", column " +
+                                      std::to_string(column) + ": not valid JSON: " + what);
     }
     SceneErrors errors(sourceName);
     if (!SceneJsonReader::expectObject(root, "", errors)) {
@@ -360,8 +370,8 @@ Result<Scene> parseScene(const std::string& jsonText, const std::string& sourceN
 Result<Scene> loadSceneFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        return Result<Scene>::failure("cannot open scene file '" + path + "': " +
-                                      std::strerror(errno));
+        return Result<Scene>::failure("cannot open scene file '" + path +
+                                      "': " + std::strerror(errno));
     }
     std::ostringstream text;
     text << in.rdbuf();
@@ -396,9 +406,8 @@ Result<Scene> loadScene(const std::string& nameOrFile) {
     }
     std::error_code ec;
     if (!std::filesystem::exists(nameOrFile, ec)) {
-        return Result<Scene>::failure("scene '" + nameOrFile +
-                                      "': neither a built-in scene (" + builtinList() +
-                                      ") nor an existing file");
+        return Result<Scene>::failure("scene '" + nameOrFile + "': neither a built-in scene (" +
+                                      builtinList() + ") nor an existing file");
     }
     return loadSceneFile(nameOrFile);
 }

@@ -31,7 +31,7 @@ struct ObjectTruth {
 
 struct CellTruth {
     double timeS = 0.0;
-    std::uint64_t frameSequence = 0;  // the frame this truth belongs to (0 = not a frame)
+    std::uint64_t frameSequence = 0;       // the frame this truth belongs to (0 = not a frame)
     Pose cameraInBase = Pose::Identity();  // true left-camera pose at capture
     std::vector<ObjectTruth> objects;
     // The true surface under the optical axis (image centre) of this frame, noise-free: its
@@ -43,7 +43,7 @@ struct CellTruth {
 };
 
 class SimCell {
-public:
+  public:
     SimCell(Scene scene, std::uint64_t seed);
     ~SimCell();
     SimCell(const SimCell&) = delete;
@@ -74,7 +74,7 @@ public:
     // Projects a base-frame point into the current left image (pixels), for tests and defaults.
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -42,7 +42,8 @@ SimCellCore::SimCellCore(Scene scene, std::uint64_t seed)
 
 double SimCellCore::now() const {
     if (realtime_.load()) {
-        return realtimeBaseS_.load() + 1e-9 * static_cast<double>(steadyNs() - realtimeStartNs_.load());
+        return realtimeBaseS_.load() +
+               1e-9 * static_cast<double>(steadyNs() - realtimeStartNs_.load());
     }
     return lockstepClockS_.load();
 }
@@ -70,12 +71,14 @@ Pose SimCellCore::cameraPoseAtLocked(double timeS) const {
     p.translation() += v.head<3>() * dt;
     const Eigen::Vector3d w = v.tail<3>();
     if (w.norm() * std::abs(dt) > 0.0) {
-        p.linear() = Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * p.linear();
+        p.linear() =
+            Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * p.linear();
     }
     return p;
 }
 
-std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index, const Pose& cameraInBase) {
+std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index,
+                                                       const Pose& cameraInBase) {
     const double t = frameTime(index);
     const std::vector<ObjectState> states = objectStatesAt(t);
     std::vector<Pose> poses;
@@ -85,7 +88,8 @@ std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index, cons
     auto frame = std::make_shared<Frame>();
     frame->sequence = index + 1;
     frame->timestampS = t;
-    renderer_.render(cameraInBase, poses, mix(seed_ ^ mix(index)), scene_.camera.renderRight, *frame);
+    renderer_.render(cameraInBase, poses, mix(seed_ ^ mix(index)), scene_.camera.renderRight,
+                     *frame);
 
     CellTruth truth;
     truth.timeS = t;
@@ -191,8 +195,10 @@ void SimCellCore::stopRealtime() {
     }
     for (std::thread* t : {&robotThread_, &cameraThread_}) {
         if (!t->joinable()) continue;
-        if (ended) t->join();
-        else t->detach();  // it holds the core by shared_ptr, so nothing dangles
+        if (ended)
+            t->join();
+        else
+            t->detach();  // it holds the core by shared_ptr, so nothing dangles
     }
     const double end = now();
     {
@@ -377,7 +383,8 @@ Status SimCellCore::robotSend(const RobotCommand& command) {
     {
         std::lock_guard lock(robotMutex_);
         if (!connected_) return Status::failure("simulated robot: command rejected: not connected");
-        if (!enabled_) return Status::failure("simulated robot: command rejected: motion is disabled");
+        if (!enabled_)
+            return Status::failure("simulated robot: command rejected: motion is disabled");
         admission = dynamics_.submit(command, received);
         if (!admission.status.ok()) return admission.status;
         if (admission.clamped) {

@@ -30,7 +30,7 @@
 namespace vgr::sim {
 
 class SimCellCore {
-public:
+  public:
     static constexpr double kRobotStepS = 0.001;
 
     SimCellCore(Scene scene, std::uint64_t seed);
@@ -67,7 +67,7 @@ public:
     FrameMailbox& frames() { return mailbox_; }
     void setCameraErrorHandler(ErrorHandler handler);
 
-private:
+  private:
     struct PendingFrame {
         double deliveryS;
         std::shared_ptr<const Frame> frame;
@@ -82,7 +82,9 @@ private:
     void cameraLoop();
     void reportRobot(const std::string& message);
     void reportCamera(const std::string& message);
-    double frameTime(std::uint64_t index) const { return static_cast<double>(index) / scene_.camera.fps; }
+    double frameTime(std::uint64_t index) const {
+        return static_cast<double>(index) / scene_.camera.fps;
+    }
 
     const Scene scene_;
     const std::uint64_t seed_;

@@ -26,7 +26,9 @@ std::string SimCamera::describe() const {
            std::to_string(static_cast<int>(std::lround(c.baselineMm))) + " mm)";
 }
 
-void SimCamera::setErrorHandler(ErrorHandler handler) { core_->setCameraErrorHandler(std::move(handler)); }
+void SimCamera::setErrorHandler(ErrorHandler handler) {
+    core_->setCameraErrorHandler(std::move(handler));
+}
 
 SimRobot::SimRobot(std::shared_ptr<SimCellCore> core) : core_(std::move(core)) {}
 

@@ -12,7 +12,7 @@ namespace vgr::sim {
 class SimCellCore;
 
 class SimCamera final : public Camera {
-public:
+  public:
     explicit SimCamera(std::shared_ptr<SimCellCore> core);
     // Lockstep: enables frame publishing; real time: the cell's camera thread starts rendering.
     Status start() override;
@@ -23,12 +23,12 @@ public:
     std::string describe() const override;
     void setErrorHandler(ErrorHandler handler) override;
 
-private:
+  private:
     std::shared_ptr<SimCellCore> core_;
 };
 
 class SimRobot final : public Robot {
-public:
+  public:
     explicit SimRobot(std::shared_ptr<SimCellCore> core);
     Status connect() override;
     void disconnect() override;
@@ -39,7 +39,7 @@ public:
     std::string describe() const override;
     void setErrorHandler(std::function<void(const std::string&)> handler) override;
 
-private:
+  private:
     std::shared_ptr<SimCellCore> core_;
 };
 

@@ -42,9 +42,9 @@ constexpr double kFloorBelowTableMm = 750.0;
 constexpr float kTableAlbedo = 0.45f;
 constexpr float kFloorAlbedo = 0.22f;
 constexpr float kPlainAlbedo = 0.80f;
-constexpr float kEdgeAlbedo = 0.55f;   // the cut edges of a plate
-constexpr int kMatchWindow = 5;         // block-matching window, pixels
-constexpr double kDepthEdgePx = 3.0;    // disparity jump inside a window that breaks matching
+constexpr float kEdgeAlbedo = 0.55f;  // the cut edges of a plate
+constexpr int kMatchWindow = 5;       // block-matching window, pixels
+constexpr double kDepthEdgePx = 3.0;  // disparity jump inside a window that breaks matching
 constexpr double kOcclusionTolerancePx = 1.0;
 constexpr double kSensorNoiseGrey = 1.2;
 constexpr int kNoiseMargin = 64;
@@ -110,16 +110,20 @@ StereoRenderer::StereoRenderer(const Scene& scene)
     const int w = intrinsics_.width, h = intrinsics_.height;
     rayX_.resize(static_cast<std::size_t>(w));
     rayY_.resize(static_cast<std::size_t>(h));
-    for (int u = 0; u < w; ++u) rayX_[static_cast<std::size_t>(u)] = (u - intrinsics_.cx) / intrinsics_.fx;
-    for (int v = 0; v < h; ++v) rayY_[static_cast<std::size_t>(v)] = (v - intrinsics_.cy) / intrinsics_.fy;
+    for (int u = 0; u < w; ++u)
+        rayX_[static_cast<std::size_t>(u)] = (u - intrinsics_.cx) / intrinsics_.fx;
+    for (int v = 0; v < h; ++v)
+        rayY_[static_cast<std::size_t>(v)] = (v - intrinsics_.cy) / intrinsics_.fy;
     for (const auto& o : scene_.objects) {
         auto look = std::make_unique<ObjectLook>();
-        if (o.surface == Surface::Printed) look->pattern.emplace(o.patternSeed, o.sizeMm.x(), o.sizeMm.y(), o.patternBlockMm);
+        if (o.surface == Surface::Printed)
+            look->pattern.emplace(o.patternSeed, o.sizeMm.x(), o.sizeMm.y(), o.patternBlockMm);
         if (o.shape == ObjectShape::Car) look->car.emplace(o.sizeMm);
         looks_.push_back(std::move(look));
     }
     if (scene_.tableSurface == Surface::Printed) {
-        tablePattern_.emplace(scene_.tablePatternSeed, scene_.tableSizeMm.x(), scene_.tableSizeMm.y());
+        tablePattern_.emplace(scene_.tablePatternSeed, scene_.tableSizeMm.x(),
+                              scene_.tableSizeMm.y());
     }
     sensorNoise_.create(h + kNoiseMargin, w + kNoiseMargin, CV_32F);
     cv::RNG noiseRng(0x0015e5e0ULL);
@@ -171,7 +175,8 @@ void StereoRenderer::castBackground(const Pose& viewInBase, cv::Mat& depth, cv::
                 if (std::abs(p.x()) <= half.x() && std::abs(p.y()) <= half.y()) {
                     dRow[u] = static_cast<float>(tTable);
                     if (tablePattern_) {
-                        sRow[u] = lambert(Eigen::Vector3d::UnitZ(), tablePattern_->albedo(p.x(), p.y()));
+                        sRow[u] =
+                            lambert(Eigen::Vector3d::UnitZ(), tablePattern_->albedo(p.x(), p.y()));
                         tRow[u] = 1;
                     } else {
                         sRow[u] = tableShade;
@@ -188,9 +193,8 @@ void StereoRenderer::castBackground(const Pose& viewInBase, cv::Mat& depth, cv::
     }
 }
 
-void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase,
-                                const Pose& objectInBase, cv::Mat& depth, cv::Mat& shade,
-                                cv::Mat& textured) {
+void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase, const Pose& objectInBase,
+                                cv::Mat& depth, cv::Mat& shade, cv::Mat& textured) {
     const SceneObject& object = scene_.objects[index];
     const ObjectLook& look = *looks_[index];
     const Pose viewInObject = objectInBase.inverse() * viewInBase;
@@ -326,7 +330,8 @@ std::optional<StereoRenderer::SurfaceHit> StereoRenderer::castRay(
         const Eigen::Vector2d p = o.head<2>() + tTable * dir.head<2>() - scene_.tableCenterMm;
         const bool onTable = std::abs(p.x()) <= 0.5 * scene_.tableSizeMm.x() &&
                              std::abs(p.y()) <= 0.5 * scene_.tableSizeMm.y();
-        const double t = onTable ? tTable : (scene_.tableHeightMm - kFloorBelowTableMm - o.z()) / dir.z();
+        const double t =
+            onTable ? tTable : (scene_.tableHeightMm - kFloorBelowTableMm - o.z()) / dir.z();
         if (t > kNearMm) best = t;
     }
     for (std::size_t i = 0; i < scene_.objects.size() && i < objectPoses.size(); ++i) {
@@ -342,7 +347,8 @@ std::optional<StereoRenderer::SurfaceHit> StereoRenderer::castRay(
             normalInBase = objectPoses[i].linear() * looks_[i]->car->normal(p.x(), p.y());
             continue;
         }
-        const Eigen::Vector3d lo(-0.5 * object.sizeMm.x(), -0.5 * object.sizeMm.y(), -object.sizeMm.z());
+        const Eigen::Vector3d lo(-0.5 * object.sizeMm.x(), -0.5 * object.sizeMm.y(),
+                                 -object.sizeMm.z());
         const Eigen::Vector3d hi(0.5 * object.sizeMm.x(), 0.5 * object.sizeMm.y(), 0.0);
         double tNear = 0.0;
         int face = -1;
@@ -414,12 +420,14 @@ void StereoRenderer::matchability(cv::Mat& valid) {
         for (int u = 0; u < w; ++u) {
             if (d[u] <= 0.0f) continue;
             double a = u - d[u], b = a;
-            if (u + 1 < w && d[u + 1] > 0.0f && std::abs(d[u + 1] - d[u]) < 1.0f) b = u + 1 - d[u + 1];
+            if (u + 1 < w && d[u + 1] > 0.0f && std::abs(d[u + 1] - d[u]) < 1.0f)
+                b = u + 1 - d[u + 1];
             if (a > b) std::swap(a, b);
             const int c0 = std::max(0, static_cast<int>(std::floor(a + 0.5)));
             const int c1 = std::min(w - 1, static_cast<int>(std::floor(b + 0.5)));
             for (int c = c0; c <= c1; ++c) {
-                rightNearest[static_cast<std::size_t>(c)] = std::max(rightNearest[static_cast<std::size_t>(c)], d[u]);
+                rightNearest[static_cast<std::size_t>(c)] =
+                    std::max(rightNearest[static_cast<std::size_t>(c)], d[u]);
             }
         }
         for (int u = 0; u < w; ++u) {
@@ -495,9 +503,9 @@ void StereoRenderer::render(const Pose& cameraInBase, const std::vector<Pose>& o
         const float dTrue = disparity_.at<float>(v, u);
         const double base = dTrue > 0.0f ? dTrue : fb / 3000.0;
         const double z = fb / (base * rng.uniform(0.05, 0.4));
-        frame.cloud.at<cv::Vec3f>(v, u) =
-            cv::Vec3f(static_cast<float>(rayX_[static_cast<std::size_t>(u)] * z),
-                      static_cast<float>(rayY_[static_cast<std::size_t>(v)] * z), static_cast<float>(z));
+        frame.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(
+            static_cast<float>(rayX_[static_cast<std::size_t>(u)] * z),
+            static_cast<float>(rayY_[static_cast<std::size_t>(v)] * z), static_cast<float>(z));
     }
 }
 

@@ -25,7 +25,7 @@ namespace vgr::sim {
 Intrinsics intrinsicsOf(const CameraModel& camera);
 
 class StereoRenderer {
-public:
+  public:
     explicit StereoRenderer(const Scene& scene);
     ~StereoRenderer();
 
@@ -44,14 +44,15 @@ public:
         double depthMm = 0.0;
         Eigen::Vector3d normalInCamera = Eigen::Vector3d(0.0, 0.0, -1.0);
     };
-    std::optional<SurfaceHit> castRay(const Pose& cameraInBase, const std::vector<Pose>& objectPoses,
+    std::optional<SurfaceHit> castRay(const Pose& cameraInBase,
+                                      const std::vector<Pose>& objectPoses,
                                       const Eigen::Vector3d& directionInCamera) const;
 
     // The noise-free depth (mm along the optical axis, 0 = nothing) of the last render's left
     // view, for tests.
     const cv::Mat& trueDepth() const { return depthLeft_; }
 
-private:
+  private:
     struct ObjectLook;
     void castView(const Pose& viewInBase, const std::vector<Pose>& objectPoses, cv::Mat& depth,
                   cv::Mat& shade, cv::Mat& textured);

@@ -18,7 +18,7 @@
 namespace vgr::test {
 
 class CellWindowFixture {
-public:
+  public:
     // Opens `uri` and shows the window; check ok() and error() afterwards.
     explicit CellWindowFixture(const std::string& uri);
     ~CellWindowFixture();
@@ -45,7 +45,7 @@ public:
     // The true left-camera position (base frame) now.
     Eigen::Vector3d cameraInBase() const;
 
-private:
+  private:
     QTemporaryDir settingsDir_;
     std::unique_ptr<QSettings> store_;
     std::unique_ptr<app::CellSession> cell_;

@@ -1,12 +1,13 @@
 // The cloud view on the real simulated cell: the cloud the camera measured is what is drawn
 // (every valid point of the subsampling grid, none lost), and it covers the picture where its
 // points project.
-#include "CellWindowFixture.h"
-#include "ScreenshotDir.h"
 #include "ui/CloudRenderer.h"
 #include "ui/CloudView.h"
 
 #include <QTest>
+
+#include "CellWindowFixture.h"
+#include "ScreenshotDir.h"
 
 #include <cmath>
 
@@ -20,19 +21,18 @@ bool isBackground(QRgb c) {
            std::abs(qBlue(c) - bg.blue()) <= 3;
 }
 
-bool isMeasured(const cv::Vec3f& p) {
-    return std::isfinite(p[2]) && p[2] > 0.0f;
-}
+bool isMeasured(const cv::Vec3f& p) { return std::isfinite(p[2]) && p[2] > 0.0f; }
 
 }  // namespace
 
 class AppCloudTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void cloudViewShowsTheMeasuredCloud() {
         test::CellWindowFixture app("sim:paper-tracking");
         QVERIFY2(app.ok(), app.error().c_str());
-        const auto snap = app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0);
+        const auto snap =
+            app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0);
         QVERIFY2(snap && snap->frame, "no frame from the simulated camera within 5 s");
         app.window().refresh();
         ui::CloudView& view = *app.window().cloudView();

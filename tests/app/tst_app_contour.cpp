@@ -4,8 +4,6 @@
 // drawn, re-picks a point before starting, and presses Start. The robot approaches the start,
 // follows the bonnet and windscreen to the end and stops there; the ground truth of the cell
 // says where the image centre really is on the car when it stops.
-#include "CellWindowFixture.h"
-#include "ScreenshotDir.h"
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
 #include "ui/PickAnchor.h"
@@ -14,6 +12,9 @@
 #include <QElapsedTimer>
 #include <QPushButton>
 #include <QTest>
+
+#include "CellWindowFixture.h"
+#include "ScreenshotDir.h"
 
 #include <cmath>
 
@@ -82,7 +83,7 @@ bool colourNear(const QImage& image, QPoint at, int radius, Pred pred) {
 
 class AppContourTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void pickRepickAndRunTheContourToItsEnd() {
         QElapsedTimer wall;
         wall.start();
@@ -221,11 +222,12 @@ private slots:
         window.refresh();
         window.grab().save(test::screenshotPath("app_contour_finished.png"));
         const double meanFps = fpsSamples > 0 ? fpsSum / fpsSamples : 0.0;
-        qInfo("contour: started at %.1f s, %s at %.1f s: %s; camera %.1f fps on average "
-              "(scene %.0f fps), %llu watchdog holds",
-              startedAtS, toString(finished->mode), wall.elapsed() / 1000.0,
-              finished->statusText.c_str(), meanFps, app.cell().scene().camera.fps,
-              static_cast<unsigned long long>(finished->watchdogHolds));
+        qInfo(
+            "contour: started at %.1f s, %s at %.1f s: %s; camera %.1f fps on average "
+            "(scene %.0f fps), %llu watchdog holds",
+            startedAtS, toString(finished->mode), wall.elapsed() / 1000.0,
+            finished->statusText.c_str(), meanFps, app.cell().scene().camera.fps,
+            static_cast<unsigned long long>(finished->watchdogHolds));
         QVERIFY2(sawRunning, "the contour never left its approach");
 
         // The robot has turned and moved the camera: the start and end markers moved with the
@@ -244,9 +246,10 @@ private slots:
         const double startOffPx =
             markerError(defaults.contourStartMm, *view->overlay().contourStart);
         const double clickedOffPx = markerError(defaults.contourStartMm, QPointF(*startPx));
-        qInfo("camera moved %.0f mm since the pick; start marker %.1f px from the start point in "
-              "the shown image (the clicked pixel is %.0f px from it)",
-              cameraMovedMm, startOffPx, clickedOffPx);
+        qInfo(
+            "camera moved %.0f mm since the pick; start marker %.1f px from the start point in "
+            "the shown image (the clicked pixel is %.0f px from it)",
+            cameraMovedMm, startOffPx, clickedOffPx);
         QVERIFY(cameraMovedMm > 50.0);
         QVERIFY2(startOffPx < 6.0, "the start marker did not follow the car");
         if (view->overlay().contourEnd) {
@@ -278,9 +281,10 @@ private slots:
         QVERIFY2(surface, "the image centre sees nothing at the end of the contour");
         const double toEnd = planDistance(*surface, defaults.contourEndMm);
         const double fromStart = planDistance(*surface, defaults.contourStartMm);
-        qInfo("at rest: image centre on (%.1f, %.1f, %.1f) mm; %.1f mm from the end point "
-              "(plan), %.1f mm from the start; whole test %.1f s",
-              surface->x(), surface->y(), surface->z(), toEnd, fromStart, wall.elapsed() / 1000.0);
+        qInfo(
+            "at rest: image centre on (%.1f, %.1f, %.1f) mm; %.1f mm from the end point "
+            "(plan), %.1f mm from the start; whole test %.1f s",
+            surface->x(), surface->y(), surface->z(), toEnd, fromStart, wall.elapsed() / 1000.0);
         QVERIFY(fromStart > 150.0);
         QVERIFY(toEnd < 20.0);
         QVERIFY(std::abs(surface->z() - defaults.contourEndMm.z()) < 20.0);

@@ -1,7 +1,5 @@
 // A step test from the tuning panel of the real window on the real-time simulated cell: the
 // "Run step" button starts it, the run completes, and its metrics appear in the panel's table.
-#include "CellWindowFixture.h"
-#include "ScreenshotDir.h"
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
 #include "ui/StepTestPanel.h"
@@ -13,11 +11,14 @@
 #include <QTableWidget>
 #include <QTest>
 
+#include "CellWindowFixture.h"
+#include "ScreenshotDir.h"
+
 using namespace vgr;
 
 class AppStepTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void stepTestFromTheTuningPanelCompletesWithMetrics() {
         test::CellWindowFixture app("sim:paper-tracking");
         QVERIFY2(app.ok(), app.error().c_str());
@@ -55,13 +56,13 @@ private slots:
         const auto done = app.waitFor(
             [](const SessionSnapshot& s) { return s.stepRun && s.stepRun->complete; }, 12.0);
         QVERIFY2(done && done->stepRun && done->stepRun->complete,
-                 done ? qPrintable(QStringLiteral("not complete: %1: %2, %3 samples; tracker: %4")
-                                       .arg(toString(done->mode),
-                                            QString::fromStdString(done->statusText))
-                                       .arg(done->stepRun ? int(done->stepRun->samples.size()) : -1)
-                                       .arg(done->observation
-                                                ? QString::fromStdString(done->observation->reason)
-                                                : QStringLiteral("no observation")))
+                 done ? qPrintable(
+                            QStringLiteral("not complete: %1: %2, %3 samples; tracker: %4")
+                                .arg(toString(done->mode), QString::fromStdString(done->statusText))
+                                .arg(done->stepRun ? int(done->stepRun->samples.size()) : -1)
+                                .arg(done->observation
+                                         ? QString::fromStdString(done->observation->reason)
+                                         : QStringLiteral("no observation")))
                       : "no snapshot");
         app.pump(0.2);  // the window shows the completed run on its next refresh
         const StepRun& r = *done->stepRun;

@@ -1,13 +1,14 @@
 // Tracking on the whole application: the operator clicks the plate in the image view of the
 // real window on the real-time simulated cell; the cell's robot follows it. STOP (the button,
 // Esc, Space) halts the robot: tracking ends at once and the robot decelerates to rest.
-#include "CellWindowFixture.h"
-#include "ScreenshotDir.h"
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
 
 #include <QPushButton>
 #include <QTest>
+
+#include "CellWindowFixture.h"
+#include "ScreenshotDir.h"
 
 #include <cmath>
 
@@ -38,7 +39,7 @@ bool clickTarget(test::CellWindowFixture& app) {
 
 class AppTrackingTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void clickOnTargetLocksAndTheRobotFollows() {
         test::CellWindowFixture app("sim:paper-tracking");
         QVERIFY2(app.ok(), app.error().c_str());
@@ -58,8 +59,9 @@ private slots:
                  qPrintable(QStringLiteral("%1: %2").arg(toString(now->mode),
                                                          QString::fromStdString(now->statusText))));
         app.window().refresh();
-        QVERIFY2(app.window().modeBar()->stateText().startsWith(ui::modeLabel(OperatorMode::Tracking)),
-                 qPrintable(app.window().modeBar()->stateText()));
+        QVERIFY2(
+            app.window().modeBar()->stateText().startsWith(ui::modeLabel(OperatorMode::Tracking)),
+            qPrintable(app.window().modeBar()->stateText()));
         app.window().grab().save(test::screenshotPath("app_tracking.png"));
 
         const double moved = (app.cameraInBase() - cameraBefore).norm();
@@ -111,15 +113,17 @@ private slots:
         // Tracking ends within one control period (10 ms) plus one snapshot.
         const auto stopped = app.waitFor(
             [](const SessionSnapshot& s) { return s.mode != OperatorMode::Tracking; }, 0.1);
-        QVERIFY2(stopped && stopped->mode != OperatorMode::Tracking, "still tracking 100 ms after STOP");
+        QVERIFY2(stopped && stopped->mode != OperatorMode::Tracking,
+                 "still tracking 100 ms after STOP");
         const Eigen::Vector3d cameraAtStop = app.cameraInBase();
         // Then the robot decelerates to rest and stays there although the plate moves on.
-        const auto atRest = app.waitFor([](const SessionSnapshot& s) { return speedMmS(s) < 1.0; }, 1.0);
+        const auto atRest =
+            app.waitFor([](const SessionSnapshot& s) { return speedMmS(s) < 1.0; }, 1.0);
         QVERIFY2(atRest && speedMmS(*atRest) < 1.0, "the robot did not come to rest within 1 s");
         app.pump(0.5);
         const double drift = (app.cameraInBase() - cameraAtStop).norm();
-        qInfo("%s: %.1f mm/s at STOP, at rest after; %.1f mm travelled after STOP",
-              qPrintable(how), speedAtStop, drift);
+        qInfo("%s: %.1f mm/s at STOP, at rest after; %.1f mm travelled after STOP", qPrintable(how),
+              speedAtStop, drift);
         QVERIFY(drift < std::max(5.0, 0.2 * speedAtStop));
         QCOMPARE(app.session().snapshot()->mode, OperatorMode::Idle);
     }

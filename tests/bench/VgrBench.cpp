@@ -70,8 +70,8 @@ Eigen::Vector3d meanOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, const pcl::I
 
 // The cluster whose mean is nearest `to` among clusters of at least `minSize` points.
 Eigen::Vector3d nearestClusterMean(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                                   const std::vector<pcl::PointIndices>& clusters, std::size_t minSize,
-                                   const Eigen::Vector3d& to) {
+                                   const std::vector<pcl::PointIndices>& clusters,
+                                   std::size_t minSize, const Eigen::Vector3d& to) {
     Eigen::Vector3d best = Eigen::Vector3d::Constant(1e9);
     for (const auto& c : clusters) {
         if (c.indices.size() < minSize) continue;
@@ -95,7 +95,8 @@ Eigen::Vector3d ourBlobMean(const cv::Mat& cloud, const TargetObservation& o) {
                 for (int dy = -r; dy <= r && label == 0; ++dy)
                     for (int dx = -r; dx <= r && label == 0; ++dx) {
                         const cv::Point2i q = p + cv::Point2i(dx, dy);
-                        if (q.inside(cv::Rect(0, 0, labels.cols, labels.rows))) label = labels.at<int>(q);
+                        if (q.inside(cv::Rect(0, 0, labels.cols, labels.rows)))
+                            label = labels.at<int>(q);
                     }
         }
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -117,8 +118,10 @@ int main(int argc, char** argv) {
     int repetitions = 200;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--json" && i + 1 < argc) jsonPath = argv[++i];
-        else if (a == "--repetitions" && i + 1 < argc) repetitions = std::max(5, std::atoi(argv[++i]));
+        if (a == "--json" && i + 1 < argc)
+            jsonPath = argv[++i];
+        else if (a == "--repetitions" && i + 1 < argc)
+            repetitions = std::max(5, std::atoi(argv[++i]));
         else {
             std::fprintf(stderr, "usage: vgr-bench [--json FILE] [--repetitions N]\n");
             return a == "--help" ? 0 : 2;
@@ -146,8 +149,10 @@ int main(int argc, char** argv) {
         for (auto& f : cell.advanceTo(t)) frames.push_back(f);
     const Intrinsics k = cell.camera()->intrinsics();
     const auto truth = cell.truthOfFrame(frames.front()->sequence);
-    const Eigen::Vector3d target = truth->cameraInBase.inverse() * truth->find("target")->poseInBase.translation();
-    const cv::Point2i click(cvRound(k.fx * target.x() / target.z() + k.cx), cvRound(k.fy * target.y() / target.z() + k.cy));
+    const Eigen::Vector3d target =
+        truth->cameraInBase.inverse() * truth->find("target")->poseInBase.translation();
+    const cv::Point2i click(cvRound(k.fx * target.x() / target.z() + k.cx),
+                            cvRound(k.fy * target.y() / target.z() + k.cy));
 
     PerceptionConfig config;
     TargetTracker tracker(config);
@@ -185,7 +190,8 @@ int main(int argc, char** argv) {
 
     // Stage rows, to show where the step's time goes and why the band-pass is hand-written.
     cv::Mat mask, zOnly, cvMask, labels, stats, centroids;
-    const double fusedBandMs = medianMs(repetitions, [&](int) { bandPassMask(frame.cloud, 2000.0, band, half, mask); });
+    const double fusedBandMs =
+        medianMs(repetitions, [&](int) { bandPassMask(frame.cloud, 2000.0, band, half, mask); });
     const double opencvBandMs = medianMs(repetitions, [&](int) {
         cv::extractChannel(frame.cloud, zOnly, 2);
         cv::inRange(zOnly, std::max(band - half, 1e-6), band + half, cvMask);
@@ -195,17 +201,20 @@ int main(int argc, char** argv) {
     });
     RunLengthLabeller labeller;
     std::vector<ComponentStats> runStats;
-    const double labellingMs = medianMs(repetitions, [&](int) { labeller.label(mask, labels, runStats); });
+    const double labellingMs =
+        medianMs(repetitions, [&](int) { labeller.label(mask, labels, runStats); });
     // The rest of the step on the target's blob: blob analysis as the tracker runs it, the
     // measurement (window and plane fit), and the visible span the tracker records every frame
     // the target is in full view (PartialViewLocator).
     BlobAnalyzer blobAnalyzer;
     std::vector<Blob> blobs;
     const BlobSettings blobSettings{config.minBlobAreaPx, config.holeFillPx};
-    const double blobsMs = medianMs(repetitions, [&](int) { blobAnalyzer.analyze(mask, blobSettings, blobs); });
+    const double blobsMs =
+        medianMs(repetitions, [&](int) { blobAnalyzer.analyze(mask, blobSettings, blobs); });
     const Blob* targetBlob = nullptr;
     for (const Blob& b : blobs)
-        if (targetBlob == nullptr || cv::norm(b.centroidPx - last.centroidPx) < cv::norm(targetBlob->centroidPx - last.centroidPx))
+        if (targetBlob == nullptr || cv::norm(b.centroidPx - last.centroidPx) <
+                                         cv::norm(targetBlob->centroidPx - last.centroidPx))
             targetBlob = &b;
     SurfaceMeasurer measurer;
     PartialViewLocator partialView;
@@ -239,10 +248,12 @@ int main(int argc, char** argv) {
         pass.setFilterLimits(static_cast<float>(band - half), static_cast<float>(band + half));
         pass.setKeepOrganized(true);
         pass.filter(*banded);
-        auto comparator = pcl::make_shared<pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>>();
+        auto comparator =
+            pcl::make_shared<pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>>();
         comparator->setInputCloud(banded);
         comparator->setDistanceThreshold(3.0f, false);
-        pcl::OrganizedConnectedComponentSegmentation<pcl::PointXYZ, pcl::Label> segmentation(comparator);
+        pcl::OrganizedConnectedComponentSegmentation<pcl::PointXYZ, pcl::Label> segmentation(
+            comparator);
         segmentation.setInputCloud(banded);
         // A fresh label cloud each time: segment() only resizes it, and stale labels from a
         // previous call would join unrelated clusters.
@@ -271,37 +282,47 @@ int main(int argc, char** argv) {
     // Do the three find the same target blob? Compare the 3-D means of their target clusters.
     const TargetObservation check = tracker.select(frame, click);
     const Eigen::Vector3d ours = ourBlobMean(frame.cloud, check);
-    const Eigen::Vector3d organized =
-        nearestClusterMean(*banded, organizedClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
-    const Eigen::Vector3d euclidean =
-        nearestClusterMean(*bandPoints, euclideanClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
-    const double organizedDiff = (organized - ours).norm(), euclideanDiff = (euclidean - ours).norm();
+    const Eigen::Vector3d organized = nearestClusterMean(
+        *banded, organizedClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
+    const Eigen::Vector3d euclidean = nearestClusterMean(
+        *bandPoints, euclideanClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
+    const double organizedDiff = (organized - ours).norm(),
+                 euclideanDiff = (euclidean - ours).norm();
     if (std::getenv("VGR_BENCH_VERBOSE") != nullptr) {
         for (std::size_t i = 0; i < organizedClusters.size(); ++i)
             if (organizedClusters[i].indices.size() >= 150) {
                 const Eigen::Vector3d m = meanOf(*banded, organizedClusters[i].indices);
-                std::printf("organized cluster %zu: %zu points at %.1f %.1f %.1f\n", i, organizedClusters[i].indices.size(), m.x(), m.y(), m.z());
+                std::printf("organized cluster %zu: %zu points at %.1f %.1f %.1f\n", i,
+                            organizedClusters[i].indices.size(), m.x(), m.y(), m.z());
             }
         for (std::size_t i = 0; i < euclideanClusters.size(); ++i) {
             const Eigen::Vector3d m = meanOf(*bandPoints, euclideanClusters[i].indices);
-            std::printf("euclidean cluster %zu: %zu points at %.1f %.1f %.1f\n", i, euclideanClusters[i].indices.size(), m.x(), m.y(), m.z());
+            std::printf("euclidean cluster %zu: %zu points at %.1f %.1f %.1f\n", i,
+                        euclideanClusters[i].indices.size(), m.x(), m.y(), m.z());
         }
     }
     const bool sameTarget = organizedDiff <= 2.0 && euclideanDiff <= 2.0;
 
-    std::printf("vgr-bench: simulated paper scene, %dx%d cloud, %zu frames replayed, band %.0f +- %.0f mm, "
-                "%d repetitions (PCL organized %d, Euclidean 3), one thread\n\n",
-                frame.cloud.cols, frame.cloud.rows, frames.size(), band, half, repetitions, pclRepetitions);
+    std::printf(
+        "vgr-bench: simulated paper scene, %dx%d cloud, %zu frames replayed, band %.0f +- %.0f mm, "
+        "%d repetitions (PCL organized %d, Euclidean 3), one thread\n\n",
+        frame.cloud.cols, frame.cloud.rows, frames.size(), band, half, repetitions, pclRepetitions);
     std::printf("  %-22s %10s  %s\n", "method", "median ms", "what");
-    std::printf("  %-22s %10.3f  %s\n", "perception_ms", perceptionMs,
-                "full step: validity, band-pass, blobs, holes, association, plane fit, observation");
-    std::printf("  %-22s %10.3f  %s\n", "pcl_organized_ms", pclOrganizedMs,
-                "PassThrough (organized) + OrganizedConnectedComponentSegmentation (3 mm), labels only");
-    std::printf("  %-22s %10.3f  %s\n", "pcl_euclidean_ms", pclEuclideanMs, "EuclideanClusterExtraction, 3 mm");
+    std::printf(
+        "  %-22s %10.3f  %s\n", "perception_ms", perceptionMs,
+        "full step: validity, band-pass, blobs, holes, association, plane fit, observation");
+    std::printf(
+        "  %-22s %10.3f  %s\n", "pcl_organized_ms", pclOrganizedMs,
+        "PassThrough (organized) + OrganizedConnectedComponentSegmentation (3 mm), labels only");
+    std::printf("  %-22s %10.3f  %s\n", "pcl_euclidean_ms", pclEuclideanMs,
+                "EuclideanClusterExtraction, 3 mm");
     std::printf("  %-22s %10.3f  %s\n", "floor_ms", floorMs, "one pass reading z of every point");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: band-pass", fusedBandMs, "fused validity + band, as in the step");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: band (OpenCV)", opencvBandMs, "extractChannel + inRange, same mask");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: labelling", labellingMs, "run-length 4-connected, as in the step");
+    std::printf("  %-22s %10.3f  %s\n", "  stage: band-pass", fusedBandMs,
+                "fused validity + band, as in the step");
+    std::printf("  %-22s %10.3f  %s\n", "  stage: band (OpenCV)", opencvBandMs,
+                "extractChannel + inRange, same mask");
+    std::printf("  %-22s %10.3f  %s\n", "  stage: labelling", labellingMs,
+                "run-length 4-connected, as in the step");
     std::printf("  %-22s %10.3f  %s\n", "  stage: labels (OpenCV)", opencvLabellingMs,
                 "connectedComponentsWithStats 4-conn, same labels");
     std::printf("  %-22s %10.3f  %s\n", "  stage: blobs", blobsMs,
@@ -310,11 +331,15 @@ int main(int argc, char** argv) {
                 "SurfaceMeasurer::onBlob on the target: window and plane fit");
     std::printf("  %-22s %10.3f  %s\n", "  stage: visible span", spanMs,
                 "PartialViewLocator::visibleSpanMm on the target, every 10th full-view frame");
-    std::printf("\n  ratios: perception/floor %.2f (target <= 3), pcl_organized/perception %.2f (target >= 1.5), "
-                "pcl_euclidean/perception %.0f (target >= 100)\n",
-                perceptionMs / floorMs, pclOrganizedMs / perceptionMs, pclEuclideanMs / perceptionMs);
-    std::printf("  same target blob: %s (PCL organized %.2f mm, Euclidean %.2f mm from ours; ours at %.1f %.1f %.1f mm)\n",
-                sameTarget ? "yes" : "NO", organizedDiff, euclideanDiff, ours.x(), ours.y(), ours.z());
+    std::printf(
+        "\n  ratios: perception/floor %.2f (target <= 3), pcl_organized/perception %.2f (target >= "
+        "1.5), "
+        "pcl_euclidean/perception %.0f (target >= 100)\n",
+        perceptionMs / floorMs, pclOrganizedMs / perceptionMs, pclEuclideanMs / perceptionMs);
+    std::printf(
+        "  same target blob: %s (PCL organized %.2f mm, Euclidean %.2f mm from ours; ours at %.1f "
+        "%.1f %.1f mm)\n",
+        sameTarget ? "yes" : "NO", organizedDiff, euclideanDiff, ours.x(), ours.y(), ours.z());
     std::printf("  last observation: %s, %s\n", toString(last.status), last.reason.c_str());
     (void)sink;
 

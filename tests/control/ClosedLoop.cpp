@@ -4,7 +4,8 @@
 
 namespace vgr::test {
 
-ClosedLoop::ClosedLoop(TestPlant& plant, PoseServo& servo, SafetyLimiter& limiter, double controlRateHz)
+ClosedLoop::ClosedLoop(TestPlant& plant, PoseServo& servo, SafetyLimiter& limiter,
+                       double controlRateHz)
     : plant_(plant), servo_(servo), limiter_(limiter), period_(1.0 / controlRateHz) {
     limiter_.reset(plant_.toolPose(), plant_.toolVelocity());
 }

@@ -2,17 +2,18 @@
 // One control tick against the TestPlant, as the runtime will do it: newest observation and
 // robot state in, PoseServo, SafetyLimiter, command out, then the plant runs one period.
 
-#include "TestPlant.h"
-
 #include "core/control/PoseServo.h"
 #include "core/control/SafetyLimiter.h"
 #include "core/control/StepTest.h"
 
+#include "TestPlant.h"
+
 namespace vgr::test {
 
 class ClosedLoop {
-public:
-    ClosedLoop(TestPlant& plant, PoseServo& servo, SafetyLimiter& limiter, double controlRateHz = 100.0);
+  public:
+    ClosedLoop(TestPlant& plant, PoseServo& servo, SafetyLimiter& limiter,
+               double controlRateHz = 100.0);
 
     ServoInput input() const;
     void tick();
@@ -25,7 +26,7 @@ public:
     // The target as the camera last saw it, in the camera frame.
     Vector6d observedAxes() const;
 
-private:
+  private:
     TestPlant& plant_;
     PoseServo& servo_;
     SafetyLimiter& limiter_;

@@ -30,7 +30,10 @@ Eigen::Vector3d follow(const Eigen::Vector3d& error, const Eigen::Vector3d& velo
 }  // namespace
 
 TestPlant::TestPlant(const PlantConfig& config, const Pose& initialTool, TargetTrajectory target)
-    : config_(config), target_(std::move(target)), tool_(initialTool), activeTarget_(initialTool),
+    : config_(config),
+      target_(std::move(target)),
+      tool_(initialTool),
+      activeTarget_(initialTool),
       rng_(config.seed) {
     capture();
 }
@@ -58,8 +61,10 @@ void TestPlant::capture() {
     // What a tracker's motion filter estimates: the target's own acceleration (base frame,
     // central difference of the trajectory), in camera axes.
     constexpr double h = 1e-3;
-    const Eigen::Vector3d accelerationInBase = (target_(now_ + h).translation() - 2.0 * target_(now_).translation() +
-                                                target_(now_ - h).translation()) / (h * h);
+    const Eigen::Vector3d accelerationInBase =
+        (target_(now_ + h).translation() - 2.0 * target_(now_).translation() +
+         target_(now_ - h).translation()) /
+        (h * h);
     o.accelerationInCamera = tool_.linear().transpose() * accelerationInBase;
     if (config_.positionNoiseMm > 0.0) {
         std::normal_distribution<double> noise(0.0, config_.positionNoiseMm);
@@ -70,8 +75,11 @@ void TestPlant::capture() {
         o.velocityInCamera.head<3>() =
             (o.targetInCamera.translation() - lastCaptured_->targetInCamera.translation()) / dt;
         o.velocityInCamera.tail<3>() =
-            rotationVector(o.targetInCamera.linear() * lastCaptured_->targetInCamera.linear().transpose()) / dt;
-        o.toolVelocityAtCapture.head<3>() = (tool_.translation() - lastCaptured_->toolAtCapture.translation()) / dt;
+            rotationVector(o.targetInCamera.linear() *
+                           lastCaptured_->targetInCamera.linear().transpose()) /
+            dt;
+        o.toolVelocityAtCapture.head<3>() =
+            (tool_.translation() - lastCaptured_->toolAtCapture.translation()) / dt;
         o.toolVelocityAtCapture.tail<3>() =
             rotationVector(tool_.linear() * lastCaptured_->toolAtCapture.linear().transpose()) / dt;
         o.velocityValid = true;
@@ -93,8 +101,8 @@ void TestPlant::step() {
                              config_.maxLinearSpeed, config_.maxLinearAcceleration,
                              config_.trackingTimeConstantS, dt);
     angularVelocity_ = follow(rotationVector(activeTarget_.linear() * tool_.linear().transpose()),
-                              angularVelocity_, config_.maxAngularSpeed, config_.maxAngularAcceleration,
-                              config_.trackingTimeConstantS, dt);
+                              angularVelocity_, config_.maxAngularSpeed,
+                              config_.maxAngularAcceleration, config_.trackingTimeConstantS, dt);
     tool_.translation() += linearVelocity_ * dt;
     tool_.linear() = Eigen::Quaterniond(expRotation(angularVelocity_ * dt) * tool_.linear())
                          .normalized()

@@ -34,7 +34,8 @@ struct PlantObservation {
     Pose targetInCamera = Pose::Identity();
     Vector6d velocityInCamera = Vector6d::Zero();  // finite difference of the last two frames
     bool velocityValid = false;
-    Eigen::Vector3d accelerationInCamera = Eigen::Vector3d::Zero();  // the target's own, camera axes
+    Eigen::Vector3d accelerationInCamera =
+        Eigen::Vector3d::Zero();  // the target's own, camera axes
     Pose toolAtCapture = Pose::Identity();
     Vector6d toolVelocityAtCapture = Vector6d::Zero();  // mean over the last frame interval
 };
@@ -42,7 +43,7 @@ struct PlantObservation {
 using TargetTrajectory = std::function<Pose(double timeS)>;
 
 class TestPlant {
-public:
+  public:
     TestPlant(const PlantConfig& config, const Pose& initialTool, TargetTrajectory target);
 
     void sendCommand(const RobotCommand& command);  // issued now
@@ -56,7 +57,7 @@ public:
     // Where the target is in the tool frame right now (ground truth).
     Pose trueTargetInTool() const { return tool_.inverse(Eigen::Isometry) * target_(now_); }
 
-private:
+  private:
     void step();
     void capture();
 

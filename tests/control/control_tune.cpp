@@ -1,8 +1,8 @@
 // Runs the relay auto-tune on the TestPlant's x axis (and the rotation axes), prints the relay
 // results, the proposed gains as a profile, and the 70 mm x step of every profile.
-#include "ClosedLoop.h"
-
 #include "core/control/RelayAutotuner.h"
+
+#include "ClosedLoop.h"
 
 #include <cstdio>
 #include <numbers>
@@ -51,24 +51,30 @@ int main() {
             std::printf("%s: %s\n", axisName(a).data(), r.message.c_str());
             return 1;
         }
-        std::printf("%-5s relay a %.4f, period %.3f s -> model K %.3f, theta %.4f s, T %.4f s; Ku %.2f, Tu %.3f s\n",
-                    axisName(a).data(), r.relayAmplitudeOfCycle, r.relayPeriodS, r.model.gain,
-                    r.model.deadTimeS, r.model.lagS, r.ultimateGain, r.ultimatePeriodS);
+        std::printf(
+            "%-5s relay a %.4f, period %.3f s -> model K %.3f, theta %.4f s, T %.4f s; Ku %.2f, Tu "
+            "%.3f s\n",
+            axisName(a).data(), r.relayAmplitudeOfCycle, r.relayPeriodS, r.model.gain,
+            r.model.deadTimeS, r.model.lagS, r.ultimateGain, r.ultimatePeriodS);
         proposed[a] = r.proposed;
-        const auto predicted = computeStepMetrics(predictStep(r.proposed, r.model, 1.0, 5.0), 0.0, 1.0);
+        const auto predicted =
+            computeStepMetrics(predictStep(r.proposed, r.model, 1.0, 5.0), 0.0, 1.0);
         std::printf("      predicted step: rise %.3f s, overshoot %.2f %%, settling %.3f s\n",
                     predicted.riseTimeS, predicted.overshootPct, predicted.settlingTimeS);
     }
     std::printf("%s\n", gainProfileToJson(proposed).c_str());
-    for (const auto& [label, profile] :
-         {std::pair{"proposed", proposed}, {"default", loadBuiltinGainProfile("default").value()},
-          {"paper", loadBuiltinGainProfile("paper").value()}}) {
+    for (const auto& [label, profile] : {std::pair{"proposed", proposed},
+                                         {"default", loadBuiltinGainProfile("default").value()},
+                                         {"paper", loadBuiltinGainProfile("paper").value()}}) {
         for (bool compensated : {false, true}) {
-            const StepMetrics m = runStepOnPlant(profile, {.feedForward = compensated, .latencyCompensation = compensated},
-                                                 Axis::X, 70.0, label == std::string("paper") ? 12.0 : 4.0);
-            std::printf("%-8s %-12s x 70 mm: rise %.3f s, overshoot %.2f %%, settling %.3f s, sse %.3f, IAE %.2f\n",
-                        label, compensated ? "compensated" : "plain", m.riseTimeS, m.overshootPct,
-                        m.settlingTimeS, m.steadyStateError, m.iae);
+            const StepMetrics m = runStepOnPlant(
+                profile, {.feedForward = compensated, .latencyCompensation = compensated}, Axis::X,
+                70.0, label == std::string("paper") ? 12.0 : 4.0);
+            std::printf(
+                "%-8s %-12s x 70 mm: rise %.3f s, overshoot %.2f %%, settling %.3f s, sse %.3f, "
+                "IAE %.2f\n",
+                label, compensated ? "compensated" : "plain", m.riseTimeS, m.overshootPct,
+                m.settlingTimeS, m.steadyStateError, m.iae);
         }
     }
     return 0;

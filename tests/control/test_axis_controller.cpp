@@ -11,7 +11,7 @@ using vgr::PidGains;
 
 class TestAxisController : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void proportionalOnly() {
         PidGains g;
         g.kp = 2.5;
@@ -167,7 +167,8 @@ private slots:
         double position = 0.0;
         for (int period = 0; period < 3; ++period) {
             const double before = position;
-            for (int tick = 0; tick < 25; ++tick) position += c.update(100.0, position, 0.01) * 0.01;
+            for (int tick = 0; tick < 25; ++tick)
+                position += c.update(100.0, position, 0.01) * 0.01;
             QVERIFY2(std::abs((position - before) - 0.2 * (100.0 - before)) < 1e-6,
                      qPrintable(QString("period %1 moved %2").arg(period).arg(position - before)));
         }

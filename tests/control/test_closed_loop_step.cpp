@@ -1,8 +1,8 @@
 // The loops close and settle on the TestPlant; the shipped profiles meet (default) or show
 // (paper) what they promise for the 70 mm step on x of the paper's Figure 8.
-#include "ClosedLoop.h"
-
 #include <QtTest>
+
+#include "ClosedLoop.h"
 
 #include <cmath>
 #include <numbers>
@@ -25,7 +25,7 @@ QString describe(const StepMetrics& m) {
 
 class TestClosedLoopStep : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void defaultProfileMeetsTheStepTarget_data() {
         QTest::addColumn<bool>("compensated");
         QTest::newRow("plain PID") << false;
@@ -35,7 +35,8 @@ private slots:
         QFETCH(bool, compensated);
         const GainProfile gains = loadBuiltinGainProfile("default").value();
         for (double amplitude : {70.0, -70.0}) {
-            const StepMetrics m = runStepOnPlant(gains, {.latencyCompensation = compensated}, Axis::X, amplitude, 4.0);
+            const StepMetrics m = runStepOnPlant(gains, {.latencyCompensation = compensated},
+                                                 Axis::X, amplitude, 4.0);
             qInfo("default, %s, step %+.0f mm on x: %s", compensated ? "compensated" : "plain",
                   amplitude, qPrintable(describe(m)));
             QVERIFY(m.valid && m.settled);
@@ -52,10 +53,14 @@ private slots:
             Axis axis;
             double amplitude;
             double tolerance;
-        } cases[] = {{Axis::Y, 40.0, 0.5}, {Axis::Z, 50.0, 0.5}, {Axis::Yaw, 0.3, 0.005}, {Axis::Roll, 0.1, 0.005}};
+        } cases[] = {{Axis::Y, 40.0, 0.5},
+                     {Axis::Z, 50.0, 0.5},
+                     {Axis::Yaw, 0.3, 0.005},
+                     {Axis::Roll, 0.1, 0.005}};
         for (const auto& c : cases) {
             const StepMetrics m = runStepOnPlant(gains, {}, c.axis, c.amplitude, 4.0);
-            qInfo("default, step %.2f on %s: %s", c.amplitude, axisName(c.axis).data(), qPrintable(describe(m)));
+            qInfo("default, step %.2f on %s: %s", c.amplitude, axisName(c.axis).data(),
+                  qPrintable(describe(m)));
             QVERIFY(m.valid && m.settled);
             QVERIFY(m.overshootPct <= 10.0);
             QVERIFY(m.steadyStateError < c.tolerance);
@@ -64,8 +69,8 @@ private slots:
 
     void paperProfileIsSlow() {
         const GainProfile gains = loadBuiltinGainProfile("paper").value();
-        const StepMetrics m = runStepOnPlant(gains, {.feedForward = false, .latencyCompensation = false},
-                                             Axis::X, 70.0, 12.0);
+        const StepMetrics m = runStepOnPlant(
+            gains, {.feedForward = false, .latencyCompensation = false}, Axis::X, 70.0, 12.0);
         qInfo("paper, plain PID, step 70 mm on x: %s", qPrintable(describe(m)));
         QVERIFY(m.valid);
         // The paper's Figure 8: rise about 3 s.

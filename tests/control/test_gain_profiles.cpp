@@ -10,7 +10,7 @@ using namespace vgr;
 
 class TestGainProfiles : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void axisNames() {
         QCOMPARE(axisFromName("pitch").value(), Axis::Pitch);
         QCOMPARE(axisFromName("YAW").value(), Axis::Yaw);
@@ -86,8 +86,9 @@ private slots:
         check(R"({"gainUnit":"perFrame","axes":{}})", "gainUnit");
         check("{\"axes\": {\n  \"x\": }", "line 2");
         QVERIFY(!loadGainProfile("/nonexistent/gains.json").ok());
-        QVERIFY(loadGainProfile("/nonexistent/gains.json").error().find("/nonexistent/gains.json") !=
-                std::string::npos);
+        QVERIFY(
+            loadGainProfile("/nonexistent/gains.json").error().find("/nonexistent/gains.json") !=
+            std::string::npos);
     }
 };
 

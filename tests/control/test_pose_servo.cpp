@@ -1,10 +1,10 @@
 // PoseServo: the error law, ambiguity handling, trust flags, and following a moving target with
 // feed-forward and latency compensation against the TestPlant.
-#include "ClosedLoop.h"
-
 #include "core/control/PoseServo.h"
 
 #include <QtTest>
+
+#include "ClosedLoop.h"
 
 #include <cmath>
 #include <numbers>
@@ -27,7 +27,9 @@ Vector6d standoff(double z) {
 }
 
 // Camera looking straight down (z = -Z of the base) from `height`.
-Pose lookingDown(double x, double y, double height) { return poseFromXyzRpy(x, y, height, std::numbers::pi, 0.0, 0.0); }
+Pose lookingDown(double x, double y, double height) {
+    return poseFromXyzRpy(x, y, height, std::numbers::pi, 0.0, 0.0);
+}
 
 ServoInput staticInput(const Pose& targetInCamera) {
     ServoInput in;
@@ -50,9 +52,11 @@ FollowResult follow(const ServoOptions& options, Path path, bool withAcceleratio
     const auto target = [path](double t) {
         if (path == Path::Circle) {  // 500 mm/s on a 100 mm radius: the paper's loop at 5x speed
             const double w = 5.0;
-            return poseFromXyzRpy(100.0 * std::cos(w * t), 100.0 * std::sin(w * t), 0.0, std::numbers::pi, 0.0, 0.0);
+            return poseFromXyzRpy(100.0 * std::cos(w * t), 100.0 * std::sin(w * t), 0.0,
+                                  std::numbers::pi, 0.0, 0.0);
         }
-        const double x = path == Path::Sinusoid ? 60.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t) : 100.0 * t;  // mm
+        const double x = path == Path::Sinusoid ? 60.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t)
+                                                : 100.0 * t;  // mm
         return poseFromXyzRpy(x, 0.0, 0.0, std::numbers::pi, 0.0, 0.0);
     };
     TestPlant plant(PlantConfig{}, lookingDown(0.0, 0.0, 300.0), target);
@@ -90,22 +94,26 @@ FollowResult follow(const ServoOptions& options, Path path, bool withAcceleratio
 
 class TestPoseServo : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void errorsInTheToolFrame() {
-        PoseServo servo(proportional(2.0), ServoOptions{.feedForward = false, .latencyCompensation = false});
+        PoseServo servo(proportional(2.0),
+                        ServoOptions{.feedForward = false, .latencyCompensation = false});
         servo.setSetpoints(standoff(300.0));
         ServoInput in = staticInput(poseFromXyzRpy(10.0, -5.0, 320.0, 0.0, 0.0, 0.0));
         const RobotCommand c = servo.update(in, 0.01);
         // Tool velocity (2 * (10, -5, 20)) in the tool frame; the tool looks down, so tool y and z
         // are base -y and -z.
-        const Eigen::Vector3d expected = in.commandedToolInBase.translation() + Eigen::Vector3d(20.0, 10.0, -40.0) * 0.01;
+        const Eigen::Vector3d expected =
+            in.commandedToolInBase.translation() + Eigen::Vector3d(20.0, 10.0, -40.0) * 0.01;
         QVERIFY((c.targetToolInBase.translation() - expected).norm() < 1e-9);
         QVERIFY(std::abs(servo.measured()[0] - 10.0) < 1e-12);
-        QVERIFY(angularDistance(c.targetToolInBase.linear(), in.commandedToolInBase.linear()) < 1e-12);
+        QVERIFY(angularDistance(c.targetToolInBase.linear(), in.commandedToolInBase.linear()) <
+                1e-12);
     }
 
     void normalSignAndMajorAxisAmbiguity() {
-        PoseServo servo(proportional(1.0), ServoOptions{.feedForward = false, .latencyCompensation = false});
+        PoseServo servo(proportional(1.0),
+                        ServoOptions{.feedForward = false, .latencyCompensation = false});
         servo.setSetpoints(standoff(300.0));
         // Normal toward the camera and the major axis nearly reversed: the same as a small yaw.
         const Pose flipped = poseFromXyzRpy(0.0, 0.0, 300.0, std::numbers::pi, 0.0, 0.0) *
@@ -115,12 +123,14 @@ private slots:
                  qPrintable(QString("rotation %1").arg(servo.measured().tail<3>().norm())));
         QVERIFY(std::abs(std::abs(servo.measured()[5]) - 0.1) < 1e-9);
 
-        servo.update(staticInput(poseFromXyzRpy(0.0, 0.0, 300.0, 0.0, 0.0, std::numbers::pi - 0.2)), 0.01);
+        servo.update(staticInput(poseFromXyzRpy(0.0, 0.0, 300.0, 0.0, 0.0, std::numbers::pi - 0.2)),
+                     0.01);
         QVERIFY(std::abs(servo.measured()[5] - (-0.2)) < 1e-9);  // the shorter way round
     }
 
     void rotatingAboutTheTargetKeepsItCentred() {
-        PoseServo servo(proportional(1.0), ServoOptions{.feedForward = false, .latencyCompensation = false});
+        PoseServo servo(proportional(1.0),
+                        ServoOptions{.feedForward = false, .latencyCompensation = false});
         servo.setSetpoints(standoff(300.0));
         ServoInput in = staticInput(poseFromXyzRpy(0.0, 0.0, 300.0, 0.2, 0.0, 0.0));
         servo.update(in, 0.01);
@@ -129,7 +139,8 @@ private slots:
         RobotCommand c = servo.update(in, 0.01);
         const Pose moved = in.commandedToolInBase.inverse() * c.targetToolInBase;
         const Eigen::Vector3d centroid = moved.inverse() * Eigen::Vector3d(0.0, 0.0, 300.0);
-        QVERIFY2(std::abs(centroid.y()) < 1e-3, qPrintable(QString("centroid y %1").arg(centroid.y())));
+        QVERIFY2(std::abs(centroid.y()) < 1e-3,
+                 qPrintable(QString("centroid y %1").arg(centroid.y())));
     }
 
     void untrustedAxesAreHeld() {
@@ -147,7 +158,7 @@ private slots:
         QCOMPARE(servo.loopOutput()[5], 0.0);
         QCOMPARE(servo.controller(Axis::Yaw).integral(), integral);
         QVERIFY(std::abs(c.velocityFeedForward.tail<3>().norm()) < 1e-12);  // no yaw feed-forward
-        QVERIFY(servo.loopOutput()[0] > 9.0);  // x still works
+        QVERIFY(servo.loopOutput()[0] > 9.0);                               // x still works
     }
 
     void withoutObservationTheCommandHolds() {
@@ -162,11 +173,16 @@ private slots:
     }
 
     void feedForwardAndLatencyCompensationRemoveTheLag() {
-        const FollowResult none = follow({.feedForward = false, .latencyCompensation = false}, Path::Ramp);
-        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, Path::Ramp);
-        qInfo("ramp 100 mm/s: mean lag %.2f mm (PID alone), %.2f mm (feed-forward + latency compensation)",
-              none.meanLagMm, both.meanLagMm);
-        QVERIFY2(none.meanLagMm > 5.0, "the PID alone must show its lag, else the test proves nothing");
+        const FollowResult none =
+            follow({.feedForward = false, .latencyCompensation = false}, Path::Ramp);
+        const FollowResult both =
+            follow({.feedForward = true, .latencyCompensation = true}, Path::Ramp);
+        qInfo(
+            "ramp 100 mm/s: mean lag %.2f mm (PID alone), %.2f mm (feed-forward + latency "
+            "compensation)",
+            none.meanLagMm, both.meanLagMm);
+        QVERIFY2(none.meanLagMm > 5.0,
+                 "the PID alone must show its lag, else the test proves nothing");
         QVERIFY(both.meanLagMm < 0.2 * none.meanLagMm);
         QVERIFY(both.maxLagMm < 0.5 * none.maxLagMm);
     }
@@ -175,14 +191,18 @@ private slots:
     // latency compensation helps only with the target's acceleration (without it, the
     // velocity of the image time arrives late and predicting position alone adds little).
     void feedForwardOnASinusoid() {
-        const FollowResult none = follow({.feedForward = false, .latencyCompensation = false}, Path::Sinusoid);
-        const FollowResult ff = follow({.feedForward = true, .latencyCompensation = false}, Path::Sinusoid);
+        const FollowResult none =
+            follow({.feedForward = false, .latencyCompensation = false}, Path::Sinusoid);
+        const FollowResult ff =
+            follow({.feedForward = true, .latencyCompensation = false}, Path::Sinusoid);
         const FollowResult noAcceleration =
             follow({.feedForward = true, .latencyCompensation = true}, Path::Sinusoid, false);
-        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, Path::Sinusoid);
-        qInfo("sinusoid 60 mm 0.5 Hz: max lag %.2f mm (PID), %.2f (feed-forward), %.2f (+ latency "
-              "compensation, velocity only), %.2f (with acceleration)",
-              none.maxLagMm, ff.maxLagMm, noAcceleration.maxLagMm, both.maxLagMm);
+        const FollowResult both =
+            follow({.feedForward = true, .latencyCompensation = true}, Path::Sinusoid);
+        qInfo(
+            "sinusoid 60 mm 0.5 Hz: max lag %.2f mm (PID), %.2f (feed-forward), %.2f (+ latency "
+            "compensation, velocity only), %.2f (with acceleration)",
+            none.maxLagMm, ff.maxLagMm, noAcceleration.maxLagMm, both.maxLagMm);
         QVERIFY(ff.maxLagMm < 0.5 * none.maxLagMm);
         QVERIFY(noAcceleration.maxLagMm <= ff.maxLagMm * 1.05);
         QVERIFY(both.maxLagMm < 0.5 * noAcceleration.maxLagMm);
@@ -193,9 +213,12 @@ private slots:
     void accelerationKeepsAFastTurn() {
         const FollowResult noAcceleration =
             follow({.feedForward = true, .latencyCompensation = true}, Path::Circle, false);
-        const FollowResult both = follow({.feedForward = true, .latencyCompensation = true}, Path::Circle);
-        qInfo("circle 500 mm/s, radius 100 mm: mean offset %.2f mm (velocity only), %.2f mm (with acceleration)",
-              noAcceleration.meanLagMm, both.meanLagMm);
+        const FollowResult both =
+            follow({.feedForward = true, .latencyCompensation = true}, Path::Circle);
+        qInfo(
+            "circle 500 mm/s, radius 100 mm: mean offset %.2f mm (velocity only), %.2f mm (with "
+            "acceleration)",
+            noAcceleration.meanLagMm, both.meanLagMm);
         QVERIFY2(noAcceleration.meanLagMm > 5.0, "the turn must show the velocity-only lag");
         QVERIFY(both.meanLagMm < 0.5 * noAcceleration.meanLagMm);
     }

@@ -13,8 +13,9 @@ using namespace vgr;
 namespace {
 
 // G = K e^(-theta s) / (s (T s + 1)), stepped at 1 ms; the tuner ticks every `tickS`.
-RelayAutotuneResult runRelay(double gain, double theta, double lag, const RelayAutotuneConfig& config,
-                             double tickS = 0.001, double* progressSeen = nullptr) {
+RelayAutotuneResult runRelay(double gain, double theta, double lag,
+                             const RelayAutotuneConfig& config, double tickS = 0.001,
+                             double* progressSeen = nullptr) {
     constexpr double dt = 0.001;
     RelayAutotuner tuner(config);
     tuner.start(0.0);
@@ -24,7 +25,8 @@ RelayAutotuneResult runRelay(double gain, double theta, double lag, const RelayA
         if ((untilTick -= dt) <= 1e-12) {
             u = tuner.update(y, tickS);
             untilTick += tickS;
-            if (progressSeen && !tuner.done()) *progressSeen = std::max(*progressSeen, tuner.progress());
+            if (progressSeen && !tuner.done())
+                *progressSeen = std::max(*progressSeen, tuner.progress());
         }
         delay.push_back(u);
         const double delayed = delay.front();
@@ -39,7 +41,7 @@ RelayAutotuneResult runRelay(double gain, double theta, double lag, const RelayA
 
 class TestRelayAutotune : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void ultimatePointOfTheModelInClosedForm() {
         // Integrator + dead time: -90 - w theta = -180 at w = pi / (2 theta); Ku = w / K.
         const UltimatePoint u = ultimatePoint({2.0, 0.1, 0.0});
@@ -73,22 +75,29 @@ private slots:
         const UltimatePoint truth = ultimatePoint({1.0, 0.065, 0.04});
         QVERIFY2(std::abs(r.ultimateGain / truth.gain - 1.0) < 0.10,
                  qPrintable(QString("Ku %1, true %2; theta %3, T %4, |G| %5, arg %6, period %7")
-                                .arg(r.ultimateGain).arg(truth.gain).arg(r.model.deadTimeS).arg(r.model.lagS)
-                                .arg(std::abs(r.response)).arg(std::arg(r.response)).arg(r.relayPeriodS)));
+                                .arg(r.ultimateGain)
+                                .arg(truth.gain)
+                                .arg(r.model.deadTimeS)
+                                .arg(r.model.lagS)
+                                .arg(std::abs(r.response))
+                                .arg(std::arg(r.response))
+                                .arg(r.relayPeriodS)));
         QVERIFY2(std::abs(r.ultimatePeriodS / truth.periodS - 1.0) < 0.10,
                  qPrintable(QString("Tu %1, true %2").arg(r.ultimatePeriodS).arg(truth.periodS)));
     }
 
     void proposedGainsGiveLowOvershootOnTheModel() {
-        for (const IntegratingPlantModel& m : {IntegratingPlantModel{1.0, 0.08, 0.0},
-                                               IntegratingPlantModel{1.0, 0.06, 0.04},
-                                               IntegratingPlantModel{1.0, 0.2, 0.1}}) {
+        for (const IntegratingPlantModel& m :
+             {IntegratingPlantModel{1.0, 0.08, 0.0}, IntegratingPlantModel{1.0, 0.06, 0.04},
+              IntegratingPlantModel{1.0, 0.2, 0.1}}) {
             const PidGains g = proposeGains(m, RelayAutotuneConfig{});
             const auto samples = predictStep(g, m, 70.0, 6.0, 100.0);
             const StepMetrics s = computeStepMetrics(samples, 0.0, 70.0);
             QVERIFY(s.valid && s.settled);
-            QVERIFY2(s.overshootPct <= 5.0,
-                     qPrintable(QString("overshoot %1 % for theta %2").arg(s.overshootPct).arg(m.deadTimeS)));
+            QVERIFY2(
+                s.overshootPct <= 5.0,
+                qPrintable(
+                    QString("overshoot %1 % for theta %2").arg(s.overshootPct).arg(m.deadTimeS)));
         }
     }
 
@@ -97,10 +106,12 @@ private slots:
         c.timeoutS = 3.0;
         const RelayAutotuneResult dead = runRelay(0.0, 0.05, 0.0, c);  // the axis does not move
         QVERIFY(!dead.ok);
-        QVERIFY2(dead.message.find("no steady oscillation") != std::string::npos, dead.message.c_str());
+        QVERIFY2(dead.message.find("no steady oscillation") != std::string::npos,
+                 dead.message.c_str());
         const RelayAutotuneResult wrongSign = runRelay(-1.0, 0.05, 0.0, c);
         QVERIFY(!wrongSign.ok);
-        QVERIFY2(wrongSign.message.find("excursion") != std::string::npos, wrongSign.message.c_str());
+        QVERIFY2(wrongSign.message.find("excursion") != std::string::npos,
+                 wrongSign.message.c_str());
         RelayAutotuner bad(RelayAutotuneConfig{.relayAmplitude = 0.0});
         bad.start(0.0);
         QVERIFY(bad.done() && !bad.result().ok);

@@ -68,7 +68,7 @@ Pose homePose() { return poseFromXyzRpy(0.0, 0.0, 400.0, std::numbers::pi, 0.0, 
 
 class TestSafetyLimiter : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void hugeErrorsNaNAndOutOfBoxNeverLeaveTheLimits() {
         const SafetyLimits l = testLimits();
         SafetyLimiter limiter(l);
@@ -84,25 +84,29 @@ private slots:
             RobotCommand c;
             c.timestampS = i * kDt;
             switch (kind(rng)) {
-            case 0:  // far outside the box, wild orientation
-                c.targetToolInBase = poseFromXyzRpy(huge(rng), huge(rng), huge(rng), angle(rng), angle(rng), angle(rng));
-                break;
-            case 1:  // NaN somewhere
-                c.targetToolInBase = homePose();
-                c.targetToolInBase.translation()[i % 3] = nan;
-                break;
-            case 2:  // infinite feed-forward
-                c.targetToolInBase = homePose();
-                c.velocityFeedForward[i % 6] = inf;
-                break;
-            case 3:  // a corner outside the box
-                c.targetToolInBase = poseFromXyzRpy(1e4, -1e4, -1e4, std::numbers::pi, 0.0, 0.0);
-                break;
-            case 4:  // a non-rotation matrix
-                c.targetToolInBase.matrix().topLeftCorner<3, 3>() = Eigen::Matrix3d::Constant(3.0);
-                break;
-            default:  // a reasonable target
-                c.targetToolInBase = poseFromXyzRpy(100.0, 50.0, 300.0, std::numbers::pi, 0.1, 0.2);
+                case 0:  // far outside the box, wild orientation
+                    c.targetToolInBase = poseFromXyzRpy(huge(rng), huge(rng), huge(rng), angle(rng),
+                                                        angle(rng), angle(rng));
+                    break;
+                case 1:  // NaN somewhere
+                    c.targetToolInBase = homePose();
+                    c.targetToolInBase.translation()[i % 3] = nan;
+                    break;
+                case 2:  // infinite feed-forward
+                    c.targetToolInBase = homePose();
+                    c.velocityFeedForward[i % 6] = inf;
+                    break;
+                case 3:  // a corner outside the box
+                    c.targetToolInBase =
+                        poseFromXyzRpy(1e4, -1e4, -1e4, std::numbers::pi, 0.0, 0.0);
+                    break;
+                case 4:  // a non-rotation matrix
+                    c.targetToolInBase.matrix().topLeftCorner<3, 3>() =
+                        Eigen::Matrix3d::Constant(3.0);
+                    break;
+                default:  // a reasonable target
+                    c.targetToolInBase =
+                        poseFromXyzRpy(100.0, 50.0, 300.0, std::numbers::pi, 0.1, 0.2);
             }
             const RobotCommand out = limiter.limit(c, kDt);
             const QString problem = checker.check(out, kDt);
@@ -145,7 +149,8 @@ private slots:
         const double dts[] = {0.01, 0.0, -0.01, 5.0, std::nan(""), 1e-9, 0.004, 0.01};
         for (int i = 0; i < 400; ++i) {
             const RobotCommand out = limiter.limit(c, dts[i % 8]);
-            const double step = (out.targetToolInBase.translation() - previous.translation()).norm();
+            const double step =
+                (out.targetToolInBase.translation() - previous.translation()).norm();
             QVERIFY(step <= l.maxLinearStepPerTick + kTol);
             QVERIFY(angularDistance(out.targetToolInBase.linear(), previous.linear()) <=
                     l.maxAngularStepPerTick + kTol);
@@ -191,7 +196,9 @@ private slots:
     }
 
     void limitsFromJson() {
-        const auto ok = parseSafetyLimits(R"({"maxLinearSpeed": 120, "workspace": {"min": [-1, -2, 0], "max": [1, 2, 3]}})", "limits.json");
+        const auto ok = parseSafetyLimits(
+            R"({"maxLinearSpeed": 120, "workspace": {"min": [-1, -2, 0], "max": [1, 2, 3]}})",
+            "limits.json");
         QVERIFY2(ok.ok(), ok.error().c_str());
         QCOMPARE(ok->maxLinearSpeed, 120.0);
         QCOMPARE(ok->workspaceMax.y(), 2.0);
@@ -200,8 +207,10 @@ private slots:
         QCOMPARE(back->workspaceMin.y(), -2.0);
         const auto bad = parseSafetyLimits(R"({"maxLinearSpeed": -5})", "limits.json");
         QVERIFY(!bad.ok());
-        QVERIFY2(bad.error().find("limits.json: maxLinearSpeed") != std::string::npos, bad.error().c_str());
-        const auto box = parseSafetyLimits(R"({"workspace": {"min": [5, 0, 0], "max": [1, 2, 3]}})", "limits.json");
+        QVERIFY2(bad.error().find("limits.json: maxLinearSpeed") != std::string::npos,
+                 bad.error().c_str());
+        const auto box = parseSafetyLimits(R"({"workspace": {"min": [5, 0, 0], "max": [1, 2, 3]}})",
+                                           "limits.json");
         QVERIFY(!box.ok());
         QVERIFY2(box.error().find("workspace") != std::string::npos, box.error().c_str());
         SafetyLimiter limiter;

@@ -29,32 +29,35 @@ constexpr double kOmega = 6.0;
 double secondOrder(double t) {
     const double wd = kOmega * std::sqrt(1.0 - kZeta * kZeta);
     const double phi = std::acos(kZeta);
-    return 1.0 - std::exp(-kZeta * kOmega * t) / std::sqrt(1.0 - kZeta * kZeta) * std::sin(wd * t + phi);
+    return 1.0 -
+           std::exp(-kZeta * kOmega * t) / std::sqrt(1.0 - kZeta * kZeta) * std::sin(wd * t + phi);
 }
 
 }  // namespace
 
 class TestStepMetrics : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void firstOrderResponse() {
         const auto s = sampled(5.0, 0.001, 10.0, 80.0, firstOrder);
         const StepMetrics m = computeStepMetrics(s, 10.0, 80.0);
         QVERIFY(m.valid);
-        QVERIFY(std::abs(m.riseTimeS - kTau * std::log(9.0)) < 0.002);        // 0.879 s
+        QVERIFY(std::abs(m.riseTimeS - kTau * std::log(9.0)) < 0.002);  // 0.879 s
         QVERIFY(m.overshootPct < 1e-9);
-        QVERIFY(std::abs(m.settlingTimeS - kTau * std::log(50.0)) < 0.002);   // 1.565 s
+        QVERIFY(std::abs(m.settlingTimeS - kTau * std::log(50.0)) < 0.002);  // 1.565 s
         QVERIFY(m.settled);
         QVERIFY(m.steadyStateError < 70.0 * std::exp(-4.5 / kTau) * 1.01);
-        QVERIFY(std::abs(m.iae - 70.0 * kTau) < 0.01);                       // integral of 70 e^-t/tau
+        QVERIFY(std::abs(m.iae - 70.0 * kTau) < 0.01);  // integral of 70 e^-t/tau
     }
 
     void secondOrderOvershoot() {
         const auto s = sampled(4.0, 0.001, 0.0, -70.0, secondOrder);  // a downward step
         const StepMetrics m = computeStepMetrics(s, 0.0, -70.0);
-        const double expected = 100.0 * std::exp(-std::numbers::pi * kZeta / std::sqrt(1.0 - kZeta * kZeta));
-        QVERIFY2(std::abs(m.overshootPct - expected) < 0.05,
-                 qPrintable(QString("overshoot %1, expected %2").arg(m.overshootPct).arg(expected)));
+        const double expected =
+            100.0 * std::exp(-std::numbers::pi * kZeta / std::sqrt(1.0 - kZeta * kZeta));
+        QVERIFY2(
+            std::abs(m.overshootPct - expected) < 0.05,
+            qPrintable(QString("overshoot %1, expected %2").arg(m.overshootPct).arg(expected)));
         // Settling of an underdamped response is about 4 / (zeta omega); the envelope bound is
         // ln(50 / sqrt(1 - zeta^2)) / (zeta omega).
         const double bound = std::log(50.0 / std::sqrt(1.0 - kZeta * kZeta)) / (kZeta * kOmega);

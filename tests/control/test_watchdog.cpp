@@ -10,7 +10,7 @@ using namespace vgr;
 
 class TestWatchdog : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void staleObservationHoldsThenStops() {
         SafetyLimits l;
         l.observationHoldAgeS = 0.1;
@@ -59,14 +59,14 @@ private slots:
         TargetLossPolicy p(0.2, 1.0);
         QCOMPARE(p.update(true, 0.0), TargetLossState::Tracking);
         QCOMPARE(p.update(false, 0.1), TargetLossState::Holding);
-        QCOMPARE(p.update(false, 0.3), TargetLossState::Holding);   // 0.2 s lost
+        QCOMPARE(p.update(false, 0.3), TargetLossState::Holding);  // 0.2 s lost
         QCOMPARE(p.update(false, 0.31), TargetLossState::Lost);
         QCOMPARE(p.update(true, 0.5), TargetLossState::Tracking);  // re-acquired
         QCOMPARE(p.update(false, 1.0), TargetLossState::Holding);
         QCOMPARE(p.update(false, 2.0), TargetLossState::Lost);
         QCOMPARE(p.update(false, 2.01), TargetLossState::Stopped);
         QVERIFY(std::abs(p.lostForS() - 1.01) < 1e-9);
-        QCOMPARE(p.update(true, 2.1), TargetLossState::Stopped);   // needs the operator
+        QCOMPARE(p.update(true, 2.1), TargetLossState::Stopped);  // needs the operator
         p.reset();
         QCOMPARE(p.update(true, 2.2), TargetLossState::Tracking);
     }

@@ -39,8 +39,8 @@ struct Rig {
         history.push(now - 1.0, robot.toolInBase);
         history.push(now, robot.toolInBase);
     }
-    std::shared_ptr<const TargetObservation> observation(double dx, double dy, double ageS,
-                                                         TargetStatus status = TargetStatus::Locked) {
+    std::shared_ptr<const TargetObservation> observation(
+        double dx, double dy, double ageS, TargetStatus status = TargetStatus::Locked) {
         auto obs = std::make_shared<TargetObservation>();
         obs->status = status;
         obs->reason = status == TargetStatus::Locked ? "" : "test";
@@ -66,7 +66,7 @@ struct Rig {
 
 class TestControlStage : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void idleSendsNothing() {
         Rig rig;
         for (int i = 0; i < 10; ++i) QVERIFY(!rig.tick(rig.observation(10, 0, 0.03)).command);
@@ -191,7 +191,8 @@ private slots:
             QVERIFY(step <= rig.limits.maxLinearStepPerTick + 1e-9);
             const double speed = step / kTick;
             QVERIFY(speed <= rig.limits.maxLinearSpeed + 1e-6);
-            QVERIFY(std::abs(speed - lastSpeed) / kTick <= rig.limits.maxLinearAcceleration * 1.01 + 1e-6);
+            QVERIFY(std::abs(speed - lastSpeed) / kTick <=
+                    rig.limits.maxLinearAcceleration * 1.01 + 1e-6);
             QVERIFY((p.array() >= rig.limits.workspaceMin.array() - 1e-9).all());
             QVERIFY((p.array() <= rig.limits.workspaceMax.array() + 1e-9).all());
             last = p;

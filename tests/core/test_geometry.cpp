@@ -9,7 +9,7 @@ using namespace vgr;
 
 class TestGeometry : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void rpyRoundTrip() {
         const double cases[][3] = {{0.1, -0.2, 0.3}, {-1.0, 0.5, 2.9}, {0.0, 0.0, -3.0}};
         for (const auto& c : cases) {

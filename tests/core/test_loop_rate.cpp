@@ -43,7 +43,7 @@ double smoothedInverseDtPeak(const std::vector<double>& ticks) {
 
 class TestLoopRate : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void regularLoopIsItsNominalRateFromTheSecondTick() {
         LoopRateMeter meter;
         QCOMPARE(meter.rateHz(), 0.0);
@@ -80,8 +80,10 @@ private slots:
             if (t >= 0.1 && (t < 1.0 || t >= 1.06)) worstSteady = std::max(worstSteady, error);
             if (t >= 1.0 && t < 1.06) worstAtTheEdge = std::max(worstAtTheEdge, error);
         }
-        qInfo("windowed rate: within %.3f Hz of 100 Hz from 0.1 s on, %.2f Hz while the burst "
-              "leaves the window", worstSteady, worstAtTheEdge);
+        qInfo(
+            "windowed rate: within %.3f Hz of 100 Hz from 0.1 s on, %.2f Hz while the burst "
+            "leaves the window",
+            worstSteady, worstAtTheEdge);
         QVERIFY(worstSteady < 0.5);
         QVERIFY(worstAtTheEdge <= 4.0 * 1.0001);
         QVERIFY(std::abs(meter.rateHz() - 100.0) < 1e-6);
@@ -98,8 +100,8 @@ private slots:
             if (t >= 1.0) worst = std::max(worst, std::abs(meter.rateHz() - 100.0));
             if (t > 2.05 && t < 2.5) jitterAfter = std::max(jitterAfter, meter.periodStdDevMs());
         }
-        qInfo("rate within %.3f Hz of 100 Hz around a 30 ms stall; period std dev %.2f ms",
-              worst, jitterAfter);
+        qInfo("rate within %.3f Hz of 100 Hz around a 30 ms stall; period std dev %.2f ms", worst,
+              jitterAfter);
         // At most the two bunched ticks per second more, as they leave the window.
         QVERIFY(worst <= 2.0 * 1.0001);
         // Periods of 30 ms and ~0 ms among 10 ms ones: the spread shows, about 2.4 ms here.

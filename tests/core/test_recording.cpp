@@ -32,7 +32,7 @@ class TestRecording : public QObject {
     Q_OBJECT
     QTemporaryDir dir_;
 
-private slots:
+  private slots:
     void pclReadsWhatWeWrite() {
         const cv::Mat cloud = makeCloud(32, 24);
         const std::string path = dir_.filePath("a.pcd").toStdString();

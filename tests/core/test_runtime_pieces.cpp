@@ -10,7 +10,7 @@ using namespace vgr;
 
 class TestRuntimePieces : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void mailboxKeepsOnlyTheNewest() {
         Mailbox<int> box;
         QVERIFY(box.latest() == nullptr);
@@ -50,7 +50,7 @@ private slots:
         QVERIFY(std::abs(mid->translation().x() - 25.0) < 1e-9);
         QVERIFY(std::abs(rpyFromRotation(mid->linear())[2] - 0.125) < 1e-9);
         QVERIFY(std::abs(h.at(5.0)->translation().x() - 100.0) < 1e-12);  // newest
-        QVERIFY(!h.at(-1.0));  // older than the history
+        QVERIFY(!h.at(-1.0));                                             // older than the history
     }
     void poseHistoryForgetsTheOldest() {
         PoseHistory h(4);

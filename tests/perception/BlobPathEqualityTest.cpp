@@ -179,7 +179,7 @@ cv::Mat randomMask(std::mt19937& rng, cv::Size size, double sigma, double level)
 class BlobPathEqualityTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void encodedRunsAreTheMaskRuns() {
         std::mt19937 rng(3);
         RowRuns runs;

@@ -17,17 +17,17 @@ using namespace vgr;
 class PreprocessAndBlobsTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void invalidPointsBecomeNaN() {
         cv::Mat cloud(2, 3, CV_32FC3);
         const float inf = std::numeric_limits<float>::infinity();
         const float nan = std::numeric_limits<float>::quiet_NaN();
-        cloud.at<cv::Vec3f>(0, 0) = {0, 0, 0};         // no depth
-        cloud.at<cv::Vec3f>(0, 1) = {1, 2, 2500};      // deeper than zMax
-        cloud.at<cv::Vec3f>(0, 2) = {1, 2, 600};       // valid
-        cloud.at<cv::Vec3f>(1, 0) = {inf, 2, 600};     // infinite x
-        cloud.at<cv::Vec3f>(1, 1) = {1, nan, 600};     // NaN y
-        cloud.at<cv::Vec3f>(1, 2) = {1, 2, 2000};      // exactly zMax: valid
+        cloud.at<cv::Vec3f>(0, 0) = {0, 0, 0};      // no depth
+        cloud.at<cv::Vec3f>(0, 1) = {1, 2, 2500};   // deeper than zMax
+        cloud.at<cv::Vec3f>(0, 2) = {1, 2, 600};    // valid
+        cloud.at<cv::Vec3f>(1, 0) = {inf, 2, 600};  // infinite x
+        cloud.at<cv::Vec3f>(1, 1) = {1, nan, 600};  // NaN y
+        cloud.at<cv::Vec3f>(1, 2) = {1, 2, 2000};   // exactly zMax: valid
         cv::Mat out;
         QCOMPARE(preprocessCloud(cloud, 2000.0, out), 2);
         QVERIFY(std::isnan(out.at<cv::Vec3f>(0, 0)[2]));
@@ -48,10 +48,14 @@ private slots:
             for (int c = 0; c < cloud.cols; ++c) {
                 cv::Vec3f p(xy(rng), xy(rng), z(rng));
                 const float k = u(rng);
-                if (k < 0.1f) p = cv::Vec3f(0, 0, 0);
-                else if (k < 0.12f) p[0] = std::numeric_limits<float>::quiet_NaN();
-                else if (k < 0.13f) p[2] = std::numeric_limits<float>::infinity();
-                else if (k < 0.14f) p[2] = -p[2];
+                if (k < 0.1f)
+                    p = cv::Vec3f(0, 0, 0);
+                else if (k < 0.12f)
+                    p[0] = std::numeric_limits<float>::quiet_NaN();
+                else if (k < 0.13f)
+                    p[2] = std::numeric_limits<float>::infinity();
+                else if (k < 0.14f)
+                    p[2] = -p[2];
                 cloud.at<cv::Vec3f>(r, c) = p;
             }
         cv::Mat mask, pre, zOnly, reference;
@@ -67,7 +71,8 @@ private slots:
     void checkCloudNamesTheProblem() {
         const cv::Mat left(480, 640, CV_8UC1);
         QVERIFY(!checkCloud(cv::Mat(), left, "frame 3").ok());
-        QVERIFY(QString::fromStdString(checkCloud(cv::Mat(), left, "frame 3").message()).contains("frame 3"));
+        QVERIFY(QString::fromStdString(checkCloud(cv::Mat(), left, "frame 3").message())
+                    .contains("frame 3"));
         const Status wrongType = checkCloud(cv::Mat(480, 640, CV_32FC1), left, "frame 3");
         QVERIFY(!wrongType.ok());
         const Status sizes = checkCloud(cv::Mat(240, 320, CV_32FC3), left, "frame 4");
@@ -80,7 +85,8 @@ private slots:
     void areaCentroidAndAxesOfARotatedRectangle() {
         cv::Mat mask(480, 640, CV_8UC1, cv::Scalar(0));
         const double angleDeg = 27.0;
-        const cv::RotatedRect rect(cv::Point2f(300.5f, 200.5f), cv::Size2f(160, 60), static_cast<float>(angleDeg));
+        const cv::RotatedRect rect(cv::Point2f(300.5f, 200.5f), cv::Size2f(160, 60),
+                                   static_cast<float>(angleDeg));
         cv::Point2f corners[4];
         rect.points(corners);
         std::vector<cv::Point> poly;
@@ -102,10 +108,12 @@ private slots:
     void smallBlobsRemovedSmallHolesFilled() {
         cv::Mat mask(200, 300, CV_8UC1, cv::Scalar(0));
         cv::rectangle(mask, cv::Rect(20, 20, 100, 80), cv::Scalar(255), cv::FILLED);
-        cv::rectangle(mask, cv::Rect(50, 50, 6, 6), cv::Scalar(0), cv::FILLED);      // small hole: filled
+        cv::rectangle(mask, cv::Rect(50, 50, 6, 6), cv::Scalar(0),
+                      cv::FILLED);  // small hole: filled
         cv::rectangle(mask, cv::Rect(160, 20, 120, 120), cv::Scalar(255), cv::FILLED);
-        cv::rectangle(mask, cv::Rect(180, 40, 60, 60), cv::Scalar(0), cv::FILLED);   // large hole: kept
-        cv::rectangle(mask, cv::Rect(5, 150, 8, 8), cv::Scalar(255), cv::FILLED);    // 64 px: removed
+        cv::rectangle(mask, cv::Rect(180, 40, 60, 60), cv::Scalar(0),
+                      cv::FILLED);  // large hole: kept
+        cv::rectangle(mask, cv::Rect(5, 150, 8, 8), cv::Scalar(255), cv::FILLED);  // 64 px: removed
         BlobAnalyzer analyzer;
         std::vector<Blob> blobs;
         QVERIFY(analyzer.analyze(mask, {150, 500}, blobs).ok());
@@ -123,17 +131,18 @@ private slots:
 
     void fourConnectedAndOrderedBottomLeftToTopRight() {
         cv::Mat mask(300, 300, CV_8UC1, cv::Scalar(0));
-        cv::rectangle(mask, cv::Rect(200, 20, 40, 40), cv::Scalar(255), cv::FILLED);   // top right
-        cv::rectangle(mask, cv::Rect(20, 200, 40, 40), cv::Scalar(255), cv::FILLED);   // bottom left
-        cv::rectangle(mask, cv::Rect(120, 200, 40, 40), cv::Scalar(255), cv::FILLED);  // bottom middle
-        cv::rectangle(mask, cv::Rect(20, 20, 40, 40), cv::Scalar(255), cv::FILLED);    // top left
+        cv::rectangle(mask, cv::Rect(200, 20, 40, 40), cv::Scalar(255), cv::FILLED);  // top right
+        cv::rectangle(mask, cv::Rect(20, 200, 40, 40), cv::Scalar(255), cv::FILLED);  // bottom left
+        cv::rectangle(mask, cv::Rect(120, 200, 40, 40), cv::Scalar(255),
+                      cv::FILLED);  // bottom middle
+        cv::rectangle(mask, cv::Rect(20, 20, 40, 40), cv::Scalar(255), cv::FILLED);  // top left
         // Touching the top-left square only at a corner: a separate blob with 4-connectivity.
         cv::rectangle(mask, cv::Rect(60, 60, 40, 40), cv::Scalar(255), cv::FILLED);
         BlobAnalyzer analyzer;
         std::vector<Blob> blobs;
         QVERIFY(analyzer.analyze(mask, {100, 0}, blobs).ok());
         QCOMPARE(blobs.size(), std::size_t(5));
-        QCOMPARE(blobs[0].bbox.x, 20);   // bottom row, left
+        QCOMPARE(blobs[0].bbox.x, 20);  // bottom row, left
         QCOMPARE(blobs[0].bbox.y, 200);
         QCOMPARE(blobs[1].bbox.x, 120);  // bottom row, right
         QCOMPARE(blobs[2].bbox.x, 60);   // its bottom (row 99) is below the top squares' (59)
@@ -149,7 +158,8 @@ private slots:
         for (int trial = 0; trial < 12; ++trial) {
             cv::Mat noise(240 + trial, 320 - trial, CV_32F), mask;
             cv::randu(noise, 0.0, 1.0);
-            cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.0 + trial % 4);  // blobs of many shapes
+            cv::GaussianBlur(noise, noise, cv::Size(0, 0),
+                             1.0 + trial % 4);  // blobs of many shapes
             cv::threshold(noise, mask, 0.5, 255, cv::THRESH_BINARY);
             mask.convertTo(mask, CV_8U);
             if (trial == 0) mask.setTo(0);
@@ -157,7 +167,8 @@ private slots:
             cv::Mat ours, theirs, stats, centroids;
             std::vector<ComponentStats> ourStats;
             const int n = labeller.label(mask, ours, ourStats);
-            const int m = cv::connectedComponentsWithStats(mask, theirs, stats, centroids, 4, CV_32S);
+            const int m =
+                cv::connectedComponentsWithStats(mask, theirs, stats, centroids, 4, CV_32S);
             QCOMPARE(n, m);
             QCOMPARE(cv::countNonZero(ours != theirs), 0);
             for (int l = 1; l < n; ++l) {

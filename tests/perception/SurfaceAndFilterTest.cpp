@@ -36,17 +36,19 @@ SyntheticScene tiltedPlate(double pitchDeg, double rollDeg, double noiseMm = 0.0
 class SurfaceAndFilterTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void growingWindowFindsTheNearestDepth() {
         SyntheticScene s = tiltedPlate(0, 0);
         RenderedScene r = render(s);
         const cv::Point2i centre = cv::Point2i(project(s.camera, s.plates[0].centreMm));
         cv::circle(r.frame.cloud, centre, 6, cv::Scalar::all(0), cv::FILLED);
-        const auto w = growingWindowAverage(r.frame.cloud, centre, 5, 25, SampleFilter{2000.0, nullptr});
+        const auto w =
+            growingWindowAverage(r.frame.cloud, centre, 5, 25, SampleFilter{2000.0, nullptr});
         QVERIFY(w.ok());
         QVERIFY(w->halfSizePx > 2);  // had to grow
         QVERIFY(std::abs(w->meanMm.z() - 600.0) < 0.01);
-        const auto none = growingWindowAverage(r.frame.cloud, centre, 5, 2, SampleFilter{2000.0, nullptr});
+        const auto none =
+            growingWindowAverage(r.frame.cloud, centre, 5, 2, SampleFilter{2000.0, nullptr});
         QVERIFY(!none.ok());
         QVERIFY(QString::fromStdString(none.error()).contains("no valid depth"));
         QVERIFY(!growingWindowAverage(r.frame.cloud, {-1, 3}, 5, 2, SampleFilter{}).ok());
@@ -76,10 +78,12 @@ private slots:
             const auto m = measurer.atPixel(r.frame.cloud, centre, config, 40);
             QVERIFY2(m.ok(), m.ok() ? "" : m.error().c_str());
             QVERIFY(m->slantValid);
-            QVERIFY2(std::abs(m->pitchRad / kDeg - pitchDeg) < 0.5,
-                     qPrintable(QString("%1: pitch %2").arg(toString(method)).arg(m->pitchRad / kDeg)));
-            QVERIFY2(std::abs(m->rollRad / kDeg - rollDeg) < 0.5,
-                     qPrintable(QString("%1: roll %2").arg(toString(method)).arg(m->rollRad / kDeg)));
+            QVERIFY2(
+                std::abs(m->pitchRad / kDeg - pitchDeg) < 0.5,
+                qPrintable(QString("%1: pitch %2").arg(toString(method)).arg(m->pitchRad / kDeg)));
+            QVERIFY2(
+                std::abs(m->rollRad / kDeg - rollDeg) < 0.5,
+                qPrintable(QString("%1: roll %2").arg(toString(method)).arg(m->rollRad / kDeg)));
             // Position: the ray through the pixel on the plate, within 1 mm.
             const Eigen::Vector3d truth = rayOnPlate(s.camera, s.plates[0], cv::Point2d(centre));
             QVERIFY((m->positionMm - truth).norm() < 1.0);
@@ -93,13 +97,15 @@ private slots:
         const RenderedScene r = render(s);
         const cv::Point2i centre = cv::Point2i(project(s.camera, s.plates[0].centreMm));
         PlaneFitter fitter;
-        const auto fit = fitter.fit(r.frame.cloud, cv::Rect(centre.x - 60, centre.y - 60, 121, 121), nullptr, 0,
-                                    SampleFilter{2000.0, nullptr}, PlaneFitOptions{});
+        const auto fit = fitter.fit(r.frame.cloud, cv::Rect(centre.x - 60, centre.y - 60, 121, 121),
+                                    nullptr, 0, SampleFilter{2000.0, nullptr}, PlaneFitOptions{});
         QVERIFY2(fit.ok(), fit.ok() ? "" : fit.error().c_str());
-        QVERIFY2(std::abs(fit->pitchRad / kDeg - 20.0) < 0.5, qPrintable(QString::number(fit->pitchRad / kDeg)));
-        QVERIFY2(std::abs(fit->rollRad / kDeg + 12.0) < 0.5, qPrintable(QString::number(fit->rollRad / kDeg)));
-        QVERIFY(fit->inliers < fit->points);           // the outliers were found
-        QVERIFY(fit->inliers > 0.85 * fit->points);    // and only they
+        QVERIFY2(std::abs(fit->pitchRad / kDeg - 20.0) < 0.5,
+                 qPrintable(QString::number(fit->pitchRad / kDeg)));
+        QVERIFY2(std::abs(fit->rollRad / kDeg + 12.0) < 0.5,
+                 qPrintable(QString::number(fit->rollRad / kDeg)));
+        QVERIFY(fit->inliers < fit->points);         // the outliers were found
+        QVERIFY(fit->inliers > 0.85 * fit->points);  // and only they
         QVERIFY(fit->residualMm > 0.5 && fit->residualMm < 2.0);
         QVERIFY(fit->normal.z() < 0.0);
     }
@@ -109,7 +115,8 @@ private slots:
         const auto slant = windowSlant(cloud, {50, 50}, 5, SampleFilter{});
         QVERIFY(!slant.ok());
         PlaneFitter fitter;
-        const auto fit = fitter.fit(cloud, cv::Rect(0, 0, 100, 100), nullptr, 0, SampleFilter{}, PlaneFitOptions{});
+        const auto fit = fitter.fit(cloud, cv::Rect(0, 0, 100, 100), nullptr, 0, SampleFilter{},
+                                    PlaneFitOptions{});
         QVERIFY(!fit.ok());
         QVERIFY(QString::fromStdString(fit.error()).contains("valid points"));
     }
@@ -127,7 +134,8 @@ private slots:
             f.predict(t);
             QVERIFY(f.update(p0 + v * t + Eigen::Vector3d(n(rng), n(rng), n(rng))));
         }
-        QVERIFY2((f.velocity() - v).norm() < 15.0, qPrintable(QString::number((f.velocity() - v).norm())));
+        QVERIFY2((f.velocity() - v).norm() < 15.0,
+                 qPrintable(QString::number((f.velocity() - v).norm())));
         // Coasting 0.5 s follows the motion: the tracker forgets the (noisy) acceleration of a
         // target it no longer sees.
         f.forgetAcceleration();
@@ -147,7 +155,8 @@ private slots:
         TargetMotionFilter f;
         f.configure(1500.0, 0.3, 1.0, 300.0);
         const auto at = [&](double t) {
-            return Eigen::Vector3d(radius * std::cos(omega * t), radius * std::sin(omega * t), 600.0);
+            return Eigen::Vector3d(radius * std::cos(omega * t), radius * std::sin(omega * t),
+                                   600.0);
         };
         std::mt19937 rng(5);
         std::normal_distribution<double> n(0.0, 1.0);
@@ -164,8 +173,9 @@ private slots:
             tangentSum += (tangent - at(t + h)).norm();
             predictedSum += (ahead - at(t + h)).norm();
         }
-        qInfo("500 mm/s turn, 70 ms ahead: mean error %.2f mm (tangent), %.2f mm (with acceleration)",
-              tangentSum / 91.0, predictedSum / 91.0);
+        qInfo(
+            "500 mm/s turn, 70 ms ahead: mean error %.2f mm (tangent), %.2f mm (with acceleration)",
+            tangentSum / 91.0, predictedSum / 91.0);
         QVERIFY(predictedSum < 0.85 * tangentSum);
     }
 
@@ -306,7 +316,8 @@ private slots:
         // The camera moves 50 mm toward the target and 20 mm along x, turning 10 degrees about z.
         Pose motion = Pose::Identity();
         motion.translation() = Eigen::Vector3d(20.0, 0.0, 50.0);
-        motion.linear() = Eigen::AngleAxisd(10.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        motion.linear() =
+            Eigen::AngleAxisd(10.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
         f.applyCameraMotion(motion);
         const Eigen::Vector3d expected = motion.inverse() * Eigen::Vector3d(0.0, 0.0, 600.0);
         QVERIFY((f.position() - expected).norm() < 1e-9);

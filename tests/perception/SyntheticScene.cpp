@@ -48,14 +48,16 @@ RenderedScene render(const SyntheticScene& scene, std::uint64_t sequence, double
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
 
     // Depth buffer: the table, then each plate inside the image box of its corners.
-    cv::Mat depth(k.height, k.width, CV_64F, cv::Scalar(scene.tableDepthMm > 0.0 ? scene.tableDepthMm : 0.0));
+    cv::Mat depth(k.height, k.width, CV_64F,
+                  cv::Scalar(scene.tableDepthMm > 0.0 ? scene.tableDepthMm : 0.0));
     for (std::size_t i = 0; i < scene.plates.size(); ++i) {
         const Plate& p = scene.plates[i];
         const Eigen::Matrix3d& r = rotations[i];
         cv::Rect box;
         for (int corner = 0; corner < 4; ++corner) {
             const double sx = (corner & 1) ? 0.5 : -0.5, sy = (corner & 2) ? 0.5 : -0.5;
-            const Eigen::Vector3d c = p.centreMm + r.col(0) * (sx * p.lengthMm) + r.col(1) * (sy * p.widthMm);
+            const Eigen::Vector3d c =
+                p.centreMm + r.col(0) * (sx * p.lengthMm) + r.col(1) * (sy * p.widthMm);
             const cv::Point2d px = project(k, c);
             const cv::Rect one(cvFloor(px.x) - 2, cvFloor(px.y) - 2, 5, 5);
             box = corner == 0 ? one : (box | one);
@@ -86,10 +88,11 @@ RenderedScene render(const SyntheticScene& scene, std::uint64_t sequence, double
             const Eigen::Vector3d d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
             double z = best;
             if (scene.depthNoiseMm > 0.0) z += scene.depthNoiseMm * noise(rng);
-            if (scene.outlierRate > 0.0 && uniform(rng) < scene.outlierRate) z = 300.0 + 2500.0 * uniform(rng);
+            if (scene.outlierRate > 0.0 && uniform(rng) < scene.outlierRate)
+                z = 300.0 + 2500.0 * uniform(rng);
             const Eigen::Vector3d p = z * d;
-            out.frame.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                            static_cast<float>(p.z()));
+            out.frame.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(
+                static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
         }
     }
     for (const auto& h : scene.holes)

@@ -34,7 +34,7 @@ struct SyntheticScene {
     double tableDepthMm = 900.0;  // fronto-parallel table behind the plates (<= 0: none)
     double depthNoiseMm = 0.0;    // 1-sigma, along the ray
     std::vector<Hole> holes;
-    double outlierRate = 0.0;     // share of pixels thrown to a random far depth
+    double outlierRate = 0.0;  // share of pixels thrown to a random far depth
     unsigned seed = 1;
 };
 

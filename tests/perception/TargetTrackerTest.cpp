@@ -2,10 +2,10 @@
 // identical neighbours, holes, occlusion and re-acquisition, ambiguity, camera motion, bad input.
 
 #include "core/perception/TargetTracker.h"
-#include "tests/perception/SyntheticScene.h"
 
 #include <QtTest>
 
+#include "tests/perception/SyntheticScene.h"
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -45,15 +45,16 @@ QString describe(const TargetObservation& o) {
 }
 
 bool allFinite(const TargetObservation& o) {
-    return isFinite(o.pose) && o.velocityMmS.allFinite() && std::isfinite(o.rollRad) && std::isfinite(o.pitchRad) &&
-           std::isfinite(o.yawRad) && std::isfinite(o.centroidPx.x) && std::isfinite(o.centroidPx.y);
+    return isFinite(o.pose) && o.velocityMmS.allFinite() && std::isfinite(o.rollRad) &&
+           std::isfinite(o.pitchRad) && std::isfinite(o.yawRad) && std::isfinite(o.centroidPx.x) &&
+           std::isfinite(o.centroidPx.y);
 }
 }  // namespace
 
 class TargetTrackerTest : public QObject {
     Q_OBJECT
 
-private slots:
+  private slots:
     void selectionMeasuresAFacingPlate_data() {
         QTest::addColumn<double>("x");
         QTest::addColumn<double>("y");
@@ -74,17 +75,20 @@ private slots:
         const TargetObservation o = tracker.select(r.frame, clickOn(s, 0) + cv::Point2i(7, -4));
         QVERIFY2(o.status == TargetStatus::Locked, qPrintable(describe(o)));
         const cv::Point2d truthPx = project(s.camera, s.plates[0].centreMm);
-        QVERIFY2(cv::norm(o.centroidPx - truthPx) < 1.0, qPrintable(QString::number(cv::norm(o.centroidPx - truthPx))));
+        QVERIFY2(cv::norm(o.centroidPx - truthPx) < 1.0,
+                 qPrintable(QString::number(cv::norm(o.centroidPx - truthPx))));
         QVERIFY2((o.pose.translation() - s.plates[0].centreMm).norm() < 1.0,
                  qPrintable(QString::number((o.pose.translation() - s.plates[0].centreMm).norm())));
-        QVERIFY2(axisErrorDeg(o.yawRad, yawDeg * kDeg) < 1.0, qPrintable(QString::number(o.yawRad / kDeg)));
+        QVERIFY2(axisErrorDeg(o.yawRad, yawDeg * kDeg) < 1.0,
+                 qPrintable(QString::number(o.yawRad / kDeg)));
         QVERIFY(std::abs(o.pitchRad) < 0.5 * kDeg && std::abs(o.rollRad) < 0.5 * kDeg);
         QVERIFY(o.quality.trusted == (std::array<bool, 6>{true, true, true, true, true, true}));
         QCOMPARE(o.quality.identityConfidence, 1.0);
         QVERIFY(o.quality.planeResidualMm < 0.1);
         // The pose's z axis is the normal toward the camera, its x axis the major axis.
         QVERIFY(o.pose.linear().col(2).z() < -0.999);
-        QVERIFY(axisErrorDeg(std::atan2(o.pose.linear()(1, 0), o.pose.linear()(0, 0)), yawDeg * kDeg) < 1.0);
+        QVERIFY(axisErrorDeg(std::atan2(o.pose.linear()(1, 0), o.pose.linear()(0, 0)),
+                             yawDeg * kDeg) < 1.0);
         QVERIFY(!o.explanation.bandPassMask.empty());
         QCOMPARE(o.explanation.candidates.size(), std::size_t(1));
         QVERIFY(o.explanation.candidates[0].chosen);
@@ -112,12 +116,15 @@ private slots:
         s.plates = {p};
         const RenderedScene r = render(s);
         PerceptionConfig config;
-        config.orientation = method == 0 ? OrientationMethod::PlaneFit : OrientationMethod::PaperWindows;
+        config.orientation =
+            method == 0 ? OrientationMethod::PlaneFit : OrientationMethod::PaperWindows;
         TargetTracker tracker(config);
         const TargetObservation o = tracker.select(r.frame, clickOn(s, 0));
         QVERIFY2(o.status == TargetStatus::Locked, qPrintable(describe(o)));
-        QVERIFY2(std::abs(o.pitchRad / kDeg - pitchDeg) < 0.5, qPrintable(QString::number(o.pitchRad / kDeg)));
-        QVERIFY2(std::abs(o.rollRad / kDeg - rollDeg) < 0.5, qPrintable(QString::number(o.rollRad / kDeg)));
+        QVERIFY2(std::abs(o.pitchRad / kDeg - pitchDeg) < 0.5,
+                 qPrintable(QString::number(o.pitchRad / kDeg)));
+        QVERIFY2(std::abs(o.rollRad / kDeg - rollDeg) < 0.5,
+                 qPrintable(QString::number(o.rollRad / kDeg)));
         // Centroid against the rendered region's, position against the plate under that pixel.
         const cv::Point2d truthPx = visibleCentroid(r, 0);
         QVERIFY(cv::norm(o.centroidPx - truthPx) < 1.0);
@@ -131,7 +138,10 @@ private slots:
         SyntheticScene s;
         s.plates = {plateAt(0.0, 0.0, 600.0, 15.0)};
         const cv::Point2i c = clickOn(s, 0);
-        s.holes = {{c, 4}, {c + cv::Point2i(40, 10), 5}, {c + cv::Point2i(-50, -20), 3}, {c + cv::Point2i(10, 35), 4}};
+        s.holes = {{c, 4},
+                   {c + cv::Point2i(40, 10), 5},
+                   {c + cv::Point2i(-50, -20), 3},
+                   {c + cv::Point2i(10, 35), 4}};
         const RenderedScene r = render(s);
         TargetTracker tracker;
         const TargetObservation o = tracker.select(r.frame, c);
@@ -155,8 +165,10 @@ private slots:
             s.plates[1].centreMm.y() = 90.0 * (t < 0.75 ? t : 1.5 - t);
             s.plates[1].centreMm.x() = 70.0 + 20.0 * std::sin(t * 4.0);
             o = tracker.update(render(s, i + 1, t).frame);
-            QVERIFY2(o.status == TargetStatus::Locked, qPrintable(QString("frame %1 ").arg(i) + describe(o)));
-            QVERIFY2(xyError(o, s.plates[1]) < 1.0, qPrintable(QString::number(xyError(o, s.plates[1]))));
+            QVERIFY2(o.status == TargetStatus::Locked,
+                     qPrintable(QString("frame %1 ").arg(i) + describe(o)));
+            QVERIFY2(xyError(o, s.plates[1]) < 1.0,
+                     qPrintable(QString::number(xyError(o, s.plates[1]))));
             QVERIFY(o.quality.identityConfidence > 0.8);
             int chosen = 0;
             for (const auto& c : o.explanation.candidates) chosen += c.chosen ? 1 : 0;
@@ -179,7 +191,8 @@ private slots:
             s.plates[1].centreMm.x() = -200.0 + 150.0 * std::min(t / 0.6, 1.0);  // slides in, stops
             const RenderedScene r = render(s, i + 1, t);
             o = tracker.update(r.frame);
-            QVERIFY2(o.status == TargetStatus::Locked, qPrintable(QString("frame %1 ").arg(i) + describe(o)));
+            QVERIFY2(o.status == TargetStatus::Locked,
+                     qPrintable(QString("frame %1 ").arg(i) + describe(o)));
             QVERIFY(allFinite(o));
             QVERIFY(std::abs(o.pose.translation().z() - 600.0) < 1.0);
             if (o.quality.visibleAreaRatio < 0.8) {
@@ -187,14 +200,19 @@ private slots:
                 // The centroid is biased toward the visible part: x, y and yaw are either
                 // flagged, or come from the true edges and are right; the plane is still good.
                 const double xyErrorMm = o.pose.translation().head<2>().norm();
-                QVERIFY2(!o.quality.isTrusted(PoseAxis::X) || (o.quality.positionFromEdges && xyErrorMm < 2.0),
-                         qPrintable(QString("frame %1: x/y error %2 mm, ").arg(i).arg(xyErrorMm) + describe(o)));
+                QVERIFY2(!o.quality.isTrusted(PoseAxis::X) ||
+                             (o.quality.positionFromEdges && xyErrorMm < 2.0),
+                         qPrintable(QString("frame %1: x/y error %2 mm, ").arg(i).arg(xyErrorMm) +
+                                    describe(o)));
                 QVERIFY(o.quality.isTrusted(PoseAxis::Z));
-                QVERIFY(o.quality.isTrusted(PoseAxis::Pitch) && o.quality.isTrusted(PoseAxis::Roll));
+                QVERIFY(o.quality.isTrusted(PoseAxis::Pitch) &&
+                        o.quality.isTrusted(PoseAxis::Roll));
                 QVERIFY(std::abs(o.pitchRad) < 0.5 * kDeg && std::abs(o.rollRad) < 0.5 * kDeg);
                 // Held, or from the true edges: not the visible part's axis either way.
                 QVERIFY2(axisErrorDeg(o.yawRad, 5.0 * kDeg) < 1.0,
-                         qPrintable(QString("frame %1: yaw error %2 deg").arg(i).arg(axisErrorDeg(o.yawRad, 5.0 * kDeg))));
+                         qPrintable(QString("frame %1: yaw error %2 deg")
+                                        .arg(i)
+                                        .arg(axisErrorDeg(o.yawRad, 5.0 * kDeg))));
                 if (o.quality.positionFromEdges) ++fromEdges;
             }
         }
@@ -226,16 +244,20 @@ private slots:
             QVERIFY2(o.status == TargetStatus::Locked || o.status == TargetStatus::Occluded,
                      qPrintable(QString("frame %1 ").arg(i) + describe(o)));
             QVERIFY2(xyError(o, s.plates[0]) < 60.0,
-                     qPrintable(QString("frame %1: %2 mm ").arg(i).arg(xyError(o, s.plates[0])) + describe(o)));
+                     qPrintable(QString("frame %1: %2 mm ").arg(i).arg(xyError(o, s.plates[0])) +
+                                describe(o)));
             if (o.status == TargetStatus::Occluded) {
                 ++occluded;
                 hidden = true;
                 QVERIFY((o.quality.trusted == std::array<bool, 6>{}));
             }
-            // Trusted x, y are measured; untrusted ones are the filter's, never the biased centroid.
+            // Trusted x, y are measured; untrusted ones are the filter's, never the biased
+            // centroid.
             if (o.status == TargetStatus::Locked)
                 QVERIFY2(xyError(o, s.plates[0]) < (o.quality.isTrusted(PoseAxis::X) ? 3.0 : 8.0),
-                         qPrintable(QString("frame %1: %2 mm, visible %3").arg(i).arg(xyError(o, s.plates[0]))
+                         qPrintable(QString("frame %1: %2 mm, visible %3")
+                                        .arg(i)
+                                        .arg(xyError(o, s.plates[0]))
                                         .arg(o.quality.visibleAreaRatio)));
             if (hidden && o.status == TargetStatus::Locked) ++lockedAfter;
         }
@@ -263,7 +285,8 @@ private slots:
                      qPrintable(QString("frame %1 ").arg(i) + describe(o)));
             if (o.status == TargetStatus::Occluded) {
                 wasOccluded = true;
-                QVERIFY2(xyError(o, s.plates[0]) < 40.0, qPrintable(QString::number(xyError(o, s.plates[0]))));
+                QVERIFY2(xyError(o, s.plates[0]) < 40.0,
+                         qPrintable(QString::number(xyError(o, s.plates[0]))));
             }
         }
         QVERIFY(wasOccluded);
@@ -344,7 +367,8 @@ private slots:
         s.tableDepthMm = 0.0;
         s.plates = {plateAt(-70.0, 0.0, 600.0), plateAt(70.0, 0.0, 600.0)};
         TargetTracker tracker;
-        const TargetObservation o = tracker.select(render(s).frame, cv::Point2i(project(s.camera, {0.0, 0.0, 600.0})));
+        const TargetObservation o =
+            tracker.select(render(s).frame, cv::Point2i(project(s.camera, {0.0, 0.0, 600.0})));
         QVERIFY2(o.status == TargetStatus::Ambiguous, qPrintable(describe(o)));
         QVERIFY(!tracker.hasTarget());
     }
@@ -368,7 +392,8 @@ private slots:
             QCOMPARE(b.status, TargetStatus::Locked);
         }
         QVERIFY2(a.velocityMmS.norm() < 10.0, qPrintable(QString::number(a.velocityMmS.norm())));
-        QVERIFY2(std::abs(b.velocityMmS.x() + 120.0) < 15.0, qPrintable(QString::number(b.velocityMmS.x())));
+        QVERIFY2(std::abs(b.velocityMmS.x() + 120.0) < 15.0,
+                 qPrintable(QString::number(b.velocityMmS.x())));
         QVERIFY(xyError(a, s.plates[0]) < 1.0);
     }
 
@@ -394,7 +419,8 @@ private slots:
         zeros.cloud = cv::Mat(480, 640, CV_32FC3, cv::Scalar::all(0));
         expectNoTarget(tracker.select(zeros, {320, 240}), "no valid depth");
         Frame nans = good.frame;
-        nans.cloud = cv::Mat(480, 640, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
+        nans.cloud =
+            cv::Mat(480, 640, CV_32FC3, cv::Scalar::all(std::numeric_limits<float>::quiet_NaN()));
         expectNoTarget(tracker.select(nans, {320, 240}), "no valid depth");
         // A click on the table, far from any depth in the band: the table itself is a blob, fine,
         // but a click where nothing is measured nearby is refused.
@@ -406,10 +432,13 @@ private slots:
         // Garbage coordinates sprinkled over a good cloud: still locked and finite.
         Frame garbage;
         garbage.cloud = good.frame.cloud.clone();
-        const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+        const float inf = std::numeric_limits<float>::infinity(),
+                    nan = std::numeric_limits<float>::quiet_NaN();
         for (int i = 0; i < 4000; ++i) {
             const int u = (i * 7919) % 640, v = (i * 104729) % 480;
-            garbage.cloud.at<cv::Vec3f>(v, u) = i % 3 == 0 ? cv::Vec3f(nan, 0, 600) : i % 3 == 1 ? cv::Vec3f(0, inf, 600) : cv::Vec3f(0, 0, -inf);
+            garbage.cloud.at<cv::Vec3f>(v, u) = i % 3 == 0   ? cv::Vec3f(nan, 0, 600)
+                                                : i % 3 == 1 ? cv::Vec3f(0, inf, 600)
+                                                             : cv::Vec3f(0, 0, -inf);
         }
         TargetObservation o = tracker.select(garbage, clickOn(s, 0));
         QVERIFY2(o.status == TargetStatus::Locked, qPrintable(describe(o)));

@@ -40,7 +40,7 @@ constexpr bool kUnderThreadSanitizer = false;
 
 class SimCellTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void lockstepDeliversFramesAtTheCameraRate() {
         SimCell cell(paperScene(), 1);
         QVERIFY(cell.camera()->start().ok());
@@ -113,7 +113,8 @@ private slots:
         int validNearCentre = 0;
         for (int dv = -10; dv <= 10; ++dv) {
             for (int du = -10; du <= 10; ++du) {
-                if (frames[0]->cloud.at<cv::Vec3f>(240 + dv, 320 + du)[2] != 0.0f) ++validNearCentre;
+                if (frames[0]->cloud.at<cv::Vec3f>(240 + dv, 320 + du)[2] != 0.0f)
+                    ++validNearCentre;
             }
         }
         QVERIFY(validNearCentre > 300);
@@ -132,18 +133,25 @@ private slots:
             const ObjectTruth* target = truth.find(s.defaults.trackTarget);
             for (const auto& o : truth.objects) {
                 if (o.name == target->name) continue;
-                const double d = (o.poseInBase.translation() - target->poseInBase.translation()).head<2>().norm();
-                const auto& sceneObject = *std::find_if(s.objects.begin(), s.objects.end(), [&](const SceneObject& so) { return so.name == o.name; });
+                const double d = (o.poseInBase.translation() - target->poseInBase.translation())
+                                     .head<2>()
+                                     .norm();
+                const auto& sceneObject =
+                    *std::find_if(s.objects.begin(), s.objects.end(),
+                                  [&](const SceneObject& so) { return so.name == o.name; });
                 if (sceneObject.motion.kind == MotionKind::Turntable) {
                     closestTurntable = std::min(closestTurntable, d);
                     if (d < 80.0) ++overlapping;
-                    QVERIFY(o.poseInBase.translation().z() > target->poseInBase.translation().z() + 60.0);
-                } else if (sceneObject.motion.kind == MotionKind::Static && sceneObject.mountHeightMm == 0.0) {
+                    QVERIFY(o.poseInBase.translation().z() >
+                            target->poseInBase.translation().z() + 60.0);
+                } else if (sceneObject.motion.kind == MotionKind::Static &&
+                           sceneObject.mountHeightMm == 0.0) {
                     closestStatic = std::min(closestStatic, d);
                 }
             }
         }
-        qInfo("closest turntable plate %.0f mm, closest static twin %.0f mm (centre to centre)", closestTurntable, closestStatic);
+        qInfo("closest turntable plate %.0f mm, closest static twin %.0f mm (centre to centre)",
+              closestTurntable, closestStatic);
         QVERIFY(closestTurntable < 50.0);
         QVERIFY(overlapping > 5);
         // Near its static twins (within about two plate widths), but never touching them.
@@ -155,14 +163,19 @@ private slots:
         const Scene& s = cell.scene();
         // The target travels at 100 mm/s along its path.
         const auto a = cell.truthAt(1.0), b = cell.truthAt(1.1);
-        const double travelled = (b.find("target")->poseInBase.translation() - a.find("target")->poseInBase.translation()).norm();
+        const double travelled = (b.find("target")->poseInBase.translation() -
+                                  a.find("target")->poseInBase.translation())
+                                     .norm();
         QVERIFY(std::abs(travelled - 10.0) < 0.2);
         QVERIFY(std::abs(a.find("target")->velocityMmS.norm() - 100.0) < 1e-6);
         // A turntable plate is back where it started after one period, half way round after half.
         const Eigen::Vector3d p0 = cell.truthAt(0.0).find("turntable-a")->poseInBase.translation();
-        QVERIFY((cell.truthAt(4.0).find("turntable-a")->poseInBase.translation() - p0).norm() < 1e-9);
-        const Eigen::Vector3d half = cell.truthAt(2.0).find("turntable-a")->poseInBase.translation();
-        QVERIFY((half - cell.truthAt(0.0).find("turntable-b")->poseInBase.translation()).norm() < 1e-9);
+        QVERIFY((cell.truthAt(4.0).find("turntable-a")->poseInBase.translation() - p0).norm() <
+                1e-9);
+        const Eigen::Vector3d half =
+            cell.truthAt(2.0).find("turntable-a")->poseInBase.translation();
+        QVERIFY((half - cell.truthAt(0.0).find("turntable-b")->poseInBase.translation()).norm() <
+                1e-9);
         // The actuator is fully out at half its period, and higher there (inclined).
         const Eigen::Vector3d in = cell.truthAt(0.0).find("actuator")->poseInBase.translation();
         const Eigen::Vector3d out = cell.truthAt(1.5).find("actuator")->poseInBase.translation();
@@ -199,7 +212,8 @@ private slots:
         QVERIFY(std::abs(truth->centreDepthMm - (450.0 - h)) < 0.05);
         // Normal in the base frame tilts towards +x (the windscreen faces forward and up).
         const Eigen::Vector3d nBase = truth->cameraInBase.linear() * truth->centreNormalInCamera;
-        qInfo("windscreen height %.2f mm, normal in base (%.3f, %.3f, %.3f)", h, nBase.x(), nBase.y(), nBase.z());
+        qInfo("windscreen height %.2f mm, normal in base (%.3f, %.3f, %.3f)", h, nBase.x(),
+              nBase.y(), nBase.z());
         QVERIFY(nBase.x() > 0.3 && nBase.z() > 0.5 && std::abs(nBase.y()) < 1e-3);
     }
 
@@ -213,8 +227,10 @@ private slots:
         QVERIFY(cell.truthAt(0.0).find("target")->poseInBase.isApprox(dragged));
         const auto uv = cell.project(dragged.translation());
         QVERIFY(uv);
-        const cv::Vec3f p = frames[0]->cloud.at<cv::Vec3f>(static_cast<int>(std::lround(uv->y())), static_cast<int>(std::lround(uv->x())));
-        const double expectedZ = (cell.scene().robot.initialToolInBase.inverse() * dragged.translation()).z();
+        const cv::Vec3f p = frames[0]->cloud.at<cv::Vec3f>(static_cast<int>(std::lround(uv->y())),
+                                                           static_cast<int>(std::lround(uv->x())));
+        const double expectedZ =
+            (cell.scene().robot.initialToolInBase.inverse() * dragged.translation()).z();
         qInfo("depth at the dragged target %.1f mm, expected %.1f", p[2], expectedZ);
         QVERIFY(std::abs(p[2] - expectedZ) < 3.0);
         cell.setObjectOverride("target", std::nullopt);
@@ -236,7 +252,8 @@ private slots:
         const auto truth = cell.truthOfFrame(frames.back()->sequence);
         QVERIFY((truth->cameraInBase.translation() - target.translation()).norm() < 0.01);
         // The frame is rendered from where the robot is: the static twin below moved in the image.
-        const auto uv = cell.project(cell.truthAt(cell.now()).find("static-1")->poseInBase.translation());
+        const auto uv =
+            cell.project(cell.truthAt(cell.now()).find("static-1")->poseInBase.translation());
         QVERIFY(uv);
     }
 
@@ -271,7 +288,8 @@ private slots:
         int received = 0;
         const auto t0 = std::chrono::steady_clock::now();
         while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2)) {
-            const auto [frame, version] = cell.camera()->frames().waitNewer(seen, std::chrono::milliseconds(200));
+            const auto [frame, version] =
+                cell.camera()->frames().waitNewer(seen, std::chrono::milliseconds(200));
             if (version > seen && frame) {
                 seen = version;
                 ++received;
@@ -284,11 +302,14 @@ private slots:
         qInfo("real time: %d frames in 2 s (%.1f fps)", received, fps);
         QVERIFY(fps > (kUnderThreadSanitizer ? 2.0 : 20.0));
         QVERIFY(fps < 32.0);
-        QVERIFY(robot->state().toolInBase.translation().x() > cell.scene().robot.initialToolInBase.translation().x() + 10.0);
+        QVERIFY(robot->state().toolInBase.translation().x() >
+                cell.scene().robot.initialToolInBase.translation().x() + 10.0);
 
         const auto s0 = std::chrono::steady_clock::now();
         cell.stopRealtime();
-        const double stopMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+        const double stopMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0)
+                .count();
         qInfo("stopRealtime took %.1f ms", stopMs);
         QVERIFY(stopMs < 500.0);
         QVERIFY(!cell.realtimeRunning());

@@ -40,7 +40,7 @@ Scene smallScene() {
 
 class RobotDynamicsTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void noMotionBeforeTheLatency() {
         SimCell cell(smallScene(), 1);
         auto robot = cell.robot();
@@ -80,9 +80,12 @@ private slots:
             peakSpeed = std::max(peakSpeed, v.norm());
             peakAccel = std::max(peakAccel, (v - previousV).norm() / kDt);
             previousV = v;
-            maxProgress = std::max(maxProgress, (d.pose().translation() - m.initialToolInBase.translation()).dot(axis));
+            maxProgress =
+                std::max(maxProgress,
+                         (d.pose().translation() - m.initialToolInBase.translation()).dot(axis));
         }
-        qInfo("peak speed %.1f mm/s, peak accel %.0f mm/s2, max progress %.4f of 300 mm", peakSpeed, peakAccel, maxProgress);
+        qInfo("peak speed %.1f mm/s, peak accel %.0f mm/s2, max progress %.4f of 300 mm", peakSpeed,
+              peakAccel, maxProgress);
         QVERIFY(peakSpeed <= m.maxLinearSpeedMmS + 1e-6);
         QVERIFY(peakSpeed > 0.95 * m.maxLinearSpeedMmS);  // it does use the speed it has
         QVERIFY(peakAccel <= m.maxLinearAccelMmS2 * (1.0 + 1e-9));
@@ -95,7 +98,8 @@ private slots:
         RobotDynamics d(model());
         const RobotModel m = model();
         Pose target = model().initialToolInBase;
-        target.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) * target.linear();
+        target.linear() =
+            Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) * target.linear();
         QVERIFY(d.submit(commandAt(target), 0.0).status.ok());
         double peakW = 0.0, peakAlpha = 0.0, maxAngle = 0.0;
         Eigen::Vector3d previousW = Eigen::Vector3d::Zero();
@@ -105,10 +109,12 @@ private slots:
             peakW = std::max(peakW, w.norm());
             peakAlpha = std::max(peakAlpha, (w - previousW).norm() / kDt);
             previousW = w;
-            const Eigen::Vector3d turned = rotationVector(d.pose().linear() * m.initialToolInBase.linear().transpose());
+            const Eigen::Vector3d turned =
+                rotationVector(d.pose().linear() * m.initialToolInBase.linear().transpose());
             maxAngle = std::max(maxAngle, turned.z());
         }
-        qInfo("peak angular speed %.3f rad/s, peak angular accel %.2f rad/s2, max angle %.6f rad", peakW, peakAlpha, maxAngle);
+        qInfo("peak angular speed %.3f rad/s, peak angular accel %.2f rad/s2, max angle %.6f rad",
+              peakW, peakAlpha, maxAngle);
         QVERIFY(peakW <= m.maxAngularSpeedRadS + 1e-9);
         QVERIFY(peakAlpha <= m.maxAngularAccelRadS2 * (1.0 + 1e-9));
         QVERIFY(maxAngle <= std::numbers::pi / 2 + 1e-4);
@@ -155,7 +161,8 @@ private slots:
         QCOMPARE(robot->state().clampedCommands, std::uint64_t(3));
         QCOMPARE(reports.size(), 1);
         QVERIFY2(reports[0].contains("outside the workspace box"), qPrintable(reports[0]));
-        QVERIFY(robot->send(commandAt(model().initialToolInBase)).ok());  // back inside: incident over
+        QVERIFY(
+            robot->send(commandAt(model().initialToolInBase)).ok());  // back inside: incident over
         QVERIFY(robot->send(commandAt(low)).ok());
         QCOMPARE(reports.size(), 2);
         QCOMPARE(robot->state().clampedCommands, std::uint64_t(4));
@@ -213,7 +220,8 @@ private slots:
         QVERIFY(restAt > 0.0);
         QVERIFY(std::abs(restAt - expected) < 0.003);
         QVERIFY(std::abs(robot->state().toolInBase.translation().y()) < 1e-9);  // pending dropped
-        const double braking = robot->state().toolInBase.translation().x() - cruising.toolInBase.translation().x();
+        const double braking =
+            robot->state().toolInBase.translation().x() - cruising.toolInBase.translation().x();
         QVERIFY(std::abs(braking - speed * speed / (2.0 * model().maxLinearAccelMmS2)) < 3.0);
     }
 

@@ -16,19 +16,24 @@ using namespace vgr::sim;
 namespace {
 
 // A small valid scene; each bad case replaces one marked piece of it.
-std::string sceneText(const std::string& camera = R"("fps": 30)",
-                      const std::string& motion = R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4})",
-                      const std::string& extraObject = "", const std::string& defaults = R"("track_target": "a")") {
+std::string sceneText(
+    const std::string& camera = R"("fps": 30)",
+    const std::string& motion =
+        R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4})",
+    const std::string& extraObject = "", const std::string& defaults = R"("track_target": "a")") {
     return R"({
   "name": "small",
-  "camera": {)" + camera + R"(},
+  "camera": {)" +
+           camera + R"(},
   "objects": [
     {"name": "a", "position_mm": [500, 0]},
     {"name": "b", "position_mm": [600, 0], "mount_height_mm": 50},
     {"name": "c", "position_mm": [700, 0]},
-    {"name": "d", "mount_height_mm": 150, "motion": )" + motion + R"(})" + extraObject + R"(
+    {"name": "d", "mount_height_mm": 150, "motion": )" +
+           motion + R"(})" + extraObject + R"(
   ],
-  "defaults": {)" + defaults + R"(}
+  "defaults": {)" +
+           defaults + R"(}
 })";
 }
 
@@ -36,7 +41,7 @@ std::string sceneText(const std::string& camera = R"("fps": 30)",
 
 class SceneLoaderTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void validSmallScene() {
         const auto r = parseScene(sceneText(), "small.json");
         QVERIFY2(r.ok(), r.error().c_str());
@@ -53,35 +58,66 @@ private slots:
     void badFiles_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");
-        QTest::newRow("missing field") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "turntable", "center_mm": [0, 0], "period_s": 4})"))
-                                       << "bad.json: objects[3].motion.radius_mm: missing required field";
-        QTest::newRow("wrong type") << QString::fromStdString(sceneText(R"("fps": "thirty")"))
-                                    << "bad.json: camera.fps: wrong type: expected a number, got a string";
-        QTest::newRow("out of range") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": -2})"))
-                                      << "bad.json: objects[3].motion.period_s: out of range: -2 must be in (0, 3600]";
-        QTest::newRow("unknown key") << QString::fromStdString(sceneText(R"("fps": 30, "focal": 900)"))
-                                     << "bad.json: camera.focal: unknown key";
-        QTest::newRow("unknown enum") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "spin"})"))
-                                      << "bad.json: objects[3].motion.kind: unknown value 'spin' (expected one of: static, turntable, linear_actuator, scripted_path)";
-        QTest::newRow("key of another motion kind") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4, "stroke_mm": 5})"))
-                                                    << "bad.json: objects[3].motion.stroke_mm: unknown key";
-        QTest::newRow("wrong array length") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "turntable", "center_mm": [0], "radius_mm": 100, "period_s": 4})"))
-                                            << "bad.json: objects[3].motion.center_mm: wrong length: expected 2 numbers, got 1";
-        QTest::newRow("bad waypoint") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "scripted_path", "waypoints_mm": [[0, 0], [10, "x"]]})"))
-                                      << "bad.json: objects[3].motion.waypoints_mm[1][1]: wrong type: expected a number, got a string";
-        QTest::newRow("duplicate name") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "static"})", R"(, {"name": "a", "position_mm": [0, 0]})"))
-                                        << "bad.json: objects[4].name: duplicate name 'a'";
-        QTest::newRow("unknown default target") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "static"})", "", R"("track_target": "zz")"))
-                                                << "bad.json: defaults.track_target: unknown object 'zz'";
-        QTest::newRow("position with turntable") << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4})", R"(, {"name": "e", "position_mm": [1, 1], "motion": {"kind": "turntable", "center_mm": [0, 0], "radius_mm": 10, "period_s": 4}})"))
-                                                 << "bad.json: objects[4].position_mm: not allowed with this motion kind";
-        QTest::newRow("integer expected") << QString::fromStdString(sceneText(R"("width": 640.5)"))
-                                          << "bad.json: camera.width: wrong type: expected an integer, got a fractional number";
-        QTest::newRow("syntax error") << QString("{\n  \"name\": \"x\",\n  \"objects\": [,]\n}")
-                                      << "bad.json: line 3, column 15: not valid JSON: syntax error";
-        QTest::newRow("top level not an object") << QString("[1, 2]")
-                                                 << "bad.json: (top level): wrong type: expected an object, got an array";
-        QTest::newRow("missing objects") << QString(R"({"name": "x"})") << "bad.json: objects: missing required field";
+        QTest::newRow("missing field")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)", R"({"kind": "turntable", "center_mm": [0, 0], "period_s": 4})"))
+            << "bad.json: objects[3].motion.radius_mm: missing required field";
+        QTest::newRow("wrong type")
+            << QString::fromStdString(sceneText(R"("fps": "thirty")"))
+            << "bad.json: camera.fps: wrong type: expected a number, got a string";
+        QTest::newRow("out of range")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)",
+                   R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": -2})"))
+            << "bad.json: objects[3].motion.period_s: out of range: -2 must be in (0, 3600]";
+        QTest::newRow("unknown key")
+            << QString::fromStdString(sceneText(R"("fps": 30, "focal": 900)"))
+            << "bad.json: camera.focal: unknown key";
+        QTest::newRow("unknown enum")
+            << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "spin"})"))
+            << "bad.json: objects[3].motion.kind: unknown value 'spin' (expected one of: static, "
+               "turntable, linear_actuator, scripted_path)";
+        QTest::newRow("key of another motion kind")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)",
+                   R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4, "stroke_mm": 5})"))
+            << "bad.json: objects[3].motion.stroke_mm: unknown key";
+        QTest::newRow("wrong array length")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)",
+                   R"({"kind": "turntable", "center_mm": [0], "radius_mm": 100, "period_s": 4})"))
+            << "bad.json: objects[3].motion.center_mm: wrong length: expected 2 numbers, got 1";
+        QTest::newRow("bad waypoint")
+            << QString::fromStdString(
+                   sceneText(R"("fps": 30)",
+                             R"({"kind": "scripted_path", "waypoints_mm": [[0, 0], [10, "x"]]})"))
+            << "bad.json: objects[3].motion.waypoints_mm[1][1]: wrong type: expected a number, got "
+               "a string";
+        QTest::newRow("duplicate name")
+            << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "static"})",
+                                                R"(, {"name": "a", "position_mm": [0, 0]})"))
+            << "bad.json: objects[4].name: duplicate name 'a'";
+        QTest::newRow("unknown default target")
+            << QString::fromStdString(sceneText(R"("fps": 30)", R"({"kind": "static"})", "",
+                                                R"("track_target": "zz")"))
+            << "bad.json: defaults.track_target: unknown object 'zz'";
+        QTest::newRow("position with turntable")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)",
+                   R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4})",
+                   R"(, {"name": "e", "position_mm": [1, 1], "motion": {"kind": "turntable", "center_mm": [0, 0], "radius_mm": 10, "period_s": 4}})"))
+            << "bad.json: objects[4].position_mm: not allowed with this motion kind";
+        QTest::newRow("integer expected")
+            << QString::fromStdString(sceneText(R"("width": 640.5)"))
+            << "bad.json: camera.width: wrong type: expected an integer, got a fractional number";
+        QTest::newRow("syntax error")
+            << QString("{\n  \"name\": \"x\",\n  \"objects\": [,]\n}")
+            << "bad.json: line 3, column 15: not valid JSON: syntax error";
+        QTest::newRow("top level not an object")
+            << QString("[1, 2]")
+            << "bad.json: (top level): wrong type: expected an object, got an array";
+        QTest::newRow("missing objects")
+            << QString(R"({"name": "x"})") << "bad.json: objects: missing required field";
     }
 
     void badFiles() {
@@ -110,7 +146,8 @@ private slots:
         }
         const auto r = loadSceneFile(path);
         QVERIFY(!r.ok());
-        QVERIFY2(r.error().rfind(path + ": camera.delivery_latency_s: out of range", 0) == 0, r.error().c_str());
+        QVERIFY2(r.error().rfind(path + ": camera.delivery_latency_s: out of range", 0) == 0,
+                 r.error().c_str());
 
         const auto missing = loadSceneFile(dir.filePath("none.json").toStdString());
         QVERIFY(!missing.ok());
@@ -119,7 +156,8 @@ private slots:
 
         const auto neither = loadScene("paper-trackin");
         QVERIFY(!neither.ok());
-        QVERIFY2(neither.error().find("neither a built-in scene (paper-tracking, contour-car)") != std::string::npos,
+        QVERIFY2(neither.error().find("neither a built-in scene (paper-tracking, contour-car)") !=
+                     std::string::npos,
                  neither.error().c_str());
         QVERIFY(!loadBuiltinScene("nope").ok());
     }
@@ -143,8 +181,12 @@ private slots:
             QVERIFY(o.sizeMm.y() >= 100.0 && o.sizeMm.y() <= 120.0);
             switch (o.motion.kind) {
                 case MotionKind::Static:
-                    if (o.mountHeightMm == 0.0) ++onTable;
-                    else { ++elevated; standHeights.insert(o.mountHeightMm); }
+                    if (o.mountHeightMm == 0.0)
+                        ++onTable;
+                    else {
+                        ++elevated;
+                        standHeights.insert(o.mountHeightMm);
+                    }
                     break;
                 case MotionKind::Turntable:
                     ++turntable;
@@ -178,7 +220,8 @@ private slots:
         // Looking straight down, 600-800 mm above the table.
         const Pose& tool = s.robot.initialToolInBase;
         QVERIFY(tool.linear().col(2).dot(Eigen::Vector3d::UnitZ()) < -0.999);
-        QVERIFY(tool.translation().z() - s.tableHeightMm >= 600.0 && tool.translation().z() - s.tableHeightMm <= 800.0);
+        QVERIFY(tool.translation().z() - s.tableHeightMm >= 600.0 &&
+                tool.translation().z() - s.tableHeightMm <= 800.0);
         QCOMPARE(s.robot.latencyS, 0.030);
         QCOMPARE(s.camera.width, 640);
         QCOMPARE(s.camera.focalPx, 1000.0);
@@ -199,7 +242,8 @@ private slots:
         for (const Eigen::Vector3d& p : {s.defaults.contourStartMm, s.defaults.contourEndMm}) {
             const Eigen::Vector3d local = car.pose.inverse() * p;
             const double h = CarBody::shapeHeight(local.x(), local.y(), car.sizeMm);
-            QVERIFY2(std::abs(local.z() - h) < 1.0, qPrintable(QString("%1 vs %2").arg(local.z()).arg(h)));
+            QVERIFY2(std::abs(local.z() - h) < 1.0,
+                     qPrintable(QString("%1 vs %2").arg(local.z()).arg(h)));
         }
         // From the bonnet (low) up to the roof (the highest part).
         QVERIFY(s.defaults.contourEndMm.z() > s.defaults.contourStartMm.z() + 40.0);

@@ -5,10 +5,10 @@
 #include "drivers/sim/Scene.h"
 #include "drivers/sim/StereoRenderer.h"
 
+#include <QtTest>
+
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
-
-#include <QtTest>
 
 #include <chrono>
 #include <cmath>
@@ -87,7 +87,7 @@ double sigmaZ(const Scene& s, double z) {
 
 class StereoRendererTest : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void plateLiesOnItsPlaneWithinNoise() {
         const Scene s = plateScene(6.0);
         StereoRenderer r(s);
@@ -135,7 +135,8 @@ private slots:
             rms[i] = fitPlate(f, cam, s.objects[0].pose, 50.0).rms;
         }
         const double ratio = rms[1] / rms[0];
-        qInfo("rms at 500 mm %.3f, at 1000 mm %.3f, ratio %.2f (z^2 gives 4)", rms[0], rms[1], ratio);
+        qInfo("rms at 500 mm %.3f, at 1000 mm %.3f, ratio %.2f (z^2 gives 4)", rms[0], rms[1],
+              ratio);
         QVERIFY(ratio > 3.2 && ratio < 4.8);
     }
 
@@ -149,7 +150,8 @@ private slots:
         for (int v = 0; v < f.cloud.rows; ++v) {
             for (int u = 0; u < f.cloud.cols; ++u) {
                 const cv::Vec3f c = f.cloud.at<cv::Vec3f>(v, u);
-                if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2])) ++nonFinite;
+                if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+                    ++nonFinite;
                 if (c[2] == 0.0f && (c[0] != 0.0f || c[1] != 0.0f)) ++notZero;
                 // Pixels well outside the plate's image (the plate spans about +-79 px).
                 if (std::abs(u - 319.5) > 90 || std::abs(v - 239.5) > 90) {
@@ -195,7 +197,8 @@ private slots:
         int leftHoles = 0;
         for (int u = plateLeft - 1; u > plateLeft - 60; --u) leftHoles += valid(u) ? 0 : 1;
         const int rightRun = countInvalidRun(plateRight + 1, +1);
-        qInfo("occlusion band: %d holes left of the plate (disparity jump %.1f px), %d right", leftHoles, jump, rightRun);
+        qInfo("occlusion band: %d holes left of the plate (disparity jump %.1f px), %d right",
+              leftHoles, jump, rightRun);
         QVERIFY(leftHoles >= jump - 1.0 && leftHoles <= jump + 10.0);
         QVERIFY(rightRun <= 6);
         // The plate's own edge pixels are holes too (the matching window straddles the jump).
@@ -277,7 +280,8 @@ private slots:
         const Intrinsics& k = r.intrinsics();
         const Pose tiltedOverWindscreen = poseFromXyzRpy(640, 0, 330, kPi, 0.5, -kPi / 2);
         const Pose overBonnetFront = poseFromXyzRpy(730, 0, 365, kPi, 0.0, -kPi / 2);
-        for (const Pose& cam : {car->robot.initialToolInBase, tiltedOverWindscreen, overBonnetFront}) {
+        for (const Pose& cam :
+             {car->robot.initialToolInBase, tiltedOverWindscreen, overBonnetFront}) {
             Frame f;
             r.render(cam, poses, 1, false, f);
             int compared = 0, disagree = 0, onCar = 0;
@@ -334,18 +338,26 @@ private slots:
             r.render(cam, poses, 1, right, f);  // warm up
             const int n = 30;
             const auto t0 = std::chrono::steady_clock::now();
-            for (int i = 0; i < n; ++i) r.render(cam, poses, static_cast<std::uint64_t>(i), right, f);
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-            qInfo("paper-tracking render, right image %s: %.2f ms per frame", right ? "on" : "off", ms);
+            for (int i = 0; i < n; ++i)
+                r.render(cam, poses, static_cast<std::uint64_t>(i), right, f);
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count() /
+                n;
+            qInfo("paper-tracking render, right image %s: %.2f ms per frame", right ? "on" : "off",
+                  ms);
         }
         const auto car = loadScene("contour-car");
         QVERIFY(car.ok());
         StereoRenderer rc(car.value());
         Frame f;
         const auto t0 = std::chrono::steady_clock::now();
-        for (int i = 0; i < 10; ++i) rc.render(car->robot.initialToolInBase, {car->objects[0].pose}, 1, false, f);
+        for (int i = 0; i < 10; ++i)
+            rc.render(car->robot.initialToolInBase, {car->objects[0].pose}, 1, false, f);
         qInfo("contour-car render, right image off: %.2f ms per frame",
-              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10);
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                      .count() /
+                  10);
         QVERIFY(cv::countNonZero(f.cloud.reshape(1, f.cloud.rows * f.cloud.cols).col(2)) > 100000);
     }
 };

@@ -24,8 +24,7 @@ std::shared_ptr<Frame> makePlateFrame(const Intrinsics& k, const SyntheticPlate&
             // A faint texture, so the image is not a flat fill in the screenshots.
             const int texture = ((u / 8 + v / 8) % 2) * 10;
             frame->left.at<uchar>(v, u) = static_cast<uchar>((onPlate ? 190 : 80) + texture);
-            frame->cloud.at<cv::Vec3f>(v, u) =
-                cv::Vec3f(float(rx * z), float(ry * z), float(z));
+            frame->cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(float(rx * z), float(ry * z), float(z));
         }
     }
     return frame;
@@ -42,9 +41,9 @@ std::shared_ptr<StepRun> makeStepRun(int id, Axis axis, double amplitude, double
     const double wd = wn * std::sqrt(1.0 - zeta * zeta);
     for (int i = 0; i <= 1200; ++i) {
         const double t = i * 0.01;
-        const double y = 1.0 - std::exp(-zeta * wn * t) *
-                                   (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) *
-                                                           std::sin(wd * t));
+        const double y =
+            1.0 - std::exp(-zeta * wn * t) *
+                      (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
         run->samples.push_back({t, amplitude, amplitude * y});
     }
     run->metrics = computeStepMetrics(run->samples, 0.0, amplitude);

@@ -26,7 +26,7 @@ std::shared_ptr<Frame> makePlateFrame(const Intrinsics& k, const SyntheticPlate&
 std::shared_ptr<StepRun> makeStepRun(int id, Axis axis, double amplitude, double dampingRatio);
 
 class FakeOperatorSession : public OperatorSession {
-public:
+  public:
     FakeOperatorSession();
 
     std::shared_ptr<const SessionSnapshot> snapshot() const override;
@@ -64,7 +64,7 @@ public:
     int stopCalls = 0;
     int setGainsCalls = 0;
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::shared_ptr<const SessionSnapshot> snapshot_;
     GainProfile gains_;

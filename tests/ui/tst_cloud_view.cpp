@@ -1,13 +1,14 @@
 // The cloud view shows the cloud on Mesa: pixels other than the background where the points
 // project, the target in its highlight colour, depth as colour, and a reset that restores
 // the view exactly.
-#include "FakeOperatorSession.h"
-#include "ScreenshotDir.h"
 #include "ui/CloudRenderer.h"
 #include "ui/CloudView.h"
 
 #include <QTest>
 #include <QToolButton>
+
+#include "FakeOperatorSession.h"
+#include "ScreenshotDir.h"
 
 using namespace vgr;
 using vgr::ui::CloudRenderer;
@@ -52,8 +53,8 @@ void dragRotate(CloudView* view, int dx) {
     QTest::mousePress(view, Qt::LeftButton, {}, QPoint(300, 200));
     for (int i = 1; i <= 5; ++i) {
         const QPointF at(300 + dx * i / 5.0, 200);
-        QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QCoreApplication::sendEvent(view, &move);
     }
     QTest::mouseRelease(view, Qt::LeftButton, {}, QPoint(300 + dx, 200));
@@ -74,11 +75,11 @@ QImage freshRender(const CloudScene& scene, QSize size) {
 
 class CloudViewTest : public QObject {
     Q_OBJECT
-private:
+  private:
     CloudView* view = nullptr;
     CloudScene scene;
 
-private slots:
+  private slots:
     void init() {
         view = new CloudView;
         view->resize(640, 480);
@@ -148,9 +149,8 @@ private slots:
         const QImage marked = view->lastRender();
         const auto edgePx = view->renderer().project({50.0, 50.0, 700.0});
         QVERIFY(edgePx);
-        QVERIFY(near(marked, *edgePx, [](QRgb c) {
-            return qRed(c) > 200 && qBlue(c) > 180 && qGreen(c) < 150;
-        }));
+        QVERIFY(near(marked, *edgePx,
+                     [](QRgb c) { return qRed(c) > 200 && qBlue(c) > 180 && qGreen(c) < 150; }));
         marked.save(test::screenshotPath("cloud_view_target.png"));
     }
 

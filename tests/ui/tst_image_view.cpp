@@ -9,10 +9,10 @@ using vgr::ui::ImageView;
 
 class ImageViewTest : public QObject {
     Q_OBJECT
-private:
+  private:
     ImageView* view = nullptr;
 
-private slots:
+  private slots:
     void init() {
         view = new ImageView;
         // Widget exactly the image size: at zoom 1 one widget pixel is one image pixel.
@@ -64,8 +64,8 @@ private slots:
     void wheelZoomKeepsCursorPoint() {
         const QPointF cursor(500, 100);
         const QPointF before = view->widgetToImage(cursor);
-        QWheelEvent wheel(cursor, view->mapToGlobal(cursor), QPoint(), QPoint(0, 240),
-                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QWheelEvent wheel(cursor, view->mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
         QCoreApplication::sendEvent(view, &wheel);
         QVERIFY(std::abs(view->zoom() - 1.5625) < 1e-9);  // two notches of 1.25
         const QPointF after = view->widgetToImage(cursor);

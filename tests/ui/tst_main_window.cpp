@@ -37,7 +37,7 @@ using vgr::ui::PickMode;
 
 class MainWindowTest : public QObject {
     Q_OBJECT
-private:
+  private:
     QTemporaryDir dir;
     std::unique_ptr<QSettings> store;
     std::unique_ptr<test::FakeOperatorSession> session;
@@ -49,7 +49,7 @@ private:
         return QPoint(int(std::floor(w.x())), int(std::floor(w.y())));
     }
 
-private slots:
+  private slots:
     void initTestCase() { ui::applyOperatorTheme(*qApp); }
 
     void init() {
@@ -238,8 +238,8 @@ private slots:
         auto s = std::make_shared<SessionSnapshot>(session->current());
         s->frame = test::makePlateFrame(s->intrinsics, {800.0, 650.0, 110.0, 60.0, -30.0}, 2);
         session->publish(s);
-        QTRY_VERIFY_WITH_TIMEOUT(window->imageView()->image().pixel(320 + 86, 240 - 43) !=
-                                     qRgb(90, 90, 90), 1000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window->imageView()->image().pixel(320 + 86, 240 - 43) != qRgb(90, 90, 90), 1000);
     }
 
     void handTargetDragInTheSimulatedCell() {

@@ -1,7 +1,5 @@
 // The tuning panel: metrics of a completed step run, runs overlaid until cleared, live
 // updates of a running test, CSV export in display units, live gain edits, profiles.
-#include "FakeOperatorSession.h"
-#include "ScreenshotDir.h"
 #include "ui/AutotunePanel.h"
 #include "ui/GainTable.h"
 #include "ui/StepChart.h"
@@ -16,6 +14,9 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include "FakeOperatorSession.h"
+#include "ScreenshotDir.h"
 
 #include <cmath>
 #include <numbers>
@@ -40,11 +41,11 @@ double cellNumber(const QTableWidget* t, int row, int column) {
 
 class TuningPanelTest : public QObject {
     Q_OBJECT
-private:
+  private:
     ui::UiSettings settings;
     TuningPanel* panel = nullptr;
 
-private slots:
+  private slots:
     void init() {
         settings = {};
         panel = new TuningPanel(settings);
@@ -147,8 +148,8 @@ private slots:
         QCOMPARE(lines[1], QString("0.0000,5.7296,0.0000,5.7296"));
         const QStringList last = lines.last().split(',');
         QCOMPARE(last[0], QString("12.0000"));
-        QVERIFY(std::abs(last[2].toDouble() - run->samples.back().measured * 180 / std::numbers::pi) <
-                1e-3);
+        QVERIFY(std::abs(last[2].toDouble() -
+                         run->samples.back().measured * 180 / std::numbers::pi) < 1e-3);
         const QString png = dir.filePath("chart.png");
         QVERIFY(panel->stepTests()->exportPng(png));
         QVERIFY(QImage(png).width() > 100);
