@@ -19,12 +19,12 @@ function(vgr_add_app_test name)
     ENVIRONMENT "VGR_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
 endfunction()
 
-vgr_add_app_test(tst_app_cloud tst_app_cloud.cpp)
-vgr_add_app_test(tst_app_tracking tst_app_tracking.cpp)
+vgr_add_app_test(test_app_cloud test_app_cloud.cpp)
+vgr_add_app_test(test_app_tracking test_app_tracking.cpp)
 
 # The installed executable links and loads no Qt5 library (ldd, then a 1 s run with LD_DEBUG).
-add_test(NAME app_loads_no_qt5
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.sh ${PROJECT_BINARY_DIR} ${VGR_XVFB_RUN})
-set_tests_properties(app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
-vgr_add_app_test(tst_app_step tst_app_step.cpp)
-vgr_add_app_test(tst_app_contour tst_app_contour.cpp)
+add_test(NAME test_app_loads_no_qt5
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_loads_no_qt5.sh ${PROJECT_BINARY_DIR} ${VGR_XVFB_RUN})
+set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
+vgr_add_app_test(test_app_step test_app_step.cpp)
+vgr_add_app_test(test_app_contour test_app_contour.cpp)

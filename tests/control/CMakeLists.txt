@@ -14,14 +14,14 @@ function(vgr_control_test name)
   set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 60)
 endfunction()
 
-vgr_control_test(test_axis_controller)
-vgr_control_test(test_step_metrics)
-vgr_control_test(test_gain_profiles)
-vgr_control_test(test_safety_limiter)
-vgr_control_test(test_watchdog)
-vgr_control_test(test_relay_autotune)
-vgr_control_test(test_pose_servo)
-vgr_control_test(test_closed_loop_step)
+vgr_control_test(test_control_axis_controller)
+vgr_control_test(test_control_step_metrics)
+vgr_control_test(test_control_gain_profiles)
+vgr_control_test(test_control_safety_limiter)
+vgr_control_test(test_control_watchdog)
+vgr_control_test(test_control_relay_autotune)
+vgr_control_test(test_control_pose_servo)
+vgr_control_test(test_control_closed_loop_step)
 
 # Not a test: runs the relay auto-tune on the TestPlant and prints the proposed profile and the
 # step metrics of every built-in profile (how resources/gains/default.json was made).

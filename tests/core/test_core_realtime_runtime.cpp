@@ -1,0 +1,247 @@
+// The threaded runtime with a fake camera and a fake robot: selection by pixel starts tracking,
+// the robot converges on the plate, Stop reaches the robot at once, and shutdown joins quickly.
+// Run under the tsan preset too (label "threads").
+
+#include "core/control/PidGains.h"
+#include "core/perception/TargetObservation.h"
+#include "core/runtime/RealtimeRuntime.h"
+
+#include <QtTest>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <thread>
+
+using namespace vgr;
+using namespace std::chrono_literals;
+
+namespace {
+
+const auto kEpoch = std::chrono::steady_clock::now();
+double clockS() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - kEpoch).count();
+}
+
+// Follows commands exactly, like a perfect arm.
+class FakeRobot {
+  public:
+    FakeRobot() { state_.toolInBase = poseFromXyzRpy(15, -10, 600, std::numbers::pi, 0, 0); }
+    RobotState state() {
+        std::lock_guard lock(mutex_);
+        state_.timestampS = clockS();
+        state_.mode = RobotMode::Idle;
+        state_.enabled = true;
+        state_.linkHealthy = true;
+        return state_;
+    }
+    Status send(const RobotCommand& c) {
+        std::lock_guard lock(mutex_);
+        if (stopped_) return Status::failure("stopped");
+        state_.toolInBase = c.targetToolInBase;
+        ++commands_;
+        return Status::success();
+    }
+    void stopNow() {
+        std::lock_guard lock(mutex_);
+        stopped_ = true;
+        stopAt_ = clockS();
+    }
+    Pose pose() {
+        std::lock_guard lock(mutex_);
+        return state_.toolInBase;
+    }
+    int commands() {
+        std::lock_guard lock(mutex_);
+        return commands_;
+    }
+    bool stopped() {
+        std::lock_guard lock(mutex_);
+        return stopped_;
+    }
+
+  private:
+    std::mutex mutex_;
+    RobotState state_;
+    bool stopped_ = false;
+    double stopAt_ = 0.0;
+    int commands_ = 0;
+};
+
+Intrinsics smallCamera() {
+    Intrinsics in;
+    in.width = 160;
+    in.height = 120;
+    in.fx = in.fy = 250.0;
+    in.cx = 79.5;
+    in.cy = 59.5;
+    return in;
+}
+
+// A 110 mm plate at the base origin, seen from `camera`.
+Frame render(const Pose& camera, const Intrinsics& in, std::uint64_t seq) {
+    Frame f;
+    f.sequence = seq;
+    f.timestampS = clockS();
+    f.cloud = cv::Mat(in.height, in.width, CV_32FC3, cv::Scalar(0, 0, 0));
+    f.left = cv::Mat(in.height, in.width, CV_8UC1, cv::Scalar(90));
+    for (int v = 0; v < in.height; ++v)
+        for (int u = 0; u < in.width; ++u) {
+            const Eigen::Vector3d ray((u - in.cx) / in.fx, (v - in.cy) / in.fy, 1.0);
+            const Eigen::Vector3d d = camera.linear() * ray;
+            const double s = -camera.translation().z() / d.z();
+            const Eigen::Vector3d hit = camera.translation() + s * d;
+            if (std::abs(hit.x()) <= 55 && std::abs(hit.y()) <= 45) {
+                const Eigen::Vector3d p = s * ray;
+                f.cloud.at<cv::Vec3f>(v, u) = cv::Vec3f(float(p.x()), float(p.y()), float(p.z()));
+                f.left.at<uchar>(v, u) = 200;
+            }
+        }
+    return f;
+}
+
+// The runtime on the fake robot, with a camera thread rendering the plate at 30 frames/s.
+struct Rig {
+    FakeRobot robot;
+    Mailbox<Frame> frames;
+    Intrinsics in = smallCamera();
+    std::atomic<bool> quit{false};
+    std::thread camera;
+    std::unique_ptr<RealtimeRuntime> runtime;
+
+    Rig() {
+        camera = std::thread([this] {
+            std::uint64_t seq = 0;
+            while (!quit) {
+                frames.publish(std::make_shared<const Frame>(render(robot.pose(), in, ++seq)));
+                std::this_thread::sleep_for(33ms);
+            }
+        });
+        RuntimeSettings settings;
+        settings.gains = loadBuiltinGainProfile("default").value();
+        settings.control.standoffMm = 600.0;
+        settings.control.robotLatencyS = 0.0;
+        RobotPort port{clockS, [this] { return robot.state(); },
+                       [this](const RobotCommand& c) { return robot.send(c); },
+                       [this] { robot.stopNow(); }};
+        runtime = std::make_unique<RealtimeRuntime>(frames, in, port, settings);
+        runtime->start();
+    }
+    ~Rig() {
+        runtime->shutdown();
+        quit = true;
+        camera.join();
+    }
+    // Image pixel of a point on the table (base frame, mm).
+    cv::Point2i pixelOf(const Eigen::Vector3d& p) {
+        const Eigen::Vector3d o = robot.pose().inverse() * p;
+        return {int(in.cx + in.fx * o.x() / o.z()), int(in.cy + in.fy * o.y() / o.z())};
+    }
+};
+
+}  // namespace
+
+class TestRealtimeRuntime : public QObject {
+    Q_OBJECT
+  private slots:
+    void selectTrackStopShutdown() {
+        Rig rig;
+        RealtimeRuntime& runtime = *rig.runtime;
+        std::this_thread::sleep_for(150ms);
+
+        // The plate is at the image position of the base origin.
+        runtime.selectTarget(rig.pixelOf(Eigen::Vector3d::Zero()));
+        bool tracking = false;
+        for (int i = 0; i < 100 && !tracking; ++i) {
+            std::this_thread::sleep_for(20ms);
+            tracking = runtime.snapshot()->mode == OperatorMode::Tracking;
+        }
+        QVERIFY2(tracking, runtime.snapshot()->statusText.c_str());
+        // It converges over the plate's centre.
+        double lateral = 1e9;
+        for (int i = 0; i < 150 && lateral > 2.0; ++i) {
+            std::this_thread::sleep_for(20ms);
+            lateral = rig.robot.pose().translation().head<2>().norm();
+        }
+        QVERIFY2(lateral < 2.0, qPrintable(QString("lateral %1 mm").arg(lateral)));
+        auto snap = runtime.snapshot();
+        QVERIFY(snap->frame);
+        QVERIFY(snap->observation);
+        QVERIFY(snap->stats.controlRateHz > 50.0);
+
+        // Stop reaches the robot from the caller's thread, at once.
+        runtime.stop();
+        QVERIFY(rig.robot.stopped());
+        const int commandsAtStop = rig.robot.commands();
+        std::this_thread::sleep_for(100ms);
+        QCOMPARE(rig.robot.commands(), commandsAtStop);  // nothing after the stop
+
+        const auto t0 = std::chrono::steady_clock::now();
+        runtime.shutdown();  // the rig's own shutdown then finds nothing left to join
+        QVERIFY(std::chrono::steady_clock::now() - t0 < 500ms);
+    }
+
+    // Start pressed right after the second contour pick, before the tracker thread has measured
+    // the points: the contour starts once they have depth, instead of refusing the operator.
+    void contourStartBeforeThePathIsMeasuredWaits() {
+        Rig rig;
+        std::this_thread::sleep_for(150ms);
+        ContourPoints points;
+        points.startPx = rig.pixelOf({-35.0, 0.0, 0.0});
+        points.endPx = rig.pixelOf({35.0, 0.0, 0.0});
+        points.hasEnd = true;
+        rig.runtime->setContourPoints(points);
+        rig.runtime->startContour();
+        bool running = false;
+        for (int i = 0; i < 100 && !running; ++i) {
+            std::this_thread::sleep_for(20ms);
+            const OperatorMode m = rig.runtime->snapshot()->mode;
+            QVERIFY2(m != OperatorMode::Fault, rig.runtime->snapshot()->statusText.c_str());
+            running = m == OperatorMode::ContourApproach || m == OperatorMode::ContourRunning;
+        }
+        QVERIFY2(running, rig.runtime->snapshot()->statusText.c_str());
+        rig.runtime->stop();
+        QVERIFY(rig.robot.stopped());
+    }
+
+    // Start pressed on a pick the tracker cannot use (both points on one pixel): the operator
+    // reads the tracker's reason and nothing moves.
+    void contourStartOnAnUnusablePickSaysTheTrackersReason() {
+        Rig rig;
+        std::this_thread::sleep_for(150ms);
+        const Eigen::Vector3d before = rig.robot.pose().translation();
+        ContourPoints points;
+        points.startPx = points.endPx = rig.pixelOf({0.0, 0.0, 0.0});
+        points.hasEnd = true;
+        rig.runtime->setContourPoints(points);
+        rig.runtime->startContour();
+        std::string status;
+        for (int i = 0; i < 100 && status.find("5 mm") == std::string::npos; ++i) {
+            std::this_thread::sleep_for(20ms);
+            status = rig.runtime->snapshot()->statusText;
+        }
+        QCOMPARE(status, std::string("contour: start and end are less than 5 mm apart"));
+        QVERIFY(rig.runtime->snapshot()->mode == OperatorMode::Idle);
+        QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
+    }
+
+    // Start with no contour picked says what is missing and moves nothing.
+    void contourStartWithoutPointsSaysWhy() {
+        Rig rig;
+        std::this_thread::sleep_for(100ms);
+        const Eigen::Vector3d before = rig.robot.pose().translation();
+        rig.runtime->startContour();
+        std::string status;
+        for (int i = 0; i < 50 && status.find("pick a start") == std::string::npos; ++i) {
+            std::this_thread::sleep_for(20ms);
+            status = rig.runtime->snapshot()->statusText;
+        }
+        QVERIFY2(status.find("pick a start and an end point") != std::string::npos, status.c_str());
+        QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestRealtimeRuntime)
+#include "test_core_realtime_runtime.moc"
