@@ -6,7 +6,12 @@ add_library(vgr_app STATIC
   HeadlessRunner.h HeadlessRunner.cpp
   CellConfiguration.h CellConfiguration.cpp
   ClosedLoopRunner.h ClosedLoopRunner.cpp
+  ExitCode.h
+  RecordingSession.h RecordingSession.cpp
   RunReport.h RunReport.cpp
+  RunTelemetry.h RunTelemetry.cpp
+  ScriptedOperator.h ScriptedOperator.cpp
+  TruthMeasurement.h TruthMeasurement.cpp
   CellSession.h CellSession.cpp
   GuiMain.h GuiMain.cpp)
 add_library(vgr::app ALIAS vgr_app)

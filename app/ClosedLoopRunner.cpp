@@ -1,18 +1,20 @@
 #include "app/ClosedLoopRunner.h"
 
 #include "app/CellConfiguration.h"
+#include "app/ExitCode.h"
+#include "app/RecordingSession.h"
 #include "app/RunReport.h"
+#include "app/RunTelemetry.h"
+#include "app/ScriptedOperator.h"
+#include "app/TruthMeasurement.h"
 #include "core/recording/RecordingWriter.h"
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
 #include "drivers/sim/SimCell.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
 #include <optional>
 
@@ -20,132 +22,115 @@ namespace vgr::app {
 
 namespace {
 
-using nlohmann::json;
-
 int fail(int code, const std::string& message) {
     std::fprintf(stderr, "vgr-operator: %s\n", message.c_str());
     return code;
 }
 
-// An operator clicks a target that is in the clear: no nearer object over it in the image
-// (bounding circles of the top faces, in the camera frame).
-bool clearOfNearerObjects(const sim::CellTruth& truth, const sim::ObjectTruth& target) {
-    const Pose baseInCamera = truth.cameraInBase.inverse();
-    const Eigen::Vector3d t = baseInCamera * target.poseInBase.translation();
-    if (t.z() <= 0.0) return false;
-    const double rt = 0.5 * target.sizeMm.head<2>().norm() / t.z();
-    for (const auto& o : truth.objects) {
-        if (o.name == target.name) continue;
-        const Eigen::Vector3d q = baseInCamera * o.poseInBase.translation();
-        if (q.z() <= 0.0 || q.z() >= t.z() - 10.0) continue;  // not nearer the camera
-        const double ro = 0.5 * o.sizeMm.head<2>().norm() / q.z();
-        if ((q.head<2>() / q.z() - t.head<2>() / t.z()).norm() < rt + ro) return false;
-    }
-    return true;
+// The step test's shape from the command line: axis, amplitude (user units and internal ones),
+// and how long the run lasts: 1 s of tracking, the stage's own settling, then the step is
+// recorded for the rest of --duration (at least 3 s).
+struct StepPlan {
+    Axis axis = Axis::X;
+    double amplitudeUser = 70.0;  // mm, or degrees for the angles
+    double amplitude = 70.0;      // mm or rad
+    double leadS = 0.0;
+    double recordS = 0.0;
+};
+
+StepPlan planStep(const AppOptions& options, const CellConfiguration& cfg) {
+    StepPlan p;
+    p.axis = axisFromName(options.stepAxis).value_or(Axis::X);
+    const bool rotational = !isLinear(p.axis);
+    p.amplitudeUser = options.stepAmplitude.value_or(rotational ? 5.0 : 70.0);
+    p.amplitude = rotational ? p.amplitudeUser * std::numbers::pi / 180.0 : p.amplitudeUser;
+    p.leadS = 1.0 + cfg.control.stepSettleS;
+    p.recordS = std::max(3.0, options.durationS - p.leadS);
+    return p;
 }
 
-std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector3d& p) {
-    const auto px = cell.project(p);
-    if (!px) return std::nullopt;
-    return cv::Point2i(static_cast<int>(std::lround(px->x())),
-                       static_cast<int>(std::lround(px->y())));
-}
-
-json toJson(const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; }
-json toJson(const Eigen::Vector3d& v) { return json{v.x(), v.y(), v.z()}; }
-
-json telemetryLine(double t, const RobotState& robot, const ControlStage& control,
-                   const ControlOutput& out) {
-    json line{{"type", "tick"},
-              {"t_s", t},
-              {"mode", toString(control.mode())},
-              {"tool", toJson(poseToVector(robot.toolInBase))},
-              {"stop", out.stopRobot}};
-    if (out.command) line["command"] = toJson(poseToVector(out.command->targetToolInBase));
-    // What the servo saw and did: the axes it regulates (tool frame), its loops' twist (tool
-    // frame) and the target-velocity feed-forward (base frame), to explain a run afterwards.
-    if (control.mode() == OperatorMode::Tracking ||
-        control.mode() == OperatorMode::ContourApproach ||
-        control.mode() == OperatorMode::ContourRunning) {
-        const PoseServo& servo = control.servo();
-        line["servo_measured"] = toJson(servo.measured());
-        line["servo_loops"] = toJson(servo.loopOutput());
-        line["servo_feed_forward"] = toJson(servo.feedForward());
-        Vector6d integral;
-        for (Axis a : kAllAxes) integral[static_cast<int>(a)] = servo.controller(a).integral();
-        line["servo_integral"] = toJson(integral);
+// Whether the run did what was asked, by the truth and the control stage's final state; the
+// message says why not.
+std::optional<std::string> unfinishedBecause(RunMode mode, const ControlStage& control,
+                                             const RunReport& report, bool started) {
+    if (!started) return "the task never started";
+    const OperatorMode m = control.mode();
+    if (m == OperatorMode::Fault || m == OperatorMode::TargetLost) {
+        const std::string& status = control.statusText();
+        return status.rfind("stopped", 0) == 0 ? status : "stopped: " + status;
     }
-    if (const unsigned reasons = control.limiter().lastReasons(); reasons != 0 && out.command) {
-        json limited = json::array();
-        for (int r = 0; r < kLimitReasonCount; ++r)
-            if (reasons & (1u << r)) limited.push_back(toString(static_cast<LimitReason>(r)));
-        line["limited_by"] = limited;
+    if (mode != RunMode::Contour) return std::nullopt;
+    const bool finished = m == OperatorMode::Idle;
+    const auto distance = report.contourEndDistanceMm();
+    char buf[160];
+    if (finished && !report.contourReachedEnd()) {
+        std::snprintf(buf, sizeof buf,
+                      "the contour says it reached the end point, but the optical axis meets "
+                      "the surface %.1f mm from it",
+                      distance.value_or(std::nan("")));
+        return std::string(buf);
     }
-    return line;
+    if (!finished) return "the contour did not finish within --duration: " + control.statusText();
+    return std::nullopt;
 }
 
 }  // namespace
 
 int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     auto config = makeCellConfiguration(options, scene);
-    if (!config) return fail(2, config.error());
+    if (!config) return fail(kExitBadInput, config.error());
     const CellConfiguration& cfg = config.value();
-
-    sim::SimCell cell(scene, options.seed);
-    auto camera = cell.camera();
-    auto robot = cell.robot();
-    if (Status s = robot->connect(); !s) return fail(3, "robot: " + s.message());
-    if (Status s = robot->setEnabled(true); !s) return fail(3, "robot: " + s.message());
-    if (Status s = camera->start(); !s) return fail(3, "camera: " + s.message());
-
-    PoseHistory cameraPoses;
-    TrackingStage tracking(cfg.perception, cameraPoses);
-    ControlStage control(cfg.gains, cfg.limits, cfg.control, cameraPoses);
-    tracking.setContourPreview(cfg.control.contourSpeedMmS * cfg.contourPreviewS,
-                               camera->intrinsics().fx);
 
     const bool contourMode = options.mode == RunMode::Contour;
     const bool stepMode = options.mode == RunMode::Step;
     const std::string targetName =
         stepMode ? scene.defaults.stepTarget : scene.defaults.trackTarget;
+
+    sim::SimCell cell(scene, options.seed);
     if (!contourMode && cell.truthAt(0.0).find(targetName) == nullptr)
-        return fail(2, "scene '" + scene.name + "' names no " +
-                           (stepMode ? "step_target" : "track_target") + " to run on");
+        return fail(kExitBadInput, "scene '" + scene.name + "' names no " +
+                                       (stepMode ? "step_target" : "track_target") + " to run on");
     if (contourMode && !scene.defaults.hasContour && !options.contourPx)
-        return fail(2, "scene '" + scene.name +
-                           "' has no default contour points: give --contour X1,Y1:X2,Y2");
+        return fail(
+            kExitBadInput,
+            "scene '" + scene.name + "' has no default contour points: give --contour X1,Y1:X2,Y2");
+    auto camera = cell.camera();
+    auto robot = cell.robot();
+    if (Status s = robot->connect(); !s) return fail(kExitDriverFailed, "robot: " + s.message());
+    if (Status s = robot->setEnabled(true); !s)
+        return fail(kExitDriverFailed, "robot: " + s.message());
+    if (Status s = camera->start(); !s) return fail(kExitDriverFailed, "camera: " + s.message());
+
+    PoseHistory cameraPoses;
+    TrackingStage tracking(cfg.perception, cameraPoses);
+    ControlStage control(cfg.gains, cfg.limits, cfg.control, cameraPoses);
+    tracking.setIntrinsics(camera->intrinsics());
+    tracking.setContourPreview(cfg.control.contourSpeedMmS * cfg.contourPreviewS);
+    ScriptedOperator scriptedOperator(options, scene, targetName);
 
     std::optional<RecordingWriter> recorder;
     if (!options.recordDir.empty()) {
         recorder.emplace();
-        json session{{"application", "vgr-operator " VGR_VERSION},
-                     {"scenario", scene.name},
-                     {"mode", toString(options.mode)},
-                     {"seed", options.seed},
-                     {"camera", cameraJson(scene)}};
-        if (Status s = recorder->open(options.recordDir, session.dump(2)); !s)
-            return fail(2, "--record: " + s.message());
+        if (Status s =
+                recorder->open(options.recordDir, recordingSessionJson(options, scene, 0, false));
+            !s)
+            return fail(kExitBadInput, "--record: " + s.message());
     }
 
-    RunReport report(RunReportInput{
-        scene.name, toString(options.mode), options.gains, options.seed,
-        contourMode ? cfg.control.contourStandoffMm : cfg.control.standoffMm, cfg.settleS});
+    RunReportInput reportInput{scene.name,
+                               toString(options.mode),
+                               options.gains,
+                               options.seed,
+                               contourMode ? cfg.control.contourStandoffMm : cfg.control.standoffMm,
+                               cfg.settleS};
+    reportInput.tracksTarget = !contourMode;
+    RunReport report(reportInput);
     const double tickS = 1.0 / cfg.control.rateHz;
-    const Axis stepAxis = axisFromName(options.stepAxis).value_or(Axis::X);
-    const bool stepRotational = !isLinear(stepAxis);
-    const double stepAmplitudeUser = options.stepAmplitude.value_or(stepRotational ? 5.0 : 70.0);
-    const double stepAmplitude =
-        stepRotational ? stepAmplitudeUser * std::numbers::pi / 180.0 : stepAmplitudeUser;
-    // Step mode: 1 s of tracking, the stage's own settling, then the step is recorded for the
-    // rest of --duration (at least 3 s).
-    const double stepLeadS = 1.0 + cfg.control.stepSettleS;
-    const double stepRecordS = std::max(3.0, options.durationS - stepLeadS);
-    const double durationS = stepMode ? stepLeadS + stepRecordS + 0.5 : options.durationS;
+    const StepPlan step = planStep(options, cfg);
+    const double durationS = stepMode ? step.leadS + step.recordS + 0.5 : options.durationS;
 
-    bool selected = false, started = false, stepStarted = false, contourRequested = false;
-    int selectAttempts = 0;
+    bool stepStarted = false;
     double startedAtS = 0.0;
-    std::string lastProblem;
     std::shared_ptr<const TargetObservation> observation;
     std::optional<ContourPath> contourPath;
     std::vector<ResponseSample> stepTruth;
@@ -166,134 +151,71 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         for (const auto& frame : delivered) {
             ++frames;
             const auto truth = cell.truthOfFrame(frame->sequence);
-            if (!selected && !contourMode && truth) {
-                const sim::ObjectTruth* t = truth->find(targetName);
-                const bool clear = t != nullptr && clearOfNearerObjects(*truth, *t);
-                if (auto px = clear ? pixelOf(cell, t->poseInBase.translation()) : std::nullopt) {
-                    tracking.requestSelect(*px);
-                    selected = true;
-                    ++selectAttempts;
-                }
-            }
-            if (contourMode && !contourRequested) {
-                ContourPoints points;
-                points.hasEnd = true;
-                if (options.contourPx) {
-                    points.startPx = {options.contourPx->x1, options.contourPx->y1};
-                    points.endPx = {options.contourPx->x2, options.contourPx->y2};
-                } else {
-                    const auto a = pixelOf(cell, scene.defaults.contourStartMm);
-                    const auto b = pixelOf(cell, scene.defaults.contourEndMm);
-                    if (!a || !b)
-                        return fail(2, "scene '" + scene.name +
-                                           "': the contour start or end is not in view at start");
-                    points.startPx = *a;
-                    points.endPx = *b;
-                }
-                tracking.requestContour(points);
-                contourRequested = true;
-            }
-
+            if (Status s = scriptedOperator.beforeFrame(cell, truth ? &*truth : nullptr, tracking);
+                !s)
+                return fail(kExitBadInput, s.message());
+            const bool wasStarted = scriptedOperator.started();
             TrackingResult result = tracking.process(*frame);
             observation = result.observation;
-            if (!result.problem.empty()) lastProblem = result.problem;
-            if (result.contourPath) {
-                contourPath = result.contourPath;
-                control.startContour(*contourPath, state, now);
-                started = true;
+            auto go = scriptedOperator.afterFrame(result);
+            if (!go) return fail(kExitStopped, go.error());
+            if (go.value()) {
                 startedAtS = now;
-            }
-            if (!started && !contourMode && selected) {
-                if (observation->status == TargetStatus::Locked) {
-                    control.startTracking(state, now);
-                    started = true;
-                    startedAtS = now;
-                } else if (selectAttempts < 5) {
-                    selected = false;  // try the selection again on the next frame
+                if (contourMode) {
+                    contourPath = result.contourPath;
+                    control.startContour(*contourPath, state, now);
                 } else {
-                    return fail(5, "could not select '" + targetName + "': " + lastProblem);
+                    control.startTracking(state, now);
                 }
-            }
-            if (contourMode && contourRequested && !started && !result.contourPath) {
-                if (++selectAttempts >= 5)
-                    return fail(5, lastProblem.empty() ? "contour points could not be measured"
-                                                       : lastProblem);
-                contourRequested = false;  // measure the points again on the next frame
             }
 
-            if (started && truth) {
-                const bool pastSettle = now - startedAtS >= cfg.settleS;
+            if (wasStarted && truth) {
                 if (contourMode) {
-                    // The travel's figures: the settle over the end point is not travel.
-                    if (control.mode() == OperatorMode::ContourRunning &&
-                        !control.contourSettling()) {
-                        std::optional<double> range, tilt;
-                        if (truth->centreDepthMm > 0.0) {
-                            range = truth->centreDepthMm;
-                            tilt =
-                                std::acos(std::clamp(-truth->centreNormalInCamera.z(), -1.0, 1.0));
+                    // The travel's figures: the approach and the settle over the end point are
+                    // not travel, but the settle still tells where the run ended.
+                    const bool running = control.mode() == OperatorMode::ContourRunning;
+                    const bool settled = control.mode() == OperatorMode::Idle;
+                    if (running || settled) {
+                        ContourFrame f;
+                        f.truth = &*truth;
+                        f.startMm = contourPath->startMm;
+                        f.endMm = contourPath->endMm;
+                        if (const auto surface = surfaceUnderAxis(*truth)) {
+                            f.trueRangeMm = surface->rangeMm;
+                            f.trueTiltRad = surface->tiltRad;
                         }
-                        report.addContourFrame(*truth, contourPath->startMm, contourPath->endMm,
-                                               range, tilt);
+                        f.perceptionMs = result.perceptionMs;
+                        f.travelling = running && !control.contourSettling();
+                        report.addContourFrame(f);
                     }
                 } else {
-                    report.addFrame(*observation, *truth, targetName, result.perceptionMs,
-                                    pastSettle && !stepMode);
+                    TrackedFrame f;
+                    f.observation = observation.get();
+                    f.truth = &*truth;
+                    f.targetName = targetName;
+                    f.perceptionMs = result.perceptionMs;
+                    f.pastSettle = !stepMode && now - startedAtS >= cfg.settleS;
+                    f.followingPrediction = control.followingPrediction();
+                    report.addFrame(f);
                 }
                 if (stepMode && stepT0 >= 0.0) {
-                    const sim::ObjectTruth* t = truth->find(targetName);
-                    const Pose inCamera = truth->cameraInBase.inverse() * t->poseInBase;
-                    double measured = 0.0;
-                    if (stepRotational) {
-                        measured =
-                            rpyFromRotation(inCamera.linear())[static_cast<int>(stepAxis) - 3];
-                    } else {
-                        measured = inCamera.translation()[static_cast<int>(stepAxis)];
-                        if (stepAxis == Axis::Z) measured -= cfg.control.standoffMm;
-                    }
-                    stepTruth.push_back({frame->timestampS - stepT0, stepAmplitude, measured});
+                    if (const auto offset = targetOffsetOnAxis(*truth, targetName, step.axis,
+                                                               cfg.control.standoffMm))
+                        stepTruth.push_back({frame->timestampS - stepT0, step.amplitude, *offset});
                 }
             }
             if (recorder) {
                 Status s = recorder->writeFrame(*frame);
-                if (s) {
-                    json line{{"type", "frame"},
-                              {"sequence", frame->sequence},
-                              {"t_s", frame->timestampS},
-                              {"status", toString(observation->status)},
-                              {"reason", observation->reason}};
-                    if (observation->hasPose()) {
-                        const Eigen::Vector3d p = observation->pose.translation();
-                        line["target_in_camera_mm"] = toJson(p);
-                        line["visible_area_ratio"] = observation->quality.visibleAreaRatio;
-                        line["trusted"] = observation->quality.trusted;
-                        line["target_yaw_deg"] = observation->yawRad * 180.0 / std::numbers::pi;
-                        line["target_velocity_mm_s"] =
-                            toJson(observation->velocityMmS);  // camera axes
-                        line["target_acceleration_mm_s2"] = toJson(observation->accelerationMmS2);
-                    }
-                    if (truth) {
-                        if (const sim::ObjectTruth* t = truth->find(targetName)) {
-                            const Eigen::Vector3d p =
-                                truth->cameraInBase.inverse() * t->poseInBase.translation();
-                            line["truth_in_camera_mm"] = toJson(p);
-                            const Eigen::Vector3d axis = truth->cameraInBase.linear().transpose() *
-                                                         t->poseInBase.linear().col(0);
-                            line["truth_yaw_deg"] =
-                                std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
-                            line["truth_velocity_mm_s"] =  // camera axes
-                                toJson(Eigen::Vector3d(truth->cameraInBase.linear().transpose() *
-                                                       t->velocityMmS));
-                        }
-                    }
-                    s = recorder->appendTelemetry(line.dump());
-                }
-                if (!s) return fail(4, "--record: " + s.message());
+                if (s)
+                    s = recorder->appendTelemetry(frameTelemetryLine(
+                        *frame, *observation, truth ? &*truth : nullptr, targetName));
+                if (!s) return fail(kExitOutputFailed, "--record: " + s.message());
             }
         }
 
+        const bool started = scriptedOperator.started();
         if (stepMode && started && !stepStarted && now - startedAtS >= 1.0) {
-            control.startStepTest(stepAxis, stepAmplitude, stepRecordS, state, now);
+            control.startStepTest(step.axis, step.amplitude, step.recordS, state, now);
             stepStarted = true;
         }
 
@@ -303,10 +225,9 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         if (out.command) robot->send(*out.command);
         control.refreshSnapshots(now);
         if (recorder) {
-            if (Status s =
-                    recorder->appendTelemetry(telemetryLine(now, state, control, out).dump());
+            if (Status s = recorder->appendTelemetry(tickTelemetryLine(now, state, control, out));
                 !s)
-                return fail(4, "--record: " + s.message());
+                return fail(kExitOutputFailed, "--record: " + s.message());
         }
         if (contourMode && started && control.mode() == OperatorMode::Idle) break;
         if (stepMode && stepStarted && control.stepRun() && control.stepRun()->complete) break;
@@ -316,31 +237,31 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     report.setSafety(control.clampedCommands(), control.watchdogHolds(),
                      robot->state().clampedCommands);
     report.setFinalStatus(control.statusText());
-    if (contourMode) report.setPathEnd(control.lastGuidance().reachedEnd);
+    std::optional<std::string> unfinished =
+        unfinishedBecause(options.mode, control, report, scriptedOperator.started());
     if (stepMode) {
         const auto run = control.stepRun();
-        if (!run || !run->complete)
-            return fail(5, "the step test did not complete: " + control.statusText());
-        report.setStep(options.stepAxis, stepAmplitudeUser,
-                       computeStepMetrics(stepTruth, 0.0, stepAmplitude), run->metrics);
+        if (run && run->complete)
+            report.setStep(options.stepAxis, step.amplitudeUser,
+                           computeStepMetrics(stepTruth, 0.0, step.amplitude), run->metrics);
+        else if (!unfinished)
+            unfinished = "the step test did not complete: " + control.statusText();
     }
     robot->stopNow();
     camera->stop();
-    if (recorder)
-        recorder->close(json{
-            {"scenario", scene.name},
-            {"frames", frames},
-            {"camera", cameraJson(scene)},
-            {"complete",
-             true}}.dump(2));
+    if (recorder) {
+        if (Status s = recorder->close(recordingSessionJson(options, scene, frames, true)); !s)
+            return fail(kExitOutputFailed, "--record: " + s.message());
+    }
 
     const std::string text = report.toJson();
     if (!options.reportPath.empty()) {
         const Status s = writeFileAtomically(options.reportPath, text + "\n");
-        if (!s) return fail(4, "--report: " + s.message());
+        if (!s) return fail(kExitOutputFailed, "--report: " + s.message());
     }
     std::printf("%s\n", text.c_str());
-    return 0;
+    if (unfinished) return fail(kExitStopped, *unfinished);
+    return kExitFinished;
 }
 
 }  // namespace vgr::app

@@ -2,6 +2,8 @@
 
 #include "app/CellConfiguration.h"
 #include "app/ClosedLoopRunner.h"
+#include "app/ExitCode.h"
+#include "app/RecordingSession.h"
 #include "app/ScenarioSetup.h"
 #include "core/recording/RecordingWriter.h"
 #include "drivers/sim/SimCell.h"
@@ -28,19 +30,6 @@ json poseJson(const Pose& p) {
                 {"yaw_deg", v[5] * 180.0 / M_PI}};
 }
 
-json sessionJson(const AppOptions& o, const sim::Scene& scene, int frames, bool complete) {
-    return json{{"application", "vgr-operator " VGR_VERSION},
-                {"scenario", scene.name},
-                {"scene_source", scene.source},
-                {"mode", toString(o.mode)},
-                {"seed", o.seed},
-                {"duration_s", o.durationS},
-                {"clock", "lockstep"},
-                {"camera", cameraJson(scene)},
-                {"frames", frames},
-                {"complete", complete}};
-}
-
 json truthJson(const sim::CellTruth& truth) {
     json objects = json::array();
     for (const auto& o : truth.objects)
@@ -57,21 +46,21 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
     std::shared_ptr<Robot> robot = cell.robot();
     if (Status s = robot->connect(); !s) {
         std::fprintf(stderr, "vgr-operator: robot: %s\n", s.message().c_str());
-        return 3;
+        return kExitDriverFailed;
     }
     if (Status s = camera->start(); !s) {
         std::fprintf(stderr, "vgr-operator: camera: %s\n", s.message().c_str());
-        return 3;
+        return kExitDriverFailed;
     }
 
     std::optional<RecordingWriter> recorder;
     if (!options.recordDir.empty()) {
         recorder.emplace();
-        const Status s =
-            recorder->open(options.recordDir, sessionJson(options, cell.scene(), 0, false).dump(2));
+        const Status s = recorder->open(options.recordDir,
+                                        recordingSessionJson(options, cell.scene(), 0, false));
         if (!s) {
             std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
-            return 2;
+            return kExitBadInput;
         }
     }
 
@@ -92,30 +81,30 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
             }
             if (!s) {
                 std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
-                return 4;
+                return kExitOutputFailed;
             }
         }
     }
     camera->stop();
     robot->disconnect();
     if (recorder) {
-        if (Status s = recorder->close(sessionJson(options, cell.scene(), frames, true).dump(2));
+        if (Status s = recorder->close(recordingSessionJson(options, cell.scene(), frames, true));
             !s) {
             std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
-            return 4;
+            return kExitOutputFailed;
         }
     }
     std::printf("%s: %d frames in %.1f s simulated%s%s\n", cell.scene().name.c_str(), frames,
                 options.durationS, recorder ? ", recorded to " : "",
                 recorder ? options.recordDir.c_str() : "");
-    return 0;
+    return kExitFinished;
 }
 
 int runHeadless(const AppOptions& options) {
     auto scene = loadScenario(options);
     if (!scene) {
         std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
-        return 2;
+        return kExitBadInput;
     }
     if (options.mode == RunMode::Watch) return runWatch(options, scene.value());
     return runClosedLoop(options, scene.value());

@@ -15,19 +15,33 @@ namespace {
 using nlohmann::json;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-json summary(const std::vector<double>& v) {
+// A statistic with its sample count; absent (the caller leaves it out) when nothing was sampled.
+std::optional<json> summary(const std::vector<double>& v) {
     const ErrorSummary s = summarizeMagnitudes(v);
+    if (s.count == 0) return std::nullopt;
     return json{{"rms", s.rms}, {"p95", s.p95}, {"max", s.max}, {"samples", s.count}};
 }
 
-json meanStd(const std::vector<double>& v) {
-    if (v.empty()) return json{{"mean", 0.0}, {"std", 0.0}};
+std::optional<json> meanStd(const std::vector<double>& v) {
+    if (v.empty()) return std::nullopt;
     double sum = 0.0;
     for (double x : v) sum += x;
     const double mean = sum / static_cast<double>(v.size());
     double var = 0.0;
     for (double x : v) var += (x - mean) * (x - mean);
-    return json{{"mean", mean}, {"std", std::sqrt(var / static_cast<double>(v.size()))}};
+    return json{{"mean", mean},
+                {"std", std::sqrt(var / static_cast<double>(v.size()))},
+                {"samples", v.size()}};
+}
+
+std::optional<json> medianP99(const std::vector<double>& v) {
+    if (v.empty()) return std::nullopt;
+    return json{
+        {"median", percentile(v, 0.5)}, {"p99", percentile(v, 0.99)}, {"samples", v.size()}};
+}
+
+void putIf(json& into, const char* key, const std::optional<json>& value) {
+    if (value) into[key] = *value;
 }
 
 json metricsJson(const StepMetrics& m) {
@@ -58,11 +72,20 @@ const sim::ObjectTruth* objectUnder(const sim::CellTruth& truth, const Eigen::Ve
 
 }  // namespace
 
-void RunReport::addFrame(const TargetObservation& obs, const sim::CellTruth& truth,
-                         const std::string& targetName, double perceptionMs, bool pastSettle) {
-    ++trackedFrames_;
-    perceptionMs_.push_back(perceptionMs);
-    if (obs.status == TargetStatus::Locked) ++lockedFrames_;
+void RunReport::addFrame(const TrackedFrame& f) {
+    const TargetObservation& obs = *f.observation;
+    const sim::CellTruth& truth = *f.truth;
+    ++framesSinceStart_;
+    if (f.perceptionMs) perceptionMs_.push_back(*f.perceptionMs);
+    if (obs.hasPose()) ++trackedFrames_;
+    // Locked means measured: the position came from this frame's data on all three axes, not
+    // from the filter (a partly hidden target can be locked with x and y predicted).
+    const bool positionMeasured =
+        obs.status == TargetStatus::Locked && obs.quality.isTrusted(PoseAxis::X) &&
+        obs.quality.isTrusted(PoseAxis::Y) && obs.quality.isTrusted(PoseAxis::Z);
+    if (positionMeasured) ++measuredFrames_;
+    if (obs.hasPose() && !positionMeasured) ++predictedFrames_;
+    if (f.followingPrediction) ++followingPredictionFrames_;
     const bool lost = obs.status == TargetStatus::Lost || obs.status == TargetStatus::NoTarget;
     if (lost && !wasLost_) ++lostEvents_;
     wasLost_ = lost;
@@ -70,14 +93,14 @@ void RunReport::addFrame(const TargetObservation& obs, const sim::CellTruth& tru
     if (obs.measured()) {
         const Eigen::Vector3d seen = truth.cameraInBase * obs.pose.translation();
         const sim::ObjectTruth* under = objectUnder(truth, seen);
-        const bool wrong = under != nullptr && under->name != targetName;
+        const bool wrong = under != nullptr && under->name != f.targetName;
         if (wrong) ++wrongObjectFrames_;
         if (wrong && !onWrongObject_) ++identitySwitches_;
         if (under != nullptr) onWrongObject_ = wrong;
     }
 
-    const sim::ObjectTruth* target = truth.find(targetName);
-    if (!pastSettle || target == nullptr) return;
+    const sim::ObjectTruth* target = truth.find(f.targetName);
+    if (!f.pastSettle || target == nullptr) return;
     const Pose inCamera = truth.cameraInBase.inverse() * target->poseInBase;
     const Eigen::Vector3d t = inCamera.translation();
     lateral_.push_back(std::hypot(t.x(), t.y()));
@@ -93,27 +116,43 @@ void RunReport::addFrame(const TargetObservation& obs, const sim::CellTruth& tru
     tiltDeg_.push_back(std::acos(c) * kDeg);
 }
 
-void RunReport::addContourFrame(const sim::CellTruth& truth, const Eigen::Vector3d& startMm,
-                                const Eigen::Vector3d& endMm, std::optional<double> trueRangeMm,
-                                std::optional<double> trueTiltRad) {
+void RunReport::addContourFrame(const ContourFrame& f) {
     contour_ = true;
-    Eigen::Vector3d d = endMm - startMm;
+    const sim::CellTruth& truth = *f.truth;
+    if (f.perceptionMs) perceptionMs_.push_back(*f.perceptionMs);
+    if (!f.trueRangeMm) {
+        // Nothing under the optical axis: no standoff, tilt or position to measure; counted.
+        if (f.travelling) ++axisMissedSurfaceFrames_;
+        haveLastAim_ = false;
+        return;
+    }
+    Eigen::Vector3d d = f.endMm - f.startMm;
     d.z() = 0.0;
+    const double lengthMm = d.norm();
     d.normalize();
     const Eigen::Vector3d side = d.cross(Eigen::Vector3d::UnitZ()).normalized();
     const Eigen::Vector3d axis = truth.cameraInBase.linear().col(2);
-    const Eigen::Vector3d aim =
-        truth.cameraInBase.translation() + axis * trueRangeMm.value_or(in_.standoffMm);
-    pathDeviation_.push_back((aim - startMm).dot(side));
+    const Eigen::Vector3d aim = truth.cameraInBase.translation() + axis * *f.trueRangeMm;
+    endOffsetMm_ = (aim - f.startMm).dot(d) - lengthMm;
+    endDistanceMm_ = (aim - f.endMm).norm();
+    if (!f.travelling) {
+        haveLastAim_ = false;
+        return;
+    }
+    pathDeviation_.push_back((aim - f.startMm).dot(side));
     // The speed that matters is the surface point's under the optical axis, along the path: the
     // tool itself swings further where it stays orthogonal to a slope.
     if (haveLastAim_ && truth.timeS > lastAimTimeS_)
         contourSpeed_.push_back((aim - lastAim_).norm() / (truth.timeS - lastAimTimeS_));
     lastAim_ = aim;
     lastAimTimeS_ = truth.timeS;
-    haveLastAim_ = trueRangeMm.has_value();
-    if (trueRangeMm) contourStandoff_.push_back(*trueRangeMm - in_.standoffMm);
-    if (trueTiltRad) contourTiltDeg_.push_back(*trueTiltRad * kDeg);
+    haveLastAim_ = true;
+    contourStandoff_.push_back(*f.trueRangeMm - in_.standoffMm);
+    if (f.trueTiltRad) contourTiltDeg_.push_back(*f.trueTiltRad * kDeg);
+}
+
+bool RunReport::contourReachedEnd() const {
+    return endDistanceMm_ && *endDistanceMm_ <= in_.endToleranceMm;
 }
 
 void RunReport::setStep(const std::string& axis, double amplitude, const StepMetrics& truthMetrics,
@@ -135,28 +174,41 @@ std::string RunReport::toJson() const {
     r["frames"] = frames_;
     r["standoff_setpoint_mm"] = in_.standoffMm;
     r["errors_from_s_after_start"] = in_.settleS;
-    const double tracked = trackedFrames_ > 0 ? trackedFrames_ : 1;
-    r["target"] = {{"locked_fraction", lockedFrames_ / tracked},
-                   {"tracked_frames", trackedFrames_},
-                   {"lost_events", lostEvents_},
-                   {"identity_switches", identitySwitches_},
-                   {"frames_on_wrong_object", wrongObjectFrames_}};
-    if (contour_) {
-        r["error"] = {{"standoff_mm", summary(contourStandoff_)},
-                      {"tilt_deg", summary(contourTiltDeg_)},
-                      {"lateral_mm", summary(pathDeviation_)},
-                      {"yaw_deg", summary({})}};
-        r["path"] = {{"reached_end", reachedEnd_},
-                     {"speed_mm_s", meanStd(contourSpeed_)},
-                     {"path_deviation_mm", summary(pathDeviation_)}};
-    } else {
-        r["error"] = {{"lateral_mm", summary(lateral_)},
-                      {"standoff_mm", summary(standoff_)},
-                      {"yaw_deg", summary(yawDeg_)},
-                      {"tilt_deg", summary(tiltDeg_)}};
+    if (in_.tracksTarget) {
+        json target{{"frames_since_start", framesSinceStart_},
+                    {"tracked_frames", trackedFrames_},
+                    {"measured_frames", measuredFrames_},
+                    {"predicted_frames", predictedFrames_},
+                    {"following_prediction_frames", followingPredictionFrames_},
+                    {"lost_events", lostEvents_},
+                    {"identity_switches", identitySwitches_},
+                    {"frames_on_wrong_object", wrongObjectFrames_}};
+        // The share of frames since tracking started whose position was measured.
+        if (framesSinceStart_ > 0)
+            target["locked_fraction"] = static_cast<double>(measuredFrames_) / framesSinceStart_;
+        r["target"] = target;
     }
-    r["perception_ms"] = {{"median", percentile(perceptionMs_, 0.5)},
-                          {"p99", percentile(perceptionMs_, 0.99)}};
+    json error = json::object();
+    if (contour_) {
+        putIf(error, "standoff_mm", summary(contourStandoff_));
+        putIf(error, "tilt_deg", summary(contourTiltDeg_));
+        putIf(error, "lateral_mm", summary(pathDeviation_));
+        json path{{"reached_end", contourReachedEnd()},
+                  {"end_tolerance_mm", in_.endToleranceMm},
+                  {"frames_axis_missed_surface", axisMissedSurfaceFrames_}};
+        if (endDistanceMm_) path["end_distance_mm"] = *endDistanceMm_;
+        if (endOffsetMm_) path["end_offset_along_path_mm"] = *endOffsetMm_;
+        putIf(path, "speed_mm_s", meanStd(contourSpeed_));
+        putIf(path, "path_deviation_mm", summary(pathDeviation_));
+        r["path"] = path;
+    } else {
+        putIf(error, "lateral_mm", summary(lateral_));
+        putIf(error, "standoff_mm", summary(standoff_));
+        putIf(error, "yaw_deg", summary(yawDeg_));
+        putIf(error, "tilt_deg", summary(tiltDeg_));
+    }
+    if (!error.empty()) r["error"] = error;
+    putIf(r, "perception_ms", medianP99(perceptionMs_));
     if (haveStep_) {
         json step = metricsJson(stepTruth_);
         step["axis"] = stepAxis_;

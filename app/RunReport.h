@@ -2,11 +2,13 @@
 // The headless run's report, measured against the simulator's ground truth, as JSON:
 // target lock and identity, errors (lateral, standoff, yaw, tilt), perception time, the step
 // response (step mode), the path (contour mode) and what the safety layer did.
+// A figure that was not measured is absent, and every statistic carries its sample count.
 
 #include "core/control/StepMetrics.h"
 #include "core/perception/TargetObservation.h"
 #include "drivers/sim/SimCell.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,23 +20,42 @@ struct RunReportInput {
     std::string gains;
     std::uint64_t seed = 0;
     double standoffMm = 0.0;
-    double settleS = 0.0;  // errors are summarized from this long after tracking starts
+    double settleS = 0.0;      // errors are summarized from this long after tracking starts
+    bool tracksTarget = true;  // track and step modes follow a target; contour mode does not
+    // Contour mode: the run reached its end when the camera's optical axis, by the truth, meets
+    // the surface this close to the end point.
+    double endToleranceMm = 5.0;
+};
+
+// One camera frame once the target is tracked (track and step modes).
+struct TrackedFrame {
+    const TargetObservation* observation = nullptr;
+    const sim::CellTruth* truth = nullptr;
+    std::string targetName;
+    std::optional<double> perceptionMs;  // absent when perception did not run on it
+    bool pastSettle = false;             // errors are summarized from here on
+    bool followingPrediction = false;    // control followed the track's prediction
+};
+
+// One camera frame once a contour has started: the truth under the optical axis.
+struct ContourFrame {
+    const sim::CellTruth* truth = nullptr;
+    Eigen::Vector3d startMm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d endMm = Eigen::Vector3d::Zero();
+    std::optional<double> trueRangeMm;  // absent: the optical axis meets no surface
+    std::optional<double> trueTiltRad;
+    std::optional<double> perceptionMs;
+    bool travelling = false;  // running along the path (not approaching, not settling)
 };
 
 class RunReport {
   public:
     explicit RunReport(RunReportInput input) : in_(std::move(input)) {}
 
-    // Per frame, once tracking (or contour running) has started.
-    void addFrame(const TargetObservation& obs, const sim::CellTruth& truth,
-                  const std::string& targetName, double perceptionMs, bool pastSettle);
-    // Contour mode: per frame while running, with the true surface under the optical axis.
-    void addContourFrame(const sim::CellTruth& truth, const Eigen::Vector3d& startMm,
-                         const Eigen::Vector3d& endMm, std::optional<double> trueRangeMm,
-                         std::optional<double> trueTiltRad);
+    void addFrame(const TrackedFrame& f);
+    void addContourFrame(const ContourFrame& f);
     void setStep(const std::string& axis, double amplitude, const StepMetrics& truthMetrics,
                  const StepMetrics& measuredMetrics);
-    void setPathEnd(bool reachedEnd) { reachedEnd_ = reachedEnd; }
     void setSafety(std::uint64_t clamped, std::uint64_t watchdogHolds, std::uint64_t robotClamped) {
         clamped_ = clamped;
         watchdogHolds_ = watchdogHolds;
@@ -46,6 +67,12 @@ class RunReport {
     }
     void setFinalStatus(const std::string& s) { finalStatus_ = s; }
 
+    // Contour mode, by the truth: how far the surface point under the optical axis, on the last
+    // frame that had one, is from the end point (and along the path: negative is short of it).
+    std::optional<double> contourEndDistanceMm() const { return endDistanceMm_; }
+    std::optional<double> contourEndOffsetMm() const { return endOffsetMm_; }
+    bool contourReachedEnd() const;
+
     std::string toJson() const;
     int identitySwitches() const { return identitySwitches_; }
 
@@ -53,8 +80,11 @@ class RunReport {
     RunReportInput in_;
     int frames_ = 0;
     double simDurationS_ = 0.0;
-    int trackedFrames_ = 0;
-    int lockedFrames_ = 0;
+    int framesSinceStart_ = 0;
+    int trackedFrames_ = 0;   // the tracker had a track (measured or predicted)
+    int measuredFrames_ = 0;  // Locked with x, y and z measured in this frame
+    int predictedFrames_ = 0;
+    int followingPredictionFrames_ = 0;
     int lostEvents_ = 0;
     bool wasLost_ = false;
     int identitySwitches_ = 0;
@@ -63,10 +93,11 @@ class RunReport {
     std::vector<double> lateral_, standoff_, yawDeg_, tiltDeg_, perceptionMs_;
     std::vector<double> contourStandoff_, contourTiltDeg_, contourSpeed_, pathDeviation_;
     bool contour_ = false;
+    int axisMissedSurfaceFrames_ = 0;
     Eigen::Vector3d lastAim_ = Eigen::Vector3d::Zero();
     double lastAimTimeS_ = 0.0;
     bool haveLastAim_ = false;
-    bool reachedEnd_ = false;
+    std::optional<double> endOffsetMm_, endDistanceMm_;
     bool haveStep_ = false;
     std::string stepAxis_;
     double stepAmplitude_ = 0.0;

@@ -1,4 +1,5 @@
-# vgr::core: algorithms and data types. No Qt here, by design (DESIGN.md, the dependency rule).
+# vgr::core: algorithms and data types. No Qt here, by design (docs/architecture.md, the
+# dependency rule).
 add_library(vgr_core STATIC)
 add_library(vgr::core ALIAS vgr_core)
 vgr_set_warnings(vgr_core)

@@ -276,7 +276,14 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
             ? QString()
             : tr("robot held %1 % of the time").arg(100.0 * s.holds.fraction, 0, 'f', 0);
     const QString detail = QString::fromStdString(s.statusText);
-    modeBar_->setState(s.mode, detail, held);
+    // Locked means measured: the operator sees which axes are the track's prediction.
+    const bool tracking = s.mode == OperatorMode::Tracking || s.mode == OperatorMode::StepTest;
+    const QString predicted =
+        tracking && s.observation ? predictedAxesNote(*s.observation) : QString();
+    QStringList notes;
+    if (!held.isEmpty()) notes << held;
+    if (!predicted.isEmpty()) notes << predicted;
+    modeBar_->setState(s.mode, detail, notes.join(QStringLiteral("; ")));
     const bool alarming = s.mode == OperatorMode::TargetLost || s.mode == OperatorMode::Fault;
     if (alarming)
         image_->setBanner(QStringLiteral("%1: %2").arg(

@@ -1,5 +1,8 @@
 #include "ui/ObservationView.h"
 
+#include <QCoreApplication>
+#include <QStringList>
+
 #include <algorithm>
 #include <cmath>
 
@@ -63,6 +66,19 @@ void addObservationToOverlay(const TargetObservation& o, const Intrinsics& k,
         // Not seen: the pose is the filter's prediction, which is what the operator should see.
         overlay.predicted = projectToImage(o.pose.translation(), k);
     }
+}
+
+QString predictedAxesNote(const TargetObservation& o) {
+    if (o.status == TargetStatus::Occluded)
+        return QCoreApplication::translate("ObservationView", "position predicted: target hidden");
+    if (!o.measured()) return {};
+    static const char* const kNames[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    QStringList predicted;
+    for (int i = 0; i < 6; ++i)
+        if (!o.quality.trusted[i]) predicted << QString::fromLatin1(kNames[i]);
+    if (predicted.isEmpty()) return {};
+    return QCoreApplication::translate("ObservationView", "%1 predicted")
+        .arg(predicted.join(QStringLiteral(", ")));
 }
 
 void addObservationToCloudScene(const TargetObservation& o, const Intrinsics& k,

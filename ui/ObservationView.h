@@ -13,6 +13,10 @@ namespace vgr::ui {
 // Fills the perception part of `overlay`; leaves the operator's picks as they are.
 void addObservationToOverlay(const TargetObservation& observation, const Intrinsics& intrinsics,
                              ImageOverlay& overlay);
+// Which axes of a tracked target are predicted rather than measured in this frame, for the
+// operator ("x, y predicted"; "position predicted: target hidden"); empty when all are measured
+// or nothing is tracked.
+QString predictedAxesNote(const TargetObservation& observation);
 // Target points (band-pass mask inside the chosen blob) and the plane at the target pose.
 void addObservationToCloudScene(const TargetObservation& observation, const Intrinsics& intrinsics,
                                 CloudScene& scene);

@@ -24,6 +24,7 @@ void forEachScalar(SafetyLimits& l, Fn&& fn) {
     fn("robotStateStopAgeS", l.robotStateStopAgeS);
     fn("targetLossHoldS", l.targetLossHoldS);
     fn("targetLossStopAfterS", l.targetLossStopAfterS);
+    fn("predictionFollowMaxS", l.predictionFollowMaxS);
 }
 
 }  // namespace
@@ -32,8 +33,10 @@ Status validate(const SafetyLimits& limits, const std::string& sourceName) {
     SafetyLimits l = limits;
     std::string problem;
     forEachScalar(l, [&](const char* key, double& v) {
-        if (problem.empty() && (!std::isfinite(v) || v <= 0.0))
-            problem = std::string(key) + ": must be a finite number > 0";
+        const bool mayBeZero = std::string(key) == "predictionFollowMaxS";  // 0: never follow
+        if (problem.empty() && (!std::isfinite(v) || v < 0.0 || (v == 0.0 && !mayBeZero)))
+            problem = std::string(key) + (mayBeZero ? ": must be a finite number >= 0"
+                                                    : ": must be a finite number > 0");
     });
     if (problem.empty()) {
         for (int i = 0; i < 3; ++i) {
@@ -51,6 +54,8 @@ Status validate(const SafetyLimits& limits, const std::string& sourceName) {
         problem = "robotStateStopAgeS: must not be below robotStateHoldAgeS";
     if (problem.empty() && l.targetLossStopAfterS < l.targetLossHoldS)
         problem = "targetLossStopAfterS: must not be below targetLossHoldS";
+    if (problem.empty() && l.predictionFollowMaxS > l.targetLossStopAfterS)
+        problem = "predictionFollowMaxS: must not be above targetLossStopAfterS";
     if (!problem.empty()) return Status::failure(sourceName + ": " + problem);
     return Status::success();
 }

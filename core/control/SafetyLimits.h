@@ -29,6 +29,10 @@ struct SafetyLimits {
     // Target loss: a short loss holds silently, a longer one is reported, then tracking stops.
     double targetLossHoldS = 0.2;
     double targetLossStopAfterS = 2.0;
+    // A target hidden in full: the loops may follow the track's prediction for at most this
+    // long after its last measurement, and only while the track is confident (a steady motion
+    // model, a recent clean view); then they hold. 0 holds at once.
+    double predictionFollowMaxS = 0.5;
 };
 
 // Checks the values, with the field at fault in the message.

@@ -23,7 +23,7 @@ TargetLossPolicy::TargetLossPolicy(double holdS, double stopAfterS)
     : holdS_(std::isfinite(holdS) ? std::max(holdS, 0.0) : 0.0),
       stopAfterS_(std::isfinite(stopAfterS) ? std::max(stopAfterS, holdS_) : holdS_) {}
 
-TargetLossState TargetLossPolicy::update(bool targetSeen, double nowS) {
+TargetLossState TargetLossPolicy::update(bool targetSeen, double nowS, bool followingPrediction) {
     if (state_ == TargetLossState::Stopped) return state_;
     if (!std::isfinite(nowS)) targetSeen = false;  // a broken clock must not look like a target
     if (targetSeen) {
@@ -39,7 +39,7 @@ TargetLossState TargetLossPolicy::update(bool targetSeen, double nowS) {
     if (std::isfinite(nowS)) lostForS_ = std::max(0.0, nowS - lostSinceS_);
     if (lostForS_ > stopAfterS_)
         state_ = TargetLossState::Stopped;
-    else if (lostForS_ > holdS_)
+    else if (lostForS_ > holdS_ && !followingPrediction)
         state_ = TargetLossState::Lost;
     else
         state_ = TargetLossState::Holding;

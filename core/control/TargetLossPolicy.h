@@ -16,7 +16,9 @@ class TargetLossPolicy {
     explicit TargetLossPolicy(const SafetyLimits& limits = {})
         : TargetLossPolicy(limits.targetLossHoldS, limits.targetLossStopAfterS) {}
 
-    TargetLossState update(bool targetSeen, double nowS);
+    // While the loops follow the track's prediction through a short full hide the target is
+    // not seen, but the state stays Holding: the loss timer runs on from the last measurement.
+    TargetLossState update(bool targetSeen, double nowS, bool followingPrediction = false);
     void reset();
 
     TargetLossState state() const { return state_; }

@@ -12,4 +12,5 @@ target_sources(vgr_core PRIVATE
   TargetMotionFilter.h TargetMotionFilter.cpp
   TargetAssociator.h TargetAssociator.cpp
   PartialViewLocator.h PartialViewLocator.cpp
-  TargetTracker.h TargetTracker.cpp)
+  ImageReacquirer.h ImageReacquirer.cpp
+  TargetTracker.h TargetTracker.cpp TargetTrackerInImage.cpp)

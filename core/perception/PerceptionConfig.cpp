@@ -51,9 +51,18 @@ Status PerceptionConfig::validate() const {
         return outOfRange("gates.minIdentityShare", gates.minIdentityShare, "0 < s <= 1");
     if (!(gates.maxCoastS >= 0.0 && gates.maxCoastS <= 60.0))
         return outOfRange("gates.maxCoastS", gates.maxCoastS, "0..60");
+    if (!(gates.confidentSigmaRatio >= 0.0 && gates.confidentSigmaRatio <= 1.0))
+        return outOfRange("gates.confidentSigmaRatio", gates.confidentSigmaRatio, "0..1");
+    if (!(gates.cleanViewMaxAgeS >= 0.0 && gates.cleanViewMaxAgeS <= 60.0))
+        return outOfRange("gates.cleanViewMaxAgeS", gates.cleanViewMaxAgeS, "0..60");
     const PartialViewSettings& pv = partialView;
     if (pv.occluderSearchPx < 1 || pv.occluderSearchPx > 400)
         return outOfRange("partialView.occluderSearchPx", pv.occluderSearchPx, "1..400");
+    const ImageReacquireSettings& ir = imageReacquire;
+    if (!(ir.minScore > 0.0 && ir.minScore <= 1.0))
+        return outOfRange("imageReacquire.minScore", ir.minScore, "(0, 1]");
+    if (!(ir.maxDepthShare >= 0.0 && ir.maxDepthShare <= 1.0))
+        return outOfRange("imageReacquire.maxDepthShare", ir.maxDepthShare, "0..1");
     if (!positive(pv.edgeBandMm)) return outOfRange("partialView.edgeBandMm", pv.edgeBandMm, "> 0");
     if (!(pv.maxOccludedEdgeShare >= 0.0 && pv.maxOccludedEdgeShare < 1.0))
         return outOfRange("partialView.maxOccludedEdgeShare", pv.maxOccludedEdgeShare, "0..1");

@@ -30,7 +30,12 @@ struct AssociationGates {
     // Ambiguous when the best candidate's share of the summed candidate likelihoods is below
     // this (another candidate explains the measurement nearly as well).
     double minIdentityShare = 0.8;
-    double maxCoastS = 1.0;  // hidden longer than this: Lost
+    double maxCoastS = 1.5;  // hidden longer than this: Lost
+    // A hidden target's prediction is confident (control may follow it for a short while) when
+    // its 1-sigma is within this share of the target's half diagonal and the whole target was
+    // seen, clean, at most cleanViewMaxAgeS ago.
+    double confidentSigmaRatio = 0.25;
+    double cleanViewMaxAgeS = 1.5;
 };
 
 struct TrustThresholds {
@@ -64,6 +69,17 @@ struct PartialViewSettings {
     int plainRunPx = 6;       // this many plain pixels in a row beyond an edge: background
 };
 
+// A target that depth cannot see where it was predicted (the left image's band with no stereo
+// partner, a matcher's hole) is found in the left image from its appearance (ImageReacquirer):
+// x and y from the image, depth from the track, until depth sees it again.
+struct ImageReacquireSettings {
+    bool enabled = true;
+    double minScore = 0.55;  // normalized cross-correlation of the appearance
+    // Only where depth is missing: valid points in the predicted footprint below this share. A
+    // nearer occluder has depth, and an identical plate over the target must not be taken.
+    double maxDepthShare = 0.2;
+};
+
 struct PerceptionConfig {
     double zMaxMm = 2000.0;         // deeper points are false correspondences: NaN
     double bandHalfWidthMm = 30.0;  // band-pass on z: height +- this
@@ -77,6 +93,7 @@ struct PerceptionConfig {
     AssociationGates gates;
     TrustThresholds trust;
     PartialViewSettings partialView;
+    ImageReacquireSettings imageReacquire;
     TargetMotionFilter::Settings filter;  // the target's motion model (TargetMotionFilter)
     bool keepMaskInExplanation = true;    // copies the band-pass mask into each observation
 

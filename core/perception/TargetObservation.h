@@ -37,10 +37,14 @@ struct TargetQuality {
     int windowGrowthPx = 0;           // how far the 5x5 position window had to grow
     // A partly hidden target: x, y from the true edges of its visible part and its known size.
     bool positionFromEdges = false;
-    int trueEdges = 0;              // of its four edges (major low/high, minor low/high)
-    double positionSigmaMm = 0.0;   // 1-sigma of the measured x, y along their worst direction
-    std::array<bool, 6> trusted{};  // x, y, z, roll, pitch, yaw
+    int trueEdges = 0;             // of its four edges (major low/high, minor low/high)
+    double positionSigmaMm = 0.0;  // 1-sigma of the measured x, y along their worst direction
+    // Measured in this frame, per axis (x, y, z, roll, pitch, yaw); an axis that is not holds the
+    // filter's prediction (x, y, z) or the last measured value (roll, pitch, yaw).
+    std::array<bool, 6> trusted{};
     bool isTrusted(PoseAxis axis) const { return trusted[static_cast<int>(axis)]; }
+    // x, y and z all measured in this frame: what "locked" means in the run report.
+    bool positionMeasured() const { return trusted[0] && trusted[1] && trusted[2]; }
 };
 
 struct CandidateExplanation {
@@ -92,6 +96,10 @@ struct TargetObservation {
     Eigen::Vector3d accelerationMmS2 = Eigen::Vector3d::Zero();  // camera frame, from the filter
     double heightMm = 0.0;  // camera z of the target: the band-pass centre for the next frame
     double secondsSinceMeasured = 0.0;
+    // Occluded: the track is confident enough that control may follow its prediction for a
+    // short while (SafetyLimits::predictionFollowMaxS): a steady motion model and a clean view
+    // of the whole target shortly before it was hidden.
+    bool predictionConfident = false;
 
     TargetQuality quality;
     TargetExplanation explanation;

@@ -72,6 +72,8 @@ void TargetTracker::reset() {
     fullViewsSinceSpan_ = 0;
     referenceCutByBorder_ = false;
     lastMeasuredS_ = 0.0;
+    lastCleanViewS_ = -1e9;
+    imageReacquirer_.forget();
 }
 
 TargetObservation TargetTracker::baseObservation(const Frame& frame) const {
@@ -357,6 +359,9 @@ TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
     lastPose_ = obs.pose;
     lastCentroidPx_ = obs.centroidPx;
     lastMeasuredS_ = obs.timestampS;
+    if (std::all_of(obs.quality.trusted.begin(), obs.quality.trusted.end(),
+                    [](bool t) { return t; }))
+        rememberAppearance(frame, obs);
     state_ = TrackState::Tracking;
     obs.status = TargetStatus::Locked;
     obs.reason = a.decision;
@@ -454,7 +459,10 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         const bool xyMeasured = obs.quality.isTrusted(PoseAxis::X);
         const bool fromEdges = !xyMeasured && config_.partialView.enabled &&
                                measurePartlyHidden(frame, candidates_[a.chosen], obs);
-        if (!fromEdges) {
+        // Edges not found (the left image's band with no stereo partner cuts the target, and
+        // that border is no true edge): its centre from its appearance in the left image.
+        const bool fromImage = !xyMeasured && !fromEdges && measureXyInImage(frame, obs);
+        if (!fromEdges && !fromImage) {
             const double sigma = config_.filter.measurementNoiseMm;
             const double hiddenShare = std::clamp(1.0 - a.areaRatio, 0.0, 1.0);
             const double sigmaXy =
@@ -493,6 +501,9 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
                 fullViewsSinceSpan_ = 0;
             }
         }
+        if (a.areaRatio >= 0.9 && std::all_of(obs.quality.trusted.begin(),
+                                              obs.quality.trusted.end(), [](bool t) { return t; }))
+            lastCleanViewS_ = obs.timestampS;
         lastPose_ = obs.pose;
         lastCentroidPx_ = obs.centroidPx;
         lastMeasuredS_ = obs.timestampS;
@@ -500,10 +511,21 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
     }
 
     obs.quality = TargetQuality{};
+    if (sinceMeasured <= config_.gates.maxCoastS && reacquireInImage(frame, obs)) {
+        lastMeasuredS_ = obs.timestampS;
+        return finish(obs);
+    }
     filter_.forgetAcceleration();
     if (sinceMeasured <= config_.gates.maxCoastS) {
         obs.status = TargetStatus::Occluded;
         fillPredicted(obs, obs.timestampS);
+        // A steady motion model: the filter coasts along the steady turn it saw, or its own
+        // uncertainty is still small against the target's size.
+        const bool steady = filter_.coastingOnArc() ||
+                            filter_.positionSigmaMm() <=
+                                config_.gates.confidentSigmaRatio * reference_.halfDiagonalMm;
+        obs.predictionConfident =
+            steady && obs.timestampS - lastCleanViewS_ <= config_.gates.cleanViewMaxAgeS;
         obs.reason = "not seen for " + secondsText(sinceMeasured) + " (" + a.decision +
                      "); reporting the prediction";
     } else {

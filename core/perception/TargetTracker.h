@@ -9,6 +9,7 @@
 #include "core/common/Status.h"
 #include "core/geometry/Pose.h"
 #include "core/perception/BlobAnalyzer.h"
+#include "core/perception/ImageReacquirer.h"
 #include "core/perception/PartialViewLocator.h"
 #include "core/perception/PerceptionConfig.h"
 #include "core/perception/SurfaceMeasurer.h"
@@ -19,6 +20,8 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace vgr {
@@ -41,6 +44,10 @@ class TargetTracker {
     // `cameraMotionSinceLastFrame` is the pose of this frame's camera in the previous frame's.
     TargetObservation update(const Frame& frame);
     TargetObservation update(const Frame& frame, const Pose& cameraMotionSinceLastFrame);
+
+    // The camera's intrinsics, for finding a target in the left image where depth cannot see it
+    // (PerceptionConfig::imageReacquire); without them that search is off.
+    void setIntrinsics(const Intrinsics& intrinsics) { intrinsics_ = intrinsics; }
 
     void reset();
     bool hasTarget() const { return state_ == TrackState::Tracking; }
@@ -73,11 +80,30 @@ class TargetTracker {
     bool measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen,
                              TargetObservation& obs);
     void advanceYaw(double timeS, const Pose* cameraMotion);
+    // The target's centre in the left image from its appearance (ImageReacquirer), near the
+    // prediction, at `depthMm`; `onlyWithoutDepth`: only where depth has nothing there.
+    struct ImagePosition {
+        cv::Point2d centrePx;
+        Eigen::Vector3d positionMm = Eigen::Vector3d::Zero();
+        double sigmaXyMm = 0.0;
+        double score = 0.0;
+        double fromPredictionMm = 0.0;
+        std::string summary() const;
+    };
+    std::optional<ImagePosition> matchInImage(const Frame& frame, double depthMm,
+                                              bool onlyWithoutDepth);
+    // A partly hidden target whose edges were not found: x, y from the image, z from depth.
+    bool measureXyInImage(const Frame& frame, TargetObservation& obs);
+    // Where depth misses the predicted target: x, y from the image, depth predicted.
+    bool reacquireInImage(const Frame& frame, TargetObservation& obs);
+    void rememberAppearance(const Frame& frame, const TargetObservation& obs);
 
     PerceptionConfig config_;
     BlobAnalyzer blobAnalyzer_;
     SurfaceMeasurer measurer_;
     PartialViewLocator partialView_;
+    ImageReacquirer imageReacquirer_;
+    std::optional<Intrinsics> intrinsics_;
     TargetMotionFilter filter_;
 
     cv::Mat mask_;
@@ -87,6 +113,7 @@ class TargetTracker {
     TrackState state_ = TrackState::Idle;
     TrackPrediction reference_;  // size, depth, last position of the target
     double lastMeasuredS_ = 0.0;
+    double lastCleanViewS_ = -1e9;      // the whole target seen, every axis measured
     Pose lastPose_ = Pose::Identity();  // camera frame of the last frame
     double lastRollRad_ = 0.0, lastPitchRad_ = 0.0, lastYawRad_ = 0.0;
     bool haveYaw_ = false;

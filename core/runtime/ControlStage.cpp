@@ -27,7 +27,8 @@ ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
       servo_(gains, settings.servo),
       limiter_(limits),
       watchdog_(limits),
-      lossPolicy_(limits) {}
+      lossPolicy_(limits),
+      predictionFollowMaxS_(limits.predictionFollowMaxS) {}
 
 Vector6d ControlStage::defaultSetpoints() const {
     Vector6d s = Vector6d::Zero();
@@ -53,6 +54,7 @@ void ControlStage::begin(OperatorMode mode, const RobotState& robot, double nowS
     watchdog_.reset();
     holds_ = HoldSummary{};
     lossPolicy_.reset();
+    following_ = false;
     step_.reset();
     autotuner_.reset();
 }
@@ -156,16 +158,26 @@ void ControlStage::noteHold(WatchdogVerdict verdict, double observationAgeS, dou
         1000.0 * (holds_.robotState ? limits.robotStateHoldAgeS : limits.observationHoldAgeS);
 }
 
+bool ControlStage::mayFollowPrediction(const TargetObservation& obs) const {
+    // Only plain tracking follows a prediction: a step test or a relay records measurements.
+    const bool tracking = mode_ == OperatorMode::Tracking || mode_ == OperatorMode::TargetLost;
+    return tracking && obs.status == TargetStatus::Occluded && obs.predictionConfident &&
+           obs.secondsSinceMeasured <= predictionFollowMaxS_;
+}
+
 bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
                                    const TargetObservation& obs, ServoInput& in) {
     in = ServoInput{};
     in.timestampS = nowS;
-    in.hasObservation = obs.measured();
+    in.hasObservation = obs.measured() || following_;
     in.targetInCamera = obs.pose;
     in.targetVelocityInCamera.head<3>() = obs.velocityMmS;
     in.targetAccelerationInCamera = obs.accelerationMmS2;
-    in.velocityValid = obs.status == TargetStatus::Locked && obs.velocityMmS.allFinite();
+    in.velocityValid =
+        (obs.status == TargetStatus::Locked || following_) && obs.velocityMmS.allFinite();
     for (int i = 0; i < kAxisCount; ++i) in.trusted[i] = obs.quality.trusted[i];
+    // Following a prediction: the position is the track's; the angles hold where they are.
+    if (following_) in.trusted[0] = in.trusted[1] = in.trusted[2] = true;
     // A Locked target that is partly hidden reports the tracker's filtered x and y instead of
     // its biased centroid (flagged untrusted as a measurement). It was seen and identified in
     // this frame, so the lateral loops follow that estimate rather than let the target run out
@@ -279,12 +291,19 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     if (haveObs) lastObservationSeq_ = observation->frameSequence;
     const bool measured =
         haveObs && observation->measured() && observation->status == TargetStatus::Locked;
+    const bool wasFollowing = following_;
+    following_ = !measured && haveObs && mayFollowPrediction(*observation);
 
-    // Ages: of the last real measurement, and of the robot state.
+    // Ages: of the camera's data, and of the robot state. A target mode judges the camera by
+    // its frames' age: how long the target itself has been hidden is the loss policy's (it
+    // holds, then stops), and a prediction being followed is bounded by mayFollowPrediction.
+    // A contour judges the surface under the image centre by the age of its last measurement.
+    const bool targetMode = mode_ == OperatorMode::Tracking || mode_ == OperatorMode::TargetLost ||
+                            mode_ == OperatorMode::StepTest || mode_ == OperatorMode::AutoTune;
     double obsAge = 1e9;
     if (haveObs && observation->hasPose())
         obsAge = ageOf(nowS, observation->timestampS) +
-                 (measured ? 0.0 : observation->secondsSinceMeasured);
+                 (measured || targetMode ? 0.0 : observation->secondsSinceMeasured);
     // Approaching a contour start needs no camera: the start point is known in the base frame.
     if (mode_ == OperatorMode::ContourApproach) obsAge = 0.0;
     const double robotAge = ageOf(nowS, robot.timestampS);
@@ -294,7 +313,7 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     // Target loss: only a measurement the tracker is sure of counts as seen.
     const bool needsTarget = mode_ != OperatorMode::ContourApproach;
     if (needsTarget) {
-        const TargetLossState loss = lossPolicy_.update(measured, nowS);
+        const TargetLossState loss = lossPolicy_.update(measured, nowS, following_);
         if (loss == TargetLossState::Stopped)
             return stopNow(
                 OperatorMode::TargetLost,
@@ -308,8 +327,13 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
             status_ = "tracking";
         }
     }
-    if (verdict != WatchdogVerdict::Run) return holdOrStop(nowS, dt, verdict, observation.get());
-    if (needsTarget && !measured)
+    if (following_ != wasFollowing && mode_ == OperatorMode::Tracking)
+        status_ = following_ ? "following the prediction: target hidden" : "tracking";
+    if (verdict != WatchdogVerdict::Run) {
+        following_ = false;
+        return holdOrStop(nowS, dt, verdict, observation.get());
+    }
+    if (needsTarget && !measured && !following_)
         return holdOrStop(nowS, dt, WatchdogVerdict::Hold, observation.get());
 
     ServoInput in;

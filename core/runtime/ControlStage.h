@@ -75,6 +75,9 @@ class ControlStage {
         return mode_ == OperatorMode::ContourRunning && contourEndSinceS_ >= 0.0;
     }
     const std::string& statusText() const { return status_; }
+    // The last tick moved the robot on the track's prediction through a full hide of the
+    // target (SafetyLimits::predictionFollowMaxS), not on a measurement.
+    bool followingPrediction() const { return following_; }
     const ControlSettings& settings() const { return settings_; }
     // Builds the step-test and auto-tune snapshots (allocates): call after the command has been
     // sent, at the GUI's rate, never inside tick().
@@ -103,6 +106,7 @@ class ControlStage {
     ControlOutput stopNow(OperatorMode mode, const std::string& why);
     void noteHold(WatchdogVerdict verdict, double observationAgeS, double robotAgeS, double dt);
     static constexpr double kHoldWindowS = 1.0;
+    bool mayFollowPrediction(const TargetObservation& obs) const;
     bool buildServoInput(double nowS, const RobotState& robot, const TargetObservation& obs,
                          ServoInput& in);
     void recordStep(double nowS, const TargetObservation& obs, bool newObservation);
@@ -131,6 +135,8 @@ class ControlStage {
     double approachGoodSinceS_ = -1.0;
     double contourEndSinceS_ = -1.0;  // when the running contour reached its end
     std::uint64_t lastObservationSeq_ = 0;
+    double predictionFollowMaxS_ = 0.0;
+    bool following_ = false;
     int stepRunId_ = 0;
     double stepStartS_ = 0.0;
     std::shared_ptr<const StepRun> stepSnapshot_;

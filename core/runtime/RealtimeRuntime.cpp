@@ -31,8 +31,8 @@ RealtimeRuntime::RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, 
       gainsCopy_(settings_.gains),
       startOnSelect_(settings_.startTrackingOnSelect) {
     actions_.reserve(16);
-    tracking_.setContourPreview(settings_.control.contourSpeedMmS * settings_.contourPreviewS,
-                                intrinsics_.fx);
+    tracking_.setIntrinsics(intrinsics_);
+    tracking_.setContourPreview(settings_.control.contourSpeedMmS * settings_.contourPreviewS);
     snapshots_.publish(std::make_shared<const SessionSnapshot>());
 }
 
@@ -159,7 +159,8 @@ void RealtimeRuntime::trackerLoop() {
             cameraFps_ = 0.9 * cameraFps_.load() + 0.1 * fps;
         }
         lastFrameS = frame->timestampS;
-        perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * result.perceptionMs;
+        if (result.perceptionMs)
+            perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * *result.perceptionMs;
         if (result.contourPath || !result.problem.empty()) {
             std::lock_guard lock(contourMutex_);
             // A contour result for points the operator has since re-picked (the frame was in

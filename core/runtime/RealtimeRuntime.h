@@ -1,8 +1,8 @@
 #pragma once
-// The real-time runtime of DESIGN.md: a tracker thread that waits for each new camera frame and
-// runs perception, and a control thread at a fixed rate that runs the six loops and sends one
-// command per tick. They talk through newest-value mailboxes; the GUI reads coalesced snapshots
-// and sends operator actions as messages, so no call here blocks the caller on a worker.
+// The real-time runtime (docs/architecture.md, "Threads"): a tracker thread that waits for each new
+// camera frame and runs perception, and a control thread at a fixed rate that runs the six loops
+// and sends one command per tick. They talk through newest-value mailboxes; the GUI reads coalesced
+// snapshots and sends operator actions as messages, so no call here blocks the caller on a worker.
 //
 // The runtime knows the hardware only through ports (functions), so core stays free of drivers.
 

@@ -79,9 +79,12 @@ TrackingResult TrackingStage::process(const Frame& frame) {
         }
     }
     previousCameraInBase_ = cameraInBase;
-    result.perceptionMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-            .count();
+    const bool perceived = request == Request::Select || request == Request::Contour ||
+                           mode_ == Mode::Target || mode_ == Mode::Surface;
+    if (perceived)
+        result.perceptionMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                .count();
     result.observation = std::make_shared<const TargetObservation>(std::move(obs));
     return result;
 }

@@ -31,7 +31,8 @@ struct TrackingResult {
     std::optional<ContourPath> contourPath;       // set on the frame that resolved contour points
     std::string problem;                          // why a request could not be done
     std::optional<ContourPoints> contourRequest;  // the picked points a contour result is for
-    double perceptionMs = 0.0;
+    // The time perception took on this frame; absent when nothing ran (no target, no contour).
+    std::optional<double> perceptionMs;
 };
 
 class TrackingStage {
@@ -45,13 +46,15 @@ class TrackingStage {
 
     TrackingResult process(const Frame& frame);
 
-    // Contour following: how far ahead along the path (mm) the surface slant is measured, so the
-    // camera turns with a slope as it arrives instead of after it (0 = under the centre), and
-    // the camera's focal length in pixels to turn it into an image offset.
-    void setContourPreview(double mm, double focalPx) {
-        contourPreviewMm_ = mm;
-        focalPx_ = focalPx;
+    // The camera's intrinsics: the tracker finds a target in the left image with them where
+    // depth cannot see it, and contour following turns its preview into an image offset.
+    void setIntrinsics(const Intrinsics& intrinsics) {
+        focalPx_ = intrinsics.fx;
+        tracker_.setIntrinsics(intrinsics);
     }
+    // Contour following: how far ahead along the path (mm) the surface slant is measured, so the
+    // camera turns with a slope as it arrives instead of after it (0 = under the centre).
+    void setContourPreview(double mm) { contourPreviewMm_ = mm; }
 
   private:
     enum class Request { None, Select, Contour, Forget };

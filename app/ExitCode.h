@@ -1,0 +1,15 @@
+#pragma once
+// What a headless run's exit code says (README, "Headless runs").
+
+namespace vgr::app {
+
+enum ExitCode : int {
+    kExitFinished = 0,      // the run did what was asked: tracked for the duration, reached the
+                            // contour's end by the truth, completed the step test, recorded
+    kExitStopped = 1,       // it ran, but a fault or a loss stopped it, or the task was not done
+    kExitBadInput = 2,      // bad options, scene, cell or gain files: nothing ran
+    kExitDriverFailed = 3,  // a driver could not be started
+    kExitOutputFailed = 4,  // the report or the recording could not be written
+};
+
+}  // namespace vgr::app

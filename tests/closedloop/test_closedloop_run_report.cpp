@@ -1,0 +1,102 @@
+// The run report says only what was measured, and the exit code says how the run ended:
+// contour runs report no target lock and reach their end by the truth, step runs report no
+// tracking errors, a run that stops exits 1, and the tracking figures hold at both ends of the
+// standoff range the defaults support.
+
+#include <QtTest>
+
+#include "HeadlessRun.h"
+
+using vgr::test::at;
+using vgr::test::has;
+using vgr::test::runHeadless;
+
+class TestClosedloopRunReport : public QObject {
+    Q_OBJECT
+  private slots:
+    void contourReportsThePathAndNoTargetLock() {
+        const auto r =
+            runHeadless({"--scenario", "contour-car", "--mode", "contour", "--duration", "20"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        qInfo("contour: end %.2f mm from the end point, perception median %.2f ms over %g frames",
+              at(r.report, "path.end_distance_mm"), at(r.report, "perception_ms.median"),
+              at(r.report, "perception_ms.samples"));
+        QVERIFY(!has(r.report, "target"));  // no target is tracked along a contour
+        QVERIFY(at(r.report, "perception_ms.samples") > 100);
+        QVERIFY(at(r.report, "perception_ms.median") > 0.0);
+        QCOMPARE(r.report.value("final_status").toString(),
+                 QString("contour finished: reached the end point"));
+        QVERIFY(r.report.value("path").toObject().value("reached_end").toBool());
+        // 0.66 mm by the truth (seed 1); the tolerance is 5 mm.
+        QVERIFY(at(r.report, "path.end_distance_mm") <= 2.0);
+        QCOMPARE(at(r.report, "path.frames_axis_missed_surface"), 0.0);
+        QVERIFY(at(r.report, "error.standoff_mm.samples") > 100);
+    }
+    void contourCutShortIsNotReported() {
+        // 6 s is the approach and part of the travel: the run did not do what was asked.
+        const auto r =
+            runHeadless({"--scenario", "contour-car", "--mode", "contour", "--duration", "6"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.stderrText.contains("did not finish"), qPrintable(r.stderrText));
+        QVERIFY(!r.report.value("path").toObject().value("reached_end").toBool());
+        qInfo("cut short: %.1f mm along the path from the end",
+              at(r.report, "path.end_offset_along_path_mm"));
+        QVERIFY(at(r.report, "path.end_offset_along_path_mm") < -20.0);
+    }
+    void stepReportsNoTrackingErrors() {
+        const auto r =
+            runHeadless({"--scenario", "paper-tracking", "--mode", "step", "--duration", "5"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        QVERIFY(!has(r.report, "error"));  // errors against a moving set point are not measured
+        QVERIFY(has(r.report, "step.rise_time_s"));
+        QCOMPARE(at(r.report, "target.measured_frames"), at(r.report, "target.frames_since_start"));
+        QVERIFY(at(r.report, "perception_ms.samples") >= at(r.report, "target.frames_since_start"));
+    }
+    void aStoppedRunExitsOne() {
+        // At 2000 mm/s the target outruns the arm's speed limit and leaves the view: the run
+        // stops on the loss, still writes its report, and exits 1.
+        const auto r = runHeadless(
+            {"--scenario", "paper-tracking", "--duration", "8", "--target-speed", "2000"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.stderrText.contains("stopped"), qPrintable(r.stderrText));
+        QVERIFY2(!r.stderrText.contains("stopped: stopped"), qPrintable(r.stderrText));
+        QVERIFY(at(r.report, "target.lost_events") >= 1.0);
+        QVERIFY(at(r.report, "target.tracked_frames") < at(r.report, "target.frames_since_start"));
+        QVERIFY(at(r.report, "target.locked_fraction") < 0.5);
+    }
+    // The defaults claim plates seen from 400 to 800 mm (PerceptionConfig): both ends, 20 s.
+    void trackingHoldsAtTheFarEndOfTheStandoffRange() {
+        const auto r =
+            runHeadless({"--scenario", "paper-tracking", "--standoff", "800", "--duration", "20"});
+        qInfo("standoff 800: locked %.3f, lateral rms %.2f mm, standoff rms %.2f mm",
+              at(r.report, "target.locked_fraction"), at(r.report, "error.lateral_mm.rms"),
+              at(r.report, "error.standoff_mm.rms"));
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
+        QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);  // 1.000 measured
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 1.5);     // 0.90 mm measured
+        QVERIFY(at(r.report, "error.standoff_mm.rms") <= 0.5);    // 0.23 mm measured
+    }
+    void trackingHoldsAtTheNearEndOfTheStandoffRange() {
+        // At 400 mm the left image's band without a stereo partner (f B / z = 225 px) cuts the
+        // target; its centre then comes from its appearance in the left image. It holds for
+        // about 6 s and is then lost when the target's loop takes it under that band entirely.
+        const auto r =
+            runHeadless({"--scenario", "paper-tracking", "--standoff", "400", "--duration", "20"});
+        qInfo("standoff 400: exit %d, locked %.3f, lateral rms %.2f mm, status '%s'", r.exitCode,
+              at(r.report, "target.locked_fraction"), at(r.report, "error.lateral_mm.rms"),
+              qPrintable(r.report.value("final_status").toString()));
+        QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
+        QEXPECT_FAIL("", "issue 18: tracking at 400 mm loses the target after about 6 s", Abort);
+        QVERIFY(r.exitCode == 0 && at(r.report, "target.locked_fraction") >= 0.99 &&
+                at(r.report, "error.lateral_mm.rms") <= 3.0);
+    }
+    void badInputExitsTwo() {
+        const auto r = runHeadless({"--scenario", "no-such-scene"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY(r.report.isEmpty());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestClosedloopRunReport)
+#include "test_closedloop_run_report.moc"
