@@ -23,8 +23,9 @@ vgr_control_test(test_control_relay_autotune)
 vgr_control_test(test_control_pose_servo)
 vgr_control_test(test_control_closed_loop_step)
 
-# Not a test: runs the relay auto-tune on the TestPlant and prints the proposed profile and the
-# step metrics of every built-in profile (how resources/gains/default.json was made).
+# Not a test: runs the relay auto-tune on the full simulated cell and prints the proposed profile
+# (how resources/gains/default.json was made), then the step metrics of every profile on the
+# TestPlant, the other plant that test_control_closed_loop_step checks the shipped profile on.
 add_executable(control_tune control_tune.cpp)
 vgr_set_warnings(control_tune)
-target_link_libraries(control_tune PRIVATE vgr_control_testplant vgr::core)
+target_link_libraries(control_tune PRIVATE vgr_control_testplant vgr::core vgr::drivers)

@@ -1,5 +1,6 @@
 // The loops close and settle on the TestPlant; the shipped profiles meet (default) or show
-// (paper) what they promise for the 70 mm step on x of the paper's Figure 8.
+// (paper) what they promise for the 70 mm step on x of the paper's Figure 8. The default profile
+// is tuned on the full simulated cell (control_tune), so this plant is an independent check.
 #include <QtTest>
 
 #include "ClosedLoop.h"
@@ -39,11 +40,15 @@ class TestClosedLoopStep : public QObject {
                                                  Axis::X, amplitude, 4.0);
             qInfo("default, %s, step %+.0f mm on x: %s", compensated ? "compensated" : "plain",
                   amplitude, qPrintable(describe(m)));
+            // The step target is overshoot <= 5 %, rise <= 0.8 s, settling <= 1.5 s. The profile,
+            // tuned on the full simulated cell, not on this plant, meets it here with room;
+            // the bounds sit near what it reaches (deterministic: plain 0.414 s, 1.27 %,
+            // 0.742 s, 0.031 mm; compensated 0.621 s, 1.58 %, 1.046 s, 0.089 mm).
             QVERIFY(m.valid && m.settled);
-            QVERIFY(m.overshootPct <= 5.0);
-            QVERIFY(m.riseTimeS <= 0.8);
-            QVERIFY(m.settlingTimeS <= 1.5);
-            QVERIFY(m.steadyStateError < 0.5);
+            QVERIFY(m.overshootPct <= 2.5);
+            QVERIFY(m.riseTimeS <= (compensated ? 0.70 : 0.50));
+            QVERIFY(m.settlingTimeS <= (compensated ? 1.25 : 0.90));
+            QVERIFY(m.steadyStateError < (compensated ? 0.15 : 0.06));
         }
     }
 
@@ -61,8 +66,11 @@ class TestClosedLoopStep : public QObject {
             const StepMetrics m = runStepOnPlant(gains, {}, c.axis, c.amplitude, 4.0);
             qInfo("default, step %.2f on %s: %s", c.amplitude, axisName(c.axis).data(),
                   qPrintable(describe(m)));
+            // Measured: overshoot 1.2-1.44 %, settling 0.99-1.05 s (yaw 1.50 s, its identified
+            // dead time is 100 ms against the others' 65-72 ms).
             QVERIFY(m.valid && m.settled);
-            QVERIFY(m.overshootPct <= 10.0);
+            QVERIFY(m.overshootPct <= 2.5);
+            QVERIFY(m.settlingTimeS <= (c.axis == Axis::Yaw ? 1.8 : 1.3));
             QVERIFY(m.steadyStateError < c.tolerance);
         }
     }
@@ -73,8 +81,10 @@ class TestClosedLoopStep : public QObject {
             gains, {.feedForward = false, .latencyCompensation = false}, Axis::X, 70.0, 12.0);
         qInfo("paper, plain PID, step 70 mm on x: %s", qPrintable(describe(m)));
         QVERIFY(m.valid);
-        // The paper's Figure 8: rise about 3 s.
-        QVERIFY(m.riseTimeS > 2.0 && m.riseTimeS < 4.5);
+        // The paper's Figure 8: rise about 3 s; 3.04 s here. Its 18 % overshoot is not
+        // reproduced: 2.4 % here (its rig's dynamics beyond the gains are not known).
+        QVERIFY(m.riseTimeS > 2.7 && m.riseTimeS < 3.4);
+        QVERIFY(m.overshootPct < 4.0);
     }
 };
 
