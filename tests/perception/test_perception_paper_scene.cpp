@@ -10,10 +10,16 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 using namespace vgr;
 
 namespace {
+
+// Where on the turntable plates' circle the held target lies (degrees, base frame), and how
+// many frames each pass must hide it wholly (7 measured at -45 degrees, seed 11).
+constexpr double kHeldAngleDeg = -45.0;
+constexpr int kMinOccludedFramesPerPass = 5;
 
 struct TruthInCamera {
     Eigen::Vector3d target;
@@ -181,38 +187,54 @@ class PaperSceneTest : public QObject {
         QVERIFY(n.worstTrustedMm < 5.0);
     }
 
-    // The target held still where the turntable plates pass over it (Figure 11): it is hidden
-    // in part twice a turn, and must stay itself each time.
+    // The target held still on the turntable plates' circle (Figure 11), with the camera jogged
+    // above it as an operator would: each plate that passes hides it wholly for a moment, and
+    // every time it comes out it must be found again, and as itself.
     void targetUnderTheTurntableIsReacquired() {
         auto scene = sim::loadBuiltinScene("paper-tracking");
         QVERIFY(scene.ok());
-        // Where the turntable plates' circle overlaps the loop most (the target passes there at
-        // t = 4.3 s at 100 mm/s), with the camera jogged above it as an operator would.
-        const Pose held = sim::SimCell(scene.value(), 11).truthAt(4.3).find("target")->poseInBase;
+        const sim::SceneObject* plate = nullptr;
+        for (const auto& o : scene.value().objects)
+            if (o.name == "turntable-a") plate = &o;
+        QVERIFY(plate != nullptr);
+        const double angle = kHeldAngleDeg * std::numbers::pi / 180.0;
+        const Eigen::Vector2d at =
+            plate->motion.centerMm.head<2>() +
+            plate->motion.radiusMm * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        // Lying as the plates ride, long side along the radius.
+        Pose held = sim::SimCell(scene.value(), 11).truthAt(0.0).find("target")->poseInBase;
+        held.translation().head<2>() = at;
+        held.linear() =
+            Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix() * held.linear();
         sim::Scene jogged = scene.value();
-        jogged.robot.initialToolInBase.translation().head<2>() = held.translation().head<2>();
+        jogged.robot.initialToolInBase.translation().head<2>() = at;
         sim::SimCell cell(jogged, 11);
         QVERIFY(cell.camera()->start().ok());
         cell.setObjectOverride("target", held);
-        // Select when neither turntable plate is over it.
+        // Select when neither plate is over it: they run opposite each other, so one is always
+        // within 110 sqrt(2) = 156 mm of a point on their circle; 140 mm leaves them clear.
         double startS = 0.2;
         for (; startS < 3.0; startS += 0.05) {
             const sim::CellTruth truth = cell.truthAt(startS);
-            const Eigen::Vector2d at = held.translation().head<2>();
             const double a =
                 (truth.find("turntable-a")->poseInBase.translation().head<2>() - at).norm();
             const double b =
                 (truth.find("turntable-b")->poseInBase.translation().head<2>() - at).norm();
-            if (std::min(a, b) > 190.0) break;
+            if (std::min(a, b) > 140.0) break;
         }
-        const RunCounts n = selectAndTrack(cell, startS, startS + 4.0, 0);
+        QVERIFY(startS < 3.0);
+        // 6 s: three plates pass over it (one every 2 s).
+        const RunCounts n = selectAndTrack(cell, startS, startS + 6.0, 0);
         report("under the turntable", n);
         QCOMPARE(n.lost, 0);
+        // Wholly hidden at each pass (21 frames in all measured), and found again each time,
+        // after the hide: a locked frame that follows occluded ones.
+        QVERIFY(n.occluded >= 3 * kMinOccludedFramesPerPass);
+        QCOMPARE(n.reacquired, 3);
+        // Partly hidden as a plate comes and goes, with x/y still trusted near the truth (5.8 mm
+        // worst measured: the plate's stereo shadow biases the blob before it is distrusted).
         QVERIFY(n.partial > 0);
-        QVERIFY(n.reacquired + n.partial > 0);
-        // Selected while a support edge hides a few per cent of it, so its reference is a little
-        // small and trusted x/y carry a few millimetres of that bias.
-        QVERIFY(n.worstTrustedMm < 8.0);
+        QVERIFY(n.worstTrustedMm < 7.0);
     }
 };
 
