@@ -30,11 +30,26 @@ bool sameBytes(const cv::Mat& a, const cv::Mat& b) {
            std::memcmp(a.data, b.data, a.total() * a.elemSize()) == 0;
 }
 
-#if defined(__SANITIZE_THREAD__)
-constexpr bool kUnderThreadSanitizer = true;  // rendering is several times slower there
-#else
-constexpr bool kUnderThreadSanitizer = false;
-#endif
+// Frames this machine renders per second of wall clock right now, in lockstep on this thread:
+// what the real-time camera can deliver at most when the machine is busy (a parallel ctest on
+// two cores, or the thread sanitizer, renders at half the scene's rate or less).
+double lockstepRenderFps(double wallS) {
+    SimCell probe(paperScene(), 2);
+    if (!probe.camera()->start().ok()) return 0.0;
+    const double period = 1.0 / probe.scene().camera.fps;
+    double t = 0.0;
+    // The first frame builds what every later one reuses; it is not timed.
+    while (probe.advanceTo(t += period).empty()) {
+    }
+    int frames = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::chrono::duration<double> elapsed{};
+    do {
+        frames += static_cast<int>(probe.advanceTo(t += period).size());
+        elapsed = std::chrono::steady_clock::now() - t0;
+    } while (elapsed.count() < wallS || frames < 3);
+    return frames / elapsed.count();
+}
 
 }  // namespace
 
@@ -258,6 +273,7 @@ class SimCellTest : public QObject {
     }
 
     void realtimeSmoke() {
+        const double renderFpsBefore = lockstepRenderFps(0.5);
         SimCell cell(paperScene(), 1);
         QStringList cameraReports;
         cell.camera()->setErrorHandler([&](const std::string&) {});
@@ -299,9 +315,6 @@ class SimCellTest : public QObject {
         stop.store(true);
         control.join();
         const double fps = received / 2.0;
-        qInfo("real time: %d frames in 2 s (%.1f fps)", received, fps);
-        QVERIFY(fps > (kUnderThreadSanitizer ? 2.0 : 20.0));
-        QVERIFY(fps < 32.0);
         QVERIFY(robot->state().toolInBase.translation().x() >
                 cell.scene().robot.initialToolInBase.translation().x() + 10.0);
 
@@ -317,6 +330,21 @@ class SimCellTest : public QObject {
         const double t = cell.now();
         QVERIFY(t > 1.9);
         QVERIFY(!cell.advanceTo(t + 0.1).empty());
+
+        // The real-time camera keeps the scene's rate when the machine renders that fast, and
+        // drops frames, never queues them, when it does not: it delivers at least 3/4 of what
+        // this machine renders in lockstep on one thread just before and just after (the slower
+        // probe, so that a burst of load elsewhere is not taken for a slow camera), and never
+        // more than the scene's rate. RENDER_MEASURED
+        const double sceneFps = cell.scene().camera.fps;
+        const double renderFps = std::min(renderFpsBefore, lockstepRenderFps(0.5));
+        const double floorFps = 0.75 * std::min(sceneFps, renderFps);
+        qInfo(
+            "real time: %d frames in 2 s (%.1f fps); lockstep renders %.1f fps here; floor "
+            "%.1f fps, ceiling %.0f fps",
+            received, fps, renderFps, floorFps, sceneFps);
+        QVERIFY(fps >= floorFps);
+        QVERIFY(fps <= sceneFps + 0.5);
     }
 };
 
