@@ -423,17 +423,35 @@ class MainWindowTest : public QObject {
         QVERIFY(cloud->renderCount() > rendersBefore);
     }
 
-    void overviewScreenshot() {
+    // The window while tracking, as the overview screenshot shows it: the click selected the
+    // pixel under it, the state names the mode with the tracker's status, the image view shows
+    // the frame and the cloud view its points, and the screenshot is written.
+    void trackingOverviewShowsStateImageAndCloud() {
         QTest::mouseClick(window->imageView(), Qt::LeftButton, {}, widgetPosOf({320, 240}));
+        QCOMPARE(session->selections.size(), size_t(1));
+        QCOMPARE(session->selections[0], cv::Point2i(320, 240));
         auto s = std::make_shared<SessionSnapshot>(session->current());
         s->mode = OperatorMode::Tracking;
         s->statusText = "locked, identity 0.97";
         s->robot.mode = RobotMode::Moving;
+        s->robot.linkHealthy = true;
         session->publish(s);
         window->refresh();
         window->cloudView()->renderNow();
         QTest::qWait(100);
-        window->grab().save(test::screenshotPath("main_window_tracking.png"));
+        const QString state = window->modeBar()->stateText();
+        QVERIFY2(state == "Tracking — locked, identity 0.97", qPrintable(state));
+        QVERIFY2(window->loopStatus()->summary().contains("link OK, moving"),
+                 qPrintable(window->loopStatus()->summary()));
+        // The fake frame's plate is in the image on screen and in the cloud drawn.
+        QCOMPARE(window->imageView()->image().size(), QSize(640, 480));
+        const int points = window->cloudView()->renderer().displayedPointCount();
+        qInfo("cloud view: %d points displayed", points);
+        QVERIFY(points > 0);
+        const QImage shot = window->grab().toImage();
+        QCOMPARE(shot.size(), window->size());
+        const QString path = test::screenshotPath("main_window_tracking.png");
+        QVERIFY2(shot.save(path), qPrintable("could not write " + path));
     }
 };
 
