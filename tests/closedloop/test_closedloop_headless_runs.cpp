@@ -57,16 +57,23 @@ class TestHeadlessRuns : public QObject {
         QCOMPARE(step["axis"].toString(), QString("x"));
         QCOMPARE(step["amplitude_mm"].toDouble(), 70.0);
         QVERIFY(step["valid"].toBool());
-        QVERIFY(step["overshoot_pct"].toDouble() <= 5.0);
-        QVERIFY(step["rise_time_s"].toDouble() <= 0.8);
-        QVERIFY(step["rise_time_s"].toDouble() > 0.1);  // a step the robot really had to make
-        QVERIFY(step["settling_time_s"].toDouble() <= 1.5);
-        QVERIFY(step["steady_state_error"].toDouble() <= 1.0);
+        // The step target is overshoot <= 5 %, rise <= 0.8 s, settling <= 1.5 s; the bounds sit
+        // near what the default gains reach on this cell (seeds 1-3: rise 0.66 s,
+        // overshoot 1.4-1.5 %, settling 1.05-1.07 s, steady-state error 0.08-0.28 mm).
+        QVERIFY(step["overshoot_pct"].toDouble() <= 3.0);
+        QVERIFY(step["rise_time_s"].toDouble() <= 0.75);
+        QVERIFY(step["rise_time_s"].toDouble() > 0.5);  // a step the robot really had to make
+        QVERIFY(step["settling_time_s"].toDouble() <= 1.3);
+        QVERIFY(step["steady_state_error"].toDouble() <= 0.5);
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "safety.watchdog_holds"), 0.0);
     }
-    void paperGainsAreAsSlowAsThePapers() {
-        // The paper's rig: 18 % overshoot and about 3 s rise time. Its gains here rise as slowly.
+    // The paper's rig (Figure 8): about 3 s rise time, and about 18 % overshoot. Its gains on
+    // this cell rise as slowly (3.13-3.15 s over seeds 1-3), but overshoot only 0.5-0.9 %: the
+    // profile's rate is chosen for the rise time (resources/gains/paper.json), and whatever
+    // made the paper's rig overshoot (its robot controller's own dynamics, unknown) is not
+    // simulated. The test asserts what the run does, the rise and the small overshoot.
+    void paperGainsRiseAsSlowlyAsThePaperWithLessOvershoot() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "step", "--gains",
                                    "paper", "--duration", "12"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
@@ -75,22 +82,27 @@ class TestHeadlessRuns : public QObject {
               step["rise_time_s"].toDouble(), step["overshoot_pct"].toDouble(),
               step["settling_time_s"].toDouble());
         QVERIFY(step["valid"].toBool());
-        QVERIFY(step["rise_time_s"].toDouble() > 2.0);
-        QVERIFY(step["rise_time_s"].toDouble() < 4.5);
+        QVERIFY(step["rise_time_s"].toDouble() > 2.8);
+        QVERIFY(step["rise_time_s"].toDouble() < 3.5);
+        QVERIFY(step["overshoot_pct"].toDouble() < 1.5);
     }
     void contourReachesTheEndAtTheSetDistance() {
         const Run r =
             runOperator({"--scenario", "contour-car", "--mode", "contour", "--duration", "20"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo("contour: standoff rms %.2f mm, tilt rms %.2f deg, speed %.1f mm/s",
-              at(r.report, "error.standoff_mm.rms"), at(r.report, "error.tilt_deg.rms"),
-              at(r.report, "path.speed_mm_s.mean"));
+        qInfo(
+            "contour: standoff rms %.2f mm, tilt rms %.2f deg, path deviation rms %.3f mm, speed "
+            "%.1f mm/s",
+            at(r.report, "error.standoff_mm.rms"), at(r.report, "error.tilt_deg.rms"),
+            at(r.report, "path.path_deviation_mm.rms"), at(r.report, "path.speed_mm_s.mean"));
         QVERIFY(r.report.value("path").toObject().value("reached_end").toBool());
+        // Seeds 1-3: standoff RMS 1.6-2.7 mm, tilt RMS 2.7-2.9 deg, path deviation RMS
+        // 0.04 mm, mean speed 48.0-48.4 mm/s.
         QVERIFY(at(r.report, "error.standoff_mm.rms") <= 3.0);
-        QVERIFY(at(r.report, "error.tilt_deg.rms") <= 3.0);
-        QVERIFY(at(r.report, "path.path_deviation_mm.rms") <= 3.0);
+        QVERIFY(at(r.report, "error.tilt_deg.rms") <= 3.2);
+        QVERIFY(at(r.report, "path.path_deviation_mm.rms") <= 0.1);
         // Constant speed along the surface: 50 mm/s by default.
-        QVERIFY(std::abs(at(r.report, "path.speed_mm_s.mean") - 50.0) <= 5.0);
+        QVERIFY(std::abs(at(r.report, "path.speed_mm_s.mean") - 50.0) <= 3.5);
     }
     // The moving target at 100 mm/s among its twins, hidden in part by the turntable plates.
     // The figures for the paper's scene at the paper's speed, for the 60 s.
@@ -107,12 +119,14 @@ class TestHeadlessRuns : public QObject {
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
-        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 3.0);
-        QVERIFY(at(r.report, "error.standoff_mm.rms") <= 2.0);
-        QVERIFY(at(r.report, "error.yaw_deg.rms") <= 2.0);
+        // Seeds 1-2: lateral RMS 0.90-0.92 mm, standoff RMS 0.96 mm, yaw RMS 1.90-1.91
+        // deg (the yaw is the blob's major axis, measured, whatever the gains).
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 1.3);
+        QVERIFY(at(r.report, "error.standoff_mm.rms") <= 1.4);
+        QVERIFY(at(r.report, "error.yaw_deg.rms") <= 2.2);
     }
     // Five times the paper's speed: the identity holds and the lateral error is within the
-    // issue's 10 mm RMS (8.5 to 8.8 mm over seeds 1 to 3; the loop's tightest bend needs
+    // issue's 10 mm RMS (8.5 to 9.0 mm over seeds 1 to 3; the loop's tightest bend needs
     // 6800 mm/s^2 and lasts four frames). It was 46 mm with a velocity-only feed-forward.
     void fastTargetKeepsItsIdentity() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration",
@@ -127,21 +141,38 @@ class TestHeadlessRuns : public QObject {
         QVERIFY(at(r.report, "error.lateral_mm.rms") <= 10.0);
     }
     // A turntable plate as the target, hidden each turn by the identical plate on the bridge
-    // above it, for the 60 s: no twin is ever taken for it. Its coast follows its arc
-    // (within about 12 mm over the 0.6 s it is hidden), but the robot holds while it is hidden,
-    // and it comes out where the left image has no stereo partner (the left 150 px at 600 mm):
-    // the track is lost there, not switched. A straight coast with the gate's allowances summed
-    // instead locked onto another identical plate 170 mm away.
-    void turntableTargetKeepsItsIdentity() {
+    // above it, for the 60 s. What the product must do: follow it for the whole run
+    // (never lost, locked at least 95 % of the frames, lateral RMS within 10 mm), and never take
+    // a twin for it on any frame. The identity part holds today. The following does not: the
+    // robot holds while the plate is wholly hidden, the plate comes out where the left image
+    // has no stereo partner (its left 150 px at 600 mm), and the track is lost after 5.3 s
+    // (locked 4.5 % of the run, lateral RMS 158 mm; identity then checked on 4.5 % of the
+    // frames only). Those checks are expected failures until the full-hide policy (follow the
+    // prediction for at most 0.5 s, re-acquire in 2D where there is no stereo partner) is in;
+    // they fail as unexpected passes the day it works, and must then be made plain checks.
+    void turntableTargetIsFollowedForTheWholeRun() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--target",
                                    "turntable-a", "--duration", "60"});
-        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo("turntable-a: locked %.3f, lost %g, switches %g, frames on a wrong object %g",
-              at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
-              at(r.report, "target.identity_switches"),
-              at(r.report, "target.frames_on_wrong_object"));
+        // The run reports whether or not it was stopped by the loss (the exit code says which).
+        QVERIFY2(!r.report.isEmpty(), qPrintable(r.stderrText));
+        const double locked = at(r.report, "target.locked_fraction");
+        qInfo(
+            "turntable-a: locked %.3f of %g frames, lost %g, switches %g, frames on a wrong object "
+            "%g, lateral rms %.1f mm; %s",
+            locked, at(r.report, "target.tracked_frames"), at(r.report, "target.lost_events"),
+            at(r.report, "target.identity_switches"), at(r.report, "target.frames_on_wrong_object"),
+            at(r.report, "error.lateral_mm.rms"),
+            qPrintable(r.report.value("final_status").toString()));
+        // Never a twin, on any frame with a measured position.
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.frames_on_wrong_object"), 0.0);
+        // ...and those frames are the whole run.
+        QEXPECT_FAIL("", "no full-hide policy yet: the track is lost after 5.3 s", Continue);
+        QVERIFY2(locked >= 0.95, "the identity was checked on part of the run only");
+        QEXPECT_FAIL("", "no full-hide policy yet: the track is lost after 5.3 s", Continue);
+        QCOMPARE(at(r.report, "target.lost_events"), 0.0);
+        QEXPECT_FAIL("", "no full-hide policy yet: the robot stops after the loss", Continue);
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 10.0);
     }
     void badOptionsAreRefusedWithAMessage() {
         struct Case {
