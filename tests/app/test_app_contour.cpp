@@ -16,6 +16,7 @@
 #include "CellWindowFixture.h"
 #include "ScreenshotDir.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace vgr;
@@ -269,8 +270,10 @@ class AppContourTest : public QObject {
                                 .arg(app.cell().scene().camera.fps)
                                 .arg(heldS, 0, 'f', 1)));
 
-        // Stopped, and stopped at the end: the car's surface under the image centre is within
-        // 20 mm (plan view) of the scene's end point and at its height, far from the start.
+        // Stopped, and stopped at the end: the car's surface under the image centre is near the
+        // scene's end point (plan view) and at its height, far from the start. 0.6 mm in the
+        // review's run, 1.0-2.0 mm in 14 runs at 30 fps: the bound is 4 mm, scaled by 30 fps over
+        // the mean camera rate when that is lower (the end is judged on older frames).
         const auto atRest = app.waitFor(
             [](const SessionSnapshot& s) { return s.robot.toolVelocity.head<3>().norm() < 1.0; },
             1.5);
@@ -285,8 +288,11 @@ class AppContourTest : public QObject {
             "at rest: image centre on (%.1f, %.1f, %.1f) mm; %.1f mm from the end point "
             "(plan), %.1f mm from the start; whole test %.1f s",
             surface->x(), surface->y(), surface->z(), toEnd, fromStart, wall.elapsed() / 1000.0);
+        const double endBound =
+            4.0 * std::max(1.0, app.cell().scene().camera.fps / std::max(meanFps, 1.0));
+        qInfo("distance to the end bound %.1f mm", endBound);
         QVERIFY(fromStart > 150.0);
-        QVERIFY(toEnd < 20.0);
+        QVERIFY(toEnd < endBound);
         QVERIFY(std::abs(surface->z() - defaults.contourEndMm.z()) < 20.0);
     }
 };

@@ -10,6 +10,7 @@
 #include "CellWindowFixture.h"
 #include "ScreenshotDir.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace vgr;
@@ -46,6 +47,7 @@ class AppTrackingTest : public QObject {
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
         app.pump(0.2);  // the image is on screen
         const Eigen::Vector3d cameraBefore = app.cameraInBase();
+        const Eigen::Vector3d plateBefore = app.trackTargetInBase();
         const double offsetBefore = lateralOffsetMm(app);
         QVERIFY2(clickTarget(app), "the default target is not in the image");
 
@@ -65,21 +67,38 @@ class AppTrackingTest : public QObject {
         app.window().grab().save(test::screenshotPath("app_tracking.png"));
 
         const double moved = (app.cameraInBase() - cameraBefore).norm();
+        const double plateMoved = (app.trackTargetInBase() - plateBefore).norm();
         const double offsetAfter = lateralOffsetMm(app);
-        qInfo("camera moved %.1f mm; lateral offset to the plate %.1f mm -> %.1f mm", moved,
-              offsetBefore, offsetAfter);
-        QVERIFY2(moved > 20.0, "the robot should have moved to follow the plate");
-        // Followed: the camera sits over the moving plate, within 5 cm (3-35 mm seen).
-        QVERIFY(offsetAfter < 50.0);
-        QVERIFY(offsetAfter < offsetBefore || offsetBefore < 50.0);
+        // The camera over the plate: 1.1 mm off in the review's run at 30 fps. The robot follows
+        // the plate's predicted motion, so the offset grows with the loop's delay, which grows
+        // as the camera slows on a busy machine: the bound, 5 mm, is scaled by 30 fps over the
+        // camera rate when that is lower. A loop without the plate's motion lags it by 100 mm/s
+        // times the delay, 10 mm and more.
+        const double sceneFps = app.cell().scene().camera.fps;
+        const double offsetBound =
+            5.0 * std::max(1.0, sceneFps / std::max(now->stats.cameraFps, 1.0));
+        qInfo(
+            "plate moved %.1f mm, camera %.1f mm; lateral offset to the plate %.1f mm -> %.1f mm "
+            "(bound %.1f mm, camera %.1f fps)",
+            plateMoved, moved, offsetBefore, offsetAfter, offsetBound, now->stats.cameraFps);
+        // The plate went well away from where it was clicked (100 mm/s for about 1.5 s), and the
+        // camera went with it.
+        QVERIFY(plateMoved > 100.0);
+        QVERIFY2(moved > 0.8 * plateMoved, "the robot should have moved to follow the plate");
+        QVERIFY(offsetAfter < offsetBound);
 
         // The lock holds while the plate keeps moving.
         app.pump(2.5);
         const auto later = app.session().snapshot();
+        const double offsetLater = lateralOffsetMm(app);
         qInfo("after 4 s: %s, %s; lateral offset %.1f mm", toString(later->mode),
-              later->statusText.c_str(), lateralOffsetMm(app));
-        // Past the turntable plates that hide it in part near t = 2.5 s: still the target, centred.
-        QVERIFY(later->mode == OperatorMode::Tracking && lateralOffsetMm(app) < 20.0);
+              later->statusText.c_str(), offsetLater);
+        // Past the turntable plates that hide it in part near t = 2.5 s: still the target, and
+        // centred (while part of it is hidden its x, y are not trusted and the robot follows
+        // the prediction: twice the bound above, scaled in the same way).
+        QVERIFY(later->mode == OperatorMode::Tracking);
+        QVERIFY(offsetLater <
+                10.0 * std::max(1.0, sceneFps / std::max(later->stats.cameraFps, 1.0)));
     }
 
     void stopHaltsTheRobot_data() {
