@@ -9,7 +9,8 @@
 // The relay and the identification are the runtime's own (ControlStage, RelayAutotuner). The
 // tuning rule is RelayAutotuner's SIMC rule with lambda = 2.5 instead of the runtime's 2: on the
 // cell lambda = 2 settles a 70 mm x step in 1.58 s (overshoot 2.5 %), over the step target's
-// 1.5 s; 2.5 settles it in 1.09 s (rise 0.66 s, overshoot 1.4 %), 3 in 1.2 s with a 0.77 s rise.
+// 1.5 s; 2.5 settles it in 1.05-1.07 s (rise 0.66 s, overshoot 1.4-1.5 %), 3 in 1.2 s with a
+// 0.77 s rise.
 //
 // Usage: control_tune [SCENE [LAMBDA]]
 #include "core/control/RelayAutotuner.h"
