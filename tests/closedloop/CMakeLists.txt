@@ -1,4 +1,7 @@
 # Closed-loop scenario tests: the headless runner on the simulated cell, judged on its report.
+# Each case runs the simulator for up to 60 s, in lockstep: as fast as the machine allows, which
+# on two busy cores (a parallel ctest) is several times slower than real time, past QtTest's
+# 300 s limit per test function. The test's own limit is ctest's.
 function(vgr_add_closedloop_test name)
   add_executable(${name} ${name}.cpp HeadlessRun.h)
   vgr_set_warnings(${name})
@@ -6,7 +9,8 @@ function(vgr_add_closedloop_test name)
   target_compile_definitions(${name} PRIVATE VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>")
   add_dependencies(${name} vgr-operator)
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 900)
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 900
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=900000")
 endfunction()
 
 vgr_add_closedloop_test(test_closedloop_headless_runs)
