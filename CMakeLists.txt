@@ -21,7 +21,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/packaging/cmake)
 include(VgrWarnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 find_package(nlohmann_json 3 REQUIRED)
 # Qt6 before PCL: PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets would
 # otherwise clash with Qt6's.

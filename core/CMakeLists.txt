@@ -4,7 +4,7 @@ add_library(vgr::core ALIAS vgr_core)
 vgr_set_warnings(vgr_core)
 target_include_directories(vgr_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vgr_core
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc Threads::Threads
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
 target_sources(vgr_core PRIVATE
@@ -26,3 +26,4 @@ target_sources(vgr_core PRIVATE
 add_subdirectory(perception)
 add_subdirectory(control)
 add_subdirectory(recording)
+add_subdirectory(calibration)

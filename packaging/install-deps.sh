@@ -9,6 +9,7 @@ packages=(
   libqt6opengl6-dev libgl-dev libglx-mesa0 libgl1-mesa-dri
   libvtk9-dev libpcl-dev libopencv-dev libeigen3-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  libopencv-contrib-dev opencv-doc
   xvfb xauth xdotool
 )
 

@@ -1,0 +1,262 @@
+#include "core/calibration/StereoCalibrationFile.h"
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+
+namespace vgr::calib {
+
+namespace {
+
+std::string text(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+}
+
+const char* boardKindName(BoardKind k) {
+    return k == BoardKind::Chessboard ? "chessboard" : "charuco";
+}
+
+class FieldReader {
+  public:
+    FieldReader(const cv::FileStorage& fs, std::string path) : fs_(fs), path_(std::move(path)) {}
+
+    bool failed() const { return !problem_.empty(); }
+    const std::string& problem() const { return problem_; }
+
+    void fail(const std::string& field, const std::string& what) {
+        if (problem_.empty()) problem_ = path_ + ": " + field + ": " + what;
+    }
+
+    cv::Mat matrix(const std::string& field, int rows, int cols) {
+        cv::Mat m;
+        if (failed()) return m;
+        const cv::FileNode node = fs_[field];
+        if (node.empty()) {
+            fail(field, "missing");
+            return m;
+        }
+        try {
+            node >> m;
+        } catch (const cv::Exception&) {
+            m.release();
+        }
+        if (m.empty()) {
+            fail(field, "not an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)");
+            return m;
+        }
+        if ((rows > 0 && m.rows != rows) || m.cols != cols) {
+            fail(field, "is " + std::to_string(m.rows) + "x" + std::to_string(m.cols) +
+                            ", expected " + (rows > 0 ? std::to_string(rows) : std::string("N")) +
+                            "x" + std::to_string(cols));
+            return cv::Mat();
+        }
+        m.convertTo(m, CV_64F);
+        if (!cv::checkRange(m)) {
+            fail(field, "holds a value that is not a finite number");
+            return cv::Mat();
+        }
+        return m;
+    }
+
+    // Distortion: 4, 5, 8, 12 or 14 coefficients, as a row or a column.
+    cv::Mat distortion(const std::string& field) {
+        cv::Mat m;
+        if (failed()) return m;
+        const cv::FileNode node = fs_[field];
+        if (node.empty()) {
+            fail(field, "missing");
+            return m;
+        }
+        try {
+            node >> m;
+        } catch (const cv::Exception&) {
+            m.release();
+        }
+        const int n = static_cast<int>(m.total());
+        if (m.empty() || (m.rows != 1 && m.cols != 1) ||
+            !(n == 4 || n == 5 || n == 8 || n == 12 || n == 14)) {
+            fail(field, "expected 4, 5, 8, 12 or 14 distortion coefficients");
+            return cv::Mat();
+        }
+        m = m.reshape(1, 1);
+        m.convertTo(m, CV_64F);
+        if (!cv::checkRange(m)) fail(field, "holds a value that is not a finite number");
+        return m;
+    }
+
+    double number(const std::string& field, double min, double max) {
+        if (failed()) return 0.0;
+        const cv::FileNode node = fs_[field];
+        if (node.empty() || (!node.isReal() && !node.isInt())) {
+            fail(field, node.empty() ? "missing" : "not a number");
+            return 0.0;
+        }
+        const double v = static_cast<double>(node);
+        if (!(std::isfinite(v) && v >= min && v <= max))
+            fail(field, text(v) + " is out of range [" + text(min) + ", " + text(max) + "]");
+        return v;
+    }
+
+    void cameraMatrix(const std::string& field, const cv::Mat& k, const cv::Size& size) {
+        if (failed()) return;
+        const double fx = k.at<double>(0, 0), fy = k.at<double>(1, 1);
+        const double cx = k.at<double>(0, 2), cy = k.at<double>(1, 2);
+        if (!(fx > 0.0 && fy > 0.0))
+            fail(field,
+                 "focal lengths must be positive (fx " + text(fx) + ", fy " + text(fy) + ")");
+        else if (cx < 0.0 || cx > size.width || cy < 0.0 || cy > size.height)
+            fail(field, "principal point (" + text(cx) + ", " + text(cy) + ") lies outside the " +
+                            std::to_string(size.width) + "x" + std::to_string(size.height) +
+                            " image");
+        else if (k.at<double>(1, 0) != 0.0 || k.at<double>(2, 0) != 0.0 ||
+                 k.at<double>(2, 1) != 0.0 || k.at<double>(2, 2) != 1.0)
+            fail(field, "last row must be 0 0 1 and K(1,0) 0 (an upper-triangular camera matrix)");
+    }
+
+    void rotation(const std::string& field, const cv::Mat& r) {
+        if (failed()) return;
+        const double orthogonality = cv::norm(r * r.t(), cv::Mat::eye(3, 3, CV_64F), cv::NORM_INF);
+        if (orthogonality > 1e-6 || cv::determinant(r) < 0.0)
+            fail(field, "not a rotation matrix (R*R^T differs from I by " + text(orthogonality) +
+                            ", or det < 0)");
+    }
+
+  private:
+    const cv::FileStorage& fs_;
+    std::string path_;
+    std::string problem_;
+};
+
+}  // namespace
+
+Status writeStereoCalibration(const StereoCalibration& c, const std::string& path) {
+    const std::string temporary = path + ".part";
+    try {
+        cv::FileStorage fs(temporary, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+        if (!fs.isOpened()) return Status::failure(path + ": cannot be written");
+        const std::time_t now = std::time(nullptr);
+        char stamp[32];
+        std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+        fs << "calibration_time" << stamp;
+        fs << "board_kind" << boardKindName(c.board.kind);
+        fs << "board_cols" << c.board.cols << "board_rows" << c.board.rows;
+        fs << "board_square_mm" << c.board.squareMm;
+        if (c.board.kind == BoardKind::Charuco)
+            fs << "board_marker_mm" << c.board.markerMm << "board_dictionary" << c.board.dictionary;
+        fs << "image_width" << c.imageSize.width << "image_height" << c.imageSize.height;
+        fs << "K1" << c.K1 << "D1" << c.D1 << "K2" << c.K2 << "D2" << c.D2;
+        fs << "R" << c.R << "T" << c.T << "E" << c.E << "F" << c.F;
+        fs << "R1" << c.R1 << "R2" << c.R2 << "P1" << c.P1 << "P2" << c.P2 << "Q" << c.Q;
+        fs << "rms" << c.rms;
+        fs << "intrinsics_fixed" << static_cast<int>(c.intrinsicsFixed);
+        if (!c.intrinsicsFixed) fs << "left_rms" << c.leftRms << "right_rms" << c.rightRms;
+        fs << "epipolar_rms_px" << c.epipolarRmsPx;
+        fs << "view_names"
+           << "[";
+        for (const auto& v : c.views) fs << v.name;
+        fs << "]";
+        // One row per view: corners, left RMS px, right RMS px, epipolar RMS px, epipolar max px.
+        cv::Mat errors(static_cast<int>(c.views.size()), 5, CV_64F);
+        for (int i = 0; i < errors.rows; ++i) {
+            const ViewError& v = c.views[static_cast<std::size_t>(i)];
+            errors.at<double>(i, 0) = v.corners;
+            errors.at<double>(i, 1) = v.leftPx;
+            errors.at<double>(i, 2) = v.rightPx;
+            errors.at<double>(i, 3) = v.epipolarRmsPx;
+            errors.at<double>(i, 4) = v.epipolarMaxPx;
+        }
+        fs << "per_view_errors" << errors;
+        fs.release();
+        std::filesystem::rename(temporary, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        return Status::failure(path + ": cannot be written: " + e.what());
+    }
+    return Status::success();
+}
+
+Result<StereoCalibration> readStereoCalibration(const std::string& path) {
+    using R = Result<StereoCalibration>;
+    cv::FileStorage fs;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+        return R::failure(path + ": cannot be opened (no such file)");
+    try {
+        if (!fs.open(path, cv::FileStorage::READ)) return R::failure(path + ": cannot be opened");
+    } catch (const cv::Exception& e) {
+        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
+    }
+    FieldReader in(fs, path);
+    StereoCalibration c;
+    c.imageSize.width = static_cast<int>(in.number("image_width", 1, 100000));
+    c.imageSize.height = static_cast<int>(in.number("image_height", 1, 100000));
+    c.K1 = in.matrix("K1", 3, 3);
+    in.cameraMatrix("K1", c.K1, c.imageSize);
+    c.D1 = in.distortion("D1");
+    c.K2 = in.matrix("K2", 3, 3);
+    in.cameraMatrix("K2", c.K2, c.imageSize);
+    c.D2 = in.distortion("D2");
+    c.R = in.matrix("R", 3, 3);
+    in.rotation("R", c.R);
+    c.T = in.matrix("T", 3, 1);
+    if (!in.failed() && cv::norm(c.T) < 1e-6) in.fail("T", "the baseline is zero");
+    c.R1 = in.matrix("R1", 3, 3);
+    in.rotation("R1", c.R1);
+    c.R2 = in.matrix("R2", 3, 3);
+    in.rotation("R2", c.R2);
+    c.P1 = in.matrix("P1", 3, 4);
+    c.P2 = in.matrix("P2", 3, 4);
+    c.Q = in.matrix("Q", 4, 4);
+    if (!fs["E"].empty()) c.E = in.matrix("E", 3, 3);
+    if (!fs["F"].empty()) c.F = in.matrix("F", 3, 3);
+    c.rms = in.number("rms", 0.0, 1e6);
+    if (in.failed()) return R::failure(in.problem());
+
+    // Optional: what the file says about how it was made.
+    if (!fs["board_cols"].empty()) {
+        c.board.kind = static_cast<std::string>(fs["board_kind"]) == "charuco"
+                           ? BoardKind::Charuco
+                           : BoardKind::Chessboard;
+        c.board.cols = static_cast<int>(fs["board_cols"]);
+        c.board.rows = static_cast<int>(fs["board_rows"]);
+        c.board.squareMm = static_cast<double>(fs["board_square_mm"]);
+        if (c.board.kind == BoardKind::Charuco) {
+            c.board.markerMm = static_cast<double>(fs["board_marker_mm"]);
+            c.board.dictionary = static_cast<int>(fs["board_dictionary"]);
+        }
+        if (auto s = validate(c.board, path + ": board"); !s) return R::failure(s.message());
+    }
+    c.intrinsicsFixed = static_cast<int>(fs["intrinsics_fixed"]) != 0;
+    if (!fs["left_rms"].empty()) c.leftRms = in.number("left_rms", 0.0, 1e6);
+    if (!fs["right_rms"].empty()) c.rightRms = in.number("right_rms", 0.0, 1e6);
+    if (!fs["epipolar_rms_px"].empty()) c.epipolarRmsPx = in.number("epipolar_rms_px", 0.0, 1e6);
+    if (!fs["per_view_errors"].empty()) {
+        const cv::Mat errors = in.matrix("per_view_errors", -1, 5);
+        std::vector<std::string> names;
+        if (!fs["view_names"].empty()) fs["view_names"] >> names;
+        if (!in.failed() && !names.empty() && names.size() != static_cast<std::size_t>(errors.rows))
+            in.fail("view_names", std::to_string(names.size()) + " names for " +
+                                      std::to_string(errors.rows) + " rows of per_view_errors");
+        for (int i = 0; !in.failed() && i < errors.rows; ++i) {
+            ViewError v;
+            v.name = names.empty() ? "view " + std::to_string(i + 1)
+                                   : names[static_cast<std::size_t>(i)];
+            v.corners = static_cast<int>(errors.at<double>(i, 0));
+            v.leftPx = errors.at<double>(i, 1);
+            v.rightPx = errors.at<double>(i, 2);
+            v.epipolarRmsPx = errors.at<double>(i, 3);
+            v.epipolarMaxPx = errors.at<double>(i, 4);
+            c.views.push_back(v);
+        }
+    }
+    if (in.failed()) return R::failure(in.problem());
+    return c;
+}
+
+}  // namespace vgr::calib
