@@ -4,6 +4,7 @@ add_library(vgr_app STATIC
   CommandLine.h CommandLine.cpp
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
+  StereoCalibrationCommand.h StereoCalibrationCommand.cpp
   CellConfiguration.h CellConfiguration.cpp
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   RunReport.h RunReport.cpp

@@ -77,6 +77,25 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption contour("contour", "Contour start and end pixels.", "X1,Y1:X2,Y2");
     const QCommandLineOption screenshot("screenshot", "GUI: save the window to FILE.", "FILE");
     const QCommandLineOption quitAfter("quit-after", "GUI: quit after S seconds.", "S");
+    const QCommandLineOption calibrateStereo(
+        "calibrate-stereo",
+        "Calibrate the stereo pair from the board images in DIR (left-NNNN.png and "
+        "right-NNNN.png, or sub-folders left/ and right/), then exit. Needs --board, --square "
+        "and --output.",
+        "DIR");
+    const QCommandLineOption board("board",
+                                   "Calibration board: inner corners (chessboard) or "
+                                   "squares (ChArUco), e.g. 9x6.",
+                                   "COLSxROWS");
+    const QCommandLineOption square("square", "Side of the board's squares.", "MM");
+    const QCommandLineOption charucoMarker(
+        "charuco-marker", "The board is a ChArUco board (DICT_5X5_100) with markers this big.",
+        "MM");
+    const QCommandLineOption output("output", "Calibration YAML file to write.", "FILE");
+    const QCommandLineOption fixIntrinsics(
+        "fix-intrinsics", "Keep K1, D1, K2, D2 of this calibration file; solve R and T only.",
+        "FILE");
+    p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics});
     p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed, gains,
                   report, record, target, stepAxis, stepAmplitude, standoff, select, contour,
                   screenshot, quitAfter});
@@ -88,6 +107,40 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         return fail("unexpected argument '" + p.positionalArguments().first() + "'");
 
     AppOptions o;
+    const bool anyCalibrationOption = p.isSet(board) || p.isSet(square) || p.isSet(charucoMarker) ||
+                                      p.isSet(output) || p.isSet(fixIntrinsics);
+    if (p.isSet(calibrateStereo)) {
+        StereoCalibrationOptions c;
+        c.imageDir = p.value(calibrateStereo).toStdString();
+        if (!p.isSet(board) || !p.isSet(square) || !p.isSet(output))
+            return fail(
+                "--calibrate-stereo needs --board COLSxROWS, --square MM and --output FILE");
+        static const QRegularExpression boardRe(QStringLiteral("^(\\d{1,3})[xX](\\d{1,3})$"));
+        const auto m = boardRe.match(p.value(board).trimmed());
+        if (!m.hasMatch())
+            return fail("--board '" + p.value(board) + "': expected COLSxROWS, e.g. 9x6");
+        c.boardCols = m.captured(1).toInt();
+        c.boardRows = m.captured(2).toInt();
+        const auto mm = toNumber(p.value(square));
+        if (!mm || *mm <= 0.0 || *mm > 1000.0)
+            return fail("--square '" + p.value(square) +
+                        "': expected the square size in mm, above 0 and at most 1000");
+        c.squareMm = *mm;
+        if (p.isSet(charucoMarker)) {
+            const auto marker = toNumber(p.value(charucoMarker));
+            if (!marker || *marker <= 0.0 || *marker >= c.squareMm)
+                return fail("--charuco-marker '" + p.value(charucoMarker) +
+                            "': expected the marker size in mm, above 0 and below --square");
+            c.charucoMarkerMm = marker;
+        }
+        c.outputPath = p.value(output).toStdString();
+        c.fixIntrinsicsFrom = p.value(fixIntrinsics).toStdString();
+        o.calibrateStereo = c;
+    } else if (anyCalibrationOption) {
+        return fail(
+            "--board, --square, --charuco-marker, --output and --fix-intrinsics are for "
+            "--calibrate-stereo");
+    }
     o.headless = p.isSet(headless);
     o.listScenes = p.isSet(listScenes);
     o.scenario = p.value(scenario).toStdString();

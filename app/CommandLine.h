@@ -14,9 +14,20 @@ struct PixelPair {
     int x1 = 0, y1 = 0, x2 = 0, y2 = 0;
 };
 
+// --calibrate-stereo: calibrate a stereo pair from a folder of board images, then exit.
+struct StereoCalibrationOptions {
+    std::string imageDir;
+    int boardCols = 0, boardRows = 0;  // chessboard: inner corners; ChArUco: squares
+    double squareMm = 0.0;
+    std::optional<double> charucoMarkerMm;  // given: the board is a ChArUco board
+    std::string outputPath;
+    std::string fixIntrinsicsFrom;  // a calibration file whose K1, D1, K2, D2 are kept
+};
+
 struct AppOptions {
     bool headless = false;
     bool listScenes = false;
+    std::optional<StereoCalibrationOptions> calibrateStereo;
     std::string scenario;  // built-in name or scene file; empty = remembered / default
     std::string driver;    // driver URI; overrides scenario when given
     RunMode mode = RunMode::Track;

@@ -3,6 +3,7 @@
 #include "app/CommandLine.h"
 #include "app/GuiMain.h"
 #include "app/HeadlessRunner.h"
+#include "app/StereoCalibrationCommand.h"
 #include "drivers/sim/Scene.h"
 
 #include <QApplication>
@@ -17,8 +18,8 @@ namespace {
 // The window needs a QApplication (and a display); everything else must run without one.
 bool needsWindow(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
-        for (const char* flag :
-             {"--headless", "--list-scenes", "--help", "-h", "--version", "-v", "--help-all"})
+        for (const char* flag : {"--headless", "--list-scenes", "--calibrate-stereo", "--help",
+                                 "-h", "--version", "-v", "--help-all"})
             if (std::strcmp(argv[i], flag) == 0) return false;
     }
     return true;
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
         for (const auto& name : vgr::sim::builtinSceneNames()) std::printf("%s\n", name.c_str());
         return 0;
     }
+    if (options.calibrateStereo) return vgr::app::runStereoCalibration(*options.calibrateStereo);
     if (options.headless) return vgr::app::runHeadless(options);
     return vgr::app::runGui(options);
 }

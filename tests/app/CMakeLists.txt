@@ -28,3 +28,9 @@ add_test(NAME test_app_loads_no_qt5
 set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
 vgr_add_app_test(test_app_step test_app_step.cpp)
 vgr_add_app_test(test_app_contour test_app_contour.cpp)
+
+# --calibrate-stereo on opencv-doc's real chessboard pairs (packaging/install-deps.sh installs it).
+add_test(NAME test_app_calibrate_stereo
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_stereo.sh ${PROJECT_BINARY_DIR}
+          /usr/share/doc/opencv-doc/examples/data)
+set_tests_properties(test_app_calibrate_stereo PROPERTIES LABELS unit TIMEOUT 60)

@@ -9,7 +9,7 @@ function(vgr_calibration_test name)
   set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()
 
-vgr_calibration_test(test_stereo_calibration)
+vgr_calibration_test(test_calibration_stereo)
 # The 13 real chessboard pairs of Debian's opencv-doc (packaging/install-deps.sh installs it).
-set_tests_properties(test_stereo_calibration PROPERTIES
+set_tests_properties(test_calibration_stereo PROPERTIES
   ENVIRONMENT "VGR_OPENCV_DOC_DATA=/usr/share/doc/opencv-doc/examples/data")

@@ -364,4 +364,4 @@ class StereoCalibrationTest : public QObject {
 };
 
 QTEST_GUILESS_MAIN(StereoCalibrationTest)
-#include "test_stereo_calibration.moc"
+#include "test_calibration_stereo.moc"
