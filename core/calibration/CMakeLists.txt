@@ -5,6 +5,9 @@ target_sources(vgr_core PRIVATE
   BoardDetector.h BoardDetector.cpp
   StereoCalibrator.h StereoCalibrator.cpp
   StereoCalibrationFile.h StereoCalibrationFile.cpp
-  StereoImageSet.h StereoImageSet.cpp)
+  StereoImageSet.h StereoImageSet.cpp
+  HandEyeCalibrator.h HandEyeCalibrator.cpp
+  HandEyePoseGenerator.h HandEyePoseGenerator.cpp
+  CalibrationMove.h CalibrationMove.cpp)
 # ChArUco detection (opencv-contrib) and reading the images of a calibration folder.
 target_link_libraries(vgr_core PRIVATE opencv_aruco opencv_imgcodecs)

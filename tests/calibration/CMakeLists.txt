@@ -13,3 +13,4 @@ vgr_calibration_test(test_calibration_stereo)
 # The 13 real chessboard pairs of Debian's opencv-doc (packaging/install-deps.sh installs it).
 set_tests_properties(test_calibration_stereo PROPERTIES
   ENVIRONMENT "VGR_OPENCV_DOC_DATA=/usr/share/doc/opencv-doc/examples/data")
+vgr_calibration_test(test_calibration_hand_eye)
