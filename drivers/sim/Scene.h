@@ -8,13 +8,16 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace vgr::sim {
 
 enum class ObjectShape { Plate, Car };
-enum class Surface { Printed, Plain };  // printed = textured, stereo finds depth; plain = none
+// printed = textured, stereo finds depth; plain = none; chessboard = a calibration board printed
+// on the plate's top face (SceneObject::board).
+enum class Surface { Printed, Plain, Chessboard };
 enum class MotionKind { Static, Turntable, LinearActuator, ScriptedPath };
 
 struct Motion {
@@ -39,6 +42,14 @@ struct Motion {
     bool alignWithPath = false;
 };
 
+// A chessboard calibration target: inner corners and square size, printed centred on the top face
+// of a plate, with a white margin around it.
+struct ChessboardPrint {
+    int cols = 9;  // inner corners per row
+    int rows = 6;  // inner corners per column
+    double squareMm = 30.0;
+};
+
 struct SceneObject {
     std::string name;
     ObjectShape shape = ObjectShape::Plate;
@@ -50,7 +61,12 @@ struct SceneObject {
     Motion motion;
     int patternSeed = 1;          // identical seeds give identical-looking objects
     double patternBlockMm = 3.0;  // added: size of the printed pattern's blocks
+    ChessboardPrint board;        // with Surface::Chessboard
 };
+
+// The pose of the board's first inner corner in the object frame (top face centre), with the
+// board's x along its rows of corners and y along its columns, as OpenCV numbers them.
+Pose chessboardInObject(const ChessboardPrint& board);
 
 struct CameraModel {
     int width = 640;
@@ -63,6 +79,18 @@ struct CameraModel {
     double textureThreshold = 6.0;    // local contrast below which stereo finds no depth
     double deliveryLatencyS = 0.010;  // capture to delivery
     bool renderRight = true;
+    // Added for calibration. The mount: the left camera's pose in the flange (identity: the
+    // robot is commanded in the camera frame, as before). Lens distortion (OpenCV's k1, k2, p1,
+    // p2, k3) of each image; the point cloud stays what a rectifying stereo camera delivers.
+    // The right camera's offset: a small rotation and shift from its nominal place, `baselineMm`
+    // along the left camera's x axis.
+    Pose mount = Pose::Identity();
+    std::array<double, 5> distortionLeft{};
+    std::array<double, 5> distortionRight{};
+    Pose rightOffset = Pose::Identity();
+    // The right camera's pose in the left camera's frame.
+    Pose rightInLeft() const;
+    bool hasDistortion() const;
 };
 
 struct RobotModel {

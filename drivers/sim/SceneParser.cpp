@@ -73,6 +73,30 @@ void readCamera(SceneJsonReader& top, CameraModel& cam) {
     cam.deliveryLatencyS =
         r.number("delivery_latency_s", cam.deliveryLatencyS, NumberRange::closed(0.0, 1.0));
     cam.renderRight = r.boolean("render_right", cam.renderRight);
+    // A pose given as position_mm and rpy_deg (both optional, default zero).
+    const auto readPose = [&](const char* key, double maxShiftMm, double maxTurnDeg) {
+        Pose pose = Pose::Identity();
+        const std::string path = std::string("camera.") + key;
+        const json* child = r.child(key);
+        if (!child || !SceneJsonReader::expectObject(*child, path, r.errors())) return pose;
+        SceneJsonReader p(*child, path, r.errors());
+        const Eigen::Vector3d xyz = p.vector3("position_mm", Eigen::Vector3d::Zero(),
+                                              NumberRange::closed(-maxShiftMm, maxShiftMm));
+        const Eigen::Vector3d rpy = p.vector3("rpy_deg", Eigen::Vector3d::Zero(),
+                                              NumberRange::closed(-maxTurnDeg, maxTurnDeg));
+        p.rejectUnknownKeys();
+        return poseFromXyzRpy(xyz.x(), xyz.y(), xyz.z(), rpy[0] * kDeg, rpy[1] * kDeg,
+                              rpy[2] * kDeg);
+    };
+    cam.mount = readPose("mount", 1000.0, 180.0);
+    cam.rightOffset = readPose("right_offset", 20.0, 5.0);
+    const auto readDistortion = [&](const char* key, std::array<double, 5>& out) {
+        // k1, k2, p1, p2, k3: a lens a real stereo head might have, not a fisheye.
+        if (const auto v = r.numbers(key, 5, 5, NumberRange::closed(-2.0, 2.0)))
+            std::copy(v->begin(), v->end(), out.begin());
+    };
+    readDistortion("distortion_left", cam.distortionLeft);
+    readDistortion("distortion_right", cam.distortionRight);
     r.rejectUnknownKeys();
 }
 
@@ -233,12 +257,38 @@ void readObject(const json& node, const std::string& path, Scene& scene, SceneEr
     o.name = r.string("name", "", true);
     if (r.has("name") && o.name.empty()) errors.add(path + ".name", "out of range: empty name");
     o.shape = r.choice("shape", {"plate", "car"}, 0) == 1 ? ObjectShape::Car : ObjectShape::Plate;
+    const int surface = r.choice("surface", {"printed", "plain", "chessboard"}, 0);
     o.surface =
-        r.choice("surface", {"printed", "plain"}, 0) == 1 ? Surface::Plain : Surface::Printed;
+        surface == 1 ? Surface::Plain : (surface == 2 ? Surface::Chessboard : Surface::Printed);
+    if (const json* board = r.child("board");
+        board && SceneJsonReader::expectObject(*board, path + ".board", errors)) {
+        SceneJsonReader b(*board, path + ".board", errors);
+        if (const auto corners = b.numbers("inner_corners", 2, 2, NumberRange::closed(2.0, 50.0))) {
+            o.board.cols = static_cast<int>((*corners)[0]);
+            o.board.rows = static_cast<int>((*corners)[1]);
+            if (o.board.cols != (*corners)[0] || o.board.rows != (*corners)[1])
+                errors.add(path + ".board.inner_corners", "out of range: whole numbers expected");
+        }
+        o.board.squareMm = b.number("square_mm", o.board.squareMm, NumberRange::closed(1.0, 500.0));
+        b.rejectUnknownKeys();
+        if (o.surface != Surface::Chessboard)
+            errors.add(path + ".board", "only for surface \"chessboard\"");
+    }
     const Eigen::Vector3d defaultSize = o.shape == ObjectShape::Car
                                             ? Eigen::Vector3d(400.0, 180.0, 120.0)
                                             : Eigen::Vector3d(110.0, 110.0, 2.0);
     o.sizeMm = r.vector3("size_mm", defaultSize, {0.0, 5000.0, true, false});
+    if (o.surface == Surface::Chessboard) {
+        // The print (inner corners plus one square each side) must fit on the top face.
+        const double needX = (o.board.cols + 1) * o.board.squareMm;
+        const double needY = (o.board.rows + 1) * o.board.squareMm;
+        if (o.shape != ObjectShape::Plate)
+            errors.add(path + ".surface", "a chessboard is printed on a plate only");
+        else if (o.sizeMm.x() < needX || o.sizeMm.y() < needY)
+            errors.add(path + ".size_mm", "out of range: the chessboard needs at least " +
+                                              std::to_string(needX) + " x " +
+                                              std::to_string(needY) + " mm of top face");
+    }
     o.mountHeightMm = r.number("mount_height_mm", 0.0, NumberRange::closed(0.0, 2000.0));
     o.patternSeed = r.integer("pattern_seed", 1, NumberRange::closed(0, 1e9));
     o.patternBlockMm = r.number("pattern_block_mm", 3.0, NumberRange::closed(0.5, 50.0));
@@ -333,6 +383,25 @@ void readDefaults(SceneJsonReader& top, Scene& scene) {
 }
 
 }  // namespace
+
+Pose chessboardInObject(const ChessboardPrint& board) {
+    Pose p = Pose::Identity();
+    p.translation() = Eigen::Vector3d(-0.5 * (board.cols - 1) * board.squareMm,
+                                      -0.5 * (board.rows - 1) * board.squareMm, 0.0);
+    return p;
+}
+
+Pose CameraModel::rightInLeft() const {
+    return Pose(Eigen::Translation3d(baselineMm, 0.0, 0.0)) * rightOffset;
+}
+
+bool CameraModel::hasDistortion() const {
+    for (int i = 0; i < 5; ++i)
+        if (distortionLeft[static_cast<std::size_t>(i)] != 0.0 ||
+            distortionRight[static_cast<std::size_t>(i)] != 0.0)
+            return true;
+    return false;
+}
 
 Result<Scene> parseScene(const std::string& jsonText, const std::string& sourceName) {
     json root;

@@ -74,7 +74,7 @@ Pose SimCellCore::cameraPoseAtLocked(double timeS) const {
         p.linear() =
             Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * p.linear();
     }
-    return p;
+    return p * scene_.camera.mount;  // the robot moves the flange; the camera sits on it
 }
 
 std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index,
@@ -314,7 +314,8 @@ CellTruth SimCellCore::truthAt(double timeS) const {
         // The newest recorded pose at or before timeS (the oldest one if timeS is older).
         const auto it = std::upper_bound(poseHistory_.begin(), poseHistory_.end(), timeS,
                                          [](double t, const auto& e) { return t < e.first; });
-        truth.cameraInBase = it == poseHistory_.begin() ? it->second : std::prev(it)->second;
+        truth.cameraInBase =
+            (it == poseHistory_.begin() ? it->second : std::prev(it)->second) * scene_.camera.mount;
     }
     return truth;
 }
@@ -340,7 +341,7 @@ std::optional<Eigen::Vector2d> SimCellCore::project(const Eigen::Vector3d& point
     Pose camera;
     {
         std::lock_guard lock(robotMutex_);
-        camera = dynamics_.pose();
+        camera = dynamics_.pose() * scene_.camera.mount;
     }
     const Eigen::Vector3d p = camera.inverse() * pointInBase;
     if (p.z() <= 1e-6) return std::nullopt;

@@ -1,5 +1,6 @@
 #include "drivers/sim/StereoRenderer.h"
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -92,7 +93,26 @@ ProjectedBox projectBox(const Intrinsics& k, const Pose& boxInView, const Eigen:
 struct StereoRenderer::ObjectLook {
     std::optional<PrintedPattern> pattern;
     std::optional<CarBody> car;
+    std::optional<ChessboardPrint> board;
 };
+
+namespace {
+
+constexpr float kBoardBlack = 0.06f;
+constexpr float kBoardWhite = 0.85f;
+
+// The printed chessboard at a point of the plate's top face (object frame, mm): inner corners
+// centred on the face, one square beyond them each side, a white margin around.
+float chessboardAlbedo(const ChessboardPrint& b, double x, double y) {
+    const double x0 = -0.5 * (b.cols + 1) * b.squareMm;
+    const double y0 = -0.5 * (b.rows + 1) * b.squareMm;
+    const int ix = static_cast<int>(std::floor((x - x0) / b.squareMm));
+    const int iy = static_cast<int>(std::floor((y - y0) / b.squareMm));
+    if (ix < 0 || iy < 0 || ix > b.cols || iy > b.rows) return kBoardWhite;
+    return (ix + iy) % 2 == 0 ? kBoardBlack : kBoardWhite;
+}
+
+}  // namespace
 
 Intrinsics intrinsicsOf(const CameraModel& camera) {
     Intrinsics k;
@@ -119,11 +139,16 @@ StereoRenderer::StereoRenderer(const Scene& scene)
         if (o.surface == Surface::Printed)
             look->pattern.emplace(o.patternSeed, o.sizeMm.x(), o.sizeMm.y(), o.patternBlockMm);
         if (o.shape == ObjectShape::Car) look->car.emplace(o.sizeMm);
+        if (o.surface == Surface::Chessboard) look->board = o.board;
         looks_.push_back(std::move(look));
     }
     if (scene_.tableSurface == Surface::Printed) {
         tablePattern_.emplace(scene_.tablePatternSeed, scene_.tableSizeMm.x(),
                               scene_.tableSizeMm.y());
+    }
+    if (scene_.camera.hasDistortion()) {
+        distortionMaps(scene_.camera.distortionLeft, distortLeftX_, distortLeftY_);
+        distortionMaps(scene_.camera.distortionRight, distortRightX_, distortRightY_);
     }
     sensorNoise_.create(h + kNoiseMargin, w + kNoiseMargin, CV_32F);
     cv::RNG noiseRng(0x0015e5e0ULL);
@@ -131,6 +156,31 @@ StereoRenderer::StereoRenderer(const Scene& scene)
 }
 
 StereoRenderer::~StereoRenderer() = default;
+
+void StereoRenderer::distortionMaps(const std::array<double, 5>& coefficients, cv::Mat& mapX,
+                                    cv::Mat& mapY) const {
+    // For each pixel of the distorted image, the pixel of the ideal (pinhole) render it shows.
+    const int w = intrinsics_.width, h = intrinsics_.height;
+    const cv::Matx33d k(intrinsics_.fx, 0.0, intrinsics_.cx, 0.0, intrinsics_.fy, intrinsics_.cy,
+                        0.0, 0.0, 1.0);
+    std::vector<cv::Point2f> distorted;
+    distorted.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u)
+            distorted.emplace_back(static_cast<float>(u), static_cast<float>(v));
+    std::vector<cv::Point2f> ideal;
+    cv::undistortPoints(
+        distorted, ideal, k, cv::Mat(coefficients), cv::noArray(), k,
+        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 20, 1e-6));
+    mapX.create(h, w, CV_32F);
+    mapY.create(h, w, CV_32F);
+    for (int v = 0; v < h; ++v)
+        for (int u = 0; u < w; ++u) {
+            const cv::Point2f& p = ideal[static_cast<std::size_t>(v) * w + u];
+            mapX.at<float>(v, u) = p.x;
+            mapY.at<float>(v, u) = p.y;
+        }
+}
 
 bool StereoRenderer::CastPoses::matches(const Pose& view, const std::vector<Pose>& objects) const {
     if (!valid || objects.size() != objectPoses.size()) return false;
@@ -268,6 +318,22 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase, const
                     if (look.pattern) {
                         const Eigen::Vector3d p = origin + tNear * d;
                         albedo = look.pattern->albedo(p.x(), p.y());
+                        isTextured = true;
+                    } else if (look.board) {
+                        // The mean over 4x4 rays across the pixel: the squares' edges are
+                        // area-sampled as a lens and sensor would, so corners keep their
+                        // sub-pixel position.
+                        float sum = 0.0f;
+                        for (int sv = 0; sv < 4; ++sv)
+                            for (int su = 0; su < 4; ++su) {
+                                const Eigen::Vector3d ds =
+                                    d + a.col(0) * ((su - 1.5) * 0.25 / intrinsics_.fx) +
+                                    a.col(1) * ((sv - 1.5) * 0.25 / intrinsics_.fy);
+                                const double ts = -origin.z() / ds.z();
+                                const Eigen::Vector3d ps = origin + ts * ds;
+                                sum += chessboardAlbedo(*look.board, ps.x(), ps.y());
+                            }
+                        albedo = sum / 16.0f;
                         isTextured = true;
                     } else {
                         albedo = kPlainAlbedo;
@@ -463,15 +529,39 @@ void StereoRenderer::render(const Pose& cameraInBase, const std::vector<Pose>& o
     }
     toImage(shadeLeft_, rng, frame.left);
     if (renderRight) {
+        // The matcher's right view: rectified, `baselineMm` along the left camera's x axis.
         Pose rightInBase = cameraInBase;
         rightInBase.translation() += cameraInBase.linear().col(0) * intrinsics_.baselineMm;
         if (!rightCast_.matches(rightInBase, objectPoses)) {
             castView(rightInBase, objectPoses, depthRight_, shadeRight_, texturedRight_);
             rightCast_.remember(rightInBase, objectPoses);
         }
-        toImage(shadeRight_, rng, frame.right);
+        if (scene_.camera.rightOffset.matrix() == Pose::Identity().matrix()) {
+            toImage(shadeRight_, rng, frame.right);
+        } else {
+            // The right image as its camera really stands, turned and shifted a little.
+            const Pose actualRightInBase = cameraInBase * scene_.camera.rightInLeft();
+            if (!actualRightCast_.matches(actualRightInBase, objectPoses)) {
+                castView(actualRightInBase, objectPoses, depthActualRight_, shadeActualRight_,
+                         texturedActualRight_);
+                actualRightCast_.remember(actualRightInBase, objectPoses);
+            }
+            toImage(shadeActualRight_, rng, frame.right);
+        }
     } else {
         frame.right.release();
+    }
+    if (!distortLeftX_.empty()) {
+        cv::Mat distorted;
+        cv::remap(frame.left, distorted, distortLeftX_, distortLeftY_, cv::INTER_LINEAR,
+                  cv::BORDER_REPLICATE);
+        frame.left = distorted;
+        if (!frame.right.empty()) {
+            cv::Mat distortedRight;  // its own buffer: `distorted` is the left image now
+            cv::remap(frame.right, distortedRight, distortRightX_, distortRightY_, cv::INTER_LINEAR,
+                      cv::BORDER_REPLICATE);
+            frame.right = distortedRight;
+        }
     }
 
     matchability(valid_);

@@ -15,6 +15,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -66,6 +67,8 @@ class StereoRenderer {
     // Which left pixels a stereo matcher would measure.
     void matchability(cv::Mat& valid);
     void toImage(const cv::Mat& shade, cv::RNG& rng, cv::Mat& image);
+    void distortionMaps(const std::array<double, 5>& coefficients, cv::Mat& mapX,
+                        cv::Mat& mapY) const;
 
     Scene scene_;
     Intrinsics intrinsics_;
@@ -86,7 +89,11 @@ class StereoRenderer {
         bool matches(const Pose& view, const std::vector<Pose>& objects) const;
         void remember(const Pose& view, const std::vector<Pose>& objects);
     };
-    CastPoses leftCast_, rightCast_;
+    CastPoses leftCast_, rightCast_, actualRightCast_;
+    // With a right-camera offset: its image is cast from where it really stands.
+    cv::Mat depthActualRight_, shadeActualRight_, texturedActualRight_;
+    // With lens distortion: per distorted pixel, where the ideal render is sampled.
+    cv::Mat distortLeftX_, distortLeftY_, distortRightX_, distortRightY_;
     cv::Mat valid_, disparity_, scratchA_, scratchB_, squares_;
     // Kept between frames so a frame allocates nothing but its outputs.
     cv::Mat disparityMax_, disparityMin_, noisyShade_;

@@ -14,3 +14,6 @@ vgr_calibration_test(test_calibration_stereo)
 set_tests_properties(test_calibration_stereo PROPERTIES
   ENVIRONMENT "VGR_OPENCV_DOC_DATA=/usr/share/doc/opencv-doc/examples/data")
 vgr_calibration_test(test_calibration_hand_eye)
+vgr_calibration_test(test_calibration_sim_cell)
+target_link_libraries(test_calibration_sim_cell PRIVATE vgr::drivers)
+set_tests_properties(test_calibration_sim_cell PROPERTIES LABELS integration)

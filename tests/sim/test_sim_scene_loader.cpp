@@ -116,8 +116,57 @@ class SceneLoaderTest : public QObject {
         QTest::newRow("top level not an object")
             << QString("[1, 2]")
             << "bad.json: (top level): wrong type: expected an object, got an array";
+        QTest::newRow("distortion of the wrong length")
+            << QString::fromStdString(sceneText(R"("distortion_left": [0.1, 0.0])"))
+            << "bad.json: camera.distortion_left: wrong length: expected 5 numbers, got 2";
+        QTest::newRow("right camera turned too far")
+            << QString::fromStdString(sceneText(R"("right_offset": {"rpy_deg": [0, 8, 0]})"))
+            << "bad.json: camera.right_offset.rpy_deg[1]: out of range";
+        QTest::newRow("mount key unknown")
+            << QString::fromStdString(sceneText(R"("mount": {"xyz": [0, 0, 0]})"))
+            << "bad.json: camera.mount.xyz: unknown key";
+        QTest::newRow("chessboard bigger than its plate")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)", R"({"kind": "static"})",
+                   R"(, {"name": "board", "position_mm": [0, 0], "surface": "chessboard", "board": {"inner_corners": [9, 6], "square_mm": 30}, "size_mm": [250, 240, 3]})"))
+            << "bad.json: objects[4].size_mm: out of range: the chessboard needs at least 300";
+        QTest::newRow("board on a printed plate")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)", R"({"kind": "static"})",
+                   R"(, {"name": "board", "position_mm": [0, 0], "board": {"square_mm": 30}})"))
+            << "bad.json: objects[4].board: only for surface \"chessboard\"";
+        QTest::newRow("fractional corner count")
+            << QString::fromStdString(sceneText(
+                   R"("fps": 30)", R"({"kind": "static"})",
+                   R"(, {"name": "board", "position_mm": [0, 0], "surface": "chessboard", "board": {"inner_corners": [9.5, 6]}, "size_mm": [400, 300, 3]})"))
+            << "bad.json: objects[4].board.inner_corners: out of range: whole numbers expected";
         QTest::newRow("missing objects")
             << QString(R"({"name": "x"})") << "bad.json: objects: missing required field";
+    }
+
+    void calibrationFieldsAreRead() {
+        const auto r = parseScene(
+            sceneText(
+                R"("mount": {"position_mm": [60, -70, 40], "rpy_deg": [3, 0, 0]},
+                         "distortion_left": [-0.1, 0.05, 0.001, 0, 0],
+                         "right_offset": {"position_mm": [0, 1, 0], "rpy_deg": [0, 0.5, 0]})",
+                R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4})",
+                R"(, {"name": "board", "position_mm": [0, 0], "surface": "chessboard", "board": {"inner_corners": [7, 5], "square_mm": 40}, "size_mm": [340, 260, 3]})"),
+            "calib.json");
+        QVERIFY2(r.ok(), r.error().c_str());
+        QVERIFY((r->camera.mount.translation() - Eigen::Vector3d(60, -70, 40)).norm() < 1e-12);
+        QCOMPARE(r->camera.distortionLeft[0], -0.1);
+        QCOMPARE(r->camera.distortionRight[0], 0.0);
+        QVERIFY(r->camera.hasDistortion());
+        QVERIFY((r->camera.rightInLeft().translation() - Eigen::Vector3d(90, 1, 0)).norm() < 1e-12);
+        const SceneObject& board = r->objects[4];
+        QCOMPARE(board.surface, Surface::Chessboard);
+        QCOMPARE(board.board.cols, 7);
+        QCOMPARE(board.board.squareMm, 40.0);
+        // The first inner corner: 3 squares left of and 2 above the centre.
+        QVERIFY(
+            (chessboardInObject(board.board).translation() - Eigen::Vector3d(-120, -80, 0)).norm() <
+            1e-12);
     }
 
     void badFiles() {
