@@ -1,5 +1,7 @@
 #include "app/CellConfiguration.h"
 
+#include "core/calibration/HandEyeCalibrationFile.h"
+
 #include <algorithm>
 
 namespace vgr::app {
@@ -30,6 +32,11 @@ Result<CellConfiguration> makeCellConfiguration(const AppOptions& options,
     c.limits.maxLinearStepPerTick = c.limits.maxLinearSpeed / c.control.rateHz;
     if (Status s = validate(c.limits, "cell limits of scene '" + scene.name + "'"); !s)
         return Result<CellConfiguration>::failure(s.message());
+    if (!options.cameraMountPath.empty()) {
+        auto mount = calib::readCameraMount(options.cameraMountPath);
+        if (!mount) return Result<CellConfiguration>::failure("--camera-mount: " + mount.error());
+        c.cameraMount = mount.value();
+    }
     return c;
 }
 

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
+
 namespace vgr::app {
 
 struct CellConfiguration {
@@ -22,6 +24,9 @@ struct CellConfiguration {
     // Contour following measures the slant this far ahead (at the set speed), about the loops'
     // latency plus the orientation loops' time constant.
     double contourPreviewS = 0.25;
+    // The camera's pose in the flange, when the robot is commanded in the flange frame (a
+    // calibrated mount, --camera-mount): the loops then see and command the camera through it.
+    std::optional<Pose> cameraMount;
 };
 
 Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const sim::Scene& scene);

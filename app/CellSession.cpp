@@ -1,5 +1,6 @@
 #include "app/CellSession.h"
 
+#include "drivers/CameraMountedRobot.h"
 #include "drivers/sim/SimCell.h"
 
 #include <chrono>
@@ -48,6 +49,8 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
     port.clock = simCell ? std::function<double()>([simCell] { return simCell->now(); })
                          : std::function<double()>(steadySeconds);
     std::shared_ptr<Robot> robot = d.robot;
+    if (config->cameraMount)
+        robot = std::make_shared<CameraMountedRobot>(robot, *config->cameraMount);
     port.state = [robot] { return robot->state(); };
     port.send = [robot](const RobotCommand& c) { return robot->send(c); };
     port.stopNow = [robot] { robot->stopNow(); };

@@ -5,6 +5,7 @@
 #include "core/recording/RecordingWriter.h"
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
+#include "drivers/CameraMountedRobot.h"
 #include "drivers/sim/SimCell.h"
 
 #include <nlohmann/json.hpp>
@@ -93,7 +94,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
 
     sim::SimCell cell(scene, options.seed);
     auto camera = cell.camera();
-    auto robot = cell.robot();
+    std::shared_ptr<Robot> robot = cell.robot();
+    if (cfg.cameraMount) robot = std::make_shared<CameraMountedRobot>(robot, *cfg.cameraMount);
     if (Status s = robot->connect(); !s) return fail(3, "robot: " + s.message());
     if (Status s = robot->setEnabled(true); !s) return fail(3, "robot: " + s.message());
     if (Status s = camera->start(); !s) return fail(3, "camera: " + s.message());

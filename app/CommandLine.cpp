@@ -95,6 +95,10 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption fixIntrinsics(
         "fix-intrinsics", "Keep K1, D1, K2, D2 of this calibration file; solve R and T only.",
         "FILE");
+    const QCommandLineOption cameraMount(
+        "camera-mount", "Camera mount (flange -> left camera) from a hand-eye calibration YAML.",
+        "FILE");
+    p.addOption(cameraMount);
     p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics});
     p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed, gains,
                   report, record, target, stepAxis, stepAmplitude, standoff, select, contour,
@@ -190,6 +194,7 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     if (p.isSet(gains)) o.gains = p.value(gains).toStdString();
     o.reportPath = p.value(report).toStdString();
     o.recordDir = p.value(record).toStdString();
+    o.cameraMountPath = p.value(cameraMount).toStdString();
     o.targetName = p.value(target).toStdString();
     if (p.isSet(stepAxis)) {
         const QString a = p.value(stepAxis);

@@ -42,6 +42,7 @@ struct AppOptions {
     std::string stepAxis = "x";
     std::optional<double> stepAmplitude;  // mm or degrees
     std::optional<double> standoffMm;
+    std::string cameraMountPath;  // hand-eye YAML: the loops command the camera through it
     // GUI testability
     std::optional<std::pair<int, int>> selectPx;
     std::optional<PixelPair> contourPx;

@@ -8,6 +8,7 @@ target_sources(vgr_core PRIVATE
   StereoImageSet.h StereoImageSet.cpp
   HandEyeCalibrator.h HandEyeCalibrator.cpp
   HandEyePoseGenerator.h HandEyePoseGenerator.cpp
-  CalibrationMove.h CalibrationMove.cpp)
+  CalibrationMove.h CalibrationMove.cpp
+  HandEyeCalibrationFile.h HandEyeCalibrationFile.cpp)
 # ChArUco detection (opencv-contrib) and reading the images of a calibration folder.
 target_link_libraries(vgr_core PRIVATE opencv_aruco opencv_imgcodecs)

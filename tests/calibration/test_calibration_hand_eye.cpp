@@ -5,10 +5,12 @@
 // safety limiter, with STOP and a stale robot state.
 
 #include "core/calibration/CalibrationMove.h"
+#include "core/calibration/HandEyeCalibrationFile.h"
 #include "core/calibration/HandEyeCalibrator.h"
 #include "core/calibration/HandEyePoseGenerator.h"
 #include "core/control/SafetyLimiter.h"
 
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <opencv2/calib3d.hpp>
@@ -251,6 +253,33 @@ class HandEyeTest : public QObject {
         auto few = calibrateHandEye({still[0], still[1]}, board(), cv::Mat(), cv::Mat());
         QVERIFY(!few.ok());
         QVERIFY(few.error().find("2 samples, at least 5 needed") != std::string::npos);
+    }
+
+    void badMountFilesAreRefusedWithFileFieldAndProblem() {
+        QTemporaryDir dir;
+        const auto write = [&](const char* name, const cv::Mat& m) {
+            const std::string path = dir.filePath(name).toStdString();
+            cv::FileStorage fs(path, cv::FileStorage::WRITE);
+            fs << "camera_in_flange" << m;
+            return path;
+        };
+        cv::Mat scaled = cv::Mat::eye(4, 4, CV_64F);
+        scaled.at<double>(0, 0) = 2.0;
+        cv::Mat far = cv::Mat::eye(4, 4, CV_64F);
+        far.at<double>(0, 3) = 5000.0;
+        const std::pair<std::string, std::string> cases[] = {
+            {write("small.yaml", cv::Mat::eye(3, 3, CV_64F)), "expected a 4x4 matrix, got 3x3"},
+            {write("scaled.yaml", scaled), "the upper 3x3 block is not a rotation"},
+            {write("far.yaml", far), "the camera lies more than 2 m from the flange"},
+        };
+        for (const auto& [path, problem] : cases) {
+            const auto r = readCameraMount(path);
+            QVERIFY(!r.ok());
+            QVERIFY2(r.error().rfind(path + ": camera_in_flange: " + problem, 0) == 0,
+                     r.error().c_str());
+        }
+        const auto missing = readCameraMount(dir.filePath("none.yaml").toStdString());
+        QVERIFY(!missing.ok() && missing.error().find("no such file") != std::string::npos);
     }
 
     // A robot that is exactly where it was commanded, on a simulated 100 Hz clock.

@@ -6,12 +6,15 @@
 // board poses (solvePnP with the calibrated left camera).
 
 #include "core/calibration/CalibrationMove.h"
+#include "core/calibration/HandEyeCalibrationFile.h"
 #include "core/calibration/HandEyeCalibrator.h"
 #include "core/calibration/HandEyePoseGenerator.h"
 #include "core/calibration/StereoCalibrator.h"
 #include "core/control/SafetyLimiter.h"
+#include "drivers/CameraMountedRobot.h"
 #include "drivers/sim/SimCell.h"
 
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <opencv2/calib3d.hpp>
@@ -206,6 +209,41 @@ class SimCellCalibrationTest : public QObject {
                     toString(handEye->chosen().method), mountMm, mountDeg);
         QVERIFY2(mountMm < 1.0, "mount off by 1 mm or more");
         QVERIFY2(mountDeg < 0.2, "mount off by 0.2 degrees or more");
+
+        // The mount as the loops load it (--camera-mount).
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("mount.yaml").toStdString();
+        QVERIFY(writeHandEyeCalibration(handEye.value(), samples.size(), path).ok());
+        const auto read = readCameraMount(path);
+        QVERIFY2(read.ok(), read.error().c_str());
+        QVERIFY((read->matrix() - mount.matrix()).cwiseAbs().maxCoeff() < 1e-9);
+    }
+
+    // The loops see the camera through the mount: its pose, and its velocity as a point riding on
+    // the turning flange; a command for the camera becomes the flange pose that puts it there.
+    void mountedRobotConvertsPosesAndVelocities() {
+        RobotState flange;
+        flange.toolInBase = poseFromXyzRpy(500, 20, 600, 3.0, 0.2, -1.0);
+        flange.toolVelocity << 30, -10, 5, 0.2, -0.4, 0.3;
+        const RobotState camera = cameraStateFromFlange(flange, kMount);
+        QVERIFY((camera.toolInBase.matrix() - (flange.toolInBase * kMount).matrix()).norm() < 1e-9);
+        // Finite difference: the flange 1 ms later, the camera on it.
+        const double dt = 1e-6;
+        Pose later = flange.toolInBase;
+        later.translation() += flange.toolVelocity.head<3>() * dt;
+        const Eigen::Vector3d w = flange.toolVelocity.tail<3>();
+        later.linear() = Eigen::AngleAxisd(w.norm() * dt, w.normalized()) * later.linear();
+        const Eigen::Vector3d moved =
+            ((later * kMount).translation() - camera.toolInBase.translation()) / dt;
+        QVERIFY((moved - camera.toolVelocity.head<3>()).norm() < 1e-3);
+        QVERIFY((camera.toolVelocity.tail<3>() - w).norm() < 1e-12);
+
+        RobotCommand c;
+        c.targetToolInBase = camera.toolInBase;
+        c.velocityFeedForward = camera.toolVelocity;
+        const RobotCommand f = flangeCommandFromCamera(c, kMount);
+        QVERIFY((f.targetToolInBase.matrix() - flange.toolInBase.matrix()).norm() < 1e-9);
+        QVERIFY((f.velocityFeedForward - flange.toolVelocity).norm() < 1e-9);
     }
 };
 

@@ -1,0 +1,88 @@
+#include "core/calibration/HandEyeCalibrationFile.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+namespace vgr::calib {
+
+Status writeHandEyeCalibration(const HandEyeResult& result, std::size_t sampleCount,
+                               const std::string& path) {
+    const std::string temporary = path + ".part";
+    try {
+        cv::FileStorage fs(temporary, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+        if (!fs.isOpened()) return Status::failure(path + ": cannot be written");
+        const HandEyeSolution& chosen = result.chosen();
+        cv::Mat m;
+        const Eigen::Matrix4d matrix = chosen.cameraInFlange.matrix();
+        cv::eigen2cv(matrix, m);
+        fs << "camera_in_flange" << m;
+        fs << "method" << toString(chosen.method);
+        fs << "samples" << static_cast<int>(sampleCount);
+        fs << "residual_mm" << chosen.residualMm << "residual_deg" << chosen.residualDeg;
+        if (chosen.reprojectionPx) fs << "reprojection_px" << *chosen.reprojectionPx;
+        // Every method that solved: residual mm, residual deg, reprojection px (-1: not measured).
+        fs << "methods"
+           << "[";
+        for (const auto& s : result.solutions) {
+            fs << "{"
+               << "name" << toString(s.method);
+            if (s.ok())
+                fs << "residual_mm" << s.residualMm << "residual_deg" << s.residualDeg;
+            else
+                fs << "problem" << s.problem;
+            if (s.reprojectionPx) fs << "reprojection_px" << *s.reprojectionPx;
+            fs << "}";
+        }
+        fs << "]";
+        fs.release();
+        std::filesystem::rename(temporary, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        return Status::failure(path + ": cannot be written: " + e.what());
+    }
+    return Status::success();
+}
+
+Result<Pose> readCameraMount(const std::string& path) {
+    using R = Result<Pose>;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+        return R::failure(path + ": cannot be opened (no such file)");
+    cv::Mat m;
+    try {
+        cv::FileStorage fs(path, cv::FileStorage::READ);
+        if (!fs.isOpened()) return R::failure(path + ": cannot be opened");
+        if (fs["camera_in_flange"].empty()) return R::failure(path + ": camera_in_flange: missing");
+        fs["camera_in_flange"] >> m;
+    } catch (const cv::Exception& e) {
+        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
+    }
+    if (m.rows != 4 || m.cols != 4)
+        return R::failure(path + ": camera_in_flange: expected a 4x4 matrix, got " +
+                          std::to_string(m.rows) + "x" + std::to_string(m.cols));
+    m.convertTo(m, CV_64F);
+    Eigen::Matrix4d matrix;
+    cv::cv2eigen(m, matrix);
+    if (!matrix.allFinite())
+        return R::failure(path + ": camera_in_flange: holds a value that is not a finite number");
+    const Eigen::Matrix3d r = matrix.topLeftCorner<3, 3>();
+    const double orthogonality =
+        (r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (orthogonality > 1e-6 || r.determinant() < 0.0)
+        return R::failure(path + ": camera_in_flange: the upper 3x3 block is not a rotation");
+    if (matrix.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+        return R::failure(path + ": camera_in_flange: the last row must be 0 0 0 1");
+    if (matrix.topRightCorner<3, 1>().norm() > 2000.0)
+        return R::failure(path +
+                          ": camera_in_flange: the camera lies more than 2 m from the "
+                          "flange (the file is in mm)");
+    Pose p = Pose::Identity();
+    p.matrix() = matrix;
+    return p;
+}
+
+}  // namespace vgr::calib

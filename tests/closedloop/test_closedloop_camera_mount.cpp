@@ -1,0 +1,186 @@
+// Tracking with the camera on a bracket: the paper scene with the camera 100 mm and 5 degrees
+// off the flange (the robot is commanded in the flange). With the calibrated mount
+// (--camera-mount, here the truth off by 1 mm and 0.2 degrees) the tracking figures of the plain
+// scene hold; without it the loops command the flange as if it were the camera, and the figures
+// are missed. Both runs are shown.
+
+#include "core/geometry/Pose.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <opencv2/core.hpp>
+
+#include <numbers>
+
+using namespace vgr;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The truth of the scene: 100.5 mm off the flange, turned by 4.9 degrees.
+const Pose kMount = poseFromXyzRpy(60.0, -70.0, 40.0, 3.0 * kDeg, -3.0 * kDeg, 2.5 * kDeg);
+
+QJsonArray array3(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+
+QJsonObject poseJson(const Pose& p) {
+    return QJsonObject{{"position_mm", array3(p.translation())},
+                       {"rpy_deg", array3(rpyFromRotation(p.linear()) / kDeg)}};
+}
+
+// paper-tracking with the camera on the mount; the robot's initial pose is the flange's, so
+// that the camera starts where it does in the plain scene.
+QString writeMountedScene(const QTemporaryDir& dir) {
+    QFile in(VGR_SCENES_DIR "/paper-tracking.json");
+    if (!in.open(QIODevice::ReadOnly)) return {};
+    QJsonObject scene = QJsonDocument::fromJson(in.readAll()).object();
+    scene["name"] = "paper-tracking-mounted";
+    QJsonObject camera = scene["camera"].toObject();
+    camera["mount"] = poseJson(kMount);
+    scene["camera"] = camera;
+    QJsonObject robot = scene["robot"].toObject();
+    const QJsonObject tool = robot["initial_tool"].toObject();
+    const QJsonArray p = tool["position_mm"].toArray(), r = tool["rpy_deg"].toArray();
+    const Pose cameraStart =
+        poseFromXyzRpy(p[0].toDouble(), p[1].toDouble(), p[2].toDouble(), r[0].toDouble() * kDeg,
+                       r[1].toDouble() * kDeg, r[2].toDouble() * kDeg);
+    robot["initial_tool"] = poseJson(cameraStart * kMount.inverse());
+    scene["robot"] = robot;
+    const QString path = dir.filePath("paper-tracking-mounted.json");
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly)) return {};
+    out.write(QJsonDocument(scene).toJson());
+    return path;
+}
+
+// A calibrated mount: the truth off by the tolerance, 1 mm and 0.2 degrees.
+QString writeCalibratedMount(const QTemporaryDir& dir) {
+    Pose m = kMount;
+    m.translation() += Eigen::Vector3d(0.6, -0.6, 0.529);  // 1.0 mm
+    m.linear() =
+        m.linear() *
+        Eigen::AngleAxisd(0.2 * kDeg, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+    const QString path = dir.filePath("mount.yaml");
+    cv::FileStorage fs(path.toStdString(), cv::FileStorage::WRITE);
+    cv::Mat matrix(4, 4, CV_64F);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) matrix.at<double>(i, j) = m.matrix()(i, j);
+    fs << "camera_in_flange" << matrix;
+    return path;
+}
+
+struct Run {
+    int exitCode = -1;
+    QString stderrText;
+    QJsonObject report;
+};
+
+Run runOperator(const QStringList& args) {
+    QTemporaryDir dir;
+    const QString reportPath = dir.filePath("report.json");
+    QProcess p;
+    p.start(VGR_OPERATOR_EXE,
+            QStringList{"--headless"} + args + QStringList{"--report", reportPath});
+    Run r;
+    if (!p.waitForFinished(600000)) {
+        p.kill();
+        p.waitForFinished();
+        r.stderrText = "timed out";
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.stderrText = QString::fromUtf8(p.readAllStandardError());
+    QFile f(reportPath);
+    if (f.open(QIODevice::ReadOnly)) r.report = QJsonDocument::fromJson(f.readAll()).object();
+    return r;
+}
+
+double at(const QJsonObject& o, const QString& path) {
+    QJsonValue v = o;
+    for (const QString& key : path.split('.')) v = v.toObject().value(key);
+    return v.toDouble(std::nan(""));
+}
+
+void show(const char* what, const Run& r) {
+    qInfo(
+        "%s: exit %d, locked %.3f, lost %g, switches %g, lateral rms %.2f mm, standoff rms "
+        "%.2f mm, yaw rms %.2f deg",
+        what, r.exitCode, at(r.report, "target.locked_fraction"),
+        at(r.report, "target.lost_events"), at(r.report, "target.identity_switches"),
+        at(r.report, "error.lateral_mm.rms"), at(r.report, "error.standoff_mm.rms"),
+        at(r.report, "error.yaw_deg.rms"));
+}
+
+}  // namespace
+
+class TestCameraMount : public QObject {
+    Q_OBJECT
+  private slots:
+    // 100 mm/s, the paper's speed: with the mount the plain scene's figures hold; without it the
+    // lateral error doubles (measured 0.90 against 1.92 mm RMS). The servo closes its loops on the
+    // image, so the target is still held: the mount error shows as error, not as a loss.
+    void paperSpeedHoldsItsFiguresOnlyWithTheMount() {
+        QTemporaryDir dir;
+        const QString scene = writeMountedScene(dir);
+        QVERIFY(!scene.isEmpty());
+        const QString mount = writeCalibratedMount(dir);
+        const QStringList common{"--scenario", scene, "--mode", "track", "--duration", "20"};
+        const Run calibrated = runOperator(common + QStringList{"--camera-mount", mount});
+        show("100 mm/s with the calibrated mount", calibrated);
+        const Run uncalibrated = runOperator(common);
+        show("100 mm/s without the mount", uncalibrated);
+
+        QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.stderrText));
+        QCOMPARE(at(calibrated.report, "target.identity_switches"), 0.0);
+        QCOMPARE(at(calibrated.report, "target.lost_events"), 0.0);
+        QVERIFY(at(calibrated.report, "target.locked_fraction") >= 0.99);
+        QVERIFY(at(calibrated.report, "error.lateral_mm.rms") <= 3.0);
+        QVERIFY(at(calibrated.report, "error.standoff_mm.rms") <= 2.0);
+        QVERIFY(at(calibrated.report, "error.yaw_deg.rms") <= 2.0);
+        QVERIFY2(uncalibrated.exitCode == 0, qPrintable(uncalibrated.stderrText));
+        QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") >=
+                1.6 * at(calibrated.report, "error.lateral_mm.rms"));
+    }
+
+    // 500 mm/s: the fast-target figure (lateral RMS within 10 mm) holds with the mount (8.63 mm)
+    // and is missed without it (10.65 mm).
+    void fastTargetMeetsItsFigureOnlyWithTheMount() {
+        QTemporaryDir dir;
+        const QString scene = writeMountedScene(dir);
+        const QString mount = writeCalibratedMount(dir);
+        const QStringList common{"--scenario", scene, "--mode",         "track",
+                                 "--duration", "20",  "--target-speed", "500"};
+        const Run calibrated = runOperator(common + QStringList{"--camera-mount", mount});
+        show("500 mm/s with the calibrated mount", calibrated);
+        const Run uncalibrated = runOperator(common);
+        show("500 mm/s without the mount", uncalibrated);
+        QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.stderrText));
+        QCOMPARE(at(calibrated.report, "target.identity_switches"), 0.0);
+        QVERIFY(at(calibrated.report, "error.lateral_mm.rms") <= 10.0);
+        QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") > 10.0);
+    }
+
+    void aBadMountFileIsRefused() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("bad.yaml");
+        {
+            cv::FileStorage fs(path.toStdString(), cv::FileStorage::WRITE);
+            fs << "camera_in_flange" << cv::Mat::eye(3, 3, CV_64F);
+        }
+        const Run r = runOperator(
+            {"--scenario", "paper-tracking", "--duration", "1", "--camera-mount", path});
+        QVERIFY(r.exitCode != 0);
+        QVERIFY2(r.stderrText.contains("--camera-mount: " + path +
+                                       ": camera_in_flange: expected a 4x4 matrix, got 3x3"),
+                 qPrintable(r.stderrText));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCameraMount)
+#include "test_closedloop_camera_mount.moc"
