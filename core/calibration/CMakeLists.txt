@@ -9,6 +9,7 @@ target_sources(vgr_core PRIVATE
   HandEyeCalibrator.h HandEyeCalibrator.cpp
   HandEyePoseGenerator.h HandEyePoseGenerator.cpp
   CalibrationMove.h CalibrationMove.cpp
-  HandEyeCalibrationFile.h HandEyeCalibrationFile.cpp)
+  HandEyeCalibrationFile.h HandEyeCalibrationFile.cpp
+  SampleCoverage.h SampleCoverage.cpp)
 # ChArUco detection (opencv-contrib) and reading the images of a calibration folder.
 target_link_libraries(vgr_core PRIVATE opencv_aruco opencv_imgcodecs)

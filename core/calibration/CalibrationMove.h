@@ -18,7 +18,8 @@ class HandEyeSequence {
   public:
     enum class Phase { Moving, Settling, ReadyForSample, Returning, Done, Stopped };
 
-    // `plan`'s refused poses are skipped. `settleS`: wait after each move before sampling.
+    // `plan` must outlive the sequence; its refused poses are skipped. `settleS`: wait after
+    // each move before sampling.
     HandEyeSequence(const HandEyePosePlan& plan, const Pose& startFlangeInBase,
                     double settleS = 0.5);
 
