@@ -10,6 +10,7 @@
 #include "core/recording/RecordingWriter.h"
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
+#include "drivers/CameraMountedRobot.h"
 #include "drivers/sim/SimCell.h"
 
 #include <algorithm>
@@ -95,7 +96,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             kExitBadInput,
             "scene '" + scene.name + "' has no default contour points: give --contour X1,Y1:X2,Y2");
     auto camera = cell.camera();
-    auto robot = cell.robot();
+    std::shared_ptr<Robot> robot = cell.robot();
+    if (cfg.cameraMount) robot = std::make_shared<CameraMountedRobot>(robot, *cfg.cameraMount);
     if (Status s = robot->connect(); !s) return fail(kExitDriverFailed, "robot: " + s.message());
     if (Status s = robot->setEnabled(true); !s)
         return fail(kExitDriverFailed, "robot: " + s.message());
