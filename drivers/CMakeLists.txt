@@ -13,3 +13,4 @@ target_sources(vgr_drivers PRIVATE
 
 add_subdirectory(sim)
 add_subdirectory(playback)
+add_subdirectory(egm)

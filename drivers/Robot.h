@@ -25,6 +25,8 @@ class Robot {
     // and disables itself. Safe to call from any thread, at any time.
     virtual void stopNow() = 0;
     virtual RobotState state() const = 0;  // the newest state
+    // The link to the controller, for the operator (allocates: not for the control tick).
+    virtual RobotLinkStatus linkStatus() const { return {}; }
     virtual std::string describe() const = 0;
     virtual void setErrorHandler(std::function<void(const std::string&)> handler) = 0;
 };

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages vgr-operator builds, tests and runs with.
 # Idempotent: it asks apt only for what is missing, so a ready machine pays nothing.
+#   --fuzz   also clang and libFuzzer, for the `fuzz` preset (the release build stays on GCC)
 set -euo pipefail
 
 packages=(
@@ -9,8 +10,15 @@ packages=(
   libqt6opengl6-dev libgl-dev libglx-mesa0 libgl1-mesa-dri
   libvtk9-dev libpcl-dev libopencv-dev libeigen3-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  libprotobuf-dev protobuf-compiler
   xvfb xauth xdotool
 )
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install-deps.sh: unknown option '$arg' (expected --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,6 +3,7 @@
 set(CMAKE_AUTOMOC ON)
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(egm)
 add_subdirectory(control)
 add_subdirectory(perception)
 add_subdirectory(ui)

@@ -4,6 +4,8 @@
 #include "core/geometry/Pose.h"
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace vgr {
 
@@ -26,6 +28,22 @@ struct RobotCommand {
     Pose targetToolInBase = Pose::Identity();
     // Optional feed-forward velocity of the target pose (mm/s, rad/s, base frame).
     Vector6d velocityFeedForward = Vector6d::Zero();
+};
+
+// What a driver's link to its controller looks like, for the operator: the GUI shows these as
+// they are, so it needs no concrete driver. Figures a driver does not measure stay empty.
+struct RobotLinkStatus {
+    std::string protocol;  // "ABB EGM", "simulated"; empty: the driver reports no link
+    std::string peer;      // the controller's address, e.g. "192.168.125.1:6510"
+    std::string motors;    // as the controller reports them: "on", "off", "undefined"
+    std::string motion;    // the external-guidance state (EGM: "running", "stopped", ...)
+    std::string program;   // the robot program (RAPID: "running", "stopped", "undefined")
+    std::optional<double> messageRateHz;       // controller messages per second, last second
+    std::optional<double> intervalJitterMs;    // standard deviation of their interval
+    std::optional<double> sinceLastMessageMs;  // age of the newest message
+    std::optional<double> replyP50Ms;          // message received -> answer sent
+    std::optional<double> replyP99Ms;
+    std::uint64_t rejectedDatagrams = 0;  // malformed, or from another address
 };
 
 }  // namespace vgr

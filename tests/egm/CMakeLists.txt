@@ -1,0 +1,8 @@
+# EGM tests: the wire format, the protocol rules, the driver against the virtual controller over
+# loopback UDP (with every fault of the fault-injecting path), and the fuzz corpus replay.
+add_executable(test_egm_codec test_egm_codec.cpp)
+target_link_libraries(test_egm_codec PRIVATE vgr::drivers Qt6::Test)
+set_target_properties(test_egm_codec PROPERTIES AUTOMOC ON)
+vgr_set_warnings(test_egm_codec)
+add_test(NAME egm_codec COMMAND test_egm_codec)
+set_tests_properties(egm_codec PROPERTIES LABELS unit TIMEOUT 60)
