@@ -84,6 +84,7 @@ struct SessionSnapshot {
     Intrinsics intrinsics;
     std::shared_ptr<const TargetObservation> observation;
     RobotState robot;
+    RobotLinkStatus link;  // empty protocol: the driver reports no link
     LoopStats stats;
     std::optional<ContourPoints> contour;
     std::shared_ptr<const StepRun> stepRun;          // the running or last step test

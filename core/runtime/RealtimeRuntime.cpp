@@ -185,6 +185,14 @@ void RealtimeRuntime::trackerLoop() {
 }
 
 void RealtimeRuntime::apply(const Action& action, const RobotState& robot, double nowS) {
+    const bool starts = !std::holds_alternative<GainsRequest>(action) &&
+                        !std::holds_alternative<FaultRequest>(action);
+    if (starts && robot_.enable) {
+        if (Status s = robot_.enable(); !s) {
+            control_.operatorStop("robot: " + s.message());
+            return;
+        }
+    }
     std::visit(Overloaded{
                    [&](const StartTracking&) { control_.startTracking(robot, nowS); },
                    [&](const StartContour& a) { control_.startContour(a.path, robot, nowS); },
@@ -255,6 +263,7 @@ void RealtimeRuntime::controlLoop() {
             snap->intrinsics = intrinsics_;
             snap->observation = observation;
             snap->robot = robot;
+            if (robot_.linkStatus) snap->link = robot_.linkStatus();
             snap->stats = stats;
             {
                 std::lock_guard lock(contourMutex_);

@@ -25,6 +25,11 @@ struct RobotPort {
     std::function<RobotState()> state;
     std::function<Status(const RobotCommand&)> send;
     std::function<void()> stopNow;  // callable from any thread
+    // Called on the control thread when the operator starts a motion: a robot that stopped, or
+    // whose link was lost, moves again only then. Optional.
+    std::function<Status()> enable;
+    // The link to the controller, for the GUI (allocates; called at the snapshot rate). Optional.
+    std::function<RobotLinkStatus()> linkStatus;
 };
 
 struct RuntimeSettings {

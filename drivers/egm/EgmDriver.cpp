@@ -19,7 +19,7 @@ namespace {
 
 constexpr std::size_t kLatencySamples = 4096;
 constexpr std::size_t kArrivalSamples = 512;
-constexpr int kMaxPollMs = 5;
+constexpr std::int64_t kMaxPollUs = 5000;
 constexpr auto kStopTimeout = std::chrono::seconds(1);
 constexpr double kMovingMmS = 1.0;
 constexpr double kMovingRadS = 0.01;
@@ -53,7 +53,6 @@ struct EgmDriver::Shared {
     std::size_t latencyCount = 0;
     std::array<double, kArrivalSamples> arrivals{};  // driver clock, valid newest messages
     std::size_t arrivalCount = 0;
-    double guidableSinceS = 0.0;
 
     std::mutex handlerMutex;
     std::function<void(const std::string&)> handler;
@@ -258,16 +257,19 @@ void EgmDriver::run(std::shared_ptr<Shared> s) {
     Pose lastFeedback = Pose::Identity();
     Vector6d velocity = Vector6d::Zero();
     bool lossReported = false;
+    bool wasGuidable = false;
     std::string lastProblem;
+    double lastProblemReportS = -1e9;
 
     while (!s->quit.load()) {
         // Wake in time to call a lost link within its timeout.
-        int waitMs = kMaxPollMs;
+        std::int64_t waitUs = kMaxPollUs;
         if (guidance.inSession()) {
             const double left = lastValidS + s->settings.linkTimeoutS - s->clock();
-            waitMs = std::clamp(static_cast<int>(std::ceil(left * 1000.0)), 0, kMaxPollMs);
+            waitUs = std::clamp(static_cast<std::int64_t>(std::ceil(left * 1e6)) + 10,
+                                std::int64_t{0}, kMaxPollUs);
         }
-        const auto datagram = s->socket->receive(in, waitMs);
+        const auto datagram = s->socket->receive(in, waitUs);
         const double now = s->clock();
         if (datagram) {
             std::string problem;
@@ -358,6 +360,10 @@ void EgmDriver::run(std::shared_ptr<Shared> s) {
                     st.toolVelocity = velocity;
                     const bool guidable =
                         report->motors == MotorState::On && report->motion == MotionState::Running;
+                    // Motors off, EGM or RAPID stopped under guidance: the operator starts
+                    // again (setEnabled) before anything moves, as after a lost link.
+                    if (wasGuidable && !guidable) s->enabled = false;
+                    wasGuidable = guidable;
                     st.linkHealthy = true;
                     st.enabled = guidable;
                     st.mode = !guidable ? RobotMode::Fault
@@ -368,11 +374,18 @@ void EgmDriver::run(std::shared_ptr<Shared> s) {
                     st.clampedCommands = c.clamped;
                 }
             }
-            if (!problem.empty() && problem != lastProblem) s->report_(problem);
-            lastProblem = problem.empty() ? lastProblem : problem;
+            // One message per kind of problem, at most one a second: a flood of bad datagrams
+            // must not flood the operator.
+            if (!problem.empty() && problem != lastProblem && now - lastProblemReportS >= 1.0) {
+                s->report_(problem);
+                lastProblem = problem;
+                lastProblemReportS = now;
+            }
         }
         if (guidance.inSession() && now - lastValidS > s->settings.linkTimeoutS) {
             guidance.linkLost();
+            s->enabled = false;  // nothing moves until the operator starts again
+            wasGuidable = false;
             {
                 std::lock_guard lock(s->commandMutex);
                 s->command.reset();

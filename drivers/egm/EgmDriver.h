@@ -7,6 +7,10 @@
 // the command from a small locked slot and never waits for the control thread, and reports a
 // lost link in state() within the link timeout. disconnect() is a bounded stop-and-wait.
 //
+// A lost link, or the motors going off or EGM or RAPID stopping while the robot is guided,
+// disables the driver: commands are refused until setEnabled(true), which the runtime calls
+// when the operator starts a motion, so nothing moves on its own when the link comes back.
+//
 // Poses pass through as the controller's TCP in its work object (mm, quaternions on the wire;
 // Pose here). Logging category: vgr.drivers.egm (messages go to the error handler).
 

@@ -33,7 +33,6 @@ Result<EgmSettings> egmSettingsFromAddress(const std::string& hostPort) {
 Status validate(const EgmSettings& s) {
     auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
     if (s.controllerHost.empty()) return Status::failure("EGM settings: controllerHost is empty");
-    if (s.port == 0) return Status::failure("EGM settings: port is 0");
     if (!positive(s.linkTimeoutS) || s.linkTimeoutS > 10.0)
         return Status::failure("EGM settings: linkTimeoutS must be in (0, 10] s");
     if (!positive(s.commandTimeoutS) || s.commandTimeoutS > 10.0)

@@ -12,7 +12,8 @@ struct EgmSettings {
     // The controller: only datagrams from this address are read, and answers go back to the
     // port they came from (the controller is the client).
     std::string controllerHost = "127.0.0.1";
-    // The local UDP port the driver binds (the controller's UCdevice points at it).
+    // The local UDP port the driver binds (the controller's UCdevice points at it); 0 binds any
+    // free port (EgmDriver::localPort() tells which).
     std::uint16_t port = 6510;
     std::string bindHost;  // local interface; empty = all
     // No valid controller message for this long is a lost link: the state says so, the loops

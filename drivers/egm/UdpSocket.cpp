@@ -83,9 +83,11 @@ UdpSocket::~UdpSocket() {
 }
 
 std::optional<UdpSocket::Datagram> UdpSocket::receive(std::span<std::uint8_t> buffer,
-                                                      int timeoutMs) {
+                                                      std::int64_t timeoutUs) {
     pollfd p{fd_, POLLIN, 0};
-    if (::poll(&p, 1, timeoutMs) <= 0 || !(p.revents & POLLIN)) return std::nullopt;
+    const timespec timeout{static_cast<time_t>(timeoutUs / 1'000'000),
+                           static_cast<long>(timeoutUs % 1'000'000) * 1000};
+    if (::ppoll(&p, 1, &timeout, nullptr) <= 0 || !(p.revents & POLLIN)) return std::nullopt;
     Datagram d;
     iovec io{buffer.data(), buffer.size()};
     alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];

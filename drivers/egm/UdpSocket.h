@@ -35,8 +35,8 @@ class UdpSocket {
         sockaddr_in from{};
         std::int64_t receivedNs = 0;  // CLOCK_REALTIME, kernel time stamp when available
     };
-    // Waits up to `timeoutMs` for one datagram (0: do not wait).
-    std::optional<Datagram> receive(std::span<std::uint8_t> buffer, int timeoutMs);
+    // Waits up to `timeoutUs` microseconds for one datagram (0: do not wait).
+    std::optional<Datagram> receive(std::span<std::uint8_t> buffer, std::int64_t timeoutUs);
     bool sendTo(std::span<const std::uint8_t> bytes, const sockaddr_in& to);
     std::uint16_t localPort() const;
 

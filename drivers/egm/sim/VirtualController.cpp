@@ -295,6 +295,8 @@ VirtualController::Snapshot VirtualController::snapshot() const {
     return s;
 }
 
+double VirtualController::now() const { return impl_->now(); }
+
 std::uint16_t VirtualController::localPort() const {
     return impl_->socket ? impl_->socket->localPort() : 0;
 }

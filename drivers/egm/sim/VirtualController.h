@@ -84,6 +84,7 @@ class VirtualController {
         double resumedAtS = -1.0;  // when sending resumed after setSending(false)
     };
     Snapshot snapshot() const;
+    double now() const;  // the controller's clock: seconds since start()
     std::uint16_t localPort() const;
 
   private:
