@@ -4,6 +4,9 @@
 #include "drivers/egm/EgmMessages.h"
 #include "drivers/egm/UdpSocket.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -23,6 +26,7 @@ constexpr std::int64_t kMaxPollUs = 5000;
 constexpr auto kStopTimeout = std::chrono::seconds(1);
 constexpr double kMovingMmS = 1.0;
 constexpr double kMovingRadS = 0.01;
+constexpr int kIoThreadPriority = 20;       // SCHED_FIFO, below the kernel's own threads (50)
 constexpr double kVelocitySmoothing = 0.5;  // weight of the newest finite difference
 
 }  // namespace
@@ -49,6 +53,7 @@ struct EgmDriver::Shared {
     double lastMessageS = -1.0;
     std::string peer;
     Counters counters;
+    bool realtimePriority = false;
     std::array<double, kLatencySamples> latencies{};
     std::size_t latencyCount = 0;
     std::array<double, kArrivalSamples> arrivals{};  // driver clock, valid newest messages
@@ -233,7 +238,9 @@ void EgmDriver::setErrorHandler(std::function<void(const std::string&)> handler)
 
 EgmDriver::Counters EgmDriver::counters() const {
     std::lock_guard lock(shared_->stateMutex);
-    return shared_->counters;
+    Counters c = shared_->counters;
+    c.realtimePriority = shared_->realtimePriority;
+    return c;
 }
 
 std::vector<double> EgmDriver::replyLatenciesMs() const {
@@ -249,6 +256,15 @@ std::uint16_t EgmDriver::localPort() const {
 // ---- the I/O thread ---------------------------------------------------------------------------
 
 void EgmDriver::run(std::shared_ptr<Shared> s) {
+    // The answer is due within a millisecond whatever else the machine does: ask for a
+    // real-time priority, and run without one where that is not allowed.
+    sched_param priority{};
+    priority.sched_priority = kIoThreadPriority;
+    const bool realtime = pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority) == 0;
+    {
+        std::lock_guard lock(s->stateMutex);
+        s->realtimePriority = realtime;
+    }
     EgmGuidance guidance(s->settings);
     std::array<std::uint8_t, kMaxDatagramBytes> in{};
     std::array<std::uint8_t, kMaxDatagramBytes> out{};
@@ -348,6 +364,7 @@ void EgmDriver::run(std::shared_ptr<Shared> s) {
                     s->latencies[s->latencyCount++ % kLatencySamples] = latencyMs;
                 }
                 c.seqnoGaps = guidance.seqnoGaps();
+                c.resyncs = guidance.resyncs();
                 s->lastMessageS = now;
                 s->peer = toString(datagram->from);
                 if (d.kind == EgmGuidance::Kind::Newest) {

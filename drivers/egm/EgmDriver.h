@@ -58,6 +58,8 @@ class EgmDriver final : public Robot {
         std::uint64_t linkLosses = 0;
         std::uint64_t sessions = 0;
         std::uint64_t seqnoGaps = 0;
+        std::uint64_t resyncs = 0;      // seqno resynchronized after a corrupted one
+        bool realtimePriority = false;  // the I/O thread got SCHED_FIFO
     };
     Counters counters() const;
     // EgmRobot received (kernel stamp) -> EgmSensor sent, in ms: the newest samples (up to 4096).

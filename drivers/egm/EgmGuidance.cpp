@@ -41,6 +41,7 @@ EgmGuidance::Kind EgmGuidance::classify(std::uint32_t seqno) {
         if (ahead > 1) ++gaps_;
         seenWindow_ = ahead >= 64 ? 1u : (seenWindow_ << ahead) | 1u;
         newestSeqno_ = seqno;
+        lateRun_ = 0;
         return Kind::Newest;
     }
     const std::uint32_t behind = newestSeqno_ - seqno;
@@ -48,6 +49,18 @@ EgmGuidance::Kind EgmGuidance::classify(std::uint32_t seqno) {
     const std::uint64_t bit = std::uint64_t{1} << behind;
     if (seenWindow_ & bit) return Kind::Duplicate;
     seenWindow_ |= bit;
+    // Reordering makes single late messages. Late ones in a row, each the one after the last,
+    // mean the newest seqno was wrong (a corrupted datagram that still parsed): resynchronize
+    // on the controller's own sequence instead of ignoring its state until it catches up.
+    lateRun_ = (lateRun_ > 0 && seqno == lastLateSeqno_ + 1) ? lateRun_ + 1 : 1;
+    lastLateSeqno_ = seqno;
+    if (lateRun_ >= kLateRunToResync) {
+        newestSeqno_ = seqno;
+        seenWindow_ = 1;
+        lateRun_ = 0;
+        ++resyncs_;
+        return Kind::Newest;
+    }
     return Kind::Late;
 }
 

@@ -3,8 +3,9 @@
 // the answer. Pure and single-threaded (the driver's I/O thread owns it), so the rules are
 // tested directly:
 //  - a duplicate of a message already answered is not answered again; a message older than the
-//    newest is answered but does not move the state; a seqno far behind the newest, or the first
-//    message after a lost link, starts a new session (the controller restarted);
+//    newest is answered but does not move the state (three such in sequence resynchronize on
+//    them: the newest seqno came from a corrupted datagram); a seqno far behind the newest, or
+//    the first message after a lost link, starts a new session (the controller restarted);
 //  - the first answer of a session is the feedback pose, so nothing jumps;
 //  - motion is commanded only while the motors are on, EGM runs and the driver is enabled, from
 //    a command that is fresh and was issued after the robot became guidable (a command from
@@ -49,6 +50,7 @@ class EgmGuidance {
     double guidableSinceS() const { return guidableSinceS_; }
     std::uint64_t sessions() const { return sessions_; }
     std::uint64_t seqnoGaps() const { return gaps_; }
+    std::uint64_t resyncs() const { return resyncs_; }
 
   private:
     Kind classify(std::uint32_t seqno);
@@ -68,6 +70,10 @@ class EgmGuidance {
     Pose feedback_ = Pose::Identity();  // of the newest message
     std::uint64_t sessions_ = 0;
     std::uint64_t gaps_ = 0;
+    static constexpr int kLateRunToResync = 3;
+    int lateRun_ = 0;
+    std::uint32_t lastLateSeqno_ = 0;
+    std::uint64_t resyncs_ = 0;
 };
 
 }  // namespace vgr::egm

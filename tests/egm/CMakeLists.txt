@@ -17,3 +17,13 @@ set_target_properties(test_egm_loopback PROPERTIES AUTOMOC ON)
 vgr_set_warnings(test_egm_loopback)
 add_test(NAME egm_loopback COMMAND test_egm_loopback)
 set_tests_properties(egm_loopback PROPERTIES LABELS "integration;threads" TIMEOUT 120)
+
+add_executable(test_egm_faults test_egm_faults.cpp)
+target_link_libraries(test_egm_faults PRIVATE egm_loopback_rig Qt6::Test)
+set_target_properties(test_egm_faults PROPERTIES AUTOMOC ON)
+vgr_set_warnings(test_egm_faults)
+foreach(row clean loss1 loss10 loss30 burst100ms delay20ms duplicates reorder truncated bitflip
+    oversized wrongfields stranger controller2s)
+  add_test(NAME egm_fault_${row} COMMAND test_egm_faults faultMatrix:${row})
+  set_tests_properties(egm_fault_${row} PROPERTIES LABELS "integration;threads" TIMEOUT 60)
+endforeach()
