@@ -21,6 +21,14 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/packaging/cmake)
 include(VgrWarnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# The fuzz preset builds the EGM decoders and their libFuzzer target alone, with clang.
+option(VGR_FUZZ_ONLY "Build only the EGM parser fuzzer (the fuzz preset)" OFF)
+if(VGR_FUZZ_ONLY)
+  add_subdirectory(drivers/egm)
+  add_subdirectory(tests/egm/fuzz)
+  return()
+endif()
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
 # Qt6 before PCL: PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets would

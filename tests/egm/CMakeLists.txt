@@ -27,3 +27,4 @@ foreach(row clean loss1 loss10 loss30 burst100ms delay20ms duplicates reorder tr
   add_test(NAME egm_fault_${row} COMMAND test_egm_faults faultMatrix:${row})
   set_tests_properties(egm_fault_${row} PROPERTIES LABELS "integration;threads" TIMEOUT 60)
 endforeach()
+add_subdirectory(fuzz)
