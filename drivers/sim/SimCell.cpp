@@ -44,6 +44,10 @@ std::optional<CellTruth> SimCell::truthOfFrame(std::uint64_t sequence) const {
     return impl_->core->truthOfFrame(sequence);
 }
 
+void SimCell::followExternalTool(std::function<Pose(double timeS)> source) {
+    impl_->core->followExternalTool(std::move(source));
+}
+
 void SimCell::setObjectOverride(const std::string& name, std::optional<Pose> poseInBase) {
     impl_->core->setObjectOverride(name, poseInBase);
 }

@@ -15,6 +15,7 @@
 #include "drivers/Robot.h"
 #include "drivers/sim/Scene.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,6 +68,12 @@ class SimCell {
     // actual pose if `timeS` is now, else the last recorded one), and truth of a given frame.
     CellTruth truthAt(double timeS) const;
     std::optional<CellTruth> truthOfFrame(std::uint64_t sequence) const;  // recent frames only
+
+    // An external robot carries the camera (a real driver, or the virtual EGM controller): the
+    // camera renders from, and the truth reports, the tool pose `source` gives for a time on
+    // this cell's clock instead of the simulated arm's. Set before startRealtime(); the source
+    // is called from the cell's threads and must not call back into the cell.
+    void followExternalTool(std::function<Pose(double timeS)> source);
 
     // The hand-moved target: the operator drags it; while set, this pose replaces its motion.
     void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);

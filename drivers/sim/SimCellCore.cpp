@@ -57,7 +57,7 @@ void SimCellCore::stepRobotLocked(double timeS) {
         dynamics_.step(static_cast<double>(robotSteps_) * kRobotStepS, kRobotStepS);
         ++robotSteps_;
         const double t = static_cast<double>(robotSteps_) * kRobotStepS;
-        poseHistory_.emplace_back(t, dynamics_.pose());
+        if (!externalTool_) poseHistory_.emplace_back(t, dynamics_.pose());
         while (!poseHistory_.empty() && poseHistory_.front().first < t - kPoseHistoryS) {
             poseHistory_.pop_front();
         }
@@ -65,6 +65,7 @@ void SimCellCore::stepRobotLocked(double timeS) {
 }
 
 Pose SimCellCore::cameraPoseAtLocked(double timeS) const {
+    if (externalTool_) return externalTool_(timeS);
     const double dt = timeS - static_cast<double>(robotSteps_) * kRobotStepS;
     Pose p = dynamics_.pose();
     const Vector6d v = dynamics_.velocity();
@@ -308,8 +309,10 @@ CellTruth SimCellCore::truthAt(double timeS) const {
     }
     std::lock_guard lock(robotMutex_);
     const double stepTime = static_cast<double>(robotSteps_) * kRobotStepS;
-    if (timeS >= stepTime - kRobotStepS || poseHistory_.empty()) {
-        truth.cameraInBase = cameraPoseAtLocked(std::min(timeS, stepTime + kRobotStepS));
+    if (externalTool_ || timeS >= stepTime - kRobotStepS || poseHistory_.empty()) {
+        truth.cameraInBase = externalTool_
+                                 ? externalTool_(timeS)
+                                 : cameraPoseAtLocked(std::min(timeS, stepTime + kRobotStepS));
     } else {
         // The newest recorded pose at or before timeS (the oldest one if timeS is older).
         const auto it = std::upper_bound(poseHistory_.begin(), poseHistory_.end(), timeS,
@@ -340,7 +343,7 @@ std::optional<Eigen::Vector2d> SimCellCore::project(const Eigen::Vector3d& point
     Pose camera;
     {
         std::lock_guard lock(robotMutex_);
-        camera = dynamics_.pose();
+        camera = externalTool_ ? externalTool_(now()) : dynamics_.pose();
     }
     const Eigen::Vector3d p = camera.inverse() * pointInBase;
     if (p.z() <= 1e-6) return std::nullopt;
@@ -351,6 +354,12 @@ std::optional<Eigen::Vector2d> SimCellCore::project(const Eigen::Vector3d& point
         return std::nullopt;
     }
     return uv;
+}
+
+void SimCellCore::followExternalTool(std::function<Pose(double)> source) {
+    std::lock_guard lock(robotMutex_);
+    externalTool_ = std::move(source);
+    poseHistory_.clear();
 }
 
 // ---- robot ----------------------------------------------------------------------------------

@@ -50,6 +50,7 @@ class SimCellCore {
     CellTruth truthAt(double timeS) const;
     std::optional<CellTruth> truthOfFrame(std::uint64_t sequence) const;
     void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);
+    void followExternalTool(std::function<Pose(double)> source);
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
 
     // Robot facade.
@@ -100,6 +101,7 @@ class SimCellCore {
     std::uint64_t clampedCommands_ = 0;
     bool clampIncidentOpen_ = false;
     std::deque<std::pair<double, Pose>> poseHistory_;
+    std::function<Pose(double)> externalTool_;  // set: the camera rides on an external robot
 
     mutable std::mutex overrideMutex_;
     std::map<std::string, Pose> overrides_;

@@ -1,0 +1,2 @@
+# Stand-alone tools that ship with the application.
+add_subdirectory(egm-sim)
