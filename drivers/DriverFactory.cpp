@@ -1,5 +1,6 @@
 #include "drivers/DriverFactory.h"
 
+#include "drivers/egm/EgmDriver.h"
 #include "drivers/playback/PlaybackCamera.h"
 #include "drivers/sim/SimCell.h"
 
@@ -50,11 +51,24 @@ Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& optio
         set.robot = std::make_shared<NoRobot>("a playback has no robot");
         return set;
     }
-    if (scheme == "egm" || scheme == "stereo")
-        return R::failure("driver '" + uri + "': the " + scheme +
-                          " driver is not part of this version; use sim or playback:DIR");
+    if (scheme == "egm")
+        return R::failure("driver '" + uri +
+                          "': egm is a robot; give it with --robot and keep a camera driver");
+    if (scheme == "stereo")
+        return R::failure("driver '" + uri +
+                          "': the stereo driver is not part of this version; use sim or "
+                          "playback:DIR");
     return R::failure("driver '" + uri + "': unknown scheme '" + scheme +
                       "' (expected sim, sim:SCENE, playback:DIR)");
+}
+
+Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock) {
+    using R = Result<std::shared_ptr<Robot>>;
+    if (uri.rfind("egm:", 0) != 0) return R::failure("robot '" + uri + "': expected egm:HOST:PORT");
+    auto settings = egm::egmSettingsFromAddress(uri.substr(4));
+    if (!settings) return R::failure("robot '" + uri + "': " + settings.error());
+    return std::shared_ptr<Robot>(
+        std::make_shared<egm::EgmDriver>(settings.value(), std::move(clock)));
 }
 
 }  // namespace vgr

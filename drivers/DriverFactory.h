@@ -3,7 +3,8 @@
 //   sim                   the simulated cell with the default scene (paper-tracking)
 //   sim:NAME_OR_FILE      the simulated cell with a built-in scene name or a scene JSON file
 //   playback:DIR          replays a recording made with --record (camera only)
-//   egm:HOST:PORT         ABB Externally Guided Motion (robot)      -- not in this version
+//   egm:HOST:PORT         ABB Externally Guided Motion (robot only; HOST is the controller,
+//                         PORT the local UDP port it sends to): see makeRobot
 //   stereo:DEVICE         a stereo camera                            -- not in this version
 
 #include "core/common/Status.h"
@@ -11,6 +12,7 @@
 #include "drivers/Robot.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -30,5 +32,9 @@ struct DriverOptions {
 };
 
 Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& options = {});
+
+// A robot driver alone, for a robot URI (egm:HOST:PORT). `clock` is the runtime's clock: the
+// driver stamps its states and judges the age of commands with it.
+Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock);
 
 }  // namespace vgr
