@@ -5,16 +5,19 @@
 #include "core/recording/RecordingWriter.h"
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
+#include "drivers/DriverFactory.h"
 #include "drivers/sim/SimCell.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 namespace vgr::app {
 
@@ -49,6 +52,21 @@ std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector
     if (!px) return std::nullopt;
     return cv::Point2i(static_cast<int>(std::lround(px->x())),
                        static_cast<int>(std::lround(px->y())));
+}
+
+constexpr double kEgmSamplePeriodS = 0.004;  // EGMActPose \SampleRate
+
+// The camera rides on an external robot: its pose at time t is the newest reported pose,
+// carried forward by the reported velocity for at most 50 ms.
+Pose extrapolated(const RobotState& s, double t) {
+    const double dt = std::clamp(t - s.timestampS, 0.0, 0.05);
+    Pose p = s.toolInBase;
+    p.translation() += s.toolVelocity.head<3>() * dt;
+    const Eigen::Vector3d w = s.toolVelocity.tail<3>();
+    if (w.norm() * dt > 0.0)
+        p.linear() =
+            Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * p.linear();
+    return p;
 }
 
 json toJson(const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; }
@@ -89,13 +107,43 @@ json telemetryLine(double t, const RobotState& robot, const ControlStage& contro
 int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     auto config = makeCellConfiguration(options, scene);
     if (!config) return fail(2, config.error());
-    const CellConfiguration& cfg = config.value();
+    CellConfiguration& cfg = config.value();
+    // Over EGM a command waits for the controller's next message before it reaches the arm:
+    // half a sample period (4 ms) on average, on top of the arm's own latency.
+    if (!options.robot.empty()) cfg.control.robotLatencyS += 0.5 * kEgmSamplePeriodS;
 
     sim::SimCell cell(scene, options.seed);
     auto camera = cell.camera();
-    auto robot = cell.robot();
+    std::shared_ptr<Robot> robot = cell.robot();
+    // With --robot the arm is outside this process (a controller over EGM): the run is real
+    // time on the cell's clock, and the simulated camera renders from the pose it reports.
+    const bool realtime = !options.robot.empty();
+    if (realtime) {
+        auto external = makeRobot(options.robot, [&cell] { return cell.now(); });
+        if (!external) return fail(2, external.error());
+        robot = external.value();
+        const Pose initial = scene.robot.initialToolInBase;
+        cell.followExternalTool([robot, initial](double t) {
+            const RobotState s = robot->state();
+            return s.linkHealthy ? extrapolated(s, t)
+                                 : (s.timestampS > 0.0 ? s.toolInBase : initial);
+        });
+        if (Status s = cell.startRealtime(); !s) return fail(3, "simulated cell: " + s.message());
+    }
     if (Status s = robot->connect(); !s) return fail(3, "robot: " + s.message());
     if (Status s = robot->setEnabled(true); !s) return fail(3, "robot: " + s.message());
+    if (realtime) {
+        // The controller is the client: wait for its first messages.
+        constexpr double kWaitForControllerS = 10.0;
+        const double t0 = cell.now();
+        while (!robot->state().linkHealthy || robot->state().mode == RobotMode::Fault) {
+            if (cell.now() - t0 > kWaitForControllerS)
+                return fail(3, "robot: " + robot->describe() + ": no guidable controller within " +
+                                   std::to_string(static_cast<int>(kWaitForControllerS)) +
+                                   " s (is vgr-egm-sim or RAPID's EGMRunPose running?)");
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+    }
     if (Status s = camera->start(); !s) return fail(3, "camera: " + s.message());
 
     PoseHistory cameraPoses;
@@ -156,10 +204,26 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         const RobotState initial = robot->state();
         cameraPoses.push(initial.timestampS, initial.toolInBase);
     }
+    // Real time: ticks on the steady clock from here; frames are taken from the camera's mailbox.
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double clockStart = realtime ? cell.now() : 0.0;
+    std::uint64_t seenFrame = 0;
+    std::vector<std::shared_ptr<const Frame>> delivered;
 
     for (long k = 1; k <= ticks; ++k) {
-        const double now = static_cast<double>(k) * tickS;
-        const auto delivered = cell.advanceTo(now);
+        double now = static_cast<double>(k) * tickS;
+        if (realtime) {
+            std::this_thread::sleep_until(
+                wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(now)));
+            now = cell.now();
+            delivered.clear();
+            auto [frame, version] = camera->frames().latestWithVersion();
+            if (frame && version != seenFrame) delivered.push_back(frame);
+            seenFrame = version;
+        } else {
+            delivered = cell.advanceTo(now);
+        }
         const RobotState state = robot->state();
         cameraPoses.push(state.timestampS, state.toolInBase);
 
@@ -312,7 +376,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         if (stepMode && stepStarted && control.stepRun() && control.stepRun()->complete) break;
     }
 
-    report.setDuration(cell.now(), frames);
+    report.setDuration(cell.now() - clockStart, frames);
     report.setSafety(control.clampedCommands(), control.watchdogHolds(),
                      robot->state().clampedCommands);
     report.setFinalStatus(control.statusText());

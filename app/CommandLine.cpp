@@ -58,6 +58,11 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption scenario("scenario", "Built-in scene name or scene JSON file.",
                                       "NAME_OR_FILE");
     const QCommandLineOption driver("driver", "Driver URI: sim, sim:SCENE, playback:DIR.", "URI");
+    const QCommandLineOption robot("robot",
+                                   "Robot driver URI: egm:HOST:PORT (ABB EGM; HOST is the "
+                                   "controller, PORT the local UDP port). The simulated camera "
+                                   "then renders from the pose that robot reports.",
+                                   "URI");
     const QCommandLineOption mode("mode", "Headless mode: track, contour, step or watch.", "MODE");
     const QCommandLineOption duration("duration", "Simulated seconds to run (headless).", "S");
     const QCommandLineOption seed("seed", "Random seed of the simulated cell.", "N");
@@ -77,9 +82,9 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption contour("contour", "Contour start and end pixels.", "X1,Y1:X2,Y2");
     const QCommandLineOption screenshot("screenshot", "GUI: save the window to FILE.", "FILE");
     const QCommandLineOption quitAfter("quit-after", "GUI: quit after S seconds.", "S");
-    p.addOptions({headless, listScenes, scenario, driver, mode, duration, seed, targetSpeed, gains,
-                  report, record, target, stepAxis, stepAmplitude, standoff, select, contour,
-                  screenshot, quitAfter});
+    p.addOptions({headless,      listScenes,  scenario, driver,  robot,      mode,     duration,
+                  seed,          targetSpeed, gains,    report,  record,     target,   stepAxis,
+                  stepAmplitude, standoff,    select,   contour, screenshot, quitAfter});
 
     if (!p.parse(arguments)) return fail(p.errorText());
     if (p.isSet("help")) return ParseOutcome{std::nullopt, 0, p.helpText().toStdString()};
@@ -92,6 +97,9 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     o.listScenes = p.isSet(listScenes);
     o.scenario = p.value(scenario).toStdString();
     o.driver = p.value(driver).toStdString();
+    o.robot = p.value(robot).toStdString();
+    if (!o.robot.empty() && o.robot.rfind("egm:", 0) != 0)
+        return fail("--robot '" + p.value(robot) + "': expected egm:HOST:PORT");
     if (p.isSet(mode)) {
         const QString m = p.value(mode);
         o.modeGiven = true;

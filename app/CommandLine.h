@@ -19,6 +19,7 @@ struct AppOptions {
     bool listScenes = false;
     std::string scenario;  // built-in name or scene file; empty = remembered / default
     std::string driver;    // driver URI; overrides scenario when given
+    std::string robot;     // robot driver URI (egm:HOST:PORT); the simulated camera rides on it
     RunMode mode = RunMode::Track;
     bool modeGiven = false;
     double durationS = 20.0;
