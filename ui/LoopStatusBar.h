@@ -1,6 +1,8 @@
 #pragma once
 // The status bar's live figures: camera frame rate, perception time, control loop rate and
-// jitter, camera-to-command latency, robot link and mode, and limit/watchdog counters.
+// jitter, camera-to-command latency, robot link and mode, the controller link a driver reports
+// (address, motors, guidance and program states, message rate and jitter, answer time, age of
+// the newest message), and limit/watchdog counters.
 
 #include "core/runtime/OperatorSession.h"
 
@@ -17,6 +19,7 @@ class LoopStatusBar : public QObject {
     explicit LoopStatusBar(QStatusBar* bar);
     void showSnapshot(const SessionSnapshot& snapshot);
     QString summary() const;  // all fields as one line (tests, logs)
+    QString linkToolTip() const;
 
   private:
     QLabel* addField(const QString& tip, const QString& widest);
@@ -27,6 +30,7 @@ class LoopStatusBar : public QObject {
     QLabel* control_;
     QLabel* latency_;
     QLabel* robot_;
+    QLabel* link_;
     QLabel* counters_;
 };
 

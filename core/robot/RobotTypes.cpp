@@ -1,5 +1,7 @@
 #include "core/robot/RobotTypes.h"
 
+#include <algorithm>
+
 namespace vgr {
 
 const char* toString(RobotMode mode) {
@@ -14,6 +16,18 @@ const char* toString(RobotMode mode) {
             return "fault";
     }
     return "unknown";
+}
+
+Pose extrapolatedToolPose(const RobotState& state, double timeS, double maxAheadS) {
+    const double dt = std::clamp(timeS - state.timestampS, 0.0, maxAheadS);
+    Pose p = state.toolInBase;
+    if (!(dt > 0.0) || !state.toolVelocity.allFinite()) return p;
+    p.translation() += state.toolVelocity.head<3>() * dt;
+    const Eigen::Vector3d w = state.toolVelocity.tail<3>();
+    if (w.norm() * dt > 0.0)
+        p.linear() =
+            Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * p.linear();
+    return p;
 }
 
 }  // namespace vgr

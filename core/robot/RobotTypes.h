@@ -13,6 +13,11 @@ enum class RobotMode { Disconnected, Idle, Moving, Fault };
 
 const char* toString(RobotMode mode);
 
+struct RobotState;
+// The tool pose of `state` carried to `timeS` by its velocity, for at most `maxAheadS` (and
+// never backwards): where a camera riding on the tool is between two robot states.
+Pose extrapolatedToolPose(const RobotState& state, double timeS, double maxAheadS);
+
 struct RobotState {
     double timestampS = 0.0;
     Pose toolInBase = Pose::Identity();        // tool = left camera optical centre
@@ -33,11 +38,13 @@ struct RobotCommand {
 // What a driver's link to its controller looks like, for the operator: the GUI shows these as
 // they are, so it needs no concrete driver. Figures a driver does not measure stay empty.
 struct RobotLinkStatus {
-    std::string protocol;  // "ABB EGM", "simulated"; empty: the driver reports no link
+    std::string protocol;  // "EGM", ...; empty: the driver reports no link
     std::string peer;      // the controller's address, e.g. "192.168.125.1:6510"
     std::string motors;    // as the controller reports them: "on", "off", "undefined"
-    std::string motion;    // the external-guidance state (EGM: "running", "stopped", ...)
-    std::string program;   // the robot program (RAPID: "running", "stopped", "undefined")
+    std::string motion;    // the external-guidance state: "running", "stopped", ...
+    std::string program;   // the robot program: "running", "stopped", "undefined"
+    std::string motionName = "guidance";  // what the controller calls them ("EGM", "RAPID")
+    std::string programName = "program";
     std::optional<double> messageRateHz;       // controller messages per second, last second
     std::optional<double> intervalJitterMs;    // standard deviation of their interval
     std::optional<double> sinceLastMessageMs;  // age of the newest message

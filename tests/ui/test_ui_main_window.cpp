@@ -166,6 +166,46 @@ class MainWindowTest : public QObject {
         window->grab().save(test::screenshotPath("main_window_target_lost.png"));
     }
 
+    // A robot driver's link (here what the EGM driver reports) is shown as it is reported; a
+    // lost link is shown as down, with the age of the newest message.
+    void controllerLinkIsShown() {
+        QVERIFY(!window->loopStatus()->summary().contains("EGM"));  // no link reported yet
+        auto s = std::make_shared<SessionSnapshot>(session->current());
+        s->robot.mode = RobotMode::Idle;
+        s->robot.linkHealthy = true;
+        s->link.protocol = "EGM";
+        s->link.motionName = "EGM";
+        s->link.programName = "RAPID";
+        s->link.peer = "192.168.125.1:6510";
+        s->link.motors = "on";
+        s->link.motion = "running";
+        s->link.program = "running";
+        s->link.messageRateHz = 249.6;
+        s->link.intervalJitterMs = 0.19;
+        s->link.replyP50Ms = 0.04;
+        s->link.sinceLastMessageMs = 2.0;
+        session->publish(s);
+        window->refresh();
+        QString summary = window->loopStatus()->summary();
+        QVERIFY2(summary.contains("Robot: link OK, idle · EGM 192.168.125.1:6510 · 250 Hz ± "
+                                  "0.19 ms · last 2 ms · motors on · EGM running · RAPID running"),
+                 qPrintable(summary));
+        QVERIFY(window->loopStatus()->linkToolTip().contains("median 0.040 ms"));
+        window->grab().save(test::screenshotPath("main_window_egm_link.png"));
+
+        auto lost = std::make_shared<SessionSnapshot>(*s);
+        lost->robot.mode = RobotMode::Disconnected;
+        lost->robot.linkHealthy = false;
+        lost->link.messageRateHz.reset();
+        lost->link.sinceLastMessageMs = 1250.0;
+        session->publish(lost);
+        window->refresh();
+        summary = window->loopStatus()->summary();
+        QVERIFY2(summary.contains("link DOWN, disconnected"), qPrintable(summary));
+        QVERIFY2(summary.contains("last 1250 ms"), qPrintable(summary));
+        QVERIFY(!summary.contains("Hz ±  ms"));
+    }
+
     // A contour that holds for stale camera data most of the time says so in the state and on
     // the image; brief holds do not.
     void frequentHoldsAreShownToTheOperator() {
