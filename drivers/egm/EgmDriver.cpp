@@ -170,7 +170,9 @@ RobotState EgmDriver::state() const {
 
 RobotLinkStatus EgmDriver::linkStatus() const {
     RobotLinkStatus l;
-    l.protocol = "ABB EGM";
+    l.protocol = "EGM";
+    l.motionName = "EGM";
+    l.programName = "RAPID";
     std::array<double, kArrivalSamples> arrivals;
     std::size_t arrivalCount;
     std::vector<double> latencies;

@@ -191,7 +191,7 @@ class EgmLoopbackTest : public QObject {
         QVERIFY(rig.waitFor([&] { return rig.driver().state().linkHealthy; }, 2.0) >= 0.0);
         sleepS(0.3);
         const RobotLinkStatus l = rig.driver().linkStatus();
-        QCOMPARE(l.protocol, std::string("ABB EGM"));
+        QCOMPARE(l.protocol, std::string("EGM"));
         QVERIFY2(l.peer.rfind("127.0.0.1:", 0) == 0, l.peer.c_str());
         QCOMPARE(l.motors, std::string("on"));
         QCOMPARE(l.motion, std::string("running"));
