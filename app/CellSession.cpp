@@ -34,12 +34,34 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
     auto config = makeCellConfiguration(options, scene);
     if (!config) return R::failure(config.error());
 
+    // --robot: the arm is a controller over EGM; the simulated camera rides on the pose it
+    // reports (the cell's own arm stays unused).
+    if (!options.robot.empty()) {
+        if (!d.cell)
+            return R::failure("--robot " + options.robot +
+                              ": the simulated camera is the only camera that can ride on it");
+        std::weak_ptr<sim::SimCell> weakCell = d.cell;
+        auto robot = makeRobot(options.robot, [weakCell] {
+            const auto c = weakCell.lock();
+            return c ? c->now() : 0.0;
+        });
+        if (!robot) return R::failure(robot.error());
+        d.robot = robot.value();
+        const Pose initial = d.cell->scene().robot.initialToolInBase;
+        d.cell->followExternalTool([r = d.robot, initial](double t) {
+            const RobotState s = r->state();
+            return s.linkHealthy ? extrapolatedToolPose(s, t, 0.05)
+                                 : (s.timestampS > 0.0 ? s.toolInBase : initial);
+        });
+    }
     if (d.cell) {
         if (Status s = d.cell->startRealtime(); !s)
             return R::failure("simulated cell: " + s.message());
     }
-    if (Status s = d.robot->connect(); !s && d.cell) return R::failure("robot: " + s.message());
-    if (Status s = d.robot->setEnabled(true); !s && d.cell)
+    const bool robotRequired = d.cell || !options.robot.empty();
+    if (Status s = d.robot->connect(); !s && robotRequired)
+        return R::failure("robot: " + s.message());
+    if (Status s = d.robot->setEnabled(true); !s && robotRequired)
         return R::failure("robot: " + s.message());
     if (Status s = d.camera->start(); !s) return R::failure("camera: " + s.message());
 
@@ -51,6 +73,8 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
     port.state = [robot] { return robot->state(); };
     port.send = [robot](const RobotCommand& c) { return robot->send(c); };
     port.stopNow = [robot] { robot->stopNow(); };
+    port.enable = [robot] { return robot->setEnabled(true); };
+    port.linkStatus = [robot] { return robot->linkStatus(); };
 
     RuntimeSettings settings;
     settings.perception = config->perception;

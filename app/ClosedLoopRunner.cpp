@@ -56,19 +56,6 @@ std::optional<cv::Point2i> pixelOf(const sim::SimCell& cell, const Eigen::Vector
 
 constexpr double kEgmSamplePeriodS = 0.004;  // EGMActPose \SampleRate
 
-// The camera rides on an external robot: its pose at time t is the newest reported pose,
-// carried forward by the reported velocity for at most 50 ms.
-Pose extrapolated(const RobotState& s, double t) {
-    const double dt = std::clamp(t - s.timestampS, 0.0, 0.05);
-    Pose p = s.toolInBase;
-    p.translation() += s.toolVelocity.head<3>() * dt;
-    const Eigen::Vector3d w = s.toolVelocity.tail<3>();
-    if (w.norm() * dt > 0.0)
-        p.linear() =
-            Eigen::AngleAxisd(w.norm() * dt, w.normalized()).toRotationMatrix() * p.linear();
-    return p;
-}
-
 json toJson(const Vector6d& v) { return json{v[0], v[1], v[2], v[3], v[4], v[5]}; }
 json toJson(const Eigen::Vector3d& v) { return json{v.x(), v.y(), v.z()}; }
 
@@ -125,7 +112,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         const Pose initial = scene.robot.initialToolInBase;
         cell.followExternalTool([robot, initial](double t) {
             const RobotState s = robot->state();
-            return s.linkHealthy ? extrapolated(s, t)
+            return s.linkHealthy ? extrapolatedToolPose(s, t, 0.05)
                                  : (s.timestampS > 0.0 ? s.toolInBase : initial);
         });
         if (Status s = cell.startRealtime(); !s) return fail(3, "simulated cell: " + s.message());
