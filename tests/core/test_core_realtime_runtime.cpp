@@ -123,9 +123,12 @@ struct Rig {
         settings.gains = loadBuiltinGainProfile("default").value();
         settings.control.standoffMm = 600.0;
         settings.control.robotLatencyS = 0.0;
-        RobotPort port{clockS, [this] { return robot.state(); },
+        RobotPort port{clockS,
+                       [this] { return robot.state(); },
                        [this](const RobotCommand& c) { return robot.send(c); },
-                       [this] { robot.stopNow(); }};
+                       [this] { robot.stopNow(); },
+                       {},   // no enable: the fake robot is always enabled
+                       {}};  // and reports no link
         runtime = std::make_unique<RealtimeRuntime>(frames, in, port, settings);
         runtime->start();
     }
