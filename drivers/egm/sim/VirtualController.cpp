@@ -4,6 +4,9 @@
 #include "drivers/egm/sim/MalformedReports.h"
 #include "drivers/sim/RobotDynamics.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -130,6 +133,12 @@ RobotReport VirtualController::Impl::reportLocked(double t) {
 }
 
 void VirtualController::Impl::loop() {
+    // A controller's EGM task is hard real time; ask for a real-time priority so that a loaded
+    // machine does not stretch the 4 ms period into a lost link, and run without where not
+    // allowed.
+    sched_param priority{};
+    priority.sched_priority = 20;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &priority);
     std::array<std::uint8_t, 65536> in{};
     std::array<std::uint8_t, kMaxDatagramBytes> out{};
     const double period = settings.sampleRateS;
