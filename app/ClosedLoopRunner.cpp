@@ -11,17 +11,22 @@
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
 #include "drivers/CameraMountedRobot.h"
+#include "drivers/DriverFactory.h"
 #include "drivers/sim/SimCell.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <thread>
 
 namespace vgr::app {
 
 namespace {
+
+constexpr double kEgmSamplePeriodS = 0.004;  // EGMActPose \SampleRate
 
 int fail(int code, const std::string& message) {
     std::fprintf(stderr, "vgr-operator: %s\n", message.c_str());
@@ -80,7 +85,10 @@ std::optional<std::string> unfinishedBecause(RunMode mode, const ControlStage& c
 int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     auto config = makeCellConfiguration(options, scene);
     if (!config) return fail(kExitBadInput, config.error());
-    const CellConfiguration& cfg = config.value();
+    CellConfiguration& cfg = config.value();
+    // Over EGM a command waits for the controller's next message before it reaches the arm:
+    // half a sample period (4 ms) on average, on top of the arm's own latency.
+    if (!options.robot.empty()) cfg.control.robotLatencyS += 0.5 * kEgmSamplePeriodS;
 
     const bool contourMode = options.mode == RunMode::Contour;
     const bool stepMode = options.mode == RunMode::Step;
@@ -97,10 +105,39 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             "scene '" + scene.name + "' has no default contour points: give --contour X1,Y1:X2,Y2");
     auto camera = cell.camera();
     std::shared_ptr<Robot> robot = cell.robot();
+    // With --robot the arm is outside this process (a controller over EGM): the run is real
+    // time on the cell's clock, and the simulated camera renders from the pose it reports.
+    const bool realtime = !options.robot.empty();
+    if (realtime) {
+        auto external = makeRobot(options.robot, [&cell] { return cell.now(); });
+        if (!external) return fail(kExitBadInput, external.error());
+        robot = external.value();
+        const Pose initial = scene.robot.initialToolInBase;
+        cell.followExternalTool([robot, initial](double t) {
+            const RobotState s = robot->state();
+            return s.linkHealthy ? extrapolatedToolPose(s, t, 0.05)
+                                 : (s.timestampS > 0.0 ? s.toolInBase : initial);
+        });
+        if (Status s = cell.startRealtime(); !s)
+            return fail(kExitDriverFailed, "simulated cell: " + s.message());
+    }
     if (cfg.cameraMount) robot = std::make_shared<CameraMountedRobot>(robot, *cfg.cameraMount);
     if (Status s = robot->connect(); !s) return fail(kExitDriverFailed, "robot: " + s.message());
     if (Status s = robot->setEnabled(true); !s)
         return fail(kExitDriverFailed, "robot: " + s.message());
+    if (realtime) {
+        // The controller is the client: wait for its first messages.
+        constexpr double kWaitForControllerS = 10.0;
+        const double t0 = cell.now();
+        while (!robot->state().linkHealthy || robot->state().mode == RobotMode::Fault) {
+            if (cell.now() - t0 > kWaitForControllerS)
+                return fail(kExitDriverFailed,
+                            "robot: " + robot->describe() + ": no guidable controller within " +
+                                std::to_string(static_cast<int>(kWaitForControllerS)) +
+                                " s (is vgr-egm-sim or RAPID's EGMRunPose running?)");
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+    }
     if (Status s = camera->start(); !s) return fail(kExitDriverFailed, "camera: " + s.message());
 
     PoseHistory cameraPoses;
@@ -144,9 +181,26 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         cameraPoses.push(initial.timestampS, initial.toolInBase);
     }
 
+    // Real time: ticks on the steady clock from here; frames are taken from the camera's mailbox.
+    const auto wallStart = std::chrono::steady_clock::now();
+    const double clockStart = realtime ? cell.now() : 0.0;
+    std::uint64_t seenFrame = 0;
+    std::vector<std::shared_ptr<const Frame>> delivered;
+
     for (long k = 1; k <= ticks; ++k) {
-        const double now = static_cast<double>(k) * tickS;
-        const auto delivered = cell.advanceTo(now);
+        double now = static_cast<double>(k) * tickS;
+        if (realtime) {
+            std::this_thread::sleep_until(
+                wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(now)));
+            now = cell.now();
+            delivered.clear();
+            auto [frame, version] = camera->frames().latestWithVersion();
+            if (frame && version != seenFrame) delivered.push_back(frame);
+            seenFrame = version;
+        } else {
+            delivered = cell.advanceTo(now);
+        }
         const RobotState state = robot->state();
         cameraPoses.push(state.timestampS, state.toolInBase);
 
@@ -235,7 +289,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
         if (stepMode && stepStarted && control.stepRun() && control.stepRun()->complete) break;
     }
 
-    report.setDuration(cell.now(), frames);
+    report.setDuration(cell.now() - clockStart, frames);
     report.setSafety(control.clampedCommands(), control.watchdogHolds(),
                      robot->state().clampedCommands);
     report.setFinalStatus(control.statusText());
