@@ -143,13 +143,12 @@ class TestHeadlessRuns : public QObject {
     // A turntable plate as the target, hidden each turn by the identical plate on the bridge
     // above it, for the issue's 60 s. What the product must do: follow it for the whole run
     // (never lost, locked at least 95 % of the frames, lateral RMS within 10 mm), and never take
-    // a twin for it on any frame. The identity part holds today. The following does not: the
-    // robot holds while the plate is wholly hidden, the plate comes out where the left image
-    // has no stereo partner (its left 150 px at 600 mm), and the track is lost after 5.3 s
-    // (locked 4.5 % of the run, lateral RMS 158 mm; identity then checked on 4.5 % of the
-    // frames only). Those checks are expected failures until the full-hide policy (follow the
-    // prediction for at most 0.5 s, re-acquire in 2D where there is no stereo partner) is in;
-    // they fail as unexpected passes the day it works, and must then be made plain checks.
+    // a twin for it on any frame. The identity part holds today. The following does not yet:
+    // the robot follows the prediction through the first 0.5 s of each full hide (48 frames in
+    // all), the plate still comes out of the ~1 s hide where the left image has no stereo
+    // partner, and the track is lost after about 13 s (measured 12.9 % of the run, lateral RMS
+    // 107 mm). Those checks are tracked expected failures; they fail as unexpected passes the
+    // day the turntable is followed, and must then be made plain checks.
     void turntableTargetIsFollowedForTheWholeRun() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--target",
                                    "turntable-a", "--duration", "60"});
@@ -167,11 +166,11 @@ class TestHeadlessRuns : public QObject {
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.frames_on_wrong_object"), 0.0);
         // ...and those frames are the whole run.
-        QEXPECT_FAIL("", "no full-hide policy yet: the track is lost after 5.3 s", Continue);
+        QEXPECT_FAIL("", "issue 18: the turntable target is still lost after its hides", Continue);
         QVERIFY2(locked >= 0.95, "the identity was checked on part of the run only");
-        QEXPECT_FAIL("", "no full-hide policy yet: the track is lost after 5.3 s", Continue);
+        QEXPECT_FAIL("", "issue 18: the turntable target is still lost after its hides", Continue);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
-        QEXPECT_FAIL("", "no full-hide policy yet: the robot stops after the loss", Continue);
+        QEXPECT_FAIL("", "issue 18: the robot stops after the loss", Continue);
         QVERIFY(at(r.report, "error.lateral_mm.rms") <= 10.0);
     }
     void badOptionsAreRefusedWithAMessage() {
