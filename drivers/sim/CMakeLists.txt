@@ -14,6 +14,7 @@ target_sources(vgr_drivers PRIVATE
   ObjectMotion.h ObjectMotion.cpp
   PrintedPattern.h PrintedPattern.cpp
   CarBody.h CarBody.cpp
+  WorkerThread.h WorkerThread.cpp
   StereoRenderer.h StereoRenderer.cpp
   RobotDynamics.h RobotDynamics.cpp
   SimCellCore.h SimCellCore.cpp

@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
-#include <thread>
 
 namespace vgr::sim {
 
@@ -226,10 +226,9 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase, const
     }
 
     // Rows are independent (each writes only its own row; the scene, the look and the car's
-    // bound depths are read only), so a car is cast in two halves at once: its ray march is
-    // what keeps the contour scene's camera under its frame rate on one core. A plain thread
-    // and its join, not cv::parallel_for_: the thread sanitizer cannot see that pool's
-    // synchronisation and reports every row.
+    // bound depths are read only), so a car is cast in two halves at once, the lower one on
+    // the renderer's helper thread: its ray march is what keeps the contour scene's camera under
+    // its frame rate on one core.
     const auto castRows = [&](int first, int last) {
         for (int v = first; v <= last; ++v) {
             float* dRow = depth.ptr<float>(v);
@@ -279,12 +278,15 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase, const
             }
         }
     };
-    // A plate covers few pixels and casts in microseconds: a thread would cost more than it saves.
+    // A plate covers few pixels and casts in microseconds: a hand-over would cost more than it
+    // saves.
     if (look.car && v1 - v0 >= 16) {
         const int middle = v0 + (v1 - v0) / 2;
-        std::thread lower([&] { castRows(middle + 1, v1); });
+        if (!rowWorker_) rowWorker_ = std::make_unique<WorkerThread>();
+        const std::function<void()> lower = [&] { castRows(middle + 1, v1); };
+        rowWorker_->start(lower);
         castRows(v0, middle);
-        lower.join();
+        rowWorker_->wait();
     } else {
         castRows(v0, v1);
     }

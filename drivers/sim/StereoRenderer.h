@@ -4,13 +4,15 @@
 // noise from a disparity noise figure (z = f*B / (d + n), so it grows with z^2), no depth on
 // untextured surfaces or where the pattern's local contrast is low, holes along depth edges and
 // in the left-right occlusion band, and rare false matches far behind the scene. Invalid
-// points are (0,0,0). Not thread safe: one renderer per rendering thread (it reuses buffers).
+// points are (0,0,0). Not thread safe: one renderer per rendering thread (it reuses buffers and
+// keeps one helper thread for casting a car's rows in halves).
 
 #include "core/camera/Frame.h"
 #include "core/geometry/Pose.h"
 #include "drivers/sim/CarBody.h"
 #include "drivers/sim/PrintedPattern.h"
 #include "drivers/sim/Scene.h"
+#include "drivers/sim/WorkerThread.h"
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -78,6 +80,7 @@ class StereoRenderer {
     cv::Mat depthLeft_, shadeLeft_, texturedLeft_;
     cv::Mat depthRight_, shadeRight_, texturedRight_;
     cv::Mat carNearest_;
+    std::unique_ptr<WorkerThread> rowWorker_;  // made on the first car cast in halves
     // The poses the buffers of each view were cast for.
     struct CastPoses {
         Pose viewInBase = Pose::Identity();
