@@ -1,5 +1,6 @@
 # Recording formats: organized PCD, PNG images, JSON lines.
 target_sources(vgr_core PRIVATE
+  PcdHeader.h PcdHeader.cpp
   PcdFile.h PcdFile.cpp
   RecordingWriter.h RecordingWriter.cpp)
 target_link_libraries(vgr_core PRIVATE opencv_imgcodecs)

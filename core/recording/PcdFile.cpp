@@ -1,10 +1,13 @@
 #include "core/recording/PcdFile.h"
 
+#include "core/recording/PcdHeader.h"
+
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 namespace vgr {
@@ -32,100 +35,162 @@ Status writeOrganizedPcd(const std::string& path, const cv::Mat& cloud) {
 
 namespace {
 
-struct PcdHeader {
-    std::vector<std::string> fields;
-    std::vector<int> sizes;
-    std::vector<char> types;
-    int width = 0;
-    int height = 0;
-    std::string data;
-};
+using CloudResult = Result<cv::Mat>;
 
-Result<PcdHeader> readHeader(std::istream& in, const std::string& path) {
-    PcdHeader h;
-    std::string line;
-    int lineNo = 0;
-    while (std::getline(in, line)) {
-        ++lineNo;
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream ls(line);
-        std::string key;
-        ls >> key;
-        if (key == "FIELDS") {
-            for (std::string f; ls >> f;) h.fields.push_back(f);
-        } else if (key == "SIZE") {
-            for (int s; ls >> s;) h.sizes.push_back(s);
-        } else if (key == "TYPE") {
-            for (char t; ls >> t;) h.types.push_back(t);
-        } else if (key == "WIDTH") {
-            ls >> h.width;
-        } else if (key == "HEIGHT") {
-            ls >> h.height;
-        } else if (key == "DATA") {
-            ls >> h.data;
-            return h;
+// LZF (liblzf's format, which PCL's binary_compressed uses). Returns the bytes written, or -1
+// when the input is corrupt or does not fit `out`.
+long long lzfDecompress(const unsigned char* in, std::size_t inSize, unsigned char* out,
+                        std::size_t outSize) {
+    const unsigned char* ip = in;
+    const unsigned char* const inEnd = in + inSize;
+    unsigned char* op = out;
+    unsigned char* const outEnd = out + outSize;
+    while (ip < inEnd) {
+        std::size_t ctrl = *ip++;
+        if (ctrl < 32) {  // a literal run of ctrl + 1 bytes
+            const std::size_t len = ctrl + 1;
+            if (static_cast<std::size_t>(outEnd - op) < len ||
+                static_cast<std::size_t>(inEnd - ip) < len)
+                return -1;
+            std::memcpy(op, ip, len);
+            op += len;
+            ip += len;
+        } else {  // a back reference: length, then distance
+            std::size_t len = ctrl >> 5;
+            std::size_t back = (ctrl & 0x1f) << 8;
+            if (len == 7) {
+                if (ip >= inEnd) return -1;
+                len += *ip++;
+            }
+            if (ip >= inEnd) return -1;
+            back += *ip++;
+            len += 2;
+            if (static_cast<std::size_t>(op - out) < back + 1 ||
+                static_cast<std::size_t>(outEnd - op) < len)
+                return -1;
+            const unsigned char* ref = op - back - 1;
+            for (std::size_t k = 0; k < len; ++k) *op++ = *ref++;  // may overlap: byte by byte
         }
     }
-    return Result<PcdHeader>::failure(path + ": no DATA line in the PCD header (read " +
-                                      std::to_string(lineNo) + " lines)");
+    return op - out;
+}
+
+// x, y, z of every point from binary data: `pointStride` bytes from one point to the next, and
+// `fieldBlock[k]` the start of field xyz[k]'s bytes for point 0 (row-major "binary" data has
+// them inside one point; field-major "binary_compressed" data has one block per field).
+void extractXyz(const PcdHeader& h, const unsigned char* const fieldStart[3],
+                const std::size_t stride[3], cv::Mat& cloud) {
+    const PcdField* f[3] = {&h.fields[static_cast<std::size_t>(h.xyz[0])],
+                            &h.fields[static_cast<std::size_t>(h.xyz[1])],
+                            &h.fields[static_cast<std::size_t>(h.xyz[2])]};
+    std::size_t i = 0;
+    for (int r = 0; r < h.height; ++r) {
+        float* row = cloud.ptr<float>(r);
+        for (int c = 0; c < h.width; ++c, ++i)
+            for (int k = 0; k < 3; ++k)
+                row[3 * c + k] = pcdValueAsFloat(*f[k], fieldStart[k] + i * stride[k]);
+    }
+}
+
+CloudResult readBinary(std::istream& in, const PcdHeader& h, const std::string& path) {
+    const std::size_t points = static_cast<std::size_t>(h.points);
+    std::vector<unsigned char> data(points * h.pointBytes);
+    in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
+    if (static_cast<std::size_t>(in.gcount()) != data.size())
+        return CloudResult::failure(path + ": truncated at point " +
+                                    std::to_string(static_cast<std::size_t>(in.gcount()) /
+                                                   std::max<std::size_t>(h.pointBytes, 1)) +
+                                    " of " + std::to_string(points));
+    cv::Mat cloud(h.height, h.width, CV_32FC3);
+    const PcdField& x = h.fields[static_cast<std::size_t>(h.xyz[0])];
+    if (h.pointBytes == 12 && x.offset == 0 && x.type == 'F' && x.size == 4 && h.xyz[1] == 1 &&
+        h.xyz[2] == 2 && h.fields.size() == 3) {
+        std::memcpy(cloud.data, data.data(), data.size());  // our own layout: x y z floats
+        return cloud;
+    }
+    const unsigned char* start[3];
+    std::size_t stride[3];
+    for (int k = 0; k < 3; ++k) {
+        start[k] = data.data() + h.fields[static_cast<std::size_t>(h.xyz[k])].offset;
+        stride[k] = h.pointBytes;
+    }
+    extractXyz(h, start, stride, cloud);
+    return cloud;
+}
+
+CloudResult readCompressed(std::istream& in, const PcdHeader& h, const std::string& path) {
+    std::uint32_t sizes[2] = {0, 0};  // compressed, uncompressed
+    if (!in.read(reinterpret_cast<char*>(sizes), sizeof sizes))
+        return CloudResult::failure(path + ": truncated before the compressed data's sizes");
+    const std::size_t points = static_cast<std::size_t>(h.points);
+    if (sizes[1] != points * h.pointBytes)
+        return CloudResult::failure(path + ": the compressed data holds " +
+                                    std::to_string(sizes[1]) + " bytes, the header says " +
+                                    std::to_string(points * h.pointBytes));
+    std::vector<unsigned char> packed(sizes[0]), data(sizes[1]);
+    in.read(reinterpret_cast<char*>(packed.data()), static_cast<std::streamsize>(packed.size()));
+    if (static_cast<std::size_t>(in.gcount()) != packed.size())
+        return CloudResult::failure(path + ": truncated in the compressed data (" +
+                                    std::to_string(in.gcount()) + " of " +
+                                    std::to_string(sizes[0]) + " bytes)");
+    if (lzfDecompress(packed.data(), packed.size(), data.data(), data.size()) !=
+        static_cast<long long>(data.size()))
+        return CloudResult::failure(path + ": the compressed data is corrupt");
+    // Field-major: each field's values for all points, one field after the other.
+    const unsigned char* start[3];
+    std::size_t stride[3];
+    for (int k = 0; k < 3; ++k) {
+        std::size_t block = 0;
+        for (int f = 0; f < h.xyz[k]; ++f)
+            block += static_cast<std::size_t>(h.fields[static_cast<std::size_t>(f)].size) *
+                     static_cast<std::size_t>(h.fields[static_cast<std::size_t>(f)].count);
+        const PcdField& field = h.fields[static_cast<std::size_t>(h.xyz[k])];
+        stride[k] = static_cast<std::size_t>(field.size) * static_cast<std::size_t>(field.count);
+        start[k] = data.data() + block * points;
+    }
+    cv::Mat cloud(h.height, h.width, CV_32FC3);
+    extractXyz(h, start, stride, cloud);
+    return cloud;
+}
+
+CloudResult readAscii(std::istream& in, const PcdHeader& h, const std::string& path) {
+    cv::Mat cloud(h.height, h.width, CV_32FC3);
+    std::string tok;
+    for (int r = 0; r < h.height; ++r) {
+        float* row = cloud.ptr<float>(r);
+        for (int c = 0; c < h.width; ++c) {
+            for (int t = 0; t < h.valuesPerPoint; ++t) {
+                if (!(in >> tok))
+                    return CloudResult::failure(path + ": truncated at point " +
+                                                std::to_string(r * h.width + c));
+                for (int k = 0; k < 3; ++k) {
+                    if (t != h.xyzToken[k]) continue;
+                    char* end = nullptr;
+                    row[3 * c + k] = std::strtof(tok.c_str(), &end);
+                    if (end == tok.c_str())
+                        return CloudResult::failure(path + ": '" + tok +
+                                                    "' is not a number at point " +
+                                                    std::to_string(r * h.width + c));
+                }
+            }
+        }
+    }
+    return cloud;
 }
 
 }  // namespace
 
 Result<cv::Mat> readOrganizedPcd(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Result<cv::Mat>::failure(path + ": cannot open");
-    auto header = readHeader(in, path);
-    if (!header) return Result<cv::Mat>::failure(header.error());
+    if (!in) return CloudResult::failure(path + ": cannot open");
+    auto header = readPcdHeader(in, path);
+    if (!header) return CloudResult::failure(header.error());
     const PcdHeader& h = header.value();
-    const bool xyzFloat = h.fields.size() >= 3 && h.fields[0] == "x" && h.fields[1] == "y" &&
-                          h.fields[2] == "z" && h.sizes.size() == h.fields.size() &&
-                          h.types.size() == h.fields.size() && h.sizes[0] == 4 && h.sizes[1] == 4 &&
-                          h.sizes[2] == 4 && h.types[0] == 'F';
-    if (!xyzFloat) return Result<cv::Mat>::failure(path + ": expected float fields 'x y z' first");
-    if (h.width <= 0 || h.height <= 1)
-        return Result<cv::Mat>::failure(path + ": not an organized cloud (WIDTH " +
-                                        std::to_string(h.width) + ", HEIGHT " +
-                                        std::to_string(h.height) + ")");
-    int pointBytes = 0;
-    for (int s : h.sizes) pointBytes += s;
-    cv::Mat cloud(h.height, h.width, CV_32FC3);
-    if (h.data == "binary") {
-        std::vector<char> point(static_cast<size_t>(pointBytes));
-        for (int r = 0; r < h.height; ++r) {
-            float* row = cloud.ptr<float>(r);
-            for (int c = 0; c < h.width; ++c) {
-                if (!in.read(point.data(), pointBytes))
-                    return Result<cv::Mat>::failure(path + ": truncated at point " +
-                                                    std::to_string(r * h.width + c));
-                std::memcpy(row + 3 * c, point.data(), 3 * sizeof(float));
-            }
-        }
-    } else if (h.data == "ascii") {
-        const size_t extra = h.fields.size() - 3;
-        for (int r = 0; r < h.height; ++r) {
-            float* row = cloud.ptr<float>(r);
-            for (int c = 0; c < h.width; ++c) {
-                std::string tok[3];
-                if (!(in >> tok[0] >> tok[1] >> tok[2]))
-                    return Result<cv::Mat>::failure(path + ": truncated at point " +
-                                                    std::to_string(r * h.width + c));
-                for (int k = 0; k < 3; ++k) {
-                    char* end = nullptr;
-                    row[3 * c + k] = std::strtof(tok[k].c_str(), &end);
-                    if (end == tok[k].c_str())
-                        return Result<cv::Mat>::failure(path + ": '" + tok[k] +
-                                                        "' is not a number at point " +
-                                                        std::to_string(r * h.width + c));
-                }
-                for (size_t k = 0; k < extra; ++k) in >> tok[0];
-            }
-        }
-    } else {
-        return Result<cv::Mat>::failure(path + ": DATA " + h.data +
-                                        " is not supported (binary or ascii)");
-    }
-    return cloud;
+    if (h.data == "binary") return readBinary(in, h, path);
+    if (h.data == "binary_compressed") return readCompressed(in, h, path);
+    if (h.data == "ascii") return readAscii(in, h, path);
+    return CloudResult::failure(path + ": DATA " + h.data +
+                                " is not a PCD data format (ascii, binary, binary_compressed)");
 }
 
 }  // namespace vgr

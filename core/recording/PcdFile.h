@@ -13,7 +13,8 @@ namespace vgr {
 
 // `cloud` is CV_32FC3, width x height.
 Status writeOrganizedPcd(const std::string& path, const cv::Mat& cloud);
-// Reads an organized PCD with float x y z fields (binary or ascii) into CV_32FC3.
+// Reads an organized PCD into CV_32FC3: x, y and z from any field layout PCL writes (any
+// order, type and COUNT; ascii, binary or binary_compressed), other fields skipped.
 Result<cv::Mat> readOrganizedPcd(const std::string& path);
 
 }  // namespace vgr

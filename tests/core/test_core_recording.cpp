@@ -1,14 +1,12 @@
-// Recording formats: our PCD writer against PCL's reader, our reader against PCL's writer, and
-// the recording folder layout.
+// Recording formats: our PCD files (bad input, round trip) and the recording folder layout.
+// Against PCL's own reader and writer: test_core_pcd_interop.
 
 #include "core/recording/PcdFile.h"
 #include "core/recording/RecordingWriter.h"
 
 #include <QtTest>
 
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_types.h>
-
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -33,42 +31,6 @@ class TestRecording : public QObject {
     QTemporaryDir dir_;
 
   private slots:
-    void pclReadsWhatWeWrite() {
-        const cv::Mat cloud = makeCloud(32, 24);
-        const std::string path = dir_.filePath("a.pcd").toStdString();
-        QVERIFY(writeOrganizedPcd(path, cloud).ok());
-        pcl::PointCloud<pcl::PointXYZ> pc;
-        QCOMPARE(pcl::io::loadPCDFile(path, pc), 0);
-        QCOMPARE(int(pc.width), 32);
-        QCOMPARE(int(pc.height), 24);
-        QVERIFY(pc.isOrganized());
-        for (int r = 0; r < 24; ++r)
-            for (int c = 0; c < 32; ++c) {
-                const auto& p = pc.at(c, r);
-                const cv::Vec3f& q = cloud.at<cv::Vec3f>(r, c);
-                QCOMPARE(p.x, q[0]);
-                QCOMPARE(p.y, q[1]);
-                QCOMPARE(p.z, q[2]);
-            }
-    }
-    void weReadWhatPclWrites() {
-        pcl::PointCloud<pcl::PointXYZ> pc(8, 6);
-        for (std::size_t i = 0; i < pc.size(); ++i)
-            pc[i] = pcl::PointXYZ(float(i), -float(i), 500.0f + float(i));
-        pc[3] = pcl::PointXYZ(std::nanf(""), std::nanf(""), std::nanf(""));
-        const std::string bin = dir_.filePath("pcl-bin.pcd").toStdString();
-        const std::string ascii = dir_.filePath("pcl-ascii.pcd").toStdString();
-        QCOMPARE(pcl::io::savePCDFileBinary(bin, pc), 0);
-        QCOMPARE(pcl::io::savePCDFileASCII(ascii, pc), 0);
-        for (const auto& path : {bin, ascii}) {
-            auto cloud = readOrganizedPcd(path);
-            QVERIFY2(cloud.ok(), cloud.error().c_str());
-            QCOMPARE(cloud->cols, 8);
-            QCOMPARE(cloud->rows, 6);
-            QCOMPARE(cloud->at<cv::Vec3f>(1, 0)[2], 508.0f);
-            QVERIFY(std::isnan(cloud->at<cv::Vec3f>(0, 3)[0]));
-        }
-    }
     void badFilesSayWhatIsWrong() {
         const std::string missing = dir_.filePath("missing.pcd").toStdString();
         auto r = readOrganizedPcd(missing);
@@ -82,14 +44,28 @@ class TestRecording : public QObject {
         QVERIFY(!r.ok());
         QVERIFY2(r.error().find("truncated") != std::string::npos, r.error().c_str());
 
-        const std::string unorganized = dir_.filePath("flat.pcd").toStdString();
-        pcl::PointCloud<pcl::PointXYZ> flat;
-        flat.push_back(pcl::PointXYZ(1, 2, 3));
-        flat.push_back(pcl::PointXYZ(1, 2, 3));
-        QCOMPARE(pcl::io::savePCDFileBinary(unorganized, flat), 0);
-        r = readOrganizedPcd(unorganized);
+        const std::string noXyz = dir_.filePath("noxyz.pcd").toStdString();
+        std::ofstream(noXyz) << "VERSION 0.7\nFIELDS a b\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\n"
+                                "WIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n1 2\n3 4\n5 6\n7 8\n";
+        r = readOrganizedPcd(noXyz);
         QVERIFY(!r.ok());
-        QVERIFY2(r.error().find("not an organized") != std::string::npos, r.error().c_str());
+        QVERIFY2(r.error().find("no fields x, y and z") != std::string::npos, r.error().c_str());
+
+        const std::string badCount = dir_.filePath("badcount.pcd").toStdString();
+        std::ofstream(badCount) << "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                                   "COUNT 1 1\nWIDTH 2\nHEIGHT 2\nDATA ascii\n";
+        r = readOrganizedPcd(badCount);
+        QVERIFY(!r.ok());
+        QVERIFY2(r.error().find("COUNT 2 entries") != std::string::npos, r.error().c_str());
+
+        // Our own files round-trip exactly, NaN and (0,0,0) included.
+        cv::Mat cloud = makeCloud(16, 12);
+        cloud.at<cv::Vec3f>(2, 3) = cv::Vec3f(std::nanf(""), std::nanf(""), std::nanf(""));
+        const std::string own = dir_.filePath("own.pcd").toStdString();
+        QVERIFY(writeOrganizedPcd(own, cloud).ok());
+        r = readOrganizedPcd(own);
+        QVERIFY(r.ok());
+        QCOMPARE(std::memcmp(r->data, cloud.data, cloud.total() * cloud.elemSize()), 0);
 
         QVERIFY(!writeOrganizedPcd(dir_.filePath("x.pcd").toStdString(), cv::Mat()).ok());
     }
