@@ -23,10 +23,9 @@ include(VgrWarnings)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
-# Qt6 before PCL: PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets would
-# otherwise clash with Qt6's.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Charts Test LinguistTools)
-include(VgrPcl)   # PCL without the Qt5 VTK link it drags in
+# Qt6 before PCL (tests/): PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets
+# would otherwise clash with Qt6's.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test LinguistTools)
 find_package(Threads REQUIRED)
 
 enable_testing()

@@ -6,9 +6,12 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config clang-format git
   qt6-base-dev qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  libqt6opengl6-dev libgl-dev libglx-mesa0 libgl1-mesa-dri
-  libvtk9-dev libpcl-dev libopencv-dev libeigen3-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev
+  libgl-dev libglx-mesa0 libgl1-mesa-dri
+  # Qt6Charts' CMake config needs Qt6OpenGL's, which qt6-charts-dev does not pull in.
+  libqt6opengl6-dev
+  libvtk9-dev libopencv-dev libeigen3-dev nlohmann-json3-dev
+  # PCL: only for the PCD interoperability test and vgr-bench (the app does not link it).
+  libpcl-dev
   xvfb xauth xdotool
 )
 

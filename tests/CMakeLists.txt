@@ -1,6 +1,7 @@
 # Test executables, one folder per area. Labels: unit, integration, gui, threads (run by the
 # tsan preset).
 set(CMAKE_AUTOMOC ON)
+include(VgrPcl)  # for the PCD interoperability test and vgr-bench; optional
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(control)

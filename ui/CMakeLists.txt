@@ -3,7 +3,7 @@
 # paints the pixels itself: only the Qt-free VTK modules below are linked.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersSources RenderingCore RenderingOpenGL2
-  InteractionStyle RenderingAnnotation RenderingFreeType)
+  RenderingAnnotation RenderingFreeType)
 
 add_library(vgr_ui STATIC)
 add_library(vgr::ui ALIAS vgr_ui)
@@ -13,8 +13,7 @@ target_link_libraries(vgr_ui
   PUBLIC vgr::core Qt6::Widgets Qt6::Charts
   PRIVATE
     VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources
-    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
-    VTK::RenderingFreeType)
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType)
 target_sources(vgr_ui PRIVATE
   Theme.h Theme.cpp
   UiSettings.h UiSettings.cpp
@@ -37,5 +36,4 @@ target_sources(vgr_ui PRIVATE
   ObservationView.h ObservationView.cpp
   MainWindow.h MainWindow.cpp)
 # VTK's object factories (the OpenGL2 render window, FreeType text) register at start-up.
-vtk_module_autoinit(TARGETS vgr_ui MODULES
-  VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS vgr_ui MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)
