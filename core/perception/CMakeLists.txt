@@ -6,7 +6,6 @@ target_sources(vgr_core PRIVATE
   RowRuns.h RowRuns.cpp
   RunLengthLabeller.h RunLengthLabeller.cpp
   BlobAnalyzer.h BlobAnalyzer.cpp
-  NonNegativeSelector.h NonNegativeSelector.cpp
   SurfaceSampler.h SurfaceSampler.cpp
   SurfaceMeasurer.h SurfaceMeasurer.cpp
   TargetMotionFilter.h TargetMotionFilter.cpp

@@ -45,6 +45,10 @@ int bandPassMask(const cv::Mat& cloud, double zMaxMm, double centreMm, double ha
     // The band is clipped to (0, zMax], so the interval test covers "valid" and "in band" for z;
     // NaN compares false and falls out. x and y are checked for finiteness only for points in
     // the band (rare garbage), which keeps the loop at the speed of reading the cloud.
+    // vgr-bench's "band-pass" rows keep the proof: one cv::inRange over x, y and z gives the same
+    // mask in about twice the time on the simulator's frames, and about the same on a noisy frame
+    // (30 % of the points without depth at random); a branch-free version of this loop was
+    // slower on both.
     const float lo = static_cast<float>(std::max(centreMm - halfWidthMm, 0.0));
     const float hi = static_cast<float>(std::min(centreMm + halfWidthMm, zMaxMm));
     int inBand = 0;

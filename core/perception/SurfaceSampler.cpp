@@ -12,6 +12,15 @@ namespace vgr {
 
 namespace {
 
+// The upper median (the value at index n / 2 of the sorted values); reorders `values`. The
+// histogram selection this replaced was no faster on a plane fit's 500 to 2,500 distances (under
+// a microsecond either way: vgr-bench, rows "plane-fit median").
+double medianOf(std::vector<float>& values) {
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
+}
+
 std::string pixelText(cv::Point2i p) {
     return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
 }
@@ -114,7 +123,7 @@ double PlaneFitter::medianAbsDistance(const Eigen::Vector3d& point, const Eigen:
     scratch_.resize(points_.size());
     for (std::size_t i = 0; i < points_.size(); ++i)
         scratch_[i] = static_cast<float>(std::abs(normal.dot(points_[i].cast<double>() - point)));
-    return selector_.kth(scratch_, scratch_.size() / 2);
+    return medianOf(scratch_);
 }
 
 void PlaneFitter::consensusPlane(double thresholdMm, Eigen::Vector3d& point,
@@ -191,7 +200,8 @@ Result<PlaneFitResult> PlaneFitter::fit(const cv::Mat& cloud, const cv::Rect& ro
         for (std::size_t i = 0; i < points_.size(); ++i)
             distances_[i] =
                 static_cast<float>(std::abs(normal.dot(points_[i].cast<double>() - mean)));
-        const double median = selector_.kth(distances_, distances_.size() / 2);
+        scratch_.assign(distances_.begin(), distances_.end());  // distances_ is read again below
+        const double median = medianOf(scratch_);
         const double threshold = std::max(options.minOutlierThresholdMm, 3.0 * 1.4826 * median);
         inliers_.clear();
         for (std::size_t i = 0; i < points_.size(); ++i)

@@ -4,7 +4,6 @@
 // (the paper's Figure 6), and a robust plane fit over a set of pixels.
 
 #include "core/common/Status.h"
-#include "core/perception/NonNegativeSelector.h"
 
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
@@ -90,7 +89,6 @@ class PlaneFitter {
     std::vector<Eigen::Vector3f> inliers_;
     std::vector<float> distances_;
     std::vector<float> scratch_;
-    NonNegativeSelector selector_;
 };
 
 // Slopes of a plane with unit normal n: pitch = atan(dz/dx) = atan(-nx/nz), roll = atan(-ny/nz).

@@ -1,6 +1,19 @@
-# vgr-bench: perception against PCL and the memory floor. A benchmark, not a test: it prints a
-# table (and JSON with --json FILE) and asserts nothing about time. PCL stays here, out of core.
-add_executable(vgr-bench VgrBench.cpp)
+# vgr-bench: perception against the memory floor and against OpenCV and PCL peers. A benchmark,
+# not a test: it prints a table (and JSON with --json FILE); its exit code checks only what does
+# not depend on the machine's load. PCL's segmentation stays here, out of the app.
+if(NOT PCL_FOUND)
+  return()
+endif()
+add_executable(vgr-bench
+  VgrBench.cpp
+  BenchStats.h BenchStats.cpp
+  BenchFrames.h BenchFrames.cpp
+  BenchRows.h BenchRows.cpp
+  PeerSegmentation.h PeerSegmentation.cpp PclPeer.cpp
+  StageRows.h StageRows.cpp
+  PcdRows.h PcdRows.cpp
+  BandPassAlternatives.h BandPassAlternatives.cpp
+  HistogramSelector.h HistogramSelector.cpp)
 vgr_set_warnings(vgr-bench)
 target_link_libraries(vgr-bench PRIVATE vgr::core vgr::drivers nlohmann_json::nlohmann_json
-  pcl_common pcl_filters pcl_segmentation pcl_search pcl_kdtree)
+  pcl_common pcl_io pcl_filters pcl_segmentation pcl_search pcl_kdtree)

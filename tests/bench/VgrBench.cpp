@@ -1,372 +1,308 @@
-// vgr-bench: the per-frame perception step against what a PCL user would write for the same
-// segmentation, and against the memory floor, on 640x480 clouds of the simulated paper scene.
-// Prints a table; with --json FILE writes the medians (ms). Asserts nothing about time.
+// vgr-bench: the per-frame perception step, on the simulated paper scene at the tracking
+// standoff and three resolutions, against the memory floor and against what users of OpenCV or
+// PCL would write for the same segmentation. Timing is printed, never asserted; the exit code
+// checks what does not depend on the machine's load (see README.md, "Benchmark").
 
-#include "core/perception/BlobAnalyzer.h"
-#include "core/perception/CloudPreprocessor.h"
-#include "core/perception/PartialViewLocator.h"
-#include "core/perception/RunLengthLabeller.h"
-#include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/TargetTracker.h"
-#include "drivers/sim/Scene.h"
-#include "drivers/sim/SimCell.h"
 
+#include "tests/bench/BenchFrames.h"
+#include "tests/bench/BenchRows.h"
+#include "tests/bench/PcdRows.h"
+#include "tests/bench/PeerSegmentation.h"
+#include "tests/bench/StageRows.h"
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
 #include <pcl/console/print.h>
-#include <pcl/filters/passthrough.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/euclidean_cluster_comparator.h>
-#include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/organized_connected_component_segmentation.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <functional>
 #include <string>
 #include <vector>
 
 using namespace vgr;
+using namespace vgr::bench;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+constexpr double kStandoffMm = 600.0;  // the tracking standoff (ControlSettings' default)
+constexpr double kReplayStartS = 1.0;  // from here the target is clear of its neighbours
+constexpr char kTarget[] = "target";
 
-double medianMs(int repetitions, const std::function<void(int)>& run) {
-    std::vector<double> ms;
-    for (int i = 0; i < repetitions; ++i) {
-        const auto t0 = Clock::now();
-        run(i);
-        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+struct Options {
+    std::string jsonPath;
+    int steps = 200;         // timed steps per row
+    int euclideanSteps = 5;  // EuclideanClusterExtraction takes about a second a frame
+    int frames = 16;         // replayed frames per resolution
+    int stageRepetitions = 300;
+    bool stagesOnly = false;  // only the stage rows: for repeated runs of them
+};
+
+volatile double floorSink = 0.0;  // keeps the floor's reads from being optimised away
+
+// The fastest honest read of a frame: every z, with eight independent sums so that the loop is
+// bound by memory, not by the latency of one chain of float additions.
+float sumOfZ(const cv::Mat& cloud) {
+    float acc[8] = {};
+    for (int r = 0; r < cloud.rows; ++r) {
+        const float* p = cloud.ptr<float>(r);
+        int c = 0;
+        for (; c + 8 <= cloud.cols; c += 8)
+            for (int k = 0; k < 8; ++k) acc[k] += p[3 * (c + k) + 2];
+        for (; c < cloud.cols; ++c) acc[0] += p[3 * c + 2];
     }
-    std::nth_element(ms.begin(), ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2), ms.end());
-    return ms[ms.size() / 2];
+    float s = 0.0f;
+    for (float a : acc) s += a;
+    return s;
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr toPcl(const cv::Mat& cloud) {
-    auto out = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>(cloud.cols, cloud.rows);
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    for (int r = 0; r < cloud.rows; ++r)
-        for (int c = 0; c < cloud.cols; ++c) {
-            const cv::Vec3f p = cloud.at<cv::Vec3f>(r, c);
-            const bool valid = pointIsValid(p, 2000.0);
-            (*out)(c, r) = valid ? pcl::PointXYZ(p[0], p[1], p[2]) : pcl::PointXYZ(nan, nan, nan);
-        }
-    out->is_dense = false;
-    return out;
-}
-
-Eigen::Vector3d meanOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, const pcl::Indices& indices) {
-    Eigen::Vector3d m = Eigen::Vector3d::Zero();
-    for (int i : indices) m += cloud[i].getVector3fMap().cast<double>();
-    return m / std::max<std::size_t>(indices.size(), 1);
-}
-
-// The cluster whose mean is nearest `to` among clusters of at least `minSize` points.
-Eigen::Vector3d nearestClusterMean(const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                                   const std::vector<pcl::PointIndices>& clusters,
-                                   std::size_t minSize, const Eigen::Vector3d& to) {
-    Eigen::Vector3d best = Eigen::Vector3d::Constant(1e9);
-    for (const auto& c : clusters) {
-        if (c.indices.size() < minSize) continue;
-        const Eigen::Vector3d m = meanOf(cloud, c.indices);
-        if ((m - to).norm() < (best - to).norm()) best = m;
+struct ResolutionRun {
+    BenchFrames frames;
+    std::vector<MethodRow> rows;
+    StageRows stages;
+    double bandCentreMm = 0.0;
+    bool selected = false;
+    std::string selectionProblem;
+    const MethodRow* row(const std::string& name) const {
+        for (const MethodRow& r : rows)
+            if (r.name == name) return &r;
+        return nullptr;
     }
-    return best;
+};
+
+ReplayedMethod perceptionMethod(const BenchFrames& f, TargetTracker& tracker, int steps) {
+    ReplayedMethod m;
+    m.row.name = "perception";
+    m.row.what = "the full step: band-pass, blobs, holes, association, plane fit, filter";
+    m.steps = steps;
+    m.select = [&f, &tracker] {
+        return tracker.select(*f.frames.front().frame, f.click).status == TargetStatus::Locked;
+    };
+    m.step = [&f, &tracker](std::size_t i) {
+        const TargetObservation o = tracker.update(*f.frames[i].frame);
+        StepOutcome out;
+        out.fullJob = o.status == TargetStatus::Locked;
+        if (out.fullJob) out.positionMm = o.pose.translation();
+        return out;
+    };
+    return m;
 }
 
-// Mean of the points of our chosen blob: the 4-connected component of the band-pass mask under
-// the reported centroid (the tracker fills holes, which adds no points).
-Eigen::Vector3d ourBlobMean(const cv::Mat& cloud, const TargetObservation& o) {
-    cv::Mat labels;
-    cv::connectedComponents(o.explanation.bandPassMask, labels, 4, CV_32S);
-    int label = 0;
-    for (const auto& c : o.explanation.candidates)
-        if (c.chosen) {
-            const cv::Point2i p(cvRound(c.centroidPx.x), cvRound(c.centroidPx.y));
-            label = labels.at<int>(p);
-            for (int r = 0; label == 0 && r < 10; ++r)  // centroid on a hole: look around
-                for (int dy = -r; dy <= r && label == 0; ++dy)
-                    for (int dx = -r; dx <= r && label == 0; ++dx) {
-                        const cv::Point2i q = p + cv::Point2i(dx, dy);
-                        if (q.inside(cv::Rect(0, 0, labels.cols, labels.rows)))
-                            label = labels.at<int>(q);
-                    }
+ReplayedMethod floorMethod(const BenchFrames& f, int steps, bool openCvSum) {
+    ReplayedMethod m;
+    m.row.name = openCvSum ? "floor: cv::sum" : "floor: sum of z";
+    m.row.what = openCvSum ? "cv::sum of the cloud (SIMD), every float" : "every z, 8 accumulators";
+    m.steps = steps;
+    m.select = [] { return true; };
+    m.step = [&f, openCvSum](std::size_t i) {
+        const cv::Mat& cloud = f.frames[i].frame->cloud;
+        floorSink = openCvSum ? cv::sum(cloud)[2] : sumOfZ(cloud);
+        return StepOutcome{true, std::nullopt};
+    };
+    return m;
+}
+
+ReplayedMethod peerMethod(const BenchFrames& f, SegmentationPeer& peer, const std::string& what,
+                          int steps) {
+    ReplayedMethod m;
+    m.row.name = peer.name();
+    m.row.what = what;
+    m.steps = steps;
+    m.select = [&f, &peer] { return peer.select(0, *f.frames.front().frame, f.click).has_value(); };
+    m.step = [&f, &peer](std::size_t i) {
+        const auto p = peer.update(i, *f.frames[i].frame);
+        return StepOutcome{p.has_value(), p};
+    };
+    return m;
+}
+
+ResolutionRun runResolution(const Resolution& res, const Options& o) {
+    ResolutionRun run;
+    auto frames = renderBenchFrames(res, kStandoffMm, kReplayStartS, o.frames);
+    if (!frames) {
+        run.selectionProblem = frames.error();
+        return run;
+    }
+    run.frames = std::move(frames.value());
+    const BenchFrames& f = run.frames;
+    const PerceptionConfig config;
+    TargetTracker tracker(config);
+    {
+        const TargetObservation s = tracker.select(*f.frames.front().frame, f.click);
+        run.selected = s.status == TargetStatus::Locked;
+        if (!run.selected) run.selectionProblem = "selection failed: " + s.reason;
+        run.bandCentreMm = s.heightMm;
+    }
+    if (!run.selected) return run;
+
+    if (!o.stagesOnly) {
+        std::vector<const Frame*> raw;
+        for (const BenchFrame& b : f.frames) raw.push_back(b.frame.get());
+        const auto clouds = toPclClouds(raw, config.zMaxMm);
+        BlobAnalyzerPeer ours(config);
+        OpenCvPeer opencv(config);
+        PclPeer organized(config, PclPeer::Clustering::Organized, clouds);
+        PclPeer euclidean(config, PclPeer::Clustering::EuclideanKdTree, clouds);
+        std::vector<ReplayedMethod> methods;
+        methods.push_back(perceptionMethod(f, tracker, o.steps));
+        methods.push_back(floorMethod(f, o.steps, false));
+        methods.push_back(floorMethod(f, o.steps, true));
+        methods.push_back(peerMethod(
+            f, ours, "ours cut to the peers' work: band, BlobAnalyzer, window, association",
+            o.steps));
+        methods.push_back(peerMethod(
+            f, opencv, "band, holes + connectedComponentsWithStats (4-conn.), window, association",
+            o.steps));
+        methods.push_back(peerMethod(f, organized,
+                                     "PassThrough + OrganizedConnectedComponentSegmentation "
+                                     "(3 mm), holes, window, association",
+                                     o.steps));
+        methods.push_back(peerMethod(f, euclidean,
+                                     "PassThrough + EuclideanClusterExtraction (3 mm), holes, "
+                                     "window, association: one thing a PCL user might write",
+                                     o.euclideanSteps));
+        replayInTurn(f, methods, kTarget);
+        for (ReplayedMethod& m : methods) {
+            if (m.selectionFailed && m.row.steps == 0)
+                run.selectionProblem += m.row.name + " found no target at the click; ";
+            m.row.withoutPosition = m.row.name.rfind("floor", 0) == 0 ? 0 : m.row.withoutPosition;
+            run.rows.push_back(std::move(m.row));
         }
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (int r = 0; r < cloud.rows; ++r)
-        for (int c = 0; c < cloud.cols; ++c)
-            if (label != 0 && labels.at<int>(r, c) == label) {
-                const cv::Vec3f p = cloud.at<cv::Vec3f>(r, c);
-                sum += Eigen::Vector3d(p[0], p[1], p[2]);
-                ++n;
-            }
-    return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Constant(1e9);
+    }
+    addBandPassRows(f, run.bandCentreMm, config.bandHalfWidthMm, config.zMaxMm, o.stageRepetitions,
+                    run.stages);
+    addMedianRows(f, run.bandCentreMm, config.bandHalfWidthMm, config.zMaxMm,
+                  10 * o.stageRepetitions, run.stages);
+    if (res.width == 640) addPcdReadRows(f, 20, run.stages);  // the recordings' resolution
+    return run;
+}
+
+void printSummary(const char* name, const std::optional<TimingSummary>& s, const std::string& extra,
+                  const std::string& what) {
+    if (s)
+        std::printf("  %-36s %5d %9.4f %9.4f %9.4f %9.4f  %-10s %s\n", name, s->samples, s->p10Ms,
+                    s->medianMs, s->meanMs, s->p99Ms, extra.c_str(), what.c_str());
+    else
+        std::printf("  %-36s %5d %9s %9s %9s %9s  %-10s %s\n", name, 0, "-", "-", "-", "-",
+                    extra.c_str(), what.c_str());
+}
+
+void printRun(const ResolutionRun& run) {
+    const BenchFrames& f = run.frames;
+    std::printf(
+        "\n%s, standoff %.0f mm, %zu frames (%.1f MB of cloud), band %.1f +- 30 mm, one thread\n",
+        f.resolution.name().c_str(), f.standoffMm, f.frames.size(), f.cloudBytes() / 1e6,
+        run.bandCentreMm);
+    std::printf("  %-36s %5s %9s %9s %9s %9s  %-10s %s\n", "row (ms)", "n", "p10", "median", "mean",
+                "p99", "on target", "what");
+    for (const MethodRow& r : run.rows) {
+        const bool floor = r.name.rfind("floor", 0) == 0;
+        const std::string onTarget =
+            floor ? "" : std::to_string(r.onTarget) + "/" + std::to_string(r.steps);
+        printSummary(r.name.c_str(), r.fullJob.summary(), onTarget, r.what);
+        if (r.otherSteps.count() > 0)
+            printSummary(("  " + r.name + ", other steps").c_str(), r.otherSteps.summary(), "",
+                         "steps without a measured target (occluded, lost): less work");
+    }
+    for (const StageRow& s : run.stages.rows)
+        printSummary(("  " + s.name).c_str(), s.ms.summary(), "", s.what);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string jsonPath;
-    int repetitions = 200;
+    Options o;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--json" && i + 1 < argc)
-            jsonPath = argv[++i];
-        else if (a == "--repetitions" && i + 1 < argc)
-            repetitions = std::max(5, std::atoi(argv[++i]));
+            o.jsonPath = argv[++i];
+        else if (a == "--steps" && i + 1 < argc)
+            o.steps = std::max(10, std::atoi(argv[++i]));
+        else if (a == "--stages-only")
+            o.stagesOnly = true;
         else {
-            std::fprintf(stderr, "usage: vgr-bench [--json FILE] [--repetitions N]\n");
+            std::fprintf(stderr, "usage: vgr-bench [--json FILE] [--steps N] [--stages-only]\n");
             return a == "--help" ? 0 : 2;
         }
     }
-
     pcl::console::setVerbosityLevel(pcl::console::L_ERROR);  // PassThrough warns on every call
-
-    // Frames of the simulated paper scene, the target selected by a click on its true centre.
-    auto scene = sim::loadBuiltinScene("paper-tracking");
-    if (!scene) {
-        std::fprintf(stderr, "vgr-bench: %s\n", scene.error().c_str());
-        return 1;
-    }
-    sim::SimCell cell(scene.value(), 1);
-    if (Status s = cell.camera()->start(); !s) {
-        std::fprintf(stderr, "vgr-bench: %s\n", s.message().c_str());
-        return 1;
-    }
-    // From t = 1 s: the target is clear of its neighbours in the image (before that it nearly
-    // touches a static plate, and the tracker re-runs the band-pass narrower to split them).
-    std::vector<std::shared_ptr<const Frame>> frames;
-    cell.advanceTo(1.0);
-    for (double t = 1.0; frames.size() < 16; t += 1.0 / 30.0)
-        for (auto& f : cell.advanceTo(t)) frames.push_back(f);
-    const Intrinsics k = cell.camera()->intrinsics();
-    const auto truth = cell.truthOfFrame(frames.front()->sequence);
-    const Eigen::Vector3d target =
-        truth->cameraInBase.inverse() * truth->find("target")->poseInBase.translation();
-    const cv::Point2i click(cvRound(k.fx * target.x() / target.z() + k.cx),
-                            cvRound(k.fy * target.y() / target.z() + k.cy));
-
-    PerceptionConfig config;
-    TargetTracker tracker(config);
-    TargetObservation selected = tracker.select(*frames.front(), click);
-    if (selected.status != TargetStatus::Locked) {
-        std::fprintf(stderr, "vgr-bench: selection failed: %s\n", selected.reason.c_str());
-        return 1;
-    }
-    const double band = selected.heightMm;
-    const double half = config.bandHalfWidthMm;
-
-    // 1. The full per-frame step, one thread: pre-process (validity), band-pass, blobs, hole
-    //    filling, association, window and plane-fit measurement, observation with its mask.
     cv::setNumThreads(1);
-    TargetObservation last;
-    double t = frames.back()->timestampS;
-    const double perceptionMs = medianMs(repetitions, [&](int i) {
-        Frame f = *frames[static_cast<std::size_t>(i) % frames.size()];
-        t += 1.0 / 30.0;
-        f.timestampS = t;  // a static replay: the filter sees the same scene advance in time
-        last = tracker.update(f);
-    });
-    const Frame& frame = *frames.front();
 
-    // 2. The memory floor: one pass reading the z of every point.
-    volatile float sink = 0.0f;
-    const double floorMs = medianMs(repetitions, [&](int) {
-        float s = 0.0f;
-        for (int r = 0; r < frame.cloud.rows; ++r) {
-            const float* p = frame.cloud.ptr<float>(r);
-            for (int c = 0; c < frame.cloud.cols; ++c) s += p[3 * c + 2];
+    const std::vector<Resolution> resolutions{
+        {320, 240, 500.0}, {640, 480, 1000.0}, {1280, 960, 2000.0}};
+    std::vector<ResolutionRun> runs;
+    std::printf(
+        "vgr-bench: simulated paper scene; every row replays the same frames in the same order;\n"
+        "a step is timed from frame 1 to N-1, then the method selects again on frame 0 (not "
+        "timed).\n"
+        "The floor bounds from below any step that reads every point of each frame once.\n");
+    for (const Resolution& r : resolutions) {
+        runs.push_back(runResolution(r, o));
+        if (!runs.back().selected) {
+            std::fprintf(stderr, "vgr-bench: %s: %s\n", r.name().c_str(),
+                         runs.back().selectionProblem.c_str());
+            return 1;
         }
-        sink = s;
-    });
-
-    // Stage rows, to show where the step's time goes and why the band-pass is hand-written.
-    cv::Mat mask, zOnly, cvMask, labels, stats, centroids;
-    const double fusedBandMs =
-        medianMs(repetitions, [&](int) { bandPassMask(frame.cloud, 2000.0, band, half, mask); });
-    const double opencvBandMs = medianMs(repetitions, [&](int) {
-        cv::extractChannel(frame.cloud, zOnly, 2);
-        cv::inRange(zOnly, std::max(band - half, 1e-6), band + half, cvMask);
-    });
-    const double opencvLabellingMs = medianMs(repetitions, [&](int) {
-        cv::connectedComponentsWithStats(mask, labels, stats, centroids, 4, CV_32S);
-    });
-    RunLengthLabeller labeller;
-    std::vector<ComponentStats> runStats;
-    const double labellingMs =
-        medianMs(repetitions, [&](int) { labeller.label(mask, labels, runStats); });
-    // The rest of the step on the target's blob: blob analysis as the tracker runs it, the
-    // measurement (window and plane fit), and the visible span the tracker records every frame
-    // the target is in full view (PartialViewLocator).
-    BlobAnalyzer blobAnalyzer;
-    std::vector<Blob> blobs;
-    const BlobSettings blobSettings{config.minBlobAreaPx, config.holeFillPx};
-    const double blobsMs =
-        medianMs(repetitions, [&](int) { blobAnalyzer.analyze(mask, blobSettings, blobs); });
-    const Blob* targetBlob = nullptr;
-    for (const Blob& b : blobs)
-        if (targetBlob == nullptr || cv::norm(b.centroidPx - last.centroidPx) <
-                                         cv::norm(targetBlob->centroidPx - last.centroidPx))
-            targetBlob = &b;
-    SurfaceMeasurer measurer;
-    PartialViewLocator partialView;
-    PartialViewInput spanInput;
-    spanInput.cloud = &frame.cloud;
-    spanInput.bandMask = &mask;
-    spanInput.labels = &blobAnalyzer.labels();
-    spanInput.bandCentreMm = band;
-    spanInput.bandHalfWidthMm = half;
-    spanInput.zMaxMm = config.zMaxMm;
-    spanInput.axes = last.pose.linear();
-    double measureMs = 0.0, spanMs = 0.0;
-    if (targetBlob != nullptr) {
-        spanInput.blob = *targetBlob;
-        measureMs = medianMs(repetitions, [&](int) {
-            (void)measurer.onBlob(frame.cloud, mask, blobAnalyzer.labels(), *targetBlob, config);
-        });
-        spanMs = medianMs(repetitions, [&](int) { (void)partialView.visibleSpanMm(spanInput); });
+        printRun(runs.back());
     }
 
-    // 3. PCL, organized: PassThrough on z keeping the cloud organized, then organized connected
-    //    components with a Euclidean comparator. Labelling only.
-    const auto pclCloud = toPcl(frame.cloud);
-    auto banded = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    std::vector<pcl::PointIndices> organizedClusters;
-    const int pclRepetitions = std::max(5, repetitions / 4);
-    const double pclOrganizedMs = medianMs(pclRepetitions, [&](int) {
-        pcl::PassThrough<pcl::PointXYZ> pass;
-        pass.setInputCloud(pclCloud);
-        pass.setFilterFieldName("z");
-        pass.setFilterLimits(static_cast<float>(band - half), static_cast<float>(band + half));
-        pass.setKeepOrganized(true);
-        pass.filter(*banded);
-        auto comparator =
-            pcl::make_shared<pcl::EuclideanClusterComparator<pcl::PointXYZ, pcl::Label>>();
-        comparator->setInputCloud(banded);
-        comparator->setDistanceThreshold(3.0f, false);
-        pcl::OrganizedConnectedComponentSegmentation<pcl::PointXYZ, pcl::Label> segmentation(
-            comparator);
-        segmentation.setInputCloud(banded);
-        // A fresh label cloud each time: segment() only resizes it, and stale labels from a
-        // previous call would join unrelated clusters.
-        pcl::PointCloud<pcl::Label> labelCloud;
-        organizedClusters.clear();
-        segmentation.segment(labelCloud, organizedClusters);
-    });
-
-    // 4. PCL, unorganized: EuclideanClusterExtraction on the band-passed points.
-    auto bandPoints = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-    for (const auto& p : *banded)
-        if (std::isfinite(p.z)) bandPoints->push_back(p);
-    std::vector<pcl::PointIndices> euclideanClusters;
-    const double pclEuclideanMs = medianMs(3, [&](int) {
-        auto tree = pcl::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
-        tree->setInputCloud(bandPoints);
-        pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
-        extraction.setClusterTolerance(3.0);
-        extraction.setMinClusterSize(config.minBlobAreaPx);
-        extraction.setSearchMethod(tree);
-        extraction.setInputCloud(bandPoints);
-        euclideanClusters.clear();
-        extraction.extract(euclideanClusters);
-    });
-
-    // Do the three find the same target blob? Compare the 3-D means of their target clusters.
-    const TargetObservation check = tracker.select(frame, click);
-    const Eigen::Vector3d ours = ourBlobMean(frame.cloud, check);
-    const Eigen::Vector3d organized = nearestClusterMean(
-        *banded, organizedClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
-    const Eigen::Vector3d euclidean = nearestClusterMean(
-        *bandPoints, euclideanClusters, static_cast<std::size_t>(config.minBlobAreaPx), ours);
-    const double organizedDiff = (organized - ours).norm(),
-                 euclideanDiff = (euclidean - ours).norm();
-    if (std::getenv("VGR_BENCH_VERBOSE") != nullptr) {
-        for (std::size_t i = 0; i < organizedClusters.size(); ++i)
-            if (organizedClusters[i].indices.size() >= 150) {
-                const Eigen::Vector3d m = meanOf(*banded, organizedClusters[i].indices);
-                std::printf("organized cluster %zu: %zu points at %.1f %.1f %.1f\n", i,
-                            organizedClusters[i].indices.size(), m.x(), m.y(), m.z());
-            }
-        for (std::size_t i = 0; i < euclideanClusters.size(); ++i) {
-            const Eigen::Vector3d m = meanOf(*bandPoints, euclideanClusters[i].indices);
-            std::printf("euclidean cluster %zu: %zu points at %.1f %.1f %.1f\n", i,
-                        euclideanClusters[i].indices.size(), m.x(), m.y(), m.z());
+    // Checks that do not depend on the machine's load.
+    std::vector<std::string> failures;
+    for (const ResolutionRun& run : runs) {
+        const std::string where = run.frames.resolution.name() + ": ";
+        for (const MethodRow& r : run.rows) {
+            if (r.name.rfind("floor", 0) == 0) continue;
+            if (r.offTarget > 0)
+                failures.push_back(where + r.name + " followed another object in " +
+                                   std::to_string(r.offTarget) + " steps");
+            if (r.onTarget < r.steps)
+                failures.push_back(where + r.name + " measured the target in " +
+                                   std::to_string(r.onTarget) + " of " + std::to_string(r.steps) +
+                                   " steps");
         }
+        for (const std::string& d : run.stages.differences) failures.push_back(where + d);
+        if (!run.selectionProblem.empty()) failures.push_back(where + run.selectionProblem);
     }
-    const bool sameTarget = organizedDiff <= 2.0 && euclideanDiff <= 2.0;
+    // Perception grows no faster than the pixel count (4x per resolution step), on the fast end
+    // of its steps (p10), which the machine's other load touches least.
+    for (std::size_t k = 1; k < runs.size(); ++k) {
+        const MethodRow* lo = runs[k - 1].row("perception");
+        const MethodRow* hi = runs[k].row("perception");
+        if (lo == nullptr || hi == nullptr) continue;
+        const auto a = lo->fullJob.summary(), b = hi->fullJob.summary();
+        const double pixels =
+            static_cast<double>(runs[k].frames.frames.front().frame->cloud.total()) /
+            static_cast<double>(runs[k - 1].frames.frames.front().frame->cloud.total());
+        if (a && b && b->p10Ms > pixels * a->p10Ms)
+            failures.push_back("perception (p10) grows faster than the pixel count from " +
+                               runs[k - 1].frames.resolution.name() + " to " +
+                               runs[k].frames.resolution.name());
+    }
+    std::printf("\nchecks: %s\n",
+                failures.empty() ? "every method followed the clicked target in every timed step; "
+                                   "perception (p10) grows no faster than the pixel count; each "
+                                   "stage's alternatives give the same result"
+                                 : "FAILED");
+    for (const std::string& s : failures) std::printf("  %s\n", s.c_str());
 
-    std::printf(
-        "vgr-bench: simulated paper scene, %dx%d cloud, %zu frames replayed, band %.0f +- %.0f mm, "
-        "%d repetitions (PCL organized %d, Euclidean 3), one thread\n\n",
-        frame.cloud.cols, frame.cloud.rows, frames.size(), band, half, repetitions, pclRepetitions);
-    std::printf("  %-22s %10s  %s\n", "method", "median ms", "what");
-    std::printf(
-        "  %-22s %10.3f  %s\n", "perception_ms", perceptionMs,
-        "full step: validity, band-pass, blobs, holes, association, plane fit, observation");
-    std::printf(
-        "  %-22s %10.3f  %s\n", "pcl_organized_ms", pclOrganizedMs,
-        "PassThrough (organized) + OrganizedConnectedComponentSegmentation (3 mm), labels only");
-    std::printf("  %-22s %10.3f  %s\n", "pcl_euclidean_ms", pclEuclideanMs,
-                "EuclideanClusterExtraction, 3 mm");
-    std::printf("  %-22s %10.3f  %s\n", "floor_ms", floorMs, "one pass reading z of every point");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: band-pass", fusedBandMs,
-                "fused validity + band, as in the step");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: band (OpenCV)", opencvBandMs,
-                "extractChannel + inRange, same mask");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: labelling", labellingMs,
-                "run-length 4-connected, as in the step");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: labels (OpenCV)", opencvLabellingMs,
-                "connectedComponentsWithStats 4-conn, same labels");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: blobs", blobsMs,
-                "BlobAnalyzer: runs, hole filling, labels, moments, as in the step");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: measurement", measureMs,
-                "SurfaceMeasurer::onBlob on the target: window and plane fit");
-    std::printf("  %-22s %10.3f  %s\n", "  stage: visible span", spanMs,
-                "PartialViewLocator::visibleSpanMm on the target, every 10th full-view frame");
-    std::printf(
-        "\n  ratios: perception/floor %.2f (target <= 3), pcl_organized/perception %.2f (target >= "
-        "1.5), "
-        "pcl_euclidean/perception %.0f (target >= 100)\n",
-        perceptionMs / floorMs, pclOrganizedMs / perceptionMs, pclEuclideanMs / perceptionMs);
-    std::printf(
-        "  same target blob: %s (PCL organized %.2f mm, Euclidean %.2f mm from ours; ours at %.1f "
-        "%.1f %.1f mm)\n",
-        sameTarget ? "yes" : "NO", organizedDiff, euclideanDiff, ours.x(), ours.y(), ours.z());
-    std::printf("  last observation: %s, %s\n", toString(last.status), last.reason.c_str());
-    (void)sink;
-
-    if (!jsonPath.empty()) {
+    if (!o.jsonPath.empty()) {
         nlohmann::json j;
-        j["perception_ms"] = perceptionMs;
-        j["pcl_organized_ms"] = pclOrganizedMs;
-        j["pcl_euclidean_ms"] = pclEuclideanMs;
-        j["floor_ms"] = floorMs;
-        j["stage_band_pass_ms"] = fusedBandMs;
-        j["stage_band_pass_opencv_ms"] = opencvBandMs;
-        j["stage_labelling_ms"] = labellingMs;
-        j["stage_labelling_opencv_ms"] = opencvLabellingMs;
-        j["stage_blobs_ms"] = blobsMs;
-        j["stage_measurement_ms"] = measureMs;
-        j["stage_visible_span_ms"] = spanMs;
-        j["same_target_blob"] = sameTarget;
-        j["pcl_organized_target_offset_mm"] = organizedDiff;
-        j["pcl_euclidean_target_offset_mm"] = euclideanDiff;
-        j["cloud"] = {frame.cloud.cols, frame.cloud.rows};
-        j["repetitions"] = repetitions;
-        std::ofstream out(jsonPath);
+        for (const ResolutionRun& run : runs) {
+            nlohmann::json r;
+            r["standoff_mm"] = run.frames.standoffMm;
+            r["frames"] = run.frames.frames.size();
+            r["cloud_bytes"] = run.frames.cloudBytes();
+            for (const MethodRow& m : run.rows) r["rows"][m.name] = m.toJson();
+            r["stages"] = run.stages.toJson();
+            j["resolutions"][run.frames.resolution.name()] = r;
+        }
+        j["checks_failed"] = failures;
+        std::ofstream out(o.jsonPath);
         if (!out) {
-            std::fprintf(stderr, "vgr-bench: cannot write %s\n", jsonPath.c_str());
+            std::fprintf(stderr, "vgr-bench: cannot write %s\n", o.jsonPath.c_str());
             return 1;
         }
         out << j.dump(2) << "\n";
     }
-    return sameTarget ? 0 : 3;
+    return failures.empty() ? 0 : 3;
 }

@@ -8,7 +8,6 @@
 
 #include "core/perception/BlobAnalyzer.h"
 #include "core/perception/CloudPreprocessor.h"
-#include "core/perception/NonNegativeSelector.h"
 #include "core/perception/RowRuns.h"
 #include "drivers/sim/Scene.h"
 #include "drivers/sim/SimCell.h"
@@ -307,29 +306,6 @@ class BlobPathEqualityTest : public QObject {
         }
         QVERIFY(frames >= 10);
         QVERIFY(blobsSeen >= 2 * frames);  // the target and its neighbours: a real comparison
-    }
-
-    void selectorEqualsNthElement() {
-        std::mt19937 rng(23);
-        NonNegativeSelector selector;
-        std::exponential_distribution<float> spread(2.0f);
-        for (int trial = 0; trial < 40; ++trial) {
-            std::vector<float> v(1 + static_cast<std::size_t>(rng() % 6000));
-            for (float& x : v)
-                x = trial % 4 == 0 ? static_cast<float>(rng() % 5) : spread(rng);  // ties too
-            if (trial % 5 == 1) v[0] = 0.0f;
-            if (trial % 5 == 2) v.back() = std::numeric_limits<float>::max();
-            if (trial == 7) v[v.size() / 3] = -1.0f;  // not a distance: falls back
-            if (trial == 9) v[0] = std::numeric_limits<float>::infinity();
-            const std::vector<float> before = v;
-            for (std::size_t k : {std::size_t(0), v.size() / 2, v.size() - 1}) {
-                std::vector<float> copy = v;
-                std::nth_element(copy.begin(), copy.begin() + static_cast<std::ptrdiff_t>(k),
-                                 copy.end());
-                QCOMPARE(selector.kth(v, k), copy[k]);
-            }
-            QVERIFY(v == before);
-        }
     }
 };
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
 
 using namespace vgr;
 
@@ -38,8 +39,8 @@ class PreprocessAndBlobsTest : public QObject {
         QCOMPARE(out.at<cv::Vec3f>(1, 2)[2], 2000.0f);
     }
 
-    // The per-frame band-pass tests validity where it reads; it must equal pre-processing
-    // followed by OpenCV's inRange on z.
+    // The per-frame band-pass tests validity where it reads (NaN or infinite x, y or z, no
+    // depth, beyond zMax); it must equal pre-processing followed by OpenCV's inRange on z.
     void bandPassEqualsPreprocessThenInRange() {
         std::mt19937 rng(7);
         std::uniform_real_distribution<float> z(0.0f, 2600.0f), xy(-300.0f, 300.0f), u(0.0f, 1.0f);
@@ -56,16 +57,32 @@ class PreprocessAndBlobsTest : public QObject {
                     p[2] = std::numeric_limits<float>::infinity();
                 else if (k < 0.14f)
                     p[2] = -p[2];
+                else if (k < 0.15f)
+                    p[1] = std::numeric_limits<float>::quiet_NaN();
+                else if (k < 0.16f)
+                    p[0] = -std::numeric_limits<float>::infinity();
+                else if (k < 0.17f)
+                    p[1] = std::numeric_limits<float>::infinity();
+                else if (k < 0.18f)
+                    p[2] = std::numeric_limits<float>::quiet_NaN();
+                else if (k < 0.19f)
+                    p = cv::Vec3f(p[0], p[1], 0.0f);  // no depth, but x and y set
                 cloud.at<cv::Vec3f>(r, c) = p;
             }
-        cv::Mat mask, pre, zOnly, reference;
-        const int inBand = bandPassMask(cloud, 2000.0, 700.0, 150.0, mask);
+        cv::Mat pre, zOnly;
         preprocessCloud(cloud, 2000.0, pre);
         cv::extractChannel(pre, zOnly, 2);
-        cv::inRange(zOnly, 550.0, 850.0, reference);  // NaN is outside any range
-        QCOMPARE(cv::countNonZero(mask != reference), 0);
-        QCOMPARE(inBand, cv::countNonZero(reference));
-        QVERIFY(inBand > 1000);
+        // In the middle, reaching below zero (z = 0 is no depth), and clipped at zMax.
+        for (const auto& [centre, lo, hi] :
+             {std::tuple{700.0, 550.0, 850.0}, std::tuple{100.0, 0.0, 250.0},
+              std::tuple{1950.0, 1800.0, 2000.0}}) {
+            cv::Mat mask, reference;
+            const int inBand = bandPassMask(cloud, 2000.0, centre, 150.0, mask);
+            cv::inRange(zOnly, lo, hi, reference);  // NaN is outside any range
+            QCOMPARE(cv::countNonZero(mask != reference), 0);
+            QCOMPARE(inBand, cv::countNonZero(reference));
+            QVERIFY(inBand > 500);
+        }
     }
 
     void checkCloudNamesTheProblem() {

@@ -1,9 +1,9 @@
-#include "core/perception/NonNegativeSelector.h"
+#include "tests/bench/HistogramSelector.h"
 
 #include <algorithm>
 #include <bit>
 
-namespace vgr {
+namespace vgr::bench {
 
 namespace {
 
@@ -14,7 +14,7 @@ constexpr std::uint32_t kBins = 1u << (31 - kShift);  // the sign bit is zero
 
 }  // namespace
 
-float NonNegativeSelector::kth(const std::vector<float>& values, std::size_t k) {
+float HistogramSelector::kth(const std::vector<float>& values, std::size_t k) {
     histogram_.assign(kBins, 0);
     bool plain = true;
     for (float v : values) {
@@ -41,4 +41,4 @@ float NonNegativeSelector::kth(const std::vector<float>& values, std::size_t k) 
     return bin_[rank];
 }
 
-}  // namespace vgr
+}  // namespace vgr::bench
