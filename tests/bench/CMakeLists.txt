@@ -1,6 +1,7 @@
 # vgr-bench: perception against the memory floor and against OpenCV and PCL peers. A benchmark,
-# not a test: it prints a table (and JSON with --json FILE); its exit code checks only what does
-# not depend on the machine's load. PCL's segmentation stays here, out of the app.
+# not a test: it prints a table (and JSON with --json FILE); its exit code checks the targets
+# followed, the agreement of alternatives and how perception scales with the pixel count, never
+# an absolute time (README.md). PCL's segmentation stays here, out of the app.
 if(NOT PCL_FOUND)
   return()
 endif()

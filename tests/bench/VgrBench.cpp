@@ -1,7 +1,9 @@
 // vgr-bench: the per-frame perception step, on the simulated paper scene at the tracking
 // standoff and three resolutions, against the memory floor and against what users of OpenCV or
-// PCL would write for the same segmentation. Timing is printed, never asserted; the exit code
-// checks what does not depend on the machine's load (see README.md, "Benchmark").
+// PCL would write for the same segmentation. The exit code checks that every method followed the
+// clicked target, that alternatives of a stage agree, and one ratio of times that load hardly
+// moves: perception's fast end (p10) grows no faster than the pixel count. No absolute time is
+// checked (README.md, "Benchmark").
 
 #include "core/perception/TargetTracker.h"
 
@@ -246,7 +248,7 @@ int main(int argc, char** argv) {
         printRun(runs.back());
     }
 
-    // Checks that do not depend on the machine's load.
+    // Checks: identity and agreement, and one ratio of times (see the top of the file).
     std::vector<std::string> failures;
     for (const ResolutionRun& run : runs) {
         const std::string where = run.frames.resolution.name() + ": ";
