@@ -9,3 +9,5 @@ foreach(name sim_scene_loader sim_stereo_renderer sim_robot_dynamics sim_cell)
 endforeach()
 # The cell's real-time threads are exercised here: run under the tsan preset too.
 set_tests_properties(test_sim_cell PROPERTIES LABELS "unit;threads")
+# The renderer casts a car's rows on its helper thread (WorkerThread): under tsan too.
+set_tests_properties(test_sim_stereo_renderer PROPERTIES LABELS "unit;threads")
