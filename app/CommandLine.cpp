@@ -105,9 +105,9 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         "FILE");
     p.addOption(cameraMount);
     p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics});
-    p.addOptions({headless, listScenes, scenario, driver, robot, mode, duration, seed, targetSpeed, gains,
-                  report, record, target, stepAxis, stepAmplitude, standoff, select, contour,
-                  screenshot, quitAfter});
+    p.addOptions({headless,      listScenes,  scenario, driver,  robot,      mode,     duration,
+                  seed,          targetSpeed, gains,    report,  record,     target,   stepAxis,
+                  stepAmplitude, standoff,    select,   contour, screenshot, quitAfter});
 
     if (!p.parse(arguments)) return fail(p.errorText());
     if (p.isSet("help")) return ParseOutcome{std::nullopt, 0, p.helpText().toStdString()};

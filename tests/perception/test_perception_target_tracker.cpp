@@ -295,7 +295,7 @@ class TargetTrackerTest : public QObject {
         QVERIFY(std::abs(o.velocityMmS.x() - 100.0) < 15.0);
     }
 
-    void hiddenLongerThanOneSecondIsLost() {
+    void hiddenLongerThanTheCoastTimeIsLost() {
         SyntheticScene s;
         Plate cover = plateAt(0.0, 0.0, 450.0);
         cover.lengthMm = 200.0;
@@ -305,14 +305,16 @@ class TargetTrackerTest : public QObject {
         QVERIFY(tracker.select(render(s).frame, clickOn(s, 0)).status == TargetStatus::Locked);
         s.plates.push_back(cover);
         TargetObservation o;
-        for (int i = 1; i <= 40; ++i) {
+        const double coastS = PerceptionConfig{}.gates.maxCoastS;  // 1.5 s
+        const int frames = static_cast<int>(std::ceil(coastS / kDt)) + 10;
+        for (int i = 1; i <= frames; ++i) {
             o = tracker.update(render(s, i + 1, i * kDt).frame);
             QVERIFY(allFinite(o));
-            if (i * kDt <= 1.0) QCOMPARE(o.status, TargetStatus::Occluded);
+            if (i * kDt <= coastS) QCOMPARE(o.status, TargetStatus::Occluded);
         }
         QCOMPARE(o.status, TargetStatus::Lost);
         s.plates.pop_back();  // uncovered, but lost means lost: the operator selects again
-        o = tracker.update(render(s, 50, 2.0).frame);
+        o = tracker.update(render(s, frames + 10, (frames + 10) * kDt).frame);
         QCOMPARE(o.status, TargetStatus::Lost);
         QVERIFY(!tracker.hasTarget());
     }
