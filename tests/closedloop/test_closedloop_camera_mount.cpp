@@ -14,6 +14,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "HeadlessRun.h"
 #include <opencv2/core.hpp>
 
 #include <numbers>
@@ -75,37 +76,10 @@ QString writeCalibratedMount(const QTemporaryDir& dir) {
     return path;
 }
 
-struct Run {
-    int exitCode = -1;
-    QString stderrText;
-    QJsonObject report;
-};
+using Run = vgr::test::HeadlessRun;
+using vgr::test::at;
 
-Run runOperator(const QStringList& args) {
-    QTemporaryDir dir;
-    const QString reportPath = dir.filePath("report.json");
-    QProcess p;
-    p.start(VGR_OPERATOR_EXE,
-            QStringList{"--headless"} + args + QStringList{"--report", reportPath});
-    Run r;
-    if (!p.waitForFinished(600000)) {
-        p.kill();
-        p.waitForFinished();
-        r.stderrText = "timed out";
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.stderrText = QString::fromUtf8(p.readAllStandardError());
-    QFile f(reportPath);
-    if (f.open(QIODevice::ReadOnly)) r.report = QJsonDocument::fromJson(f.readAll()).object();
-    return r;
-}
-
-double at(const QJsonObject& o, const QString& path) {
-    QJsonValue v = o;
-    for (const QString& key : path.split('.')) v = v.toObject().value(key);
-    return v.toDouble(std::nan(""));
-}
+Run runOperator(const QStringList& args) { return vgr::test::runHeadless(args); }
 
 void show(const char* what, const Run& r) {
     qInfo(

@@ -1,44 +1,17 @@
 // The headless runner as a user runs it: closed loops on the simulated cell, judged on the JSON
 // report it writes against the simulator's ground truth; and bad options refused clearly.
 
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QProcess>
-#include <QTemporaryDir>
 #include <QtTest>
+
+#include "HeadlessRun.h"
 
 namespace {
 
-struct Run {
-    int exitCode = -1;
-    QString stderrText;
-    QJsonObject report;
-};
+using Run = vgr::test::HeadlessRun;
+using vgr::test::at;
 
 Run runOperator(const QStringList& args, int timeoutMs = 600000) {
-    QTemporaryDir dir;
-    const QString reportPath = dir.filePath("report.json");
-    QProcess p;
-    p.start(VGR_OPERATOR_EXE,
-            QStringList{"--headless"} + args + QStringList{"--report", reportPath});
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-        r.stderrText = "timed out";
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.stderrText = QString::fromUtf8(p.readAllStandardError());
-    QFile f(reportPath);
-    if (f.open(QIODevice::ReadOnly)) r.report = QJsonDocument::fromJson(f.readAll()).object();
-    return r;
-}
-
-double at(const QJsonObject& o, const QString& path) {
-    QJsonValue v = o;
-    for (const QString& key : path.split('.')) v = v.toObject().value(key);
-    return v.toDouble(std::nan(""));
+    return vgr::test::runHeadless(args, timeoutMs);
 }
 
 }  // namespace
