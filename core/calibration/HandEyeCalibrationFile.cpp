@@ -1,5 +1,7 @@
 #include "core/calibration/HandEyeCalibrationFile.h"
 
+#include "core/calibration/StereoCalibrationFile.h"
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -10,10 +12,7 @@ namespace vgr::calib {
 
 Status writeHandEyeCalibration(const HandEyeResult& result, std::size_t sampleCount,
                                const std::string& path) {
-    const std::string temporary = path + ".part";
-    try {
-        cv::FileStorage fs(temporary, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-        if (!fs.isOpened()) return Status::failure(path + ": cannot be written");
+    return writeYamlAtomically(path, [&](cv::FileStorage& fs) {
         const HandEyeSolution& chosen = result.chosen();
         cv::Mat m;
         const Eigen::Matrix4d matrix = chosen.cameraInFlange.matrix();
@@ -37,14 +36,7 @@ Status writeHandEyeCalibration(const HandEyeResult& result, std::size_t sampleCo
             fs << "}";
         }
         fs << "]";
-        fs.release();
-        std::filesystem::rename(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        return Status::failure(path + ": cannot be written: " + e.what());
-    }
-    return Status::success();
+    });
 }
 
 Result<Pose> readCameraMount(const std::string& path) {

@@ -32,7 +32,8 @@ class FieldReader {
         if (problem_.empty()) problem_ = path_ + ": " + field + ": " + what;
     }
 
-    cv::Mat matrix(const std::string& field, int rows, int cols) {
+    // The field as OpenCV reads it; empty when it is missing (reported) or not a matrix.
+    cv::Mat rawMatrix(const std::string& field) {
         cv::Mat m;
         if (failed()) return m;
         const cv::FileNode node = fs_[field];
@@ -45,6 +46,12 @@ class FieldReader {
         } catch (const cv::Exception&) {
             m.release();
         }
+        return m;
+    }
+
+    cv::Mat matrix(const std::string& field, int rows, int cols) {
+        cv::Mat m = rawMatrix(field);
+        if (failed()) return cv::Mat();
         if (m.empty()) {
             fail(field, "not an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)");
             return m;
@@ -65,18 +72,8 @@ class FieldReader {
 
     // Distortion: 4, 5, 8, 12 or 14 coefficients, as a row or a column.
     cv::Mat distortion(const std::string& field) {
-        cv::Mat m;
-        if (failed()) return m;
-        const cv::FileNode node = fs_[field];
-        if (node.empty()) {
-            fail(field, "missing");
-            return m;
-        }
-        try {
-            node >> m;
-        } catch (const cv::Exception&) {
-            m.release();
-        }
+        cv::Mat m = rawMatrix(field);
+        if (failed()) return cv::Mat();
         const int n = static_cast<int>(m.total());
         if (m.empty() || (m.rows != 1 && m.cols != 1) ||
             !(n == 4 || n == 5 || n == 8 || n == 12 || n == 14)) {
@@ -134,11 +131,25 @@ class FieldReader {
 
 }  // namespace
 
-Status writeStereoCalibration(const StereoCalibration& c, const std::string& path) {
+Status writeYamlAtomically(const std::string& path,
+                           const std::function<void(cv::FileStorage&)>& write) {
     const std::string temporary = path + ".part";
     try {
         cv::FileStorage fs(temporary, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
         if (!fs.isOpened()) return Status::failure(path + ": cannot be written");
+        write(fs);
+        fs.release();
+        std::filesystem::rename(temporary, path);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        return Status::failure(path + ": cannot be written: " + e.what());
+    }
+    return Status::success();
+}
+
+Status writeStereoCalibration(const StereoCalibration& c, const std::string& path) {
+    return writeYamlAtomically(path, [&c](cv::FileStorage& fs) {
         const std::time_t now = std::time(nullptr);
         char stamp[32];
         std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
@@ -171,14 +182,7 @@ Status writeStereoCalibration(const StereoCalibration& c, const std::string& pat
             errors.at<double>(i, 4) = v.epipolarMaxPx;
         }
         fs << "per_view_errors" << errors;
-        fs.release();
-        std::filesystem::rename(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        return Status::failure(path + ": cannot be written: " + e.what());
-    }
-    return Status::success();
+    });
 }
 
 Result<StereoCalibration> readStereoCalibration(const std::string& path) {

@@ -6,11 +6,20 @@
 #include "core/calibration/StereoCalibrator.h"
 #include "core/common/Status.h"
 
+#include <functional>
 #include <string>
+
+namespace cv {
+class FileStorage;
+}
 
 namespace vgr::calib {
 
 // Written to a temporary file beside `path`, then renamed over it.
+// Writes an OpenCV FileStorage YAML file through a temporary file and a rename: a reader sees
+// the old file or the new one, never half of one. The calibration files all go through it.
+Status writeYamlAtomically(const std::string& path,
+                           const std::function<void(cv::FileStorage&)>& write);
 Status writeStereoCalibration(const StereoCalibration& calibration, const std::string& path);
 Result<StereoCalibration> readStereoCalibration(const std::string& path);
 
