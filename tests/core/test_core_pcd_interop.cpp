@@ -7,6 +7,7 @@
 
 #include <QtTest>
 
+#include "TestCloud.h"
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
@@ -24,14 +25,7 @@ using namespace vgr;
 
 namespace {
 
-cv::Mat makeCloud(int w, int h) {
-    cv::Mat cloud(h, w, CV_32FC3);
-    for (int r = 0; r < h; ++r)
-        for (int c = 0; c < w; ++c)
-            cloud.at<cv::Vec3f>(r, c) =
-                (r + c) % 7 == 0 ? cv::Vec3f(0, 0, 0) : cv::Vec3f(c * 1.5f, r * -0.5f, 600.0f + c);
-    return cloud;
-}
+using vgr::test::makeCloud;
 
 enum class Format { Ascii, Binary, BinaryCompressed };
 const char* name(Format f) {

@@ -6,6 +6,8 @@
 
 #include <QtTest>
 
+#include "TestCloud.h"
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,14 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-cv::Mat makeCloud(int w, int h) {
-    cv::Mat cloud(h, w, CV_32FC3);
-    for (int r = 0; r < h; ++r)
-        for (int c = 0; c < w; ++c)
-            cloud.at<cv::Vec3f>(r, c) =
-                (r + c) % 7 == 0 ? cv::Vec3f(0, 0, 0) : cv::Vec3f(c * 1.5f, r * -0.5f, 600.0f + c);
-    return cloud;
-}
+using vgr::test::makeCloud;
 
 }  // namespace
 
