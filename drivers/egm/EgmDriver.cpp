@@ -51,6 +51,7 @@ struct EgmDriver::Shared {
     RobotReport report;
     bool haveReport = false;
     double lastMessageS = -1.0;
+    double lastValidS = -1.0;  // driver clock of the newest valid message
     std::string peer;
     Counters counters;
     bool realtimePriority = false;
@@ -69,6 +70,11 @@ struct EgmDriver::Shared {
             h = handler;
         }
         if (h) h(message);
+    }
+
+    // Whether the newest valid message is older than the link timeout; stateMutex held.
+    bool linkTimedOut(double now) const {
+        return lastValidS >= 0.0 && now - lastValidS > settings.linkTimeoutS;
     }
 };
 
@@ -97,6 +103,7 @@ Status EgmDriver::connect() {
         shared_->state = RobotState{};
         shared_->haveReport = false;
         shared_->lastMessageS = -1.0;
+        shared_->lastValidS = -1.0;
     }
     shared_->running = 1;
     worker_ = std::thread([s = shared_] { run(s); });
@@ -147,7 +154,7 @@ Status EgmDriver::send(const RobotCommand& command) {
     const double now = shared_->clock();
     {
         std::lock_guard lock(shared_->stateMutex);
-        if (!shared_->state.linkHealthy)
+        if (!shared_->state.linkHealthy || shared_->linkTimedOut(now))
             return Status::failure("EGM: command rejected: no link to the controller");
     }
     std::lock_guard lock(shared_->commandMutex);
@@ -162,9 +169,18 @@ void EgmDriver::stopNow() {
 }
 
 RobotState EgmDriver::state() const {
+    const double now = shared_->clock();
     std::lock_guard lock(shared_->stateMutex);
     RobotState s = shared_->state;
     s.enabled = s.enabled && shared_->enabled.load();
+    // The I/O thread acts on a lost link when it next wakes; a reader is told from the age of
+    // the newest message, so a late wake-up never shows a dead link as healthy.
+    if (s.linkHealthy && shared_->linkTimedOut(now)) {
+        s.linkHealthy = false;
+        s.enabled = false;
+        s.mode = RobotMode::Disconnected;
+        s.toolVelocity.setZero();
+    }
     return s;
 }
 
@@ -353,6 +369,7 @@ void EgmDriver::run(std::shared_ptr<Shared> s) {
                 lastValidS = now;
                 lossReported = false;
                 std::lock_guard lock(s->stateMutex);
+                s->lastValidS = now;
                 Counters& c = s->counters;
                 if (d.newSession) ++c.sessions;
                 if (d.kind == EgmGuidance::Kind::Duplicate) ++c.duplicates;

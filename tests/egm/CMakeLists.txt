@@ -28,3 +28,9 @@ foreach(row clean loss1 loss10 loss30 burst100ms delay20ms duplicates reorder tr
   set_tests_properties(test_egm_faults_${row} PROPERTIES LABELS "integration;threads" TIMEOUT 60)
 endforeach()
 add_subdirectory(fuzz)
+
+# vgr-egm-bench: the driver's reply latency against a bare echo on the same loopback. A
+# benchmark run by hand (README), not a ctest test.
+add_executable(vgr-egm-bench EgmReplyBench.cpp)
+target_link_libraries(vgr-egm-bench PRIVATE egm_loopback_rig)
+vgr_set_warnings(vgr-egm-bench)
