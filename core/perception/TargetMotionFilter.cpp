@@ -195,12 +195,19 @@ Eigen::Matrix3d TargetMotionFilter::innovationCovariance(const Eigen::Vector3d& 
     return p_.topLeftCorner<3, 3>() + Eigen::Matrix3d(sigmaMm.cwiseAbs2().asDiagonal());
 }
 
-bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Vector3d& sigmaMm) {
+bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Vector3d& sigmaMm,
+                                View view) {
     if (!sigmaMm.allFinite()) return false;
-    return update(z, Eigen::Matrix3d(sigmaMm.cwiseAbs2().asDiagonal()));
+    return update(z, Eigen::Matrix3d(sigmaMm.cwiseAbs2().asDiagonal()), view);
 }
 
-bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& r) {
+bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Vector3d& sigmaMm) {
+    const bool configured =
+        (sigmaMm.array() - settings_.measurementNoiseMm).abs().maxCoeff() <= 1e-9;
+    return update(z, sigmaMm, configured ? View::Clean : View::Partial);
+}
+
+bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& r, View view) {
     if (!z.allFinite() || !r.allFinite()) return false;
     const Eigen::Matrix3d s = p_.topLeftCorner<3, 3>() + r;
     const Eigen::Matrix<double, 9, 3> k = p_.leftCols<3>() * s.inverse();
@@ -214,9 +221,7 @@ bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d&
     if (arc_.active && r.trace() < p_.topLeftCorner<3, 3>().trace()) arc_ = Arc{};
     x_ = x;
     p_ = p;
-    const double clean =
-        3.0 * settings_.measurementNoiseMm * settings_.measurementNoiseMm * (1.0 + 1e-9);
-    if (r.trace() <= clean) {
+    if (view == View::Clean) {
         history_[historyNext_] = {timeS_, position(), velocity()};
         historyNext_ = (historyNext_ + 1) % kHistory;
         historySize_ = std::min(historySize_ + 1, kHistory);

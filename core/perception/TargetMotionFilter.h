@@ -78,16 +78,21 @@ class TargetMotionFilter {
 
     // Predicts to `timeS` (never backwards). Returns the predicted position.
     Eigen::Vector3d predict(double timeS);
+    // Whether a measurement saw the whole target: only such views enter the history that a
+    // steady turn is judged from (a partial view's centre, even from its true edges, is not).
+    enum class View { Clean, Partial };
     // Measurement update with a per-axis measurement sigma (mm); a partly hidden target's
     // centroid is biased in x and y, not in z. Returns false, and leaves the state, when the
-    // update would not be finite. A measurement with the configured noise on every axis is a
-    // clean view of the whole target.
+    // update would not be finite.
+    bool update(const Eigen::Vector3d& measuredMm, const Eigen::Vector3d& sigmaMm, View view);
+    // Without a view: a measurement with the configured noise on every axis is a clean view.
     bool update(const Eigen::Vector3d& measuredMm, const Eigen::Vector3d& sigmaMm);
     // The same with a full measurement covariance (mm^2): an estimate constrained along one
     // direction of the target only.
-    bool update(const Eigen::Vector3d& measuredMm, const Eigen::Matrix3d& covarianceMm2);
+    bool update(const Eigen::Vector3d& measuredMm, const Eigen::Matrix3d& covarianceMm2,
+                View view = View::Partial);
     bool update(const Eigen::Vector3d& measuredMm) {
-        return update(measuredMm, measurementSigma());
+        return update(measuredMm, measurementSigma(), View::Clean);
     }
     Eigen::Vector3d measurementSigma() const {
         return Eigen::Vector3d::Constant(settings_.measurementNoiseMm);

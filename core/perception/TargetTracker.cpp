@@ -15,6 +15,9 @@ namespace vgr {
 
 namespace {
 
+// The yaw rate learns only from a (nearly) full view: a partly hidden blob's axis is biased.
+constexpr double kMinVisibleForYawRate = 0.99;
+
 std::string frameName(const Frame& frame) { return "frame " + std::to_string(frame.sequence); }
 
 std::string secondsText(double s) {
@@ -144,11 +147,12 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
     double yaw = haveYaw_ ? lastYawRad_ : b.majorAxisRad;
     if (yawTrusted) {
         yaw = continuousYaw(b.majorAxisRad);
-        if (haveYaw_ && state_ == TrackState::Tracking && stepDtS_ > 1e-3) {
-            // lastYawRad_ is this frame's prediction: the innovation corrects the rate.
-            // Off (0) for now: the yaw of a partly hidden blob (0.85..0.95 visible) is biased and
-            // feeds a false rate; 0.3 is meant once the yaw is trusted only near full view.
-            constexpr double kRateGain = 0.0, kMaxRateRadS = 2.0 * std::numbers::pi;
+        if (haveYaw_ && state_ == TrackState::Tracking && stepDtS_ > 1e-3 &&
+            areaRatio >= kMinVisibleForYawRate) {
+            // lastYawRad_ is this frame's prediction: the innovation corrects the rate, so that
+            // a turning target's yaw keeps turning through a hide. Only from a full view: the
+            // yaw of a partly hidden blob (0.85..0.95 visible) is biased and feeds a false rate.
+            constexpr double kRateGain = 0.3, kMaxRateRadS = 2.0 * std::numbers::pi;
             yawRateRadS_ =
                 std::clamp(yawRateRadS_ + kRateGain * wrapAngle(yaw - lastYawRad_) / stepDtS_,
                            -kMaxRateRadS, kMaxRateRadS);
@@ -468,7 +472,11 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             const double sigmaXy =
                 xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
             if (!xyMeasured) filter_.forgetAcceleration();
-            filter_.update(obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma));
+            // A view nearly whole (the area ratio's own noise is a percent or two) is clean.
+            const bool clean = xyMeasured && a.areaRatio >= config_.trust.minVisibleForYaw;
+            filter_.update(
+                obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma),
+                clean ? TargetMotionFilter::View::Clean : TargetMotionFilter::View::Partial);
             if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
             obs.quality.positionSigmaMm = xyMeasured ? sigmaXy : filter_.positionSigmaMm();
         }

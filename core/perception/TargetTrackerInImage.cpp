@@ -74,7 +74,8 @@ bool TargetTracker::measureXyInImage(const Frame& frame, TargetObservation& obs)
     const auto m = matchInImage(frame, z, false);
     if (!m) return false;
     const double sigmaZ = config_.filter.measurementNoiseMm;
-    filter_.update(m->positionMm, Eigen::Vector3d(m->sigmaXyMm, m->sigmaXyMm, sigmaZ));
+    filter_.update(m->positionMm, Eigen::Vector3d(m->sigmaXyMm, m->sigmaXyMm, sigmaZ),
+                   TargetMotionFilter::View::Partial);
     obs.pose.translation() = Eigen::Vector3d(m->positionMm.x(), m->positionMm.y(), z);
     obs.quality.trusted[static_cast<int>(PoseAxis::X)] = true;
     obs.quality.trusted[static_cast<int>(PoseAxis::Y)] = true;
@@ -88,7 +89,8 @@ bool TargetTracker::reacquireInImage(const Frame& frame, TargetObservation& obs)
     const auto m = matchInImage(frame, z, true);
     if (!m) return false;
     // x, y from the image at the track's depth; depth itself is not measured here.
-    filter_.update(m->positionMm, Eigen::Vector3d(m->sigmaXyMm, m->sigmaXyMm, 1e5));
+    filter_.update(m->positionMm, Eigen::Vector3d(m->sigmaXyMm, m->sigmaXyMm, 1e5),
+                   TargetMotionFilter::View::Partial);
     fillPredicted(obs, obs.timestampS);
     obs.pose.translation().head<2>() = m->positionMm.head<2>();
     obs.centroidPx = m->centrePx;

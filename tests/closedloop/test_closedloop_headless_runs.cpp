@@ -117,11 +117,12 @@ class TestHeadlessRuns : public QObject {
     // above it, for the 60 s. What the product must do: follow it for the whole run
     // (never lost, locked at least 95 % of the frames, lateral RMS within 10 mm), and never take
     // a twin for it on any frame. The identity part holds today. The following does not yet:
-    // the robot follows the prediction through the first 0.5 s of each full hide (48 frames in
-    // all), the plate still comes out of the ~1 s hide where the left image has no stereo
-    // partner, and the track is lost after about 13 s (measured 12.9 % of the run, lateral RMS
-    // 107 mm). Those checks are tracked expected failures; they fail as unexpected passes the
-    // day the turntable is followed, and must then be made plain checks.
+    // the yaw now turns with the plate through each hide (its rate is learnt from full views
+    // only), and nine hides are come through, but after about 37 s a centre taken from the
+    // edges of the re-emerging plate is 60-80 mm off and the track is lost at 38.8 s
+    // (measured: 40.3 % of the run measured, lateral RMS 76 mm). Those checks are tracked
+    // expected failures; they fail as unexpected passes the day the turntable is followed, and
+    // must then be made plain checks.
     void turntableTargetIsFollowedForTheWholeRun() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--target",
                                    "turntable-a", "--duration", "60"});
