@@ -107,8 +107,11 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     std::shared_ptr<Robot> robot = cell.robot();
     // With --robot the arm is outside this process (a controller over EGM): the run is real
     // time on the cell's clock, and the simulated camera renders from the pose it reports.
-    const bool realtime = !options.robot.empty();
-    if (realtime) {
+    // --realtime runs the in-process arm the same way, on its own thread: the like-for-like
+    // baseline of an external robot's figures.
+    const bool external = !options.robot.empty();
+    const bool realtime = external || options.realtime;
+    if (external) {
         auto external = makeRobot(options.robot, [&cell] { return cell.now(); });
         if (!external) return fail(kExitBadInput, external.error());
         robot = external.value();
@@ -118,6 +121,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
             return s.linkHealthy ? extrapolatedToolPose(s, t, 0.05)
                                  : (s.timestampS > 0.0 ? s.toolInBase : initial);
         });
+    }
+    if (realtime) {
         if (Status s = cell.startRealtime(); !s)
             return fail(kExitDriverFailed, "simulated cell: " + s.message());
     }
@@ -125,7 +130,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     if (Status s = robot->connect(); !s) return fail(kExitDriverFailed, "robot: " + s.message());
     if (Status s = robot->setEnabled(true); !s)
         return fail(kExitDriverFailed, "robot: " + s.message());
-    if (realtime) {
+    if (external) {
         // The controller is the client: wait for its first messages.
         constexpr double kWaitForControllerS = 10.0;
         const double t0 = cell.now();
@@ -163,6 +168,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
                                contourMode ? cfg.control.contourStandoffMm : cfg.control.standoffMm,
                                cfg.settleS};
     reportInput.tracksTarget = !contourMode;
+    reportInput.clock = realtime ? "realtime" : "lockstep";
     RunReport report(reportInput);
     const double tickS = 1.0 / cfg.control.rateHz;
     const StepPlan step = planStep(options, cfg);

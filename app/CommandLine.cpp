@@ -63,6 +63,10 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
                                    "controller, PORT the local UDP port). The simulated camera "
                                    "then renders from the pose that robot reports.",
                                    "URI");
+    const QCommandLineOption realtime(
+        "realtime",
+        "Headless: run in real time, the simulated arm and camera on their own threads, as a run "
+        "with --robot is (the figures to compare it with), instead of in lockstep.");
     const QCommandLineOption mode("mode", "Headless mode: track, contour, step or watch.", "MODE");
     const QCommandLineOption duration("duration", "Simulated seconds to run (headless).", "S");
     const QCommandLineOption seed("seed", "Random seed of the simulated cell.", "N");
@@ -104,6 +108,7 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         "camera-mount", "Camera mount (flange -> left camera) from a hand-eye calibration YAML.",
         "FILE");
     p.addOption(cameraMount);
+    p.addOption(realtime);
     p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics});
     p.addOptions({headless,      listScenes,  scenario, driver,  robot,      mode,     duration,
                   seed,          targetSpeed, gains,    report,  record,     target,   stepAxis,
@@ -155,6 +160,8 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     o.scenario = p.value(scenario).toStdString();
     o.driver = p.value(driver).toStdString();
     o.robot = p.value(robot).toStdString();
+    o.realtime = p.isSet(realtime) || !o.robot.empty();
+    if (p.isSet(realtime) && !o.headless) return fail("--realtime is for --headless runs");
     if (!o.robot.empty() && o.robot.rfind("egm:", 0) != 0)
         return fail("--robot '" + p.value(robot) + "': expected egm:HOST:PORT");
     if (p.isSet(mode)) {

@@ -28,9 +28,10 @@ struct AppOptions {
     bool headless = false;
     bool listScenes = false;
     std::optional<StereoCalibrationOptions> calibrateStereo;
-    std::string scenario;  // built-in name or scene file; empty = remembered / default
-    std::string driver;    // driver URI; overrides scenario when given
-    std::string robot;     // robot driver URI (egm:HOST:PORT); the simulated camera rides on it
+    std::string scenario;   // built-in name or scene file; empty = remembered / default
+    std::string driver;     // driver URI; overrides scenario when given
+    std::string robot;      // robot driver URI (egm:HOST:PORT); the simulated camera rides on it
+    bool realtime = false;  // headless on the cell's own threads and clock, as --robot runs
     RunMode mode = RunMode::Track;
     bool modeGiven = false;
     double durationS = 20.0;

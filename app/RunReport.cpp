@@ -170,6 +170,7 @@ std::string RunReport::toJson() const {
     r["mode"] = in_.mode;
     r["gains"] = in_.gains;
     r["seed"] = in_.seed;
+    r["clock"] = in_.clock;
     r["sim_duration_s"] = simDurationS_;
     r["frames"] = frames_;
     r["standoff_setpoint_mm"] = in_.standoffMm;

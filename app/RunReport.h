@@ -20,8 +20,9 @@ struct RunReportInput {
     std::string gains;
     std::uint64_t seed = 0;
     double standoffMm = 0.0;
-    double settleS = 0.0;      // errors are summarized from this long after tracking starts
-    bool tracksTarget = true;  // track and step modes follow a target; contour mode does not
+    double settleS = 0.0;            // errors are summarized from this long after tracking starts
+    bool tracksTarget = true;        // track and step modes follow a target; contour mode does not
+    std::string clock = "lockstep";  // or "realtime": the arm and camera on their own threads
     // Contour mode: the run reached its end when the camera's optical axis, by the truth, meets
     // the surface this close to the end point.
     double endToleranceMm = 5.0;

@@ -118,12 +118,20 @@ EgmGuidance::Decision EgmGuidance::onReport(const RobotReport& report, double no
     Pose target = feedback_;
     Vector6d speed = Vector6d::Zero();
     if (guidable && fresh && !d.newSession) {
-        target = limitTarget(command->command.targetToolInBase, feedback_, nowS - lastReplyS_,
-                             d.clamped);
         speed = command->command.velocityFeedForward;
         const double v = speed.head<3>().norm(), w = speed.tail<3>().norm();
         if (v > settings_.maxSpeedMmS) speed.head<3>() *= settings_.maxSpeedMmS / v;
         if (w > settings_.maxAngularSpeedRadS) speed.tail<3>() *= settings_.maxAngularSpeedRadS / w;
+        // The command was meant for when it was handed over; this answer leaves up to a control
+        // period later. Carried along its feed-forward to now (within the command timeout, as
+        // freshness ensures), it reaches the arm where an in-process arm would have it, instead
+        // of lagging by speed x age (0.5 mm at 100 mm/s on average, 2.5 mm at 500).
+        RobotState commanded;
+        commanded.toolInBase = command->command.targetToolInBase;
+        commanded.toolVelocity = speed;
+        commanded.timestampS = command->receivedS;
+        const Pose carried = extrapolatedToolPose(commanded, nowS, settings_.commandTimeoutS);
+        target = limitTarget(carried, feedback_, nowS - lastReplyS_, d.clamped);
         if (!target.matrix().allFinite() || !speed.allFinite()) {
             target = feedback_;
             speed.setZero();

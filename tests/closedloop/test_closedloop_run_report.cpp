@@ -96,6 +96,31 @@ class TestClosedloopRunReport : public QObject {
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.report.isEmpty());
     }
+    void reportSaysWhichClockRan() {
+        // --realtime runs the in-process arm and camera on their own threads, as an external
+        // robot's run does: the baseline its figures are compared with. It takes the seconds it
+        // reports, so it is kept short here; its figures depend on the machine's load.
+        const auto rt = runHeadless({"--scenario", "paper-tracking", "--duration", "4",
+                                     "--realtime", "--target-speed", "50"});
+        QVERIFY2(rt.exitCode == 0, qPrintable(rt.stderrText));
+        QCOMPARE(rt.report.value("clock").toString(), QString("realtime"));
+        const double frames = at(rt.report, "frames");
+        qInfo("realtime: %g frames in %.2f s (30 fps asked)", frames,
+              at(rt.report, "sim_duration_s"));
+        QVERIFY(frames >= 0.5 * 30.0 * 4.0);  // the camera's thread delivered in real time
+        QVERIFY(at(rt.report, "target.measured_frames") > 0);
+        const auto ls = runHeadless({"--scenario", "paper-tracking", "--duration", "2"});
+        QCOMPARE(ls.report.value("clock").toString(), QString("lockstep"));
+        QCOMPARE(at(ls.report, "frames"), 60.0);
+        QProcess windowed;  // without --headless a window would open: refused
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        windowed.setProcessEnvironment(env);
+        windowed.start(VGR_OPERATOR_EXE, {"--realtime"});
+        QVERIFY(windowed.waitForFinished(30000));
+        QCOMPARE(windowed.exitCode(), 2);
+        QVERIFY(windowed.readAllStandardError().contains("--realtime is for --headless runs"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestClosedloopRunReport)

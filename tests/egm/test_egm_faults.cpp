@@ -37,6 +37,9 @@ class LinkWatcher {
         thread_.join();
     }
     std::vector<double> detectionMs, recoveryMs;
+    // For each figure, how late this watcher itself was: the time since its previous look at the
+    // state. On a loaded machine its 1 ms sleep stretches, and that is not the driver's delay.
+    std::vector<double> detectionPollGapMs, recoveryPollGapMs;
     double worstStateOffsetMm = 0.0;  // state vs the controller's own pose
 
   private:
@@ -45,15 +48,21 @@ class LinkWatcher {
         bool healthy = false;
         double backAt = -1.0;
         std::uint64_t guidedAtBack = 0;
+        double previousLook = steadyS();
         while (!quit_) {
             const RobotState s = rig_.driver().state();
             const double now = steadyS();
+            const double gapMs = 1000.0 * (now - previousLook);
+            previousLook = now;
             if (s.linkHealthy) {
                 const Pose truth = rig_.controller().snapshot().pose;
                 worstStateOffsetMm = std::max(
                     worstStateOffsetMm, (s.toolInBase.translation() - truth.translation()).norm());
             }
-            if (healthy && !s.linkHealthy) detectionMs.push_back(1000.0 * (now - lastArrival));
+            if (healthy && !s.linkHealthy) {
+                detectionMs.push_back(1000.0 * (now - lastArrival));
+                detectionPollGapMs.push_back(gapMs);
+            }
             if (!healthy && s.linkHealthy && lastArrival >= 0.0) {
                 backAt = s.timestampS;  // the first message back
                 guidedAtBack = rig_.driver().counters().guided;
@@ -61,6 +70,7 @@ class LinkWatcher {
             }
             if (backAt >= 0.0 && rig_.driver().counters().guided > guidedAtBack) {
                 recoveryMs.push_back(1000.0 * (now - backAt));
+                recoveryPollGapMs.push_back(gapMs);
                 backAt = -1.0;
             }
             healthy = s.linkHealthy;
@@ -173,6 +183,13 @@ class EgmFaultTest : public QObject {
         auto worst = [](const std::vector<double>& x) {
             return x.empty() ? -1.0 : *std::max_element(x.begin(), x.end());
         };
+        // The worst figure once the watcher's own lateness at each is taken off (1 ms expected).
+        auto worstLessOwnDelay = [](const std::vector<double>& x, const std::vector<double>& gap) {
+            double w = -1.0;
+            for (std::size_t i = 0; i < x.size(); ++i)
+                w = std::max(w, x[i] - std::max(0.0, gap[i] - 1.0));
+            return w;
+        };
         qInfo(
             "| %-12s | sent %4llu | answered %4llu | dup %3llu late %3llu | bad %3llu | "
             "stranger %3llu | outside limits %llu | stale motion %.4f mm | losses %llu | "
@@ -204,9 +221,14 @@ class EgmFaultTest : public QObject {
         if (breaksLink) {
             QVERIFY(c.linkLosses >= 1);
             QVERIFY(!watcher.detectionMs.empty());
-            // The watcher polls every millisecond: up to 1 ms of the figure is its own.
-            QVERIFY2(worst(watcher.detectionMs) <= 52.0, "link loss seen late");
-            QVERIFY2(!watcher.recoveryMs.empty() && worst(watcher.recoveryMs) < 20.0,
+            // Less the watcher's own lateness (about 1 ms idle): the link is declared lost from
+            // the newest message's age, so as soon as the 50 ms have passed.
+            QVERIFY2(worstLessOwnDelay(watcher.detectionMs, watcher.detectionPollGapMs) <= 51.0,
+                     "link loss seen late");
+            // Guidance resumes with the first command after the start: the rig commands every
+            // 10 ms and the next message is at most 4 ms away (measured up to 14 ms).
+            QVERIFY2(!watcher.recoveryMs.empty() &&
+                         worstLessOwnDelay(watcher.recoveryMs, watcher.recoveryPollGapMs) < 20.0,
                      "guidance did not resume within 20 ms of the link and a start");
         } else {
             QCOMPARE(c.linkLosses, std::uint64_t{0});
