@@ -14,7 +14,7 @@ std::string recordingSessionJson(const AppOptions& options, const sim::Scene& sc
                                  {"mode", toString(options.mode)},
                                  {"seed", options.seed},
                                  {"duration_s", options.durationS},
-                                 {"clock", "lockstep"},
+                                 {"clock", options.realtime ? "realtime" : "lockstep"},
                                  {"camera", cameraJson(scene)},
                                  {"frames", frames},
                                  {"complete", complete}};

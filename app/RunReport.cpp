@@ -12,6 +12,13 @@ namespace vgr::app {
 
 namespace {
 
+// The turn that leaves an object's outline unchanged: 90 degrees for a square (sides within 2 %),
+// 180 for any other rectangle.
+double yawSymmetryRad(const sim::ObjectTruth& object) {
+    const double a = object.sizeMm.x(), b = object.sizeMm.y();
+    return std::abs(a - b) <= 0.02 * std::max(a, b) ? std::numbers::pi / 2 : std::numbers::pi;
+}
+
 using nlohmann::json;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
@@ -105,11 +112,14 @@ void RunReport::addFrame(const TrackedFrame& f) {
     const Eigen::Vector3d t = inCamera.translation();
     lateral_.push_back(std::hypot(t.x(), t.y()));
     standoff_.push_back(t.z() - in_.standoffMm);
-    // Yaw: the target's long axis against the image x axis, modulo 180 degrees.
+    // Yaw: the target's long axis against the image x axis, modulo the outline's symmetry: a
+    // rectangle looks the same turned by 180 degrees, a square by 90.
     const Eigen::Vector3d ax = inCamera.linear().col(0);
+    const double period = yawSymmetryRad(*target);
+    yawSymmetryDeg_ = period * kDeg;
     double yaw = std::atan2(ax.y(), ax.x());
-    while (yaw > std::numbers::pi / 2) yaw -= std::numbers::pi;
-    while (yaw < -std::numbers::pi / 2) yaw += std::numbers::pi;
+    while (yaw > period / 2) yaw -= period;
+    while (yaw < -period / 2) yaw += period;
     yawDeg_.push_back(yaw * kDeg);
     // Tilt: the camera's optical axis against the target's inward normal.
     const double c = std::clamp(-inCamera.linear().col(2).z(), -1.0, 1.0);
@@ -206,6 +216,7 @@ std::string RunReport::toJson() const {
         putIf(error, "lateral_mm", summary(lateral_));
         putIf(error, "standoff_mm", summary(standoff_));
         putIf(error, "yaw_deg", summary(yawDeg_));
+        if (!yawDeg_.empty()) error["yaw_symmetry_deg"] = yawSymmetryDeg_;
         putIf(error, "tilt_deg", summary(tiltDeg_));
     }
     if (!error.empty()) r["error"] = error;

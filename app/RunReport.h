@@ -92,6 +92,7 @@ class RunReport {
     int wrongObjectFrames_ = 0;
     bool onWrongObject_ = false;
     std::vector<double> lateral_, standoff_, yawDeg_, tiltDeg_, perceptionMs_;
+    double yawSymmetryDeg_ = 180.0;  // the tracked outline's, for the yaw error
     std::vector<double> contourStandoff_, contourTiltDeg_, contourSpeed_, pathDeviation_;
     bool contour_ = false;
     int axisMissedSurfaceFrames_ = 0;

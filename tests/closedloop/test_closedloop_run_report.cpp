@@ -96,6 +96,20 @@ class TestClosedloopRunReport : public QObject {
         QCOMPARE(r.exitCode, 2);
         QVERIFY(r.report.isEmpty());
     }
+    void yawErrorIsTakenModuloTheOutlinesSymmetry() {
+        // The actuator plate is square (110 x 110): turned by 90 degrees it looks the same, and
+        // the camera that holds its yaw there is aligned with it (0.0 deg measured; it read 90
+        // on every sample when every outline was taken modulo 180).
+        const auto square = runHeadless(
+            {"--scenario", "paper-tracking", "--target", "actuator", "--duration", "10"});
+        QVERIFY2(square.exitCode == 0, qPrintable(square.stderrText));
+        QCOMPARE(at(square.report, "error.yaw_symmetry_deg"), 90.0);
+        qInfo("square: yaw rms %.3f deg", at(square.report, "error.yaw_deg.rms"));
+        QVERIFY(at(square.report, "error.yaw_deg.rms") < 0.1);
+        // The paper's target is 120 x 100: modulo 180 degrees.
+        const auto rectangle = runHeadless({"--scenario", "paper-tracking", "--duration", "3"});
+        QCOMPARE(at(rectangle.report, "error.yaw_symmetry_deg"), 180.0);
+    }
     void reportSaysWhichClockRan() {
         // --realtime runs the in-process arm and camera on their own threads, as an external
         // robot's run does: the baseline its figures are compared with. It takes the seconds it
