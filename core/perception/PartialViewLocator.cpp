@@ -32,6 +32,9 @@ constexpr int kMinPoints = 30;
 constexpr int kMaxEdgeSamples = 64;
 constexpr std::size_t kMaxBoundarySamples = 240;
 constexpr int kMinTrueBoundarySamples = 24;
+// A visible span within this fraction of the known length is the whole length (the extremes'
+// own noise is a few mm on a 100 mm target).
+constexpr double kFullSpanTolerance = 0.03;
 
 // Grey-level standard deviation of the 5x5 neighbourhood of (u, v) above `minStd`.
 bool isTextured(const cv::Mat& left, int u, int v, double minStd) {
@@ -337,6 +340,14 @@ Result<PartialViewEstimate> PartialViewLocator::locate(const PartialViewInput& i
         variance[k] = kUnconstrainedVarianceMm2;
         if (span > length * settings.maxSpanRatio) {
             how = "visible span longer than the target: not used";
+        } else if (std::abs(span - length) <= kFullSpanTolerance * length) {
+            // The whole length is in depth: its extremes are the target's own edges, whatever
+            // lies beyond them (no depth at close range, where the untextured table and the
+            // holes of a near view make every edge look hidden).
+            centre[k] = 0.5 * (e.lo[k] + e.hi[k]);
+            const double slack = length - span;
+            variance[k] = 0.5 * settings.edgeSigmaMm * settings.edgeSigmaMm + 0.25 * slack * slack;
+            how = "full length in view: midpoint of its extremes";
         } else if (isTrue[0] && isTrue[1] && span >= length / settings.maxSpanRatio) {
             centre[k] = 0.5 * (e.lo[k] + e.hi[k]);
             variance[k] = 0.5 * settings.edgeSigmaMm * settings.edgeSigmaMm;

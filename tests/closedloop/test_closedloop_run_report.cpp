@@ -79,15 +79,18 @@ class TestClosedloopRunReport : public QObject {
     }
     void trackingHoldsAtTheNearEndOfTheStandoffRange() {
         // At 400 mm the left image's band without a stereo partner (f B / z = 225 px) cuts the
-        // target; its centre then comes from its appearance in the left image. It holds for
-        // about 6 s and is then lost when the target's loop takes it under that band entirely.
+        // target; its centre then comes from its edges (a whole length in depth fixes its axis)
+        // or its appearance in the left image. The 20 s are now held (was lost at 6 s), but
+        // along the major axis no true edge is found while the band cuts it, the centre there
+        // is the filter's, and only 34.1 % of the frames are measured (lateral RMS 22.5 mm);
+        // a 60 s run is lost at about 24 s.
         const auto r =
             runHeadless({"--scenario", "paper-tracking", "--standoff", "400", "--duration", "20"});
         qInfo("standoff 400: exit %d, locked %.3f, lateral rms %.2f mm, status '%s'", r.exitCode,
               at(r.report, "target.locked_fraction"), at(r.report, "error.lateral_mm.rms"),
               qPrintable(r.report.value("final_status").toString()));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
-        QEXPECT_FAIL("", "issue 18: tracking at 400 mm loses the target after about 6 s", Abort);
+        QEXPECT_FAIL("", "issue 18: at 400 mm only 34 % of the frames are measured", Abort);
         QVERIFY(r.exitCode == 0 && at(r.report, "target.locked_fraction") >= 0.99 &&
                 at(r.report, "error.lateral_mm.rms") <= 3.0);
     }
