@@ -118,9 +118,9 @@ class TestHeadlessRuns : public QObject {
     // (never lost, locked at least 95 % of the frames, lateral RMS within 10 mm), and never take
     // a twin for it on any frame. The identity part holds today. The following does not yet:
     // the yaw now turns with the plate through each hide (its rate is learnt from full views
-    // only), and nine hides are come through, but after about 37 s a centre taken from the
-    // edges of the re-emerging plate is 60-80 mm off and the track is lost at 38.8 s
-    // (measured: 40.3 % of the run measured, lateral RMS 76 mm). Those checks are tracked
+    // only), and most hides are come through, but a centre taken from the edges of the
+    // re-emerging plate can be 60-80 mm off, and the track is then lost (measured: 46.8 % of
+    // the run measured, lateral RMS 157 mm). Those checks are tracked
     // expected failures; they fail as unexpected passes the day the turntable is followed, and
     // must then be made plain checks.
     void turntableTargetIsFollowedForTheWholeRun() {
