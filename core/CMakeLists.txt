@@ -6,10 +6,11 @@ vgr_set_warnings(vgr_core)
 target_include_directories(vgr_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vgr_core
   PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+         nlohmann_json::nlohmann_json)
 
 target_sources(vgr_core PRIVATE
   common/Status.h
+  common/JsonReader.h common/JsonReader.cpp
   camera/Frame.h
   geometry/Pose.h geometry/Pose.cpp
   geometry/SteadyTurn.h geometry/SteadyTurn.cpp

@@ -62,11 +62,13 @@ Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& optio
                       "' (expected sim, sim:SCENE, playback:DIR)");
 }
 
-Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock) {
+Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock,
+                                         const egm::EgmSettings* egmSettings) {
     using R = Result<std::shared_ptr<Robot>>;
     if (uri.rfind("egm:", 0) != 0) return R::failure("robot '" + uri + "': expected egm:HOST:PORT");
     auto settings = egm::egmSettingsFromAddress(uri.substr(4));
     if (!settings) return R::failure("robot '" + uri + "': " + settings.error());
+    if (egmSettings) settings = *egmSettings;
     return std::shared_ptr<Robot>(
         std::make_shared<egm::EgmDriver>(settings.value(), std::move(clock)));
 }

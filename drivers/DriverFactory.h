@@ -10,6 +10,7 @@
 #include "core/common/Status.h"
 #include "drivers/Camera.h"
 #include "drivers/Robot.h"
+#include "drivers/egm/EgmSettings.h"
 
 #include <cstdint>
 #include <functional>
@@ -34,7 +35,9 @@ struct DriverOptions {
 Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& options = {});
 
 // A robot driver alone, for a robot URI (egm:HOST:PORT). `clock` is the runtime's clock: the
-// driver stamps its states and judges the age of commands with it.
-Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock);
+// driver stamps its states and judges the age of commands with it. `egmSettings`, when given,
+// are the driver's settings (a cell file's), else the defaults for the URI's address.
+Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock,
+                                         const egm::EgmSettings* egmSettings = nullptr);
 
 }  // namespace vgr

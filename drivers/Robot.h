@@ -5,10 +5,25 @@
 #include "core/common/Status.h"
 #include "core/robot/RobotTypes.h"
 
+#include <Eigen/Core>
+
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace vgr {
+
+// What the arm itself can do, as its driver knows it (a simulated arm does; a controller over
+// EGM does not say). A cell file that gives no limits takes them from here.
+struct RobotCapabilities {
+    Eigen::Vector3d workspaceMinMm = Eigen::Vector3d::Zero();  // tool position, base frame
+    Eigen::Vector3d workspaceMaxMm = Eigen::Vector3d::Zero();
+    double maxLinearSpeedMmS = 0.0;
+    double maxLinearAccelMmS2 = 0.0;
+    double maxAngularSpeedRadS = 0.0;
+    double maxAngularAccelRadS2 = 0.0;
+    double latencyS = 0.0;  // command to start of motion
+};
 
 class Robot {
   public:
@@ -28,6 +43,7 @@ class Robot {
     // The link to the controller, for the operator (allocates: not for the control tick).
     virtual RobotLinkStatus linkStatus() const { return {}; }
     virtual std::string describe() const = 0;
+    virtual std::optional<RobotCapabilities> capabilities() const { return std::nullopt; }
     virtual void setErrorHandler(std::function<void(const std::string&)> handler) = 0;
 };
 

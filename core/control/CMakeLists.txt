@@ -2,11 +2,13 @@
 target_sources(vgr_core PRIVATE
   Axis.h Axis.cpp
   PidGains.h PidGains.cpp
+  GainProfileJson.h GainProfileJson.cpp
   BuiltinGainProfiles.h
   StepMetrics.h StepMetrics.cpp
   AxisController.h AxisController.cpp
   PoseServo.h PoseServo.cpp
   SafetyLimits.h SafetyLimits.cpp
+  SafetyLimitsJson.h SafetyLimitsJson.cpp
   SafetyLimiter.h SafetyLimiter.cpp
   StalenessWatchdog.h StalenessWatchdog.cpp
   TargetLossPolicy.h TargetLossPolicy.cpp

@@ -1,9 +1,10 @@
 #include "core/control/SafetyLimits.h"
 
+#include "core/control/SafetyLimitsJson.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <utility>
 
 namespace vgr {
 namespace {
@@ -61,51 +62,23 @@ Status validate(const SafetyLimits& limits, const std::string& sourceName) {
 }
 
 Result<SafetyLimits> parseSafetyLimits(const std::string& jsonText, const std::string& sourceName) {
-    json doc;
-    try {
-        doc = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
-        return Result<SafetyLimits>::failure(sourceName + ": not valid JSON: " + e.what());
-    }
-    if (!doc.is_object())
-        return Result<SafetyLimits>::failure(sourceName + ": expected a JSON object at the top");
+    auto doc = parseJsonText(jsonText, sourceName);
+    if (!doc) return Result<SafetyLimits>::failure(doc.error());
+    JsonProblems problems(sourceName);
     SafetyLimits l;
-    std::string problem;
-    forEachScalar(l, [&](const char* key, double& v) {
-        const auto it = doc.find(key);
-        if (it == doc.end() || !problem.empty()) return;
-        if (!it->is_number()) {
-            problem = std::string(key) + ": expected a number, got " + it->dump();
-            return;
-        }
-        v = it->get<double>();
-    });
-    if (problem.empty()) {
-        if (const auto ws = doc.find("workspace"); ws != doc.end()) {
-            for (auto [key, vec] : {std::pair{"min", &l.workspaceMin}, {"max", &l.workspaceMax}}) {
-                const auto it = ws->find(key);
-                if (it == ws->end()) continue;
-                if (!it->is_array() || it->size() != 3 || !(*it)[0].is_number() ||
-                    !(*it)[1].is_number() || !(*it)[2].is_number()) {
-                    problem = std::string("workspace.") + key + ": expected [x, y, z] in mm";
-                    break;
-                }
-                *vec = Eigen::Vector3d((*it)[0].get<double>(), (*it)[1].get<double>(),
-                                       (*it)[2].get<double>());
-            }
-        }
+    if (JsonReader::expectObject(doc.value(), "", problems)) {
+        JsonReader r(doc.value(), "", problems);
+        readMotionLimits(r, l);
+        readWatchdogTimes(r, l);
+        r.rejectUnknownKeys();
     }
-    if (!problem.empty()) return Result<SafetyLimits>::failure(sourceName + ": " + problem);
-    if (Status s = validate(l, sourceName); !s) return Result<SafetyLimits>::failure(s.message());
+    if (!problems.empty()) return Result<SafetyLimits>::failure(problems.joined());
     return l;
 }
 
 std::string safetyLimitsToJson(const SafetyLimits& limits) {
-    SafetyLimits l = limits;
-    json doc = json::object();
-    forEachScalar(l, [&](const char* key, double& v) { doc[key] = v; });
-    doc["workspace"] = {{"min", {l.workspaceMin.x(), l.workspaceMin.y(), l.workspaceMin.z()}},
-                        {"max", {l.workspaceMax.x(), l.workspaceMax.y(), l.workspaceMax.z()}}};
+    json doc = motionLimitsJson(limits);
+    doc.update(watchdogTimesJson(limits));
     return doc.dump(2) + "\n";
 }
 

@@ -1,6 +1,7 @@
 # Sources of core/perception, added to vgr::core.
 target_sources(vgr_core PRIVATE
   PerceptionConfig.h PerceptionConfig.cpp
+  PerceptionConfigJson.h PerceptionConfigJson.cpp
   TargetObservation.h TargetObservation.cpp
   CloudPreprocessor.h CloudPreprocessor.cpp
   RowRuns.h RowRuns.cpp

@@ -9,7 +9,6 @@ vgr_embed_scenes(
 
 target_sources(vgr_drivers PRIVATE
   Scene.h SceneParser.cpp
-  SceneJsonReader.h SceneJsonReader.cpp
   BuiltinScenes.h ${CMAKE_CURRENT_BINARY_DIR}/BuiltinSceneTexts.cpp
   ObjectMotion.h ObjectMotion.cpp
   PrintedPattern.h PrintedPattern.cpp

@@ -2,9 +2,9 @@
 // problem is reported with the source, the field's JSON path and what is wrong; a scene with
 // any problem is refused as a whole.
 
+#include "core/common/JsonReader.h"
 #include "drivers/sim/BuiltinScenes.h"
 #include "drivers/sim/Scene.h"
-#include "drivers/sim/SceneJsonReader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -28,24 +28,10 @@ std::string indexed(const std::string& path, std::size_t i) {
     return path + "[" + std::to_string(i) + "]";
 }
 
-// Line and column of a byte offset, for syntax errors.
-std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t byte) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return {line, column};
-}
-
-void readTable(SceneJsonReader& top, Scene& scene) {
+void readTable(JsonReader& top, Scene& scene) {
     const json* node = top.child("table");
-    if (!node || !SceneJsonReader::expectObject(*node, "table", top.errors())) return;
-    SceneJsonReader r(*node, "table", top.errors());
+    if (!node || !JsonReader::expectObject(*node, "table", top.errors())) return;
+    JsonReader r(*node, "table", top.errors());
     scene.tableHeightMm = r.number("height_mm", 0.0, NumberRange::closed(-2000.0, 2000.0));
     scene.tableSizeMm = r.vector2("size_mm", scene.tableSizeMm, NumberRange::positive());
     scene.tableCenterMm = r.vector2("center_mm", scene.tableCenterMm, NumberRange::any());
@@ -55,10 +41,10 @@ void readTable(SceneJsonReader& top, Scene& scene) {
     r.rejectUnknownKeys();
 }
 
-void readCamera(SceneJsonReader& top, CameraModel& cam) {
+void readCamera(JsonReader& top, CameraModel& cam) {
     const json* node = top.child("camera");
-    if (!node || !SceneJsonReader::expectObject(*node, "camera", top.errors())) return;
-    SceneJsonReader r(*node, "camera", top.errors());
+    if (!node || !JsonReader::expectObject(*node, "camera", top.errors())) return;
+    JsonReader r(*node, "camera", top.errors());
     cam.width = r.integer("width", cam.width, NumberRange::closed(16, 4096));
     cam.height = r.integer("height", cam.height, NumberRange::closed(16, 4096));
     cam.focalPx = r.number("focal_px", cam.focalPx, NumberRange::closed(50.0, 20000.0));
@@ -78,8 +64,8 @@ void readCamera(SceneJsonReader& top, CameraModel& cam) {
         Pose pose = Pose::Identity();
         const std::string path = std::string("camera.") + key;
         const json* child = r.child(key);
-        if (!child || !SceneJsonReader::expectObject(*child, path, r.errors())) return pose;
-        SceneJsonReader p(*child, path, r.errors());
+        if (!child || !JsonReader::expectObject(*child, path, r.errors())) return pose;
+        JsonReader p(*child, path, r.errors());
         const Eigen::Vector3d xyz = p.vector3("position_mm", Eigen::Vector3d::Zero(),
                                               NumberRange::closed(-maxShiftMm, maxShiftMm));
         const Eigen::Vector3d rpy = p.vector3("rpy_deg", Eigen::Vector3d::Zero(),
@@ -100,7 +86,7 @@ void readCamera(SceneJsonReader& top, CameraModel& cam) {
     r.rejectUnknownKeys();
 }
 
-void readRobot(SceneJsonReader& top, Scene& scene) {
+void readRobot(JsonReader& top, Scene& scene) {
     RobotModel& robot = scene.robot;
     // Without an initial pose: 700 mm above the table centre, looking straight down, image up
     // pointing away from the robot base.
@@ -108,11 +94,11 @@ void readRobot(SceneJsonReader& top, Scene& scene) {
         poseFromXyzRpy(scene.tableCenterMm.x(), scene.tableCenterMm.y(),
                        scene.tableHeightMm + 700.0, std::numbers::pi, 0.0, -std::numbers::pi / 2);
     const json* node = top.child("robot");
-    if (!node || !SceneJsonReader::expectObject(*node, "robot", top.errors())) return;
-    SceneJsonReader r(*node, "robot", top.errors());
+    if (!node || !JsonReader::expectObject(*node, "robot", top.errors())) return;
+    JsonReader r(*node, "robot", top.errors());
     if (const json* tool = r.child("initial_tool");
-        tool && SceneJsonReader::expectObject(*tool, "robot.initial_tool", r.errors())) {
-        SceneJsonReader t(*tool, "robot.initial_tool", r.errors());
+        tool && JsonReader::expectObject(*tool, "robot.initial_tool", r.errors())) {
+        JsonReader t(*tool, "robot.initial_tool", r.errors());
         const Eigen::Vector3d p = t.vector3("position_mm", robot.initialToolInBase.translation(),
                                             NumberRange::any(), true);
         const Eigen::Vector3d rpy = t.vector3("rpy_deg", Eigen::Vector3d(180.0, 0.0, -90.0),
@@ -153,14 +139,14 @@ void readRobot(SceneJsonReader& top, Scene& scene) {
     }
 }
 
-void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o, double restTopZ,
+void readMotion(JsonReader& obj, const std::string& objPath, SceneObject& o, double restTopZ,
                 bool& positionFromMotion) {
     positionFromMotion = false;
     const json* node = obj.child("motion");
     if (!node) return;
     const std::string path = objPath + ".motion";
-    if (!SceneJsonReader::expectObject(*node, path, obj.errors())) return;
-    SceneJsonReader r(*node, path, obj.errors());
+    if (!JsonReader::expectObject(*node, path, obj.errors())) return;
+    JsonReader r(*node, path, obj.errors());
     Motion& m = o.motion;
     const int kind =
         r.choice("kind", {"static", "turntable", "linear_actuator", "scripted_path"}, 0, true);
@@ -250,9 +236,9 @@ void readMotion(SceneJsonReader& obj, const std::string& objPath, SceneObject& o
     r.rejectUnknownKeys();
 }
 
-void readObject(const json& node, const std::string& path, Scene& scene, SceneErrors& errors) {
-    if (!SceneJsonReader::expectObject(node, path, errors)) return;
-    SceneJsonReader r(node, path, errors);
+void readObject(const json& node, const std::string& path, Scene& scene, JsonProblems& errors) {
+    if (!JsonReader::expectObject(node, path, errors)) return;
+    JsonReader r(node, path, errors);
     SceneObject o;
     o.name = r.string("name", "", true);
     if (r.has("name") && o.name.empty()) errors.add(path + ".name", "out of range: empty name");
@@ -261,8 +247,8 @@ void readObject(const json& node, const std::string& path, Scene& scene, SceneEr
     o.surface =
         surface == 1 ? Surface::Plain : (surface == 2 ? Surface::Chessboard : Surface::Printed);
     if (const json* board = r.child("board");
-        board && SceneJsonReader::expectObject(*board, path + ".board", errors)) {
-        SceneJsonReader b(*board, path + ".board", errors);
+        board && JsonReader::expectObject(*board, path + ".board", errors)) {
+        JsonReader b(*board, path + ".board", errors);
         if (const auto corners = b.numbers("inner_corners", 2, 2, NumberRange::closed(2.0, 50.0))) {
             o.board.cols = static_cast<int>((*corners)[0]);
             o.board.rows = static_cast<int>((*corners)[1]);
@@ -329,7 +315,7 @@ void readObject(const json& node, const std::string& path, Scene& scene, SceneEr
     scene.objects.push_back(std::move(o));
 }
 
-void readObjects(SceneJsonReader& top, Scene& scene) {
+void readObjects(JsonReader& top, Scene& scene) {
     const json* node = top.child("objects");
     if (!node) {
         top.errors().add("objects", "missing required field");
@@ -352,10 +338,10 @@ void readObjects(SceneJsonReader& top, Scene& scene) {
     }
 }
 
-void readDefaults(SceneJsonReader& top, Scene& scene) {
+void readDefaults(JsonReader& top, Scene& scene) {
     const json* node = top.child("defaults");
-    if (!node || !SceneJsonReader::expectObject(*node, "defaults", top.errors())) return;
-    SceneJsonReader r(*node, "defaults", top.errors());
+    if (!node || !JsonReader::expectObject(*node, "defaults", top.errors())) return;
+    JsonReader r(*node, "defaults", top.errors());
     SceneDefaults& d = scene.defaults;
     auto objectName = [&](const char* key) {
         const std::string name = r.string(key, "");
@@ -404,26 +390,16 @@ bool CameraModel::hasDistortion() const {
 }
 
 Result<Scene> parseScene(const std::string& jsonText, const std::string& sourceName) {
-    json root;
-    try {
-        root = json::parse(jsonText);
-    } catch (const json::parse_error& e) {
-        const auto [line, column] = lineColumn(jsonText, e.byte > 0 ? e.byte - 1 : 0);
-        std::string what = e.what();
-        // nlohmann prefixes its own position; keep the part that says what is wrong.
-        if (const auto pos = what.find("syntax error"); pos != std::string::npos) {
-            what = what.substr(pos);
-        }
-        return Result<Scene>::failure(sourceName + ": line " + std::to_string(line) + ", column " +
-                                      std::to_string(column) + ": not valid JSON: " + what);
-    }
-    SceneErrors errors(sourceName);
-    if (!SceneJsonReader::expectObject(root, "", errors)) {
+    auto parsed = parseJsonText(jsonText, sourceName);
+    if (!parsed) return Result<Scene>::failure(parsed.error());
+    const json& root = parsed.value();
+    JsonProblems errors(sourceName);
+    if (!JsonReader::expectObject(root, "", errors)) {
         return Result<Scene>::failure(errors.joined());
     }
     Scene scene;
     scene.source = sourceName;
-    SceneJsonReader top(root, "", errors);
+    JsonReader top(root, "", errors);
     scene.name = top.string("name", "", true);
     scene.description = top.string("description", "");
     readTable(top, scene);
@@ -437,14 +413,9 @@ Result<Scene> parseScene(const std::string& jsonText, const std::string& sourceN
 }
 
 Result<Scene> loadSceneFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        return Result<Scene>::failure("cannot open scene file '" + path +
-                                      "': " + std::strerror(errno));
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseScene(text.str(), path);
+    auto text = readTextFile(path, "scene file");
+    if (!text) return Result<Scene>::failure(text.error());
+    return parseScene(text.value(), path);
 }
 
 std::vector<std::string> builtinSceneNames() {

@@ -39,6 +39,19 @@ Status SimRobot::send(const RobotCommand& command) { return core_->robotSend(com
 void SimRobot::stopNow() { core_->robotStopNow(); }
 RobotState SimRobot::state() const { return core_->robotState(); }
 
+std::optional<RobotCapabilities> SimRobot::capabilities() const {
+    const RobotModel& r = core_->scene().robot;
+    RobotCapabilities c;
+    c.workspaceMinMm = r.workspaceMinMm;
+    c.workspaceMaxMm = r.workspaceMaxMm;
+    c.maxLinearSpeedMmS = r.maxLinearSpeedMmS;
+    c.maxLinearAccelMmS2 = r.maxLinearAccelMmS2;
+    c.maxAngularSpeedRadS = r.maxAngularSpeedRadS;
+    c.maxAngularAccelRadS2 = r.maxAngularAccelRadS2;
+    c.latencyS = r.latencyS;
+    return c;
+}
+
 std::string SimRobot::describe() const {
     return "simulated robot (scene '" + core_->scene().name + "', latency " +
            std::to_string(static_cast<int>(std::lround(core_->scene().robot.latencyS * 1000.0))) +

@@ -37,6 +37,7 @@ class SimRobot final : public Robot {
     void stopNow() override;
     RobotState state() const override;
     std::string describe() const override;
+    std::optional<RobotCapabilities> capabilities() const override;
     void setErrorHandler(std::function<void(const std::string&)> handler) override;
 
   private:

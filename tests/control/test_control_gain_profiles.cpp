@@ -3,6 +3,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -77,14 +78,31 @@ class TestGainProfiles : public QObject {
         const std::string axis = R"({"kp":1})";
         const std::string five = R"("x":)" + axis + R"(,"y":)" + axis + R"(,"z":)" + axis +
                                  R"(,"roll":)" + axis + R"(,"pitch":)" + axis;
-        check(R"({"axes":{)" + five + "}}", "axes.yaw: missing");
-        check(R"({"axes":{)" + five + R"(,"yaw":{"kp":-1}}})", "axes.yaw.kp");
-        check(R"({"axes":{)" + five + R"(,"yaw":{"kP":1}}})", "unknown field \"kP\"");
-        check(R"({"axes":{)" + five + R"(,"yaw":{"kp":"fast"}}})", "expected a number");
-        check(R"({"axes":{)" + five + R"(,"yaw":)" + axis + R"(,"w":{}}})", "unknown axis \"w\"");
-        check(R"({"rateHz":0,"axes":{}})", "rateHz");
-        check(R"({"gainUnit":"perFrame","axes":{}})", "gainUnit");
+        check(R"({"axes":{)" + five + "}}", "cell.json: axes.yaw: missing required field");
+        check(R"({"axes":{)" + five + R"(,"yaw":{"kp":-1}}})",
+              "cell.json: axes.yaw.kp: out of range: -1 must be >= 0");
+        check(R"({"axes":{)" + five + R"(,"yaw":{"kP":1}}})",
+              "cell.json: axes.yaw.kP: unknown key");
+        check(R"({"axes":{)" + five + R"(,"yaw":{"kp":"fast"}}})",
+              "cell.json: axes.yaw.kp: wrong type: expected a number, got a string");
+        check(R"({"axes":{)" + five + R"(,"yaw":)" + axis + R"(,"w":{}}})",
+              "cell.json: axes.w: unknown key");
+        check(R"({"rateHz":0,"axes":{}})",
+              "cell.json: rateHz: out of range: 0 must be in (0, 10000]");
+        check(R"({"gainUnit":"perFrame","axes":{}})",
+              "cell.json: gainUnit: unknown value 'perFrame'");
+        check(R"({"axes":{}, "gain": 1})", "cell.json: gain: unknown key");
         check("{\"axes\": {\n  \"x\": }", "line 2");
+        // Every problem at once, one line each, not only the first.
+        const auto all =
+            parseGainProfile(R"({"rateHz":-1,"axes":{"x":{"kp":"a","kd":-2}}})", "g.json");
+        QVERIFY(!all.ok());
+        for (const char* line :
+             {"g.json: rateHz: out of range", "g.json: axes.x.kp: wrong type",
+              "g.json: axes.x.kd: out of range", "g.json: axes.y: missing required field",
+              "g.json: axes.yaw: missing required field"})
+            QVERIFY2(all.error().find(line) != std::string::npos, all.error().c_str());
+        QCOMPARE(std::count(all.error().begin(), all.error().end(), '\n'), 7L);
         QVERIFY(!loadGainProfile("/nonexistent/gains.json").ok());
         QVERIFY(
             loadGainProfile("/nonexistent/gains.json").error().find("/nonexistent/gains.json") !=

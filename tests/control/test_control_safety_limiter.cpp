@@ -213,6 +213,22 @@ class TestSafetyLimiter : public QObject {
                                            "limits.json");
         QVERIFY(!box.ok());
         QVERIFY2(box.error().find("workspace") != std::string::npos, box.error().c_str());
+        // The one configuration reader: unknown keys are refused and every problem is told.
+        const auto strict = parseSafetyLimits(
+            R"({"maxLinearSped": 100, "observationHoldAgeS": "0.1", "robotStateStopAgeS": 0.01})",
+            "limits.json");
+        QVERIFY(!strict.ok());
+        QCOMPARE(QString::fromStdString(strict.error()),
+                 QString("limits.json: observationHoldAgeS: wrong type: expected a number, got a "
+                         "string\n"
+                         "limits.json: robotStateStopAgeS: out of range: must not be below "
+                         "robotStateHoldAgeS\n"
+                         "limits.json: maxLinearSped: unknown key (known keys here: "
+                         "maxAngularAcceleration, maxAngularSpeed, maxAngularStepPerTick, "
+                         "maxLinearAcceleration, maxLinearSpeed, maxLinearStepPerTick, "
+                         "observationHoldAgeS, observationStopAgeS, predictionFollowMaxS, "
+                         "robotStateHoldAgeS, robotStateStopAgeS, targetLossHoldS, "
+                         "targetLossStopAfterS, workspace)"));
         SafetyLimiter limiter;
         SafetyLimits invalid;
         invalid.maxAngularSpeed = std::nan("");

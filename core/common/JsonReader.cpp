@@ -1,9 +1,12 @@
-#include "drivers/sim/SceneJsonReader.h"
+#include "core/common/JsonReader.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 
-namespace vgr::sim {
+namespace vgr {
 
 namespace {
 
@@ -13,14 +16,53 @@ std::string formatNumber(double v) {
     return s.str();
 }
 
+// Line and column of a byte offset, for syntax errors.
+std::pair<std::size_t, std::size_t> lineColumn(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
 }  // namespace
 
-void SceneErrors::add(const std::string& path, const std::string& problem) {
+Result<nlohmann::json> parseJsonText(const std::string& text, const std::string& sourceName) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        const auto [line, column] = lineColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+        std::string what = e.what();
+        // nlohmann prefixes its own position; keep the part that says what is wrong.
+        if (const auto pos = what.find("syntax error"); pos != std::string::npos)
+            what = what.substr(pos);
+        return Result<nlohmann::json>::failure(sourceName + ": line " + std::to_string(line) +
+                                               ", column " + std::to_string(column) +
+                                               ": not valid JSON: " + what);
+    }
+}
+
+Result<std::string> readTextFile(const std::string& path, const std::string& what) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        return Result<std::string>::failure("cannot open " + what + " '" + path +
+                                            "': " + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void JsonProblems::add(const std::string& path, const std::string& problem) {
     messages_.push_back(source_ + ": " + (path.empty() ? std::string("(top level)") : path) + ": " +
                         problem);
 }
 
-std::string SceneErrors::joined() const {
+std::string JsonProblems::joined() const {
     std::string out;
     for (const auto& m : messages_) {
         if (!out.empty()) out += '\n';
@@ -57,36 +99,36 @@ std::string jsonTypeName(const nlohmann::json& v) {
     return "an unsupported value";
 }
 
-SceneJsonReader::SceneJsonReader(const nlohmann::json& node, std::string path, SceneErrors& errors)
+JsonReader::JsonReader(const nlohmann::json& node, std::string path, JsonProblems& errors)
     : node_(node), path_(std::move(path)), errors_(errors) {}
 
-bool SceneJsonReader::expectObject(const nlohmann::json& node, const std::string& path,
-                                   SceneErrors& errors) {
+bool JsonReader::expectObject(const nlohmann::json& node, const std::string& path,
+                              JsonProblems& errors) {
     if (node.is_object()) return true;
     errors.add(path, "wrong type: expected an object, got " + jsonTypeName(node));
     return false;
 }
 
-bool SceneJsonReader::has(const char* key) const { return node_.contains(key); }
+bool JsonReader::has(const char* key) const { return node_.contains(key); }
 
-std::string SceneJsonReader::childPath(const char* key) const {
+std::string JsonReader::childPath(const char* key) const {
     return path_.empty() ? std::string(key) : path_ + "." + key;
 }
 
-const nlohmann::json* SceneJsonReader::child(const char* key) {
+const nlohmann::json* JsonReader::child(const char* key) {
     known_.insert(key);
     const auto it = node_.find(key);
     return it == node_.end() ? nullptr : &*it;
 }
 
-const nlohmann::json* SceneJsonReader::lookup(const char* key, bool required) {
+const nlohmann::json* JsonReader::lookup(const char* key, bool required) {
     const nlohmann::json* v = child(key);
     if (!v && required) errors_.add(childPath(key), "missing required field");
     return v;
 }
 
-std::optional<double> SceneJsonReader::toNumber(const nlohmann::json& v, const std::string& path,
-                                                NumberRange range) {
+std::optional<double> JsonReader::toNumber(const nlohmann::json& v, const std::string& path,
+                                           NumberRange range) {
     if (!v.is_number()) {
         errors_.add(path, "wrong type: expected a number, got " + jsonTypeName(v));
         return std::nullopt;
@@ -99,13 +141,13 @@ std::optional<double> SceneJsonReader::toNumber(const nlohmann::json& v, const s
     return d;
 }
 
-double SceneJsonReader::number(const char* key, double fallback, NumberRange range, bool required) {
+double JsonReader::number(const char* key, double fallback, NumberRange range, bool required) {
     const nlohmann::json* v = lookup(key, required);
     if (!v) return fallback;
     return toNumber(*v, childPath(key), range).value_or(fallback);
 }
 
-int SceneJsonReader::integer(const char* key, int fallback, NumberRange range, bool required) {
+int JsonReader::integer(const char* key, int fallback, NumberRange range, bool required) {
     const nlohmann::json* v = lookup(key, required);
     if (!v) return fallback;
     if (!v->is_number_integer()) {
@@ -118,7 +160,7 @@ int SceneJsonReader::integer(const char* key, int fallback, NumberRange range, b
     return d ? static_cast<int>(*d) : fallback;
 }
 
-bool SceneJsonReader::boolean(const char* key, bool fallback) {
+bool JsonReader::boolean(const char* key, bool fallback) {
     const nlohmann::json* v = lookup(key, false);
     if (!v) return fallback;
     if (!v->is_boolean()) {
@@ -128,7 +170,7 @@ bool SceneJsonReader::boolean(const char* key, bool fallback) {
     return v->get<bool>();
 }
 
-std::string SceneJsonReader::string(const char* key, const std::string& fallback, bool required) {
+std::string JsonReader::string(const char* key, const std::string& fallback, bool required) {
     const nlohmann::json* v = lookup(key, required);
     if (!v) return fallback;
     if (!v->is_string()) {
@@ -138,8 +180,8 @@ std::string SceneJsonReader::string(const char* key, const std::string& fallback
     return v->get<std::string>();
 }
 
-int SceneJsonReader::choice(const char* key, const std::vector<std::string>& allowed, int fallback,
-                            bool required) {
+int JsonReader::choice(const char* key, const std::vector<std::string>& allowed, int fallback,
+                       bool required) {
     const nlohmann::json* v = lookup(key, required);
     if (!v) return fallback;
     if (!v->is_string()) {
@@ -156,9 +198,9 @@ int SceneJsonReader::choice(const char* key, const std::vector<std::string>& all
     return fallback;
 }
 
-std::optional<std::vector<double>> SceneJsonReader::numbers(const char* key, std::size_t minCount,
-                                                            std::size_t maxCount, NumberRange range,
-                                                            bool required) {
+std::optional<std::vector<double>> JsonReader::numbers(const char* key, std::size_t minCount,
+                                                       std::size_t maxCount, NumberRange range,
+                                                       bool required) {
     const nlohmann::json* v = lookup(key, required);
     if (!v) return std::nullopt;
     const std::string path = childPath(key);
@@ -185,19 +227,19 @@ std::optional<std::vector<double>> SceneJsonReader::numbers(const char* key, std
     return out;
 }
 
-Eigen::Vector2d SceneJsonReader::vector2(const char* key, const Eigen::Vector2d& fallback,
-                                         NumberRange range, bool required) {
+Eigen::Vector2d JsonReader::vector2(const char* key, const Eigen::Vector2d& fallback,
+                                    NumberRange range, bool required) {
     const auto v = numbers(key, 2, 2, range, required);
     return v ? Eigen::Vector2d((*v)[0], (*v)[1]) : fallback;
 }
 
-Eigen::Vector3d SceneJsonReader::vector3(const char* key, const Eigen::Vector3d& fallback,
-                                         NumberRange range, bool required) {
+Eigen::Vector3d JsonReader::vector3(const char* key, const Eigen::Vector3d& fallback,
+                                    NumberRange range, bool required) {
     const auto v = numbers(key, 3, 3, range, required);
     return v ? Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]) : fallback;
 }
 
-void SceneJsonReader::rejectUnknownKeys() {
+void JsonReader::rejectUnknownKeys() {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
         if (known_.count(it.key())) continue;
         std::string list;
@@ -206,4 +248,4 @@ void SceneJsonReader::rejectUnknownKeys() {
     }
 }
 
-}  // namespace vgr::sim
+}  // namespace vgr

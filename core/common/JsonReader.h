@@ -1,7 +1,10 @@
 #pragma once
-// Reads one JSON object of a scene file field by field, checking types and ranges, and records
-// every problem with the field's JSON path (e.g. `objects[3].motion.period_s`), so a bad file
-// is answered with all that is wrong with it at once.
+// Reads one JSON object of a configuration file (scene, cell, gain profile, limits) field by
+// field, checking types and ranges, and records every problem with the field's JSON path (e.g.
+// `objects[3].motion.period_s`), so a bad file is answered with all that is wrong with it at
+// once, one `SOURCE: PATH: problem` line each. Keys no accessor asked for are refused.
+
+#include "core/common/Status.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -11,14 +14,16 @@
 #include <string>
 #include <vector>
 
-namespace vgr::sim {
+namespace vgr {
 
-// Collected problems of one scene source; each message already names the source and the field.
-class SceneErrors {
+// Collected problems of one source; each message already names the source and the field.
+class JsonProblems {
   public:
-    explicit SceneErrors(std::string source) : source_(std::move(source)) {}
+    explicit JsonProblems(std::string source) : source_(std::move(source)) {}
     void add(const std::string& path, const std::string& problem);
     bool empty() const { return messages_.empty(); }
+    std::size_t count() const { return messages_.size(); }
+    const std::vector<std::string>& messages() const { return messages_; }
     std::string joined() const;  // one problem per line
     const std::string& source() const { return source_; }
 
@@ -41,14 +46,14 @@ struct NumberRange {
     std::string describe() const;
 };
 
-class SceneJsonReader {
+class JsonReader {
   public:
     // `node` must be a JSON object; check with expectObject() first.
-    SceneJsonReader(const nlohmann::json& node, std::string path, SceneErrors& errors);
+    JsonReader(const nlohmann::json& node, std::string path, JsonProblems& errors);
 
     // True (and records a problem if not) when `node` at `path` is an object.
     static bool expectObject(const nlohmann::json& node, const std::string& path,
-                             SceneErrors& errors);
+                             JsonProblems& errors);
 
     bool has(const char* key) const;
     std::string childPath(const char* key) const;
@@ -76,7 +81,7 @@ class SceneJsonReader {
     void rejectUnknownKeys();
 
     const std::string& path() const { return path_; }
-    SceneErrors& errors() { return errors_; }
+    JsonProblems& errors() { return errors_; }
 
   private:
     const nlohmann::json* lookup(const char* key, bool required);
@@ -85,10 +90,15 @@ class SceneJsonReader {
 
     const nlohmann::json& node_;
     std::string path_;
-    SceneErrors& errors_;
+    JsonProblems& errors_;
     std::set<std::string> known_;
 };
 
 std::string jsonTypeName(const nlohmann::json& v);
 
-}  // namespace vgr::sim
+// Parses JSON text; a syntax error is answered as `SOURCE: line L, column C: not valid JSON: ...`.
+Result<nlohmann::json> parseJsonText(const std::string& text, const std::string& sourceName);
+// Reads a whole file as text; the message names the file and why it could not be read.
+Result<std::string> readTextFile(const std::string& path, const std::string& what);
+
+}  // namespace vgr
