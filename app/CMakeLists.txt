@@ -1,10 +1,23 @@
 # The vgr-operator executable: command line, composition of drivers and runtime, headless runner.
 # Everything but main() is the vgr_app library, so that tests can drive the whole application.
+# Built-in cells: resources/cells/*.json compiled in (as the scenes are), so the binary needs no
+# data path.
+include(${CMAKE_CURRENT_SOURCE_DIR}/EmbedCells.cmake)
+vgr_embed_cells(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/BuiltinCellTexts.cpp
+  FILES
+    ${PROJECT_SOURCE_DIR}/resources/cells/paper-tracking.json
+    ${PROJECT_SOURCE_DIR}/resources/cells/contour-car.json)
+
 add_library(vgr_app STATIC
   CommandLine.h CommandLine.cpp
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
   StereoCalibrationCommand.h StereoCalibrationCommand.cpp
+  CellFile.h CellFile.cpp
+  CellFileSave.h CellFileSave.cpp
+  BuiltinCells.h ${CMAKE_CURRENT_BINARY_DIR}/BuiltinCellTexts.cpp
+  CellWindowController.h CellWindowController.cpp
   CellConfiguration.h CellConfiguration.cpp
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   ExitCode.h
@@ -17,6 +30,7 @@ add_library(vgr_app STATIC
   GuiMain.h GuiMain.cpp)
 add_library(vgr::app ALIAS vgr_app)
 vgr_set_warnings(vgr_app)
+set_target_properties(vgr_app PROPERTIES AUTOMOC ON)
 target_compile_definitions(vgr_app PUBLIC VGR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vgr_app
   PUBLIC vgr::ui vgr::drivers vgr::core Qt6::Widgets

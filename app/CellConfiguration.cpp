@@ -6,36 +6,93 @@
 
 namespace vgr::app {
 
-Result<CellConfiguration> makeCellConfiguration(const AppOptions& options,
-                                                const sim::Scene& scene) {
+namespace {
+
+// The limits of an arm that reports them: its workspace, and speeds a tenth inside what it can
+// do, so that the controller, not the arm, is what limits a command.
+void limitsFromRobot(const RobotCapabilities& r, double rateHz, SafetyLimits& l) {
+    l.workspaceMin = r.workspaceMinMm;
+    l.workspaceMax = r.workspaceMaxMm;
+    l.maxLinearSpeed = 0.9 * r.maxLinearSpeedMmS;
+    l.maxLinearAcceleration = 0.9 * r.maxLinearAccelMmS2;
+    l.maxAngularSpeed = 0.9 * r.maxAngularSpeedRadS;
+    l.maxAngularAcceleration = 0.9 * r.maxAngularAccelRadS2;
+    l.maxLinearStepPerTick = l.maxLinearSpeed / rateHz;
+}
+
+void copyMotionLimits(const SafetyLimits& from, SafetyLimits& to) {
+    to.workspaceMin = from.workspaceMin;
+    to.workspaceMax = from.workspaceMax;
+    to.maxLinearSpeed = from.maxLinearSpeed;
+    to.maxAngularSpeed = from.maxAngularSpeed;
+    to.maxLinearAcceleration = from.maxLinearAcceleration;
+    to.maxAngularAcceleration = from.maxAngularAcceleration;
+    to.maxLinearStepPerTick = from.maxLinearStepPerTick;
+    to.maxAngularStepPerTick = from.maxAngularStepPerTick;
+}
+
+void copyWatchdogTimes(const SafetyLimits& from, SafetyLimits& to) {
+    to.observationHoldAgeS = from.observationHoldAgeS;
+    to.observationStopAgeS = from.observationStopAgeS;
+    to.robotStateHoldAgeS = from.robotStateHoldAgeS;
+    to.robotStateStopAgeS = from.robotStateStopAgeS;
+    to.targetLossHoldS = from.targetLossHoldS;
+    to.targetLossStopAfterS = from.targetLossStopAfterS;
+    to.predictionFollowMaxS = from.predictionFollowMaxS;
+}
+
+}  // namespace
+
+Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const CellFile& cell,
+                                                const std::optional<RobotCapabilities>& reported) {
+    using R = Result<CellConfiguration>;
     CellConfiguration c;
-    auto gains = loadGainProfile(options.gains);
-    if (!gains) return Result<CellConfiguration>::failure("--gains: " + gains.error());
-    c.gains = gains.value();
+    // --gains overrides the cell's profile; a cell that names none runs "default".
+    if (!options.gains.empty()) {
+        auto gains = loadGainProfile(options.gains);
+        if (!gains) return R::failure("--gains: " + gains.error());
+        c.gains = gains.value();
+        c.gainsSource = options.gains;
+    } else if (cell.gains) {
+        c.gains = *cell.gains;
+        c.gainsSource = cell.gains->name.empty() ? cell.source : cell.gains->name;
+    } else {
+        c.gainsSource = cell.gainsProfile.empty() ? std::string("default") : cell.gainsProfile;
+        auto gains = loadGainProfile(c.gainsSource);
+        if (!gains) return R::failure(cell.source + ": gains: " + gains.error());
+        c.gains = gains.value();
+    }
     // The loops tick at 100 Hz; a profile tuned at another rate resamples itself (AxisController).
     c.control.rateHz = 100.0;
     // A set distance given on the command line is the one for every mode; otherwise contours run
     // closer than tracking (ControlSettings).
     if (options.standoffMm)
         c.control.standoffMm = c.control.contourStandoffMm = *options.standoffMm;
-    c.control.robotLatencyS = scene.robot.latencyS;
+    if (cell.robotLatencyS)
+        c.control.robotLatencyS = *cell.robotLatencyS;
+    else if (reported)
+        c.control.robotLatencyS = reported->latencyS;
 
-    // The cell's limits: the robot's workspace, and speeds a little inside what it can do, so
-    // the controller, not the arm, is what limits a command.
-    const sim::RobotModel& r = scene.robot;
-    c.limits.workspaceMin = r.workspaceMinMm;
-    c.limits.workspaceMax = r.workspaceMaxMm;
-    c.limits.maxLinearSpeed = 0.9 * r.maxLinearSpeedMmS;
-    c.limits.maxLinearAcceleration = 0.9 * r.maxLinearAccelMmS2;
-    c.limits.maxAngularSpeed = 0.9 * r.maxAngularSpeedRadS;
-    c.limits.maxAngularAcceleration = 0.9 * r.maxAngularAccelRadS2;
-    c.limits.maxLinearStepPerTick = c.limits.maxLinearSpeed / c.control.rateHz;
-    if (Status s = validate(c.limits, "cell limits of scene '" + scene.name + "'"); !s)
-        return Result<CellConfiguration>::failure(s.message());
+    if (cell.motionLimits)
+        copyMotionLimits(*cell.motionLimits, c.limits);
+    else if (reported)
+        limitsFromRobot(*reported, c.control.rateHz, c.limits);
+    else if (cell.robotUri.empty())
+        ;  // no robot (a playback): nothing is commanded, the defaults stand
+    else
+        return R::failure(cell.source +
+                          ": limits: missing required field (the robot driver reports no limits "
+                          "of its own)");
+    if (cell.watchdog) copyWatchdogTimes(*cell.watchdog, c.limits);
+    if (Status s = validate(c.limits, cell.source + ": limits"); !s) return R::failure(s.message());
+
+    if (cell.perception) c.perception = *cell.perception;
     if (!options.cameraMountPath.empty()) {
         auto mount = calib::readCameraMount(options.cameraMountPath);
-        if (!mount) return Result<CellConfiguration>::failure("--camera-mount: " + mount.error());
+        if (!mount) return R::failure("--camera-mount: " + mount.error());
         c.cameraMount = mount.value();
+    } else {
+        c.cameraMount = cell.cameraInTool();
     }
     return c;
 }

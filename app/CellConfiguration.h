@@ -1,12 +1,14 @@
 #pragma once
 // Everything the runtime is configured with for one cell: gains, safety limits, perception and
-// control settings, derived from the command line and the scene.
+// control settings, from the cell file, the command line and what the drivers report.
 
+#include "app/CellFile.h"
 #include "app/CommandLine.h"
 #include "core/control/PidGains.h"
 #include "core/control/SafetyLimits.h"
 #include "core/perception/PerceptionConfig.h"
 #include "core/runtime/ControlStage.h"
+#include "drivers/Robot.h"
 #include "drivers/sim/Scene.h"
 
 #include <nlohmann/json.hpp>
@@ -17,6 +19,7 @@ namespace vgr::app {
 
 struct CellConfiguration {
     GainProfile gains;
+    std::string gainsSource;  // the profile's name or file, for reports
     SafetyLimits limits;
     PerceptionConfig perception;
     ControlSettings control;
@@ -24,12 +27,16 @@ struct CellConfiguration {
     // Contour following measures the slant this far ahead (at the set speed), about the loops'
     // latency plus the orientation loops' time constant.
     double contourPreviewS = 0.25;
-    // The camera's pose in the flange, when the robot is commanded in the flange frame (a
-    // calibrated mount, --camera-mount): the loops then see and command the camera through it.
+    // The camera's pose in the frame the robot is commanded in, when that is not the camera
+    // (a calibrated mount: the cell's mount, or --camera-mount): the loops then see and command
+    // the camera through it.
     std::optional<Pose> cameraMount;
 };
 
-Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const sim::Scene& scene);
+// `reported` is what the robot driver says the arm can do (Robot::capabilities); it gives the
+// limits and the latency a cell file leaves out.
+Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const CellFile& cell,
+                                                const std::optional<RobotCapabilities>& reported);
 nlohmann::json cameraJson(const sim::Scene& scene);
 
 }  // namespace vgr::app

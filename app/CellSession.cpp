@@ -18,34 +18,53 @@ double steadySeconds() {
 
 Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
                                                        const AppOptions& options) {
+    if (uri.rfind("cell:", 0) == 0) {
+        auto cell = loadCell(uri.substr(5));
+        if (!cell) return Result<std::unique_ptr<CellSession>>::failure(cell.error());
+        auto opened = open(cell.value(), options);
+        if (opened) opened.value()->uri_ = uri;
+        return opened;
+    }
+    CellFile cell = cellFromDriverUri(uri);
+    if (!options.robot.empty()) cell.robotUri = options.robot;
+    return open(cell, options);
+}
+
+Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
+                                                       const AppOptions& options) {
     using R = Result<std::unique_ptr<CellSession>>;
     DriverOptions driverOptions;
     driverOptions.seed = options.seed;
-    auto drivers = makeDrivers(uri, driverOptions);
+    auto drivers = makeDrivers(cellFile.cameraUri, driverOptions);
     if (!drivers) return R::failure(drivers.error());
 
     std::unique_ptr<CellSession> cell(new CellSession);
-    cell->uri_ = uri;
+    cell->uri_ = cellFile.cameraUri;
+    cell->cellFile_ = cellFile;
     cell->drivers_ = std::move(drivers).value();
     DriverSet& d = cell->drivers_;
 
-    // Configuration: a simulated cell gives its scene's robot; otherwise the defaults.
-    sim::Scene scene;
-    if (d.cell) scene = d.cell->scene();
-    auto config = makeCellConfiguration(options, scene);
+    // Configuration: the cell file, and what the arm reports where the file is silent (under an
+    // egm robot, the simulated arm the virtual controller plays).
+    auto config = makeCellConfiguration(options, cellFile, d.robot->capabilities());
     if (!config) return R::failure(config.error());
+    cell->config_ = config.value();
 
-    // --robot: the arm is a controller over EGM; the simulated camera rides on the pose it
+    // An egm robot: the arm is a controller over EGM; the simulated camera rides on the pose it
     // reports (the cell's own arm stays unused).
-    if (!options.robot.empty()) {
+    const bool externalRobot = cellFile.robotUri.rfind("egm:", 0) == 0;
+    if (externalRobot) {
         if (!d.cell)
-            return R::failure("--robot " + options.robot +
+            return R::failure("robot " + cellFile.robotUri +
                               ": the simulated camera is the only camera that can ride on it");
         std::weak_ptr<sim::SimCell> weakCell = d.cell;
-        auto robot = makeRobot(options.robot, [weakCell] {
-            const auto c = weakCell.lock();
-            return c ? c->now() : 0.0;
-        });
+        auto robot = makeRobot(
+            cellFile.robotUri,
+            [weakCell] {
+                const auto c = weakCell.lock();
+                return c ? c->now() : 0.0;
+            },
+            cellFile.egm ? &*cellFile.egm : nullptr);
         if (!robot) return R::failure(robot.error());
         d.robot = robot.value();
         const Pose initial = d.cell->scene().robot.initialToolInBase;
@@ -59,7 +78,7 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const std::string& uri,
         if (Status s = d.cell->startRealtime(); !s)
             return R::failure("simulated cell: " + s.message());
     }
-    const bool robotRequired = d.cell || !options.robot.empty();
+    const bool robotRequired = d.cell || externalRobot;
     if (Status s = d.robot->connect(); !s && robotRequired)
         return R::failure("robot: " + s.message());
     if (Status s = d.robot->setEnabled(true); !s && robotRequired)
@@ -115,6 +134,18 @@ void CellSession::installHandTarget() {
         pose.translation() = origin + s * ray;
         simCell->setObjectOverride(name, pose);
     });
+}
+
+CellFile CellSession::currentCell() const {
+    CellFile cell = cellFile_;
+    cell.gains = runtime_->gains();
+    cell.gainsProfile.clear();
+    cell.motionLimits = config_.limits;
+    cell.watchdog = config_.limits;
+    cell.perception = config_.perception;
+    if (!cell.robotLatencyS && !cell.robotUri.empty())
+        cell.robotLatencyS = config_.control.robotLatencyS;
+    return cell;
 }
 
 CellSession::~CellSession() {

@@ -14,12 +14,22 @@ namespace vgr::app {
 class CellSession {
   public:
     // Builds and starts everything, or says what failed; nothing is left running on failure.
+    // `uri` is "cell:NAME_OR_FILE" (a cell file, or a built-in cell) or a bare driver URI
+    // (sim:SCENE, playback:DIR; with --robot's arm, if given).
     static Result<std::unique_ptr<CellSession>> open(const std::string& uri,
+                                                     const AppOptions& options);
+    static Result<std::unique_ptr<CellSession>> open(const CellFile& cell,
                                                      const AppOptions& options);
     ~CellSession();
 
     OperatorSession& session() { return *runtime_; }
     const std::string& uri() const { return uri_; }
+    // The cell as it was opened, and the configuration the runtime started with.
+    const CellFile& cellFile() const { return cellFile_; }
+    const CellConfiguration& configuration() const { return config_; }
+    // The cell as the operator has it now: the gains they tuned in the window, and the limits,
+    // watchdog ages and perception settings the runtime runs on, written out in full.
+    CellFile currentCell() const;
     // The simulated cell behind the drivers (its ground truth), or nullptr for real hardware.
     const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
 
@@ -28,6 +38,8 @@ class CellSession {
     void installHandTarget();
 
     std::string uri_;
+    CellFile cellFile_;
+    CellConfiguration config_;
     DriverSet drivers_;
     std::unique_ptr<RealtimeRuntime> runtime_;
 };

@@ -82,8 +82,11 @@ std::optional<std::string> unfinishedBecause(RunMode mode, const ControlStage& c
 
 }  // namespace
 
-int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
-    auto config = makeCellConfiguration(options, scene);
+int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const CellFile& cellFile) {
+    sim::SimCell cell(scene, options.seed);
+    // The configuration: the cell file, and what the simulated arm reports of itself where the
+    // file is silent (under --robot egm it is the arm the virtual controller plays).
+    auto config = makeCellConfiguration(options, cellFile, cell.robot()->capabilities());
     if (!config) return fail(kExitBadInput, config.error());
     CellConfiguration& cfg = config.value();
     // Over EGM a command waits for the controller's next message before it reaches the arm:
@@ -95,7 +98,6 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     const std::string targetName =
         stepMode ? scene.defaults.stepTarget : scene.defaults.trackTarget;
 
-    sim::SimCell cell(scene, options.seed);
     if (!contourMode && cell.truthAt(0.0).find(targetName) == nullptr)
         return fail(kExitBadInput, "scene '" + scene.name + "' names no " +
                                        (stepMode ? "step_target" : "track_target") + " to run on");
@@ -109,7 +111,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
     // time on the cell's clock, and the simulated camera renders from the pose it reports.
     const bool realtime = !options.robot.empty();
     if (realtime) {
-        auto external = makeRobot(options.robot, [&cell] { return cell.now(); });
+        auto external = makeRobot(
+            options.robot, [&cell] { return cell.now(); }, cellFile.egm ? &*cellFile.egm : nullptr);
         if (!external) return fail(kExitBadInput, external.error());
         robot = external.value();
         const Pose initial = scene.robot.initialToolInBase;
@@ -158,7 +161,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene) {
 
     RunReportInput reportInput{scene.name,
                                toString(options.mode),
-                               options.gains,
+                               cfg.gainsSource,
                                options.seed,
                                contourMode ? cfg.control.contourStandoffMm : cfg.control.standoffMm,
                                cfg.settleS};

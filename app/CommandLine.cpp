@@ -57,6 +57,11 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption listScenes("list-scenes", "Print the built-in scene names and exit.");
     const QCommandLineOption scenario("scenario", "Built-in scene name or scene JSON file.",
                                       "NAME_OR_FILE");
+    const QCommandLineOption cell(
+        "cell",
+        "Cell file (JSON; resources/cells/README.md) or built-in cell name: the camera and "
+        "robot drivers, mount, limits, gains and perception settings of the cell.",
+        "FILE");
     const QCommandLineOption driver("driver", "Driver URI: sim, sim:SCENE, playback:DIR.", "URI");
     const QCommandLineOption robot("robot",
                                    "Robot driver URI: egm:HOST:PORT (ABB EGM; HOST is the "
@@ -104,6 +109,7 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         "camera-mount", "Camera mount (flange -> left camera) from a hand-eye calibration YAML.",
         "FILE");
     p.addOption(cameraMount);
+    p.addOption(cell);
     p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics});
     p.addOptions({headless,      listScenes,  scenario, driver,  robot,      mode,     duration,
                   seed,          targetSpeed, gains,    report,  record,     target,   stepAxis,
@@ -152,6 +158,10 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     }
     o.headless = p.isSet(headless);
     o.listScenes = p.isSet(listScenes);
+    o.cellPath = p.value(cell).toStdString();
+    if (p.isSet(cell) && o.cellPath.empty()) return fail("--cell: give the cell file");
+    if (p.isSet(cell) && (p.isSet(scenario) || p.isSet(driver) || p.isSet(robot)))
+        return fail("--cell names the camera and the robot; drop --scenario, --driver and --robot");
     o.scenario = p.value(scenario).toStdString();
     o.driver = p.value(driver).toStdString();
     o.robot = p.value(robot).toStdString();

@@ -28,6 +28,7 @@ struct AppOptions {
     bool headless = false;
     bool listScenes = false;
     std::optional<StereoCalibrationOptions> calibrateStereo;
+    std::string cellPath;  // --cell: a cell file or built-in cell name; names both drivers
     std::string scenario;  // built-in name or scene file; empty = remembered / default
     std::string driver;    // driver URI; overrides scenario when given
     std::string robot;     // robot driver URI (egm:HOST:PORT); the simulated camera rides on it
@@ -36,7 +37,7 @@ struct AppOptions {
     double durationS = 20.0;
     std::uint64_t seed = 1;
     std::optional<double> targetSpeedMmS;
-    std::string gains = "default";
+    std::string gains;  // --gains: overrides the cell's profile; empty: the cell's
     std::string reportPath;
     std::string recordDir;
     std::string targetName;  // overrides the scene's default target

@@ -1,6 +1,9 @@
 #include "app/GuiMain.h"
 
+#include "app/CellFile.h"
 #include "app/CellSession.h"
+#include "app/CellWindowController.h"
+#include "app/ExitCode.h"
 #include "app/ScenarioSetup.h"
 #include "drivers/sim/Scene.h"
 #include "ui/DriverDialog.h"
@@ -24,9 +27,11 @@ namespace vgr::app {
 
 namespace {
 
+// What the connect dialog offers: the built-in cells (each a cell file whose camera and arm
+// are the simulated ones of its scene).
 QStringList knownDriverUris() {
     QStringList uris;
-    for (const auto& name : sim::builtinSceneNames()) uris << QString::fromStdString("sim:" + name);
+    for (const auto& name : builtinCellNames()) uris << QString::fromStdString("cell:" + name);
     return uris;
 }
 
@@ -79,7 +84,9 @@ int runGui(const AppOptions& options) {
 
     // Which cell: the command line, else the remembered one (asked on a first start).
     QString uri;
-    if (!options.driver.empty()) {
+    if (!options.cellPath.empty()) {
+        uri = QString::fromStdString("cell:" + options.cellPath);
+    } else if (!options.driver.empty()) {
         uri = QString::fromStdString(options.driver);
     } else if (!options.scenario.empty()) {
         uri = QString::fromStdString("sim:" + options.scenario);
@@ -91,41 +98,23 @@ int runGui(const AppOptions& options) {
         uri = *chosen;
     }
 
-    std::unique_ptr<CellSession> cell;
     auto opened = CellSession::open(uri.toStdString(), options);
     if (!opened) {
         std::fprintf(stderr, "vgr-operator: %s\n", opened.error().c_str());
-        if (scripted) return 2;
+        if (scripted || !options.cellPath.empty()) return kExitBadInput;
         QMessageBox::critical(
             nullptr, "vgr-operator",
             QString::fromStdString(opened.error()) + "\n\nOpening the simulated cell instead.");
         opened = CellSession::open(std::string("sim:") + kDefaultScenario, options);
-        if (!opened) return 2;
+        if (!opened) return kExitBadInput;
     }
-    cell = std::move(opened).value();
-    OperatorSession* current = &cell->session();
-
-    ui::MainWindow window(*current, store, uris);
-    window.setWindowTitle(QString("vgr-operator — %1").arg(QString::fromStdString(cell->uri())));
-    QObject::connect(&window, &ui::MainWindow::driverChangeRequested, &window,
-                     [&](const QString& next) {
-                         window.setSession(nullptr);
-                         current = nullptr;
-                         const std::string previous = cell->uri();
-                         cell.reset();  // stops the robot and joins the old cell's threads
-                         auto reopened = CellSession::open(next.toStdString(), options);
-                         if (!reopened) {
-                             QMessageBox::warning(&window, "vgr-operator",
-                                                  QString::fromStdString(reopened.error()));
-                             reopened = CellSession::open(previous, options);
-                             if (!reopened) return;
-                         }
-                         cell = std::move(reopened).value();
-                         current = &cell->session();
-                         window.setSession(current);
-                         window.setWindowTitle(
-                             QString("vgr-operator — %1").arg(QString::fromStdString(cell->uri())));
-                     });
+    std::unique_ptr<CellSession> cell = std::move(opened).value();
+    ui::MainWindow window(cell->session(), store, uris);
+    CellWindowController controller(window, std::move(cell), options, [&window](const QString& e) {
+        QMessageBox::warning(&window, "vgr-operator", e);
+    });
+    // The scripted clicks find the session through the controller, across cell changes.
+    OperatorSession* current = &controller.cell()->session();
     window.resize(1500, 920);
     window.show();
 
@@ -145,10 +134,7 @@ int runGui(const AppOptions& options) {
         std::fprintf(stderr, "vgr-operator: --screenshot needs --quit-after SECONDS\n");
         return 2;
     }
-    const int rc = app->exec();
-    window.setSession(nullptr);
-    cell.reset();
-    return rc;
+    return app->exec();
 }
 
 }  // namespace vgr::app

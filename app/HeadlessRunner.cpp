@@ -100,14 +100,38 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
     return kExitFinished;
 }
 
+// The cell of a headless run: --cell, else the simulated cell of --scenario (with --robot).
+static Result<CellFile> headlessCell(const AppOptions& options) {
+    if (!options.cellPath.empty()) return loadCell(options.cellPath);
+    CellFile cell = cellFromDriverUri(
+        "sim:" + (options.scenario.empty() ? std::string(kDefaultScenario) : options.scenario));
+    if (!options.robot.empty()) cell.robotUri = options.robot;
+    return cell;
+}
+
 int runHeadless(const AppOptions& options) {
-    auto scene = loadScenario(options);
+    auto cell = headlessCell(options);
+    if (!cell) {
+        std::fprintf(stderr, "vgr-operator: %s\n", cell.error().c_str());
+        return kExitBadInput;
+    }
+    if (cell->simulatedScene().empty()) {
+        std::fprintf(stderr,
+                     "vgr-operator: %s: camera.uri: a headless run is judged against the "
+                     "simulated cell's truth; it needs the simulated camera (sim:SCENE), not %s\n",
+                     cell->source.c_str(), cell->cameraUri.c_str());
+        return kExitBadInput;
+    }
+    AppOptions run = options;
+    run.scenario = cell->simulatedScene();
+    if (cell->robotUri.rfind("egm:", 0) == 0) run.robot = cell->robotUri;
+    auto scene = loadScenario(run);
     if (!scene) {
         std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
         return kExitBadInput;
     }
-    if (options.mode == RunMode::Watch) return runWatch(options, scene.value());
-    return runClosedLoop(options, scene.value());
+    if (run.mode == RunMode::Watch) return runWatch(run, scene.value());
+    return runClosedLoop(run, scene.value(), cell.value());
 }
 
 }  // namespace vgr::app

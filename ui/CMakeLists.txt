@@ -33,6 +33,7 @@ target_sources(vgr_ui PRIVATE
   AutotunePanel.h AutotunePanel.cpp
   TuningPanel.h TuningPanel.cpp
   DriverDialog.h DriverDialog.cpp
+  CellMenu.h CellMenu.cpp
   ObservationView.h ObservationView.cpp
   MainWindow.h MainWindow.cpp)
 # VTK's object factories (the OpenGL2 render window, FreeType text) register at start-up.

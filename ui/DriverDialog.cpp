@@ -17,6 +17,10 @@ namespace vgr::ui {
 QString describeDriverUri(const QString& uri) {
     const QString kind = uri.section(':', 0, 0);
     const QString rest = uri.section(':', 1);
+    if (kind == QLatin1String("cell"))
+        return rest.endsWith(QLatin1String(".json"))
+                   ? DriverDialog::tr("Cell file %1").arg(rest)
+                   : DriverDialog::tr("Built-in cell %1 (simulated camera and arm)").arg(rest);
     if (kind == QLatin1String("sim"))
         return rest.isEmpty() ? DriverDialog::tr("Simulated cell — default scene")
                               : DriverDialog::tr("Simulated cell — scene %1").arg(rest);
@@ -47,12 +51,15 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     custom_ = new QLineEdit(this);
     custom_->setPlaceholderText(tr("or type a driver URI, e.g. sim:/path/scene.json"));
     custom_->setToolTip(
-        tr("sim:NAME_OR_FILE, playback:DIR, egm:HOST:PORT. Overrides the list "
+        tr("cell:NAME_OR_FILE, sim:NAME_OR_FILE, playback:DIR. Overrides the list "
            "when not empty"));
     if (!current.isEmpty() && !uris.contains(current)) custom_->setText(current);
+    auto* browseCell = new QPushButton(tr("Cell file…"), this);
+    browseCell->setToolTip(tr("Pick a cell JSON file (resources/cells/README.md)"));
     auto* browse = new QPushButton(tr("Scene file…"), this);
     browse->setToolTip(tr("Pick a scene JSON file for the simulated cell"));
     customRow->addWidget(custom_, 1);
+    customRow->addWidget(browseCell);
     customRow->addWidget(browse);
     layout->addLayout(customRow);
 
@@ -69,6 +76,11 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     connect(custom_, &QLineEdit::textChanged, this, describe);
     connect(list_, &QListWidget::itemDoubleClicked, this, &QDialog::accept);
     connect(browse, &QPushButton::clicked, this, &DriverDialog::browseSceneFile);
+    connect(browseCell, &QPushButton::clicked, this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Cell file"), {}, tr("Cells (*.json)"));
+        if (!path.isEmpty()) custom_->setText(QStringLiteral("cell:") + path);
+    });
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     describe();

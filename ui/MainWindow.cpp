@@ -1,6 +1,7 @@
 #include "ui/MainWindow.h"
 
 #include "core/perception/TargetObservation.h"
+#include "ui/CellMenu.h"
 #include "ui/CloudRenderer.h"
 #include "ui/CloudScene.h"
 #include "ui/CloudView.h"
@@ -198,6 +199,11 @@ void MainWindow::buildOverlayToolBar() {
 
 void MainWindow::buildMenus() {
     QMenu* cell = menuBar()->addMenu(tr("&Cell"));
+    cell->setObjectName("CellMenu");
+    cellMenu_ = new CellMenu(
+        cell, settings_, [this] { saveSettings(); }, this);
+    connect(cellMenu_, &CellMenu::message, this, &MainWindow::showHint);
+    cell->addSeparator();
     QAction* connectTo = cell->addAction(tr("&Connect to…"));
     connectTo->setShortcut(QKeySequence(tr("Ctrl+K")));
     connectTo->setToolTip(tr("Choose the camera and robot drivers (simulated cell or real)"));
@@ -218,7 +224,8 @@ void MainWindow::buildMenus() {
                "Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag "
                "pans; Ctrl+R or Reset view frames the current cloud again\n"
                "Ctrl+1..4: band-pass mask, candidates, prediction, axes\n"
-               "Ctrl+L: point cloud; Ctrl+T: tuning panel; Ctrl+K: connect to another cell"));
+               "Ctrl+L: point cloud; Ctrl+T: tuning panel; Ctrl+K: connect to another cell\n"
+               "Ctrl+O: open a cell file; Ctrl+S: save the cell with the gains in use"));
     });
 }
 

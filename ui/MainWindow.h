@@ -23,6 +23,7 @@ class QTabWidget;
 
 namespace vgr::ui {
 
+class CellMenu;
 class CloudView;
 class ImageView;
 class LoopStatusBar;
@@ -47,6 +48,8 @@ class MainWindow : public QMainWindow {
     CloudView* cloudView() const { return cloud_; }
     TuningPanel* tuningPanel() const { return tuning_; }
     ModeBar* modeBar() const { return modeBar_; }
+    // Cell → Open, Open recent, Save, Save as: the app answers its requests.
+    CellMenu* cellMenu() const { return cellMenu_; }
     LoopStatusBar* loopStatus() const { return status_; }
     QTabWidget* sideTabs() const { return sideTabs_; }
     const UiSettings& settings() const { return settings_; }
@@ -88,6 +91,7 @@ class MainWindow : public QMainWindow {
     ImageView* image_ = nullptr;
     CloudView* cloud_ = nullptr;
     ModeBar* modeBar_ = nullptr;
+    CellMenu* cellMenu_ = nullptr;
     TuningPanel* tuning_ = nullptr;
     QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;

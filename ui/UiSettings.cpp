@@ -7,6 +7,7 @@ namespace vgr::ui {
 UiSettings loadUiSettings(const QSettings& store) {
     UiSettings s;
     s.driverUri = store.value("cell/driverUri", s.driverUri).toString();
+    s.recentCells = store.value("cell/recentFiles", s.recentCells).toStringList();
     s.startTrackingOnSelect = store.value("track/startOnSelect", s.startTrackingOnSelect).toBool();
     s.gainProfileFolder = store.value("tuning/profileFolder", s.gainProfileFolder).toString();
     s.exportFolder = store.value("tuning/exportFolder", s.exportFolder).toString();
@@ -18,6 +19,7 @@ UiSettings loadUiSettings(const QSettings& store) {
 
 void saveUiSettings(const UiSettings& s, QSettings& store) {
     store.setValue("cell/driverUri", s.driverUri);
+    store.setValue("cell/recentFiles", s.recentCells);
     store.setValue("track/startOnSelect", s.startTrackingOnSelect);
     store.setValue("tuning/profileFolder", s.gainProfileFolder);
     store.setValue("tuning/exportFolder", s.exportFolder);
@@ -25,6 +27,12 @@ void saveUiSettings(const UiSettings& s, QSettings& store) {
     store.setValue("tuning/stepAmplitudeDeg", s.stepAmplitudeDeg);
     store.setValue("tuning/stepDurationS", s.stepDurationS);
     store.sync();
+}
+
+void rememberRecentCell(UiSettings& settings, const QString& path) {
+    settings.recentCells.removeAll(path);
+    settings.recentCells.prepend(path);
+    while (settings.recentCells.size() > kRecentCellCount) settings.recentCells.removeLast();
 }
 
 }  // namespace vgr::ui

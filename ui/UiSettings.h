@@ -3,6 +3,7 @@
 // "vgr-operator" in the app; tests pass their own file). Read once, written when changed.
 
 #include <QString>
+#include <QStringList>
 
 class QSettings;
 
@@ -10,6 +11,7 @@ namespace vgr::ui {
 
 struct UiSettings {
     QString driverUri;                  // last cell the operator connected to
+    QStringList recentCells;            // cell files opened or saved, newest first
     bool startTrackingOnSelect = true;  // the paper's behaviour: a click starts tracking at once
     QString gainProfileFolder;          // where profile files were last loaded or saved
     QString exportFolder;               // where CSV and PNG exports were last written
@@ -18,7 +20,11 @@ struct UiSettings {
     double stepDurationS = 12.0;
 };
 
+inline constexpr int kRecentCellCount = 8;
+
 UiSettings loadUiSettings(const QSettings& store);
+// Puts `path` first in the recent cell files, once, keeping at most kRecentCellCount.
+void rememberRecentCell(UiSettings& settings, const QString& path);
 void saveUiSettings(const UiSettings& settings, QSettings& store);
 
 }  // namespace vgr::ui

@@ -34,3 +34,20 @@ add_test(NAME test_app_calibrate_stereo
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_stereo.sh ${PROJECT_BINARY_DIR}
           /usr/share/doc/opencv-doc/examples/data)
 set_tests_properties(test_app_calibrate_stereo PROPERTIES LABELS unit TIMEOUT 60)
+
+# Cell files: loading, every kind of problem, --cell exit codes, save round trip and atomic save.
+# Runs vgr-operator --headless (no display): label integration.
+add_executable(test_app_cell_file test_app_cell_file.cpp)
+vgr_set_warnings(test_app_cell_file)
+set_target_properties(test_app_cell_file PROPERTIES AUTOMOC ON)
+target_include_directories(test_app_cell_file PRIVATE ${PROJECT_SOURCE_DIR}/tests/closedloop)
+target_link_libraries(test_app_cell_file PRIVATE vgr::app Qt6::Test)
+target_compile_definitions(test_app_cell_file PRIVATE
+  VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>"
+  VGR_GAINS_DIR="${PROJECT_SOURCE_DIR}/resources/gains")
+add_dependencies(test_app_cell_file vgr-operator)
+add_test(NAME test_app_cell_file COMMAND test_app_cell_file)
+set_tests_properties(test_app_cell_file PROPERTIES LABELS integration TIMEOUT 300)
+
+# Cell → Open, a gain changed in the tuning panel, Cell → Save, and the cell opened again.
+vgr_add_app_test(test_app_cell_menu test_app_cell_menu.cpp)
