@@ -53,6 +53,8 @@ CellMenu::CellMenu(QMenu* menu, UiSettings& settings, std::function<void()> reme
 void CellMenu::setCurrentFile(const QString& path) { current_ = path; }
 
 void CellMenu::open(const QString& path) {
+    // The next start opens this cell again, as it does the last one connected to.
+    settings_.driverUri = QStringLiteral("cell:") + QFileInfo(path).absoluteFilePath();
     remember(path);
     emit openRequested(path);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The cell file entries of the Cell menu: Open, Open recent, Save and Save as. Choosing a file
 // asks whoever opened the session to open or save it (openRequested, saveRequested): the
-// window knows no cell file format, the app does. Recent files are remembered in UiSettings.
+// window knows no cell file format, the app does. Recent files, and the opened cell as the one
+// to start with next time, are remembered in UiSettings.
 
 #include "ui/UiSettings.h"
 

@@ -67,6 +67,7 @@ class TestAppCellMenu : public QObject {
         QCOMPARE(QString::fromStdString(controller.cell()->cellFile().name),
                  QString("paper-tracking"));
         QCOMPARE(store.value("cell/recentFiles").toStringList(), QStringList{cellPath});
+        QCOMPARE(store.value("cell/driverUri").toString(), "cell:" + cellPath);  // next start
         QCOMPARE(window.cellMenu()->recentMenu()->actions().size(), 1);
 
         // A gain changed in the table reaches the running loops.
