@@ -133,7 +133,7 @@ void readRobot(JsonReader& top, const std::string& writtenCameraUri, CellFile& c
     if (!JsonReader::expectObject(*node, "robot", top.errors())) return;
     JsonReader r(*node, "robot", top.errors());
     const std::string uri = r.string("uri", "", true);
-    if (r.has("latency_s"))
+    if (r.child("latency_s"))  // known here even when absent
         cell.robotLatencyS = r.number("latency_s", 0.03, NumberRange::closed(0.0, 1.0));
     const std::string scheme = schemeOf(uri);
     if (!r.has("uri")) {
@@ -366,7 +366,8 @@ std::string cellFileToJson(const CellFile& cell) {
 CellFile cellFromDriverUri(const std::string& uri) {
     CellFile cell;
     cell.source = uri;
-    cell.name = uri;
+    const std::string rest = restOf(uri);
+    cell.name = rest.empty() ? uri : fs::path(rest).stem().string();
     cell.cameraUri = uri == "sim" ? std::string("sim:paper-tracking") : uri;
     if (schemeOf(cell.cameraUri) == "sim") cell.robotUri = cell.cameraUri;
     return cell;

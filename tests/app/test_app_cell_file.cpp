@@ -117,6 +117,10 @@ class TestAppCellFile : public QObject {
                          "observationHoldAgeS, observationStopAgeS, predictionFollowMaxS, "
                          "robotStateHoldAgeS, robotStateStopAgeS, targetLossHoldS, "
                          "targetLossStopAfterS)"));
+        QCOMPARE(problemsOf(R"({"name": "c", "camera": {"uri": "sim:paper-tracking"},
+                                "robot": {"uri": "sim:paper-tracking", "latncy_s": 0.02}})"),
+                 QString("my-cell.json: robot.latncy_s: unknown key (known keys here: latency_s, "
+                         "settings, uri)"));
         // No stereo matcher exists: its block is refused, not ignored.
         QVERIFY(problemsOf(cellWith(R"("stereo_matcher": {})"))
                     .startsWith("my-cell.json: stereo_matcher: unknown key"));
