@@ -5,6 +5,7 @@ add_library(vgr_app STATIC
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
   StereoCalibrationCommand.h StereoCalibrationCommand.cpp
+  HandEyeCalibrationCommand.h HandEyeCalibrationCommand.cpp
   CellConfiguration.h CellConfiguration.cpp
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   ExitCode.h

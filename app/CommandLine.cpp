@@ -103,8 +103,18 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption cameraMount(
         "camera-mount", "Camera mount (flange -> left camera) from a hand-eye calibration YAML.",
         "FILE");
+    const QCommandLineOption calibrateHandEye(
+        "calibrate-hand-eye",
+        "Calibrate the camera mount (flange -> left camera) on the simulated cell of --scenario: "
+        "visit the generated poses, solve with all five methods, write the mount YAML that "
+        "--camera-mount reads, then exit. Needs --board, --square and --output.");
+    const QCommandLineOption stereoCalibration(
+        "stereo", "Hand-eye: the left camera of this stereo calibration (else calibrated anew).",
+        "FILE");
+    const QCommandLineOption poses("poses", "Hand-eye: poses to visit, 12 to 20 (16).", "N");
     p.addOption(cameraMount);
-    p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics});
+    p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics,
+                  calibrateHandEye, stereoCalibration, poses});
     p.addOptions({headless,      listScenes,  scenario, driver,  robot,      mode,     duration,
                   seed,          targetSpeed, gains,    report,  record,     target,   stepAxis,
                   stepAmplitude, standoff,    select,   contour, screenshot, quitAfter});
@@ -116,39 +126,73 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         return fail("unexpected argument '" + p.positionalArguments().first() + "'");
 
     AppOptions o;
-    const bool anyCalibrationOption = p.isSet(board) || p.isSet(square) || p.isSet(charucoMarker) ||
-                                      p.isSet(output) || p.isSet(fixIntrinsics);
-    if (p.isSet(calibrateStereo)) {
-        StereoCalibrationOptions c;
-        c.imageDir = p.value(calibrateStereo).toStdString();
+    // The board's options, for either calibration command.
+    const auto parseBoard = [&](const char* command,
+                                BoardOptions& b) -> std::optional<ParseOutcome> {
         if (!p.isSet(board) || !p.isSet(square) || !p.isSet(output))
-            return fail(
-                "--calibrate-stereo needs --board COLSxROWS, --square MM and --output FILE");
+            return fail(QString("--%1 needs --board COLSxROWS, --square MM and --output FILE")
+                            .arg(command));
         static const QRegularExpression boardRe(QStringLiteral("^(\\d{1,3})[xX](\\d{1,3})$"));
         const auto m = boardRe.match(p.value(board).trimmed());
         if (!m.hasMatch())
             return fail("--board '" + p.value(board) + "': expected COLSxROWS, e.g. 9x6");
-        c.boardCols = m.captured(1).toInt();
-        c.boardRows = m.captured(2).toInt();
+        b.cols = m.captured(1).toInt();
+        b.rows = m.captured(2).toInt();
         const auto mm = toNumber(p.value(square));
         if (!mm || *mm <= 0.0 || *mm > 1000.0)
             return fail("--square '" + p.value(square) +
                         "': expected the square size in mm, above 0 and at most 1000");
-        c.squareMm = *mm;
+        b.squareMm = *mm;
         if (p.isSet(charucoMarker)) {
             const auto marker = toNumber(p.value(charucoMarker));
-            if (!marker || *marker <= 0.0 || *marker >= c.squareMm)
+            if (!marker || *marker <= 0.0 || *marker >= b.squareMm)
                 return fail("--charuco-marker '" + p.value(charucoMarker) +
                             "': expected the marker size in mm, above 0 and below --square");
-            c.charucoMarkerMm = marker;
+            b.charucoMarkerMm = marker;
         }
+        return std::nullopt;
+    };
+    const bool anyCalibrationOption = p.isSet(board) || p.isSet(square) || p.isSet(charucoMarker) ||
+                                      p.isSet(output) || p.isSet(fixIntrinsics) ||
+                                      p.isSet(stereoCalibration) || p.isSet(poses);
+    if (p.isSet(calibrateStereo) && p.isSet(calibrateHandEye))
+        return fail("--calibrate-stereo and --calibrate-hand-eye: choose one");
+    if (p.isSet(calibrateStereo)) {
+        StereoCalibrationOptions c;
+        c.imageDir = p.value(calibrateStereo).toStdString();
+        if (auto bad = parseBoard("calibrate-stereo", c.board)) return *bad;
+        if (p.isSet(stereoCalibration) || p.isSet(poses))
+            return fail("--stereo and --poses are for --calibrate-hand-eye");
         c.outputPath = p.value(output).toStdString();
         c.fixIntrinsicsFrom = p.value(fixIntrinsics).toStdString();
         o.calibrateStereo = c;
+    } else if (p.isSet(calibrateHandEye)) {
+        HandEyeCalibrationOptions c;
+        if (!p.isSet(scenario))
+            return fail("--calibrate-hand-eye needs --scenario SCENE (a scene with a board)");
+        c.scenario = p.value(scenario).toStdString();
+        if (auto bad = parseBoard("calibrate-hand-eye", c.board)) return *bad;
+        if (p.isSet(fixIntrinsics))
+            return fail("--fix-intrinsics is for --calibrate-stereo; --stereo FILE gives the "
+                        "hand-eye calibration its camera");
+        c.outputPath = p.value(output).toStdString();
+        c.stereoCalibrationPath = p.value(stereoCalibration).toStdString();
+        if (p.isSet(poses)) {
+            bool ok = false;
+            c.poseCount = p.value(poses).toInt(&ok);
+            if (!ok || c.poseCount < 12 || c.poseCount > 20)
+                return fail("--poses '" + p.value(poses) + "': expected 12 to 20");
+        }
+        if (p.isSet(seed)) {
+            bool ok = false;
+            c.seed = p.value(seed).toULongLong(&ok);
+            if (!ok) return fail("--seed '" + p.value(seed) + "': expected a whole number ≥ 0");
+        }
+        o.calibrateHandEye = c;
     } else if (anyCalibrationOption) {
         return fail(
             "--board, --square, --charuco-marker, --output and --fix-intrinsics are for "
-            "--calibrate-stereo");
+            "--calibrate-stereo; --stereo and --poses for --calibrate-hand-eye");
     }
     o.headless = p.isSet(headless);
     o.listScenes = p.isSet(listScenes);

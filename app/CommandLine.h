@@ -3,6 +3,8 @@
 
 #include <QStringList>
 
+#include <cstdint>
+
 #include <optional>
 #include <string>
 
@@ -14,20 +16,39 @@ struct PixelPair {
     int x1 = 0, y1 = 0, x2 = 0, y2 = 0;
 };
 
+// --board, --square, --charuco-marker: the calibration board.
+struct BoardOptions {
+    int cols = 0, rows = 0;  // chessboard: inner corners; ChArUco: squares
+    double squareMm = 0.0;
+    std::optional<double> charucoMarkerMm;  // given: the board is a ChArUco board
+};
+
 // --calibrate-stereo: calibrate a stereo pair from a folder of board images, then exit.
 struct StereoCalibrationOptions {
     std::string imageDir;
-    int boardCols = 0, boardRows = 0;  // chessboard: inner corners; ChArUco: squares
-    double squareMm = 0.0;
-    std::optional<double> charucoMarkerMm;  // given: the board is a ChArUco board
+    BoardOptions board;
     std::string outputPath;
     std::string fixIntrinsicsFrom;  // a calibration file whose K1, D1, K2, D2 are kept
+};
+
+// --calibrate-hand-eye: visit the generated poses on the simulated cell, solve the camera
+// mount with all five methods, write the mount YAML, then exit.
+struct HandEyeCalibrationOptions {
+    std::string scenario;  // built-in name or scene file
+    BoardOptions board;
+    std::string outputPath;
+    // A stereo calibration whose left camera is used; empty: the stereo pair is calibrated
+    // from the views the poses give.
+    std::string stereoCalibrationPath;
+    int poseCount = 16;
+    std::uint64_t seed = 1;
 };
 
 struct AppOptions {
     bool headless = false;
     bool listScenes = false;
     std::optional<StereoCalibrationOptions> calibrateStereo;
+    std::optional<HandEyeCalibrationOptions> calibrateHandEye;
     std::string scenario;  // built-in name or scene file; empty = remembered / default
     std::string driver;    // driver URI; overrides scenario when given
     std::string robot;     // robot driver URI (egm:HOST:PORT); the simulated camera rides on it

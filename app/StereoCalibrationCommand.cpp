@@ -9,12 +9,10 @@
 
 namespace vgr::app {
 
-namespace {
-
-calib::CalibrationBoard boardOf(const StereoCalibrationOptions& o) {
+calib::CalibrationBoard calibrationBoard(const BoardOptions& o) {
     calib::CalibrationBoard b;
-    b.cols = o.boardCols;
-    b.rows = o.boardRows;
+    b.cols = o.cols;
+    b.rows = o.rows;
     b.squareMm = o.squareMm;
     if (o.charucoMarkerMm) {
         b.kind = calib::BoardKind::Charuco;
@@ -23,6 +21,8 @@ calib::CalibrationBoard boardOf(const StereoCalibrationOptions& o) {
     }
     return b;
 }
+
+namespace {
 
 void printCamera(const char* name, const cv::Mat& K, const cv::Mat& D) {
     std::printf(
@@ -36,7 +36,7 @@ void printCamera(const char* name, const cv::Mat& K, const cv::Mat& D) {
 }  // namespace
 
 int runStereoCalibration(const StereoCalibrationOptions& options) {
-    const calib::CalibrationBoard board = boardOf(options);
+    const calib::CalibrationBoard board = calibrationBoard(options.board);
     if (auto s = calib::validate(board, "--board"); !s) {
         std::fprintf(stderr, "vgr-operator: %s\n", s.message().c_str());
         return 1;

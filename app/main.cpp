@@ -2,6 +2,7 @@
 
 #include "app/CommandLine.h"
 #include "app/GuiMain.h"
+#include "app/HandEyeCalibrationCommand.h"
 #include "app/HeadlessRunner.h"
 #include "app/StereoCalibrationCommand.h"
 #include "drivers/sim/Scene.h"
@@ -18,7 +19,8 @@ namespace {
 // The window needs a QApplication (and a display); everything else must run without one.
 bool needsWindow(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
-        for (const char* flag : {"--headless", "--list-scenes", "--calibrate-stereo", "--help",
+        for (const char* flag : {"--headless", "--list-scenes", "--calibrate-stereo",
+                                 "--calibrate-hand-eye", "--help",
                                  "-h", "--version", "-v", "--help-all"})
             if (std::strcmp(argv[i], flag) == 0) return false;
     }
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (options.calibrateStereo) return vgr::app::runStereoCalibration(*options.calibrateStereo);
+    if (options.calibrateHandEye) return vgr::app::runHandEyeCalibration(*options.calibrateHandEye);
     if (options.headless) return vgr::app::runHeadless(options);
     return vgr::app::runGui(options);
 }

@@ -25,6 +25,8 @@ QString modeLabel(OperatorMode mode) {
             return ModeBar::tr("Step test");
         case OperatorMode::AutoTune:
             return ModeBar::tr("Auto-tune");
+        case OperatorMode::Calibrating:
+            return ModeBar::tr("Calibrating");
         case OperatorMode::Fault:
             return ModeBar::tr("FAULT");
     }
@@ -45,6 +47,8 @@ QColor modeColor(OperatorMode mode) {
         case OperatorMode::StepTest:
         case OperatorMode::AutoTune:
             return {130, 80, 180};
+        case OperatorMode::Calibrating:
+            return {20, 140, 150};
         case OperatorMode::Fault:
             return {200, 30, 30};
     }

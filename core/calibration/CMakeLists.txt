@@ -10,6 +10,7 @@ target_sources(vgr_core PRIVATE
   HandEyePoseGenerator.h HandEyePoseGenerator.cpp
   CalibrationMove.h CalibrationMove.cpp
   HandEyeCalibrationFile.h HandEyeCalibrationFile.cpp
-  SampleCoverage.h SampleCoverage.cpp)
+  SampleCoverage.h SampleCoverage.cpp
+  HandEyeSampling.h HandEyeSampling.cpp)
 # ChArUco detection (opencv-contrib) and reading the images of a calibration folder.
 target_link_libraries(vgr_core PRIVATE opencv_aruco opencv_imgcodecs)

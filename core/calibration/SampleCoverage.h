@@ -38,6 +38,8 @@ class SampleCoverage {
 
     // True (and kept) when the view is new enough.
     bool offer(const ViewParameters& view);
+    // Keeps the view whatever it is like (a sample loaded from a folder the operator chose).
+    void add(const ViewParameters& view) { kept_.push_back(view); }
     void remove(std::size_t index);  // a sample the operator removed
     void clear() { kept_.clear(); }
 

@@ -40,6 +40,7 @@ Vector6d ControlStage::defaultSetpoints() const {
 
 void ControlStage::begin(OperatorMode mode, const RobotState& robot, double nowS,
                          const char* status) {
+    endCalibration();  // before the limiter is cleared: ending one engages its stop
     mode_ = mode;
     status_ = status;
     modeStartS_ = nowS;
@@ -93,7 +94,61 @@ void ControlStage::startAutotune(Axis axis, const RobotState& robot, double nowS
     autotuneSnapshot_.reset();
 }
 
+void ControlStage::startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan,
+                                         const RobotState& robot, double nowS) {
+    begin(OperatorMode::Calibrating, robot, nowS, "calibration: moving to the first pose");
+    calibrationPlan_ = std::move(plan);
+    calibration_.emplace(*calibrationPlan_, robot.toolInBase);
+    calibration_->start(nowS, robot, limiter_);
+    calibrationMotion_.planId += 1;
+    calibrationMotion_.samplesTaken = 0;
+    noteCalibrationPhase(nowS);
+}
+
+void ControlStage::calibrationSampleTaken(double nowS) {
+    if (mode_ != OperatorMode::Calibrating || !calibration_) return;
+    calibration_->sampleTaken(nowS);
+    noteCalibrationPhase(nowS);
+}
+
+void ControlStage::noteCalibrationPhase(double nowS) {
+    if (!calibration_) return;
+    const auto phase = calibration_->phase();
+    const bool nowReady = phase == calib::HandEyeSequence::Phase::ReadyForSample;
+    if (nowReady && !calibrationMotion_.readyForSample()) calibrationMotion_.readySinceS = nowS;
+    if (!nowReady) calibrationMotion_.readySinceS = -1.0;
+    calibrationMotion_.phase = phase;
+    calibrationMotion_.poseIndex = calibration_->poseIndex();
+    calibrationMotion_.samplesTaken = calibration_->samplesTaken();
+}
+
+// Ends a calibration motion (another mode, a stop or a fault); the plan stays readable.
+void ControlStage::endCalibration() {
+    if (!calibration_) return;
+    if (calibration_->phase() != calib::HandEyeSequence::Phase::Done)
+        calibration_->stop(limiter_);
+    noteCalibrationPhase(lastTickS_);
+    calibration_.reset();
+}
+
+ControlOutput ControlStage::tickCalibration(double nowS, const RobotState& robot) {
+    // The sequence holds on a stale robot state; one that stays stale stops, as in every mode.
+    if (ageOf(nowS, robot.timestampS) > watchdog_.limits().robotStateStopAgeS)
+        return stopNow(OperatorMode::Fault, "stopped: no fresh robot state");
+    lastTickS_ = nowS;
+    ControlOutput out;
+    out.command = calibration_->tick(nowS, robot, limiter_);
+    noteCalibrationPhase(nowS);
+    if (calibration_->phase() == calib::HandEyeSequence::Phase::Done) {
+        mode_ = OperatorMode::Idle;
+        status_ = "calibration moves done: back at the start pose";
+        calibration_.reset();
+    }
+    return out;
+}
+
 void ControlStage::operatorStop(const std::string& why) {
+    endCalibration();
     limiter_.engageStop();
     mode_ = OperatorMode::Idle;
     status_ = why;
@@ -102,6 +157,7 @@ void ControlStage::operatorStop(const std::string& why) {
 }
 
 void ControlStage::fault(const std::string& why) {
+    endCalibration();
     limiter_.engageStop();
     mode_ = OperatorMode::Fault;
     status_ = why;
@@ -117,6 +173,7 @@ double ControlStage::dtSince(double nowS) {
 }
 
 ControlOutput ControlStage::stopNow(OperatorMode mode, const std::string& why) {
+    endCalibration();
     limiter_.engageStop();
     mode_ = mode;
     status_ = why;
@@ -285,6 +342,7 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     if (robot.mode == RobotMode::Fault || robot.mode == RobotMode::Disconnected)
         return stopNow(OperatorMode::Fault,
                        std::string("stopped: robot is ") + toString(robot.mode));
+    if (mode_ == OperatorMode::Calibrating) return tickCalibration(nowS, robot);
 
     const bool haveObs = observation != nullptr;
     const bool newObs = haveObs && observation->frameSequence != lastObservationSeq_;

@@ -60,6 +60,11 @@ class ControlStage {
     void startStepTest(Axis axis, double amplitude, double durationS, const RobotState& robot,
                        double nowS);
     void startAutotune(Axis axis, const RobotState& robot, double nowS);
+    // Calibration motion (OperatorSession::startCalibrationMoves); `plan` is kept while it runs.
+    void startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan,
+                               const RobotState& robot, double nowS);
+    void calibrationSampleTaken(double nowS);
+    const CalibrationMotion& calibrationMotion() const { return calibrationMotion_; }
     void operatorStop(const std::string& why = "stopped by the operator");
     void fault(const std::string& why);
     void setGains(const GainProfile& gains);
@@ -104,6 +109,9 @@ class ControlStage {
     // A frame younger than this is the camera working (the observation may still be empty).
     static constexpr double kFreshFrameS = 0.25;
     ControlOutput stopNow(OperatorMode mode, const std::string& why);
+    ControlOutput tickCalibration(double nowS, const RobotState& robot);
+    void noteCalibrationPhase(double nowS);
+    void endCalibration();
     void noteHold(WatchdogVerdict verdict, double observationAgeS, double robotAgeS, double dt);
     static constexpr double kHoldWindowS = 1.0;
     bool mayFollowPrediction(const TargetObservation& obs) const;
@@ -139,6 +147,9 @@ class ControlStage {
     bool following_ = false;
     int stepRunId_ = 0;
     double stepStartS_ = 0.0;
+    std::shared_ptr<const calib::HandEyePosePlan> calibrationPlan_;
+    std::optional<calib::HandEyeSequence> calibration_;
+    CalibrationMotion calibrationMotion_;
     std::shared_ptr<const StepRun> stepSnapshot_;
     std::shared_ptr<const AutotuneRun> autotuneSnapshot_;
 };

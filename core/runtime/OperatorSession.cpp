@@ -18,6 +18,8 @@ const char* toString(OperatorMode mode) {
             return "step test";
         case OperatorMode::AutoTune:
             return "auto-tune";
+        case OperatorMode::Calibrating:
+            return "calibrating";
         case OperatorMode::Fault:
             return "fault";
     }

@@ -3,9 +3,11 @@
 // the newest snapshot on its own timer and sends actions as messages: every call here returns
 // at once and never waits for a worker (the workers pick the actions up on their own threads).
 
+#include "core/calibration/CalibrationMove.h"
 #include "core/camera/Frame.h"
 #include "core/control/Axis.h"
 #include "core/control/PidGains.h"
+#include "core/control/SafetyLimits.h"
 #include "core/control/StepMetrics.h"
 #include "core/robot/RobotTypes.h"
 
@@ -28,6 +30,7 @@ enum class OperatorMode {
     ContourRunning,
     StepTest,
     AutoTune,
+    Calibrating,  // visiting the poses of a calibration plan, or one jog pose
     Fault,
 };
 const char* toString(OperatorMode mode);
@@ -68,6 +71,21 @@ struct ContourPoints {
     bool operator==(const ContourPoints&) const = default;
 };
 
+// The calibration motion the control thread runs (OperatorSession::startCalibrationMoves): the
+// GUI takes a sample when the robot stands at a pose, once per (planId, samplesTaken).
+struct CalibrationMotion {
+    std::uint64_t planId = 0;  // 0: no plan was started yet
+    calib::HandEyeSequence::Phase phase = calib::HandEyeSequence::Phase::Stopped;
+    std::size_t poseIndex = 0;  // into the plan's poses
+    std::size_t samplesTaken = 0;
+    // When the robot came to rest at the current pose (the control clock); a frame taken
+    // before it may show the robot still moving. Negative while not ready.
+    double readySinceS = -1.0;
+    bool readyForSample() const {
+        return phase == calib::HandEyeSequence::Phase::ReadyForSample && readySinceS >= 0.0;
+    }
+};
+
 // How much of the last second the watchdog held the robot for stale data, and why: a run that
 // holds often crawls or stands still while its mode still says running.
 struct HoldSummary {
@@ -92,6 +110,7 @@ struct SessionSnapshot {
     std::uint64_t clampedCommands = 0;
     std::uint64_t watchdogHolds = 0;
     HoldSummary holds;
+    CalibrationMotion calibration;
 };
 
 class OperatorSession {
@@ -106,6 +125,14 @@ class OperatorSession {
     virtual void startContour() = 0;
     virtual void startStepTest(Axis axis, double amplitude, double durationS) = 0;
     virtual void startAutotune(Axis axis) = 0;
+    // Calibration motion: the robot visits the plan's accepted poses one after the other
+    // through the same safety limiter as every mode, and waits at each until
+    // calibrationSampleTaken(); after the last it returns to where it started. A plan of one
+    // pose is a jog: the robot stays there. stop() ends it at once.
+    virtual void startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan) = 0;
+    virtual void calibrationSampleTaken() = 0;
+    // The limits every command is held to (a calibration plan is checked against them).
+    virtual SafetyLimits safetyLimits() const = 0;
     virtual void stop() = 0;  // operator stop: reaches the robot within one control period
 
     virtual GainProfile gains() const = 0;

@@ -118,6 +118,14 @@ void RealtimeRuntime::startStepTest(Axis axis, double amplitude, double duration
 
 void RealtimeRuntime::startAutotune(Axis axis) { post(AutotuneRequest{axis}); }
 
+void RealtimeRuntime::startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan) {
+    pendingStartOnLock_ = false;
+    pendingStartOnContour_ = false;
+    if (plan) post(CalibrationMovesRequest{std::move(plan)});
+}
+
+void RealtimeRuntime::calibrationSampleTaken() { post(CalibrationSampleTaken{}); }
+
 void RealtimeRuntime::stop() {
     // Straight to the robot from the caller's thread, and the controller stops on its next tick.
     if (robot_.stopNow) robot_.stopNow();
@@ -187,7 +195,8 @@ void RealtimeRuntime::trackerLoop() {
 
 void RealtimeRuntime::apply(const Action& action, const RobotState& robot, double nowS) {
     const bool starts = !std::holds_alternative<GainsRequest>(action) &&
-                        !std::holds_alternative<FaultRequest>(action);
+                        !std::holds_alternative<FaultRequest>(action) &&
+                        !std::holds_alternative<CalibrationSampleTaken>(action);
     if (starts && robot_.enable) {
         if (Status s = robot_.enable(); !s) {
             control_.operatorStop("robot: " + s.message());
@@ -203,6 +212,10 @@ void RealtimeRuntime::apply(const Action& action, const RobotState& robot, doubl
                    [&](const AutotuneRequest& a) { control_.startAutotune(a.axis, robot, nowS); },
                    [&](const GainsRequest& a) { control_.setGains(a.gains); },
                    [&](const FaultRequest& a) { control_.operatorStop(a.why); },
+                   [&](const CalibrationMovesRequest& a) {
+                       control_.startCalibrationMoves(a.plan, robot, nowS);
+                   },
+                   [&](const CalibrationSampleTaken&) { control_.calibrationSampleTaken(nowS); },
                },
                action);
 }
@@ -277,6 +290,7 @@ void RealtimeRuntime::controlLoop() {
             snap->clampedCommands = control_.clampedCommands() + robot.clampedCommands;
             snap->watchdogHolds = control_.watchdogHolds();
             snap->holds = control_.holds();
+            snap->calibration = control_.calibrationMotion();
             snapshots_.publish(std::move(snap));
         }
 

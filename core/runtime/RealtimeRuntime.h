@@ -60,6 +60,9 @@ class RealtimeRuntime final : public OperatorSession {
     void startContour() override;
     void startStepTest(Axis axis, double amplitude, double durationS) override;
     void startAutotune(Axis axis) override;
+    void startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan) override;
+    void calibrationSampleTaken() override;
+    SafetyLimits safetyLimits() const override { return settings_.limits; }
     void stop() override;
     GainProfile gains() const override;
     void setGains(const GainProfile& profile) override;
@@ -91,8 +94,13 @@ class RealtimeRuntime final : public OperatorSession {
     struct FaultRequest {
         std::string why;
     };
+    struct CalibrationMovesRequest {
+        std::shared_ptr<const calib::HandEyePosePlan> plan;
+    };
+    struct CalibrationSampleTaken {};
     using Action = std::variant<StartTracking, StartContour, StepRequest, AutotuneRequest,
-                                GainsRequest, FaultRequest>;
+                                GainsRequest, FaultRequest, CalibrationMovesRequest,
+                                CalibrationSampleTaken>;
 
     void post(Action action);
     void trackerLoop();

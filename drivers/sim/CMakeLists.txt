@@ -5,7 +5,8 @@ vgr_embed_scenes(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/BuiltinSceneTexts.cpp
   FILES
     ${PROJECT_SOURCE_DIR}/resources/scenes/paper-tracking.json
-    ${PROJECT_SOURCE_DIR}/resources/scenes/contour-car.json)
+    ${PROJECT_SOURCE_DIR}/resources/scenes/contour-car.json
+    ${PROJECT_SOURCE_DIR}/resources/scenes/calibration-board.json)
 
 target_sources(vgr_drivers PRIVATE
   Scene.h SceneParser.cpp

@@ -205,7 +205,7 @@ class SceneLoaderTest : public QObject {
 
         const auto neither = loadScene("paper-trackin");
         QVERIFY(!neither.ok());
-        QVERIFY2(neither.error().find("neither a built-in scene (paper-tracking, contour-car)") !=
+        QVERIFY2(neither.error().find("neither a built-in scene (paper-tracking, contour-car, calibration-board)") !=
                      std::string::npos,
                  neither.error().c_str());
         QVERIFY(!loadBuiltinScene("nope").ok());
@@ -213,7 +213,7 @@ class SceneLoaderTest : public QObject {
 
     void paperTrackingMatchesTheExperiment() {
         const auto names = builtinSceneNames();
-        QCOMPARE(names.size(), std::size_t(2));
+        QCOMPARE(names.size(), std::size_t(3));
         const auto r = loadScene("paper-tracking");
         QVERIFY2(r.ok(), r.error().c_str());
         const Scene& s = r.value();

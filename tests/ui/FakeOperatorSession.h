@@ -36,6 +36,11 @@ class FakeOperatorSession : public OperatorSession {
     void startContour() override { ++startContourCalls; }
     void startStepTest(Axis axis, double amplitude, double durationS) override;
     void startAutotune(Axis axis) override { autotuneAxes.push_back(axis); }
+    void startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan) override {
+        calibrationPlans.push_back(std::move(plan));
+    }
+    void calibrationSampleTaken() override { ++calibrationSamplesTaken; }
+    SafetyLimits safetyLimits() const override { return {}; }
     void stop() override { ++stopCalls; }
     GainProfile gains() const override { return gains_; }
     void setGains(const GainProfile& profile) override {
@@ -62,6 +67,8 @@ class FakeOperatorSession : public OperatorSession {
     int startTrackingCalls = 0;
     int startContourCalls = 0;
     int stopCalls = 0;
+    std::vector<std::shared_ptr<const calib::HandEyePosePlan>> calibrationPlans;
+    int calibrationSamplesTaken = 0;
     int setGainsCalls = 0;
 
   private:
