@@ -33,7 +33,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 find_package(nlohmann_json 3 REQUIRED)
 # Qt6 before PCL (tests/): PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets
 # would otherwise clash with Qt6's.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Concurrent Test LinguistTools)
 find_package(Threads REQUIRED)
 
 enable_testing()

@@ -12,6 +12,7 @@ set_target_properties(vgr_ui PROPERTIES AUTOMOC ON)
 target_link_libraries(vgr_ui
   PUBLIC vgr::core Qt6::Widgets Qt6::Charts
   PRIVATE
+    Qt6::Concurrent opencv_aruco
     VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType)
 target_sources(vgr_ui PRIVATE
@@ -34,6 +35,13 @@ target_sources(vgr_ui PRIVATE
   TuningPanel.h TuningPanel.cpp
   DriverDialog.h DriverDialog.cpp
   ObservationView.h ObservationView.cpp
+  CalibrationBoardEditor.h CalibrationBoardEditor.cpp
+  CoverageBars.h CoverageBars.cpp
+  SampleThumbnails.h SampleThumbnails.cpp
+  BoardPreview.h BoardPreview.cpp
+  StereoCalibrationDialog.h StereoCalibrationDialog.cpp
+  HandEyeSolutionTable.h HandEyeSolutionTable.cpp
+  HandEyeCalibrationDialog.h HandEyeCalibrationDialog.cpp
   MainWindow.h MainWindow.cpp)
 # VTK's object factories (the OpenGL2 render window, FreeType text) register at start-up.
 vtk_module_autoinit(TARGETS vgr_ui MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

@@ -5,11 +5,13 @@
 #include "ui/CloudScene.h"
 #include "ui/CloudView.h"
 #include "ui/DriverDialog.h"
+#include "ui/HandEyeCalibrationDialog.h"
 #include "ui/ImageView.h"
 #include "ui/LoopStatusBar.h"
 #include "ui/ObservationView.h"
 #include "ui/PickAnchor.h"
 #include "ui/StepTestPanel.h"
+#include "ui/StereoCalibrationDialog.h"
 #include "ui/StopKeyFilter.h"
 #include "ui/TuningPanel.h"
 
@@ -203,6 +205,15 @@ void MainWindow::buildMenus() {
     connectTo->setToolTip(tr("Choose the camera and robot drivers (simulated cell or real)"));
     connect(connectTo, &QAction::triggered, this, &MainWindow::chooseDriver);
     cell->addSeparator();
+    QAction* stereo = cell->addAction(tr("Calibrate &stereo…"));
+    stereo->setObjectName("CalibrateStereoAction");
+    stereo->setToolTip(tr("Guided stereo calibration over the live camera"));
+    connect(stereo, &QAction::triggered, this, &MainWindow::openStereoCalibration);
+    QAction* handEye = cell->addAction(tr("Calibrate &hand-eye…"));
+    handEye->setObjectName("CalibrateHandEyeAction");
+    handEye->setToolTip(tr("Camera-to-flange calibration: the robot visits poses about the board"));
+    connect(handEye, &QAction::triggered, this, &MainWindow::openHandEyeCalibration);
+    cell->addSeparator();
     QAction* quit = cell->addAction(tr("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, this, &QWidget::close);
@@ -222,7 +233,46 @@ void MainWindow::buildMenus() {
     });
 }
 
+void MainWindow::openStereoCalibration() {
+    if (!session_) return;
+    if (!stereoCalibration_) {
+        stereoCalibration_ = new StereoCalibrationDialog(*session_, this);
+        stereoCalibration_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(stereoCalibration_, &QObject::destroyed, this,
+                [this] { stereoCalibration_ = nullptr; });
+        // The hand-eye page measures the board with the camera just calibrated.
+        connect(stereoCalibration_, &StereoCalibrationDialog::saved, this, [this](const QString& p) {
+            if (handEyeCalibration_) (void)handEyeCalibration_->loadStereoCalibration(p);
+        });
+    }
+    stereoCalibration_->show();
+    stereoCalibration_->raise();
+}
+
+void MainWindow::openHandEyeCalibration() {
+    if (!session_) return;
+    if (!handEyeCalibration_) {
+        handEyeCalibration_ = new HandEyeCalibrationDialog(*session_, this);
+        handEyeCalibration_->setAttribute(Qt::WA_DeleteOnClose);
+        connect(handEyeCalibration_, &QObject::destroyed, this,
+                [this] { handEyeCalibration_ = nullptr; });
+        if (stereoCalibration_ && stereoCalibration_->calibration())
+            handEyeCalibration_->setStereoCalibration(
+                std::make_shared<const calib::StereoCalibration>(
+                    *stereoCalibration_->calibration()));
+    }
+    handEyeCalibration_->show();
+    handEyeCalibration_->raise();
+}
+
+// The dialogs hold the session they were opened on: another cell closes them.
+void MainWindow::closeCalibrationDialogs() {
+    delete stereoCalibration_;
+    delete handEyeCalibration_;
+}
+
 void MainWindow::setSession(OperatorSession* session) {
+    closeCalibrationDialogs();
     session_ = session;
     lastSnapshot_.reset();
     shownFrame_.reset();

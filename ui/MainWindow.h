@@ -24,6 +24,8 @@ class QTabWidget;
 namespace vgr::ui {
 
 class CloudView;
+class HandEyeCalibrationDialog;
+class StereoCalibrationDialog;
 class ImageView;
 class LoopStatusBar;
 class StopKeyFilter;
@@ -49,6 +51,8 @@ class MainWindow : public QMainWindow {
     ModeBar* modeBar() const { return modeBar_; }
     LoopStatusBar* loopStatus() const { return status_; }
     QTabWidget* sideTabs() const { return sideTabs_; }
+    StereoCalibrationDialog* stereoCalibrationDialog() const { return stereoCalibration_; }
+    HandEyeCalibrationDialog* handEyeCalibrationDialog() const { return handEyeCalibration_; }
     const UiSettings& settings() const { return settings_; }
     const ContourPoints& pendingContour() const { return contour_; }
     // The picked contour points where they are in the newest image: the picked pixels moved
@@ -76,6 +80,10 @@ class MainWindow : public QMainWindow {
     void onStart();
     void onStop();
     void chooseDriver();
+    // The calibration dialogs: one each, opened beside the window (not modal).
+    void openStereoCalibration();
+    void openHandEyeCalibration();
+    void closeCalibrationDialogs();
     void showHint(const QString& text);
     void updateViews(const SessionSnapshot& snapshot);
     void saveSettings();
@@ -92,6 +100,8 @@ class MainWindow : public QMainWindow {
     QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;
     StopKeyFilter* stopKeys_ = nullptr;
+    StereoCalibrationDialog* stereoCalibration_ = nullptr;
+    HandEyeCalibrationDialog* handEyeCalibration_ = nullptr;
     QTimer refreshTimer_;
 
     std::shared_ptr<const SessionSnapshot> lastSnapshot_;

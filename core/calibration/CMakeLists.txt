@@ -11,6 +11,7 @@ target_sources(vgr_core PRIVATE
   CalibrationMove.h CalibrationMove.cpp
   HandEyeCalibrationFile.h HandEyeCalibrationFile.cpp
   SampleCoverage.h SampleCoverage.cpp
-  HandEyeSampling.h HandEyeSampling.cpp)
+  HandEyeSampling.h HandEyeSampling.cpp
+  StereoSampleSet.h StereoSampleSet.cpp)
 # ChArUco detection (opencv-contrib) and reading the images of a calibration folder.
 target_link_libraries(vgr_core PRIVATE opencv_aruco opencv_imgcodecs)

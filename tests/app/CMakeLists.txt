@@ -34,3 +34,8 @@ add_test(NAME test_app_calibrate_stereo
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_stereo.sh ${PROJECT_BINARY_DIR}
           /usr/share/doc/opencv-doc/examples/data)
 set_tests_properties(test_app_calibrate_stereo PROPERTIES LABELS unit TIMEOUT 60)
+
+# --calibrate-hand-eye on the simulated calibration-board cell: table, mount, file, exit codes.
+add_test(NAME test_app_calibrate_hand_eye
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_hand_eye.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(test_app_calibrate_hand_eye PROPERTIES LABELS integration TIMEOUT 120)

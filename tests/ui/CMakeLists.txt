@@ -22,3 +22,13 @@ vgr_add_gui_test(test_ui_cloud_view test_ui_cloud_view.cpp)
 vgr_add_gui_test(test_ui_tuning_panel test_ui_tuning_panel.cpp)
 vgr_add_gui_test(test_ui_main_window test_ui_main_window.cpp)
 vgr_add_gui_test(test_ui_driver_dialog test_ui_driver_dialog.cpp)
+
+# The calibration dialogs on the simulated calibration-board cell, in lockstep.
+add_library(vgr_ui_sim_support STATIC LockstepSimSession.h LockstepSimSession.cpp CalibrationCell.h)
+vgr_set_warnings(vgr_ui_sim_support)
+target_link_libraries(vgr_ui_sim_support PUBLIC vgr::core vgr::drivers Qt6::Core)
+vgr_add_gui_test(test_ui_stereo_calibration test_ui_stereo_calibration.cpp)
+target_link_libraries(test_ui_stereo_calibration PRIVATE vgr_ui_sim_support)
+vgr_add_gui_test(test_ui_hand_eye_calibration test_ui_hand_eye_calibration.cpp)
+target_link_libraries(test_ui_hand_eye_calibration PRIVATE vgr_ui_sim_support)
+set_tests_properties(test_ui_stereo_calibration test_ui_hand_eye_calibration PROPERTIES TIMEOUT 240)
