@@ -173,8 +173,9 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         c.scenario = p.value(scenario).toStdString();
         if (auto bad = parseBoard("calibrate-hand-eye", c.board)) return *bad;
         if (p.isSet(fixIntrinsics))
-            return fail("--fix-intrinsics is for --calibrate-stereo; --stereo FILE gives the "
-                        "hand-eye calibration its camera");
+            return fail(
+                "--fix-intrinsics is for --calibrate-stereo; --stereo FILE gives the "
+                "hand-eye calibration its camera");
         c.outputPath = p.value(output).toStdString();
         c.stereoCalibrationPath = p.value(stereoCalibration).toStdString();
         if (p.isSet(poses)) {

@@ -48,8 +48,7 @@ void printTable(const calib::HandEyeResult& result) {
         }
         std::printf("%-11s %10.3f %10.4f %12.3f %16s%s\n", toString(s.method), s.residualMm,
                     s.residualDeg, s.residualAtBoardMm,
-                    s.reprojectionPx ? std::to_string(*s.reprojectionPx).substr(0, 6).c_str()
-                                     : "-",
+                    s.reprojectionPx ? std::to_string(*s.reprojectionPx).substr(0, 6).c_str() : "-",
                     mark);
     }
 }
@@ -101,9 +100,9 @@ int runHandEyeCalibration(const HandEyeCalibrationOptions& options) {
     camera->stop();
     if (!first) return failed("the camera delivered no frame");
     const Intrinsics nominal = camera->intrinsics();
-    const cv::Mat lookK = stereo ? stereo->K1
-                                 : calib::pinholeCameraMatrix(nominal.fx, nominal.fy, nominal.cx,
-                                                              nominal.cy);
+    const cv::Mat lookK =
+        stereo ? stereo->K1
+               : calib::pinholeCameraMatrix(nominal.fx, nominal.fy, nominal.cx, nominal.cy);
     const cv::Mat lookD = stereo ? stereo->D1 : cv::Mat();
     const auto pivot =
         calib::boardCentreInCamera(board, detector.detect(first->left), lookK, lookD);
@@ -164,8 +163,8 @@ int runHandEyeCalibration(const HandEyeCalibrationOptions& options) {
     if (control.mode() == OperatorMode::Fault) return failed(control.statusText());
     if (control.mode() == OperatorMode::Calibrating)
         return failed("the moves did not finish within " + std::to_string(int(kTimeoutS)) + " s");
-    std::printf("Visited %zu poses in %.1f simulated s; %llu commands limited\n", views.size(),
-                now, static_cast<unsigned long long>(control.clampedCommands()));
+    std::printf("Visited %zu poses in %.1f simulated s; %llu commands limited\n", views.size(), now,
+                static_cast<unsigned long long>(control.clampedCommands()));
 
     if (!stereo) {
         std::vector<calib::StereoSample> samples;
@@ -173,15 +172,16 @@ int runHandEyeCalibration(const HandEyeCalibrationOptions& options) {
         auto calibrated = calib::calibrateStereo(samples, detector);
         if (!calibrated) return failed("stereo calibration: " + calibrated.error());
         stereo = std::move(calibrated).value();
-        std::printf("Stereo calibration from these views: RMS %.4f px, epipolar RMS %.4f px, "
-                    "fx %.2f fy %.2f px, baseline %.3f mm\n",
-                    stereo->rms, stereo->epipolarRmsPx, stereo->K1.at<double>(0, 0),
-                    stereo->K1.at<double>(1, 1), stereo->baselineMm());
+        std::printf(
+            "Stereo calibration from these views: RMS %.4f px, epipolar RMS %.4f px, "
+            "fx %.2f fy %.2f px, baseline %.3f mm\n",
+            stereo->rms, stereo->epipolarRmsPx, stereo->K1.at<double>(0, 0),
+            stereo->K1.at<double>(1, 1), stereo->baselineMm());
     }
     std::vector<calib::HandEyeSample> samples;
     for (const auto& v : views) {
-        auto s = calib::makeHandEyeSample(board, v.stereo.left, v.flangeInBase, stereo->K1,
-                                          stereo->D1);
+        auto s =
+            calib::makeHandEyeSample(board, v.stereo.left, v.flangeInBase, stereo->K1, stereo->D1);
         if (!s) {
             std::printf("  %s left out: %s\n", v.stereo.name.c_str(), s.error().c_str());
             continue;
@@ -194,18 +194,19 @@ int runHandEyeCalibration(const HandEyeCalibrationOptions& options) {
     const calib::HandEyeSolution& chosen = result->chosen();
     const Pose& m = chosen.cameraInFlange;
     const Eigen::Vector3d rpy = rpyFromRotation(m.linear()) / kDeg;
-    std::printf("\nChosen: %s (%zu samples). Camera in flange: position %.3f %.3f %.3f mm, "
-                "roll pitch yaw %.4f %.4f %.4f deg\n",
-                toString(chosen.method), samples.size(), m.translation().x(), m.translation().y(),
-                m.translation().z(), rpy.x(), rpy.y(), rpy.z());
+    std::printf(
+        "\nChosen: %s (%zu samples). Camera in flange: position %.3f %.3f %.3f mm, "
+        "roll pitch yaw %.4f %.4f %.4f deg\n",
+        toString(chosen.method), samples.size(), m.translation().x(), m.translation().y(),
+        m.translation().z(), rpy.x(), rpy.y(), rpy.z());
     // The simulated cell knows the mount it was built with: how far the calibration is off.
     const Pose& truth = scene->camera.mount;
     if (!truth.isApprox(Pose::Identity()))
         std::printf("Against the simulated cell's mount: %.3f mm, %.4f deg off\n",
                     (m.translation() - truth.translation()).norm(),
                     angularDistance(m.linear(), truth.linear()) / kDeg);
-    if (Status s = calib::writeHandEyeCalibration(result.value(), samples.size(),
-                                                  options.outputPath);
+    if (Status s =
+            calib::writeHandEyeCalibration(result.value(), samples.size(), options.outputPath);
         !s) {
         std::fprintf(stderr, "vgr-operator: %s\n", s.message().c_str());
         return kExitOutputFailed;

@@ -19,9 +19,9 @@ namespace {
 // The window needs a QApplication (and a display); everything else must run without one.
 bool needsWindow(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
-        for (const char* flag : {"--headless", "--list-scenes", "--calibrate-stereo",
-                                 "--calibrate-hand-eye", "--help",
-                                 "-h", "--version", "-v", "--help-all"})
+        for (const char* flag :
+             {"--headless", "--list-scenes", "--calibrate-stereo", "--calibrate-hand-eye", "--help",
+              "-h", "--version", "-v", "--help-all"})
             if (std::strcmp(argv[i], flag) == 0) return false;
     }
     return true;

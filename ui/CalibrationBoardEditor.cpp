@@ -37,8 +37,9 @@ CalibrationBoardEditor::CalibrationBoardEditor(QWidget* parent) : QWidget(parent
     layout->addWidget(charuco_);
     layout->addWidget(marker_);
     layout->addStretch(1);
-    setToolTip(tr("A chessboard is counted by its inner corners (e.g. 9×6), a ChArUco board by "
-                  "its squares"));
+    setToolTip(
+        tr("A chessboard is counted by its inner corners (e.g. 9×6), a ChArUco board by "
+           "its squares"));
     setBoard(calib::CalibrationBoard{});
     for (QSpinBox* s : {cols_, rows_})
         connect(s, &QSpinBox::valueChanged, this, &CalibrationBoardEditor::boardChanged);

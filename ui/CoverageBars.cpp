@@ -36,7 +36,8 @@ void CoverageBars::setProgress(const std::array<double, 4>& progress) {
         const int value = static_cast<int>(std::lround(100.0 * std::clamp(progress[i], 0.0, 1.0)));
         bars_[i]->setValue(value);
         bars_[i]->setStyleSheet(value >= 100
-                                    ? QStringLiteral("QProgressBar::chunk { background: #2e9e55; }")
+                                    ? QStringLiteral("QProgressBar { text-align: center; } "
+                                                     "QProgressBar::chunk { background: #2e9e55; }")
                                     : QString());
     }
 }

@@ -54,8 +54,9 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     auto* motion = new QVBoxLayout(motionBox);
     auto* planRow = new QHBoxLayout;
     propose_ = new QPushButton(tr("Propose poses"), this);
-    propose_->setToolTip(tr("Tilts about the board the camera sees now, checked against the "
-                            "workspace and speed limits"));
+    propose_->setToolTip(
+        tr("Tilts about the board the camera sees now, checked against the "
+           "workspace and speed limits"));
     run_ = new QPushButton(tr("Run poses"), this);
     run_->setToolTip(tr("Visit the poses and take a sample at each (STOP, Esc or Space stops)"));
     auto* stop = new QPushButton(tr("STOP"), this);
@@ -82,8 +83,8 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     const char* axes[6] = {"x", "y", "z", "rx", "ry", "rz"};
     for (int axis = 0; axis < 6; ++axis)
         for (double sign : {-1.0, 1.0}) {
-            auto* b = new QPushButton(QStringLiteral("%1%2").arg(axes[axis]).arg(sign < 0 ? "−" : "+"),
-                                      this);
+            auto* b = new QPushButton(
+                QStringLiteral("%1%2").arg(axes[axis]).arg(sign < 0 ? "−" : "+"), this);
             b->setToolTip(tr("Move the tool along or about its own axis"));
             b->setMaximumWidth(44);
             connect(b, &QPushButton::clicked, this, [this, axis, sign] { jog(axis, sign); });
@@ -189,9 +190,8 @@ void HandEyeCalibrationDialog::chooseStereoFile() {
 
 bool HandEyeCalibrationDialog::runningPoses() const {
     const auto s = session_.snapshot();
-    return awaitingPlan_ ||
-           (s && ourPlanId_ != 0 && s->calibration.planId == ourPlanId_ &&
-            s->mode == OperatorMode::Calibrating);
+    return awaitingPlan_ || (s && ourPlanId_ != 0 && s->calibration.planId == ourPlanId_ &&
+                             s->mode == OperatorMode::Calibrating);
 }
 
 void HandEyeCalibrationDialog::refresh() {
@@ -218,20 +218,30 @@ void HandEyeCalibrationDialog::refresh() {
                           .arg(QString::fromStdString(s->statusText)));
             ourPlanId_ = 0;
         }
-        if (m.readyForSample() && sampleSentFor_ != m.samplesTaken && !detectRun_.isRunning() &&
-            s->frame && s->frame->timestampS >= m.readySinceS) {
+        if (m.readyForSample() && sampleSentFor_ != m.samplesTaken && !detecting_ && s->frame &&
+            s->frame->timestampS >= m.readySinceS) {
             sampleSentFor_ = m.samplesTaken;
             detect(s->frame, s->robot.toolInBase, DetectPurpose::PlanSample);
         }
     }
+    if (ours && s->mode == OperatorMode::Calibrating &&
+        poses_->currentRow() != static_cast<int>(m.poseIndex))
+        poses_->setCurrentRow(static_cast<int>(m.poseIndex));
+    updateButtons();
+}
+
+void HandEyeCalibrationDialog::updateButtons() {
     run_->setEnabled(plan_ && plan_->acceptedCount() > 0 && !runningPoses());
     solve_->setEnabled(!busy() && views_.size() >= 5);
-    save_->setEnabled(result_.has_value());
+    solve_->setToolTip(views_.size() >= 5 ? tr("Solve with all five methods")
+                                          : tr("Needs at least 5 samples"));
+    save_->setEnabled(result_.has_value() && !solving_);
 }
 
 void HandEyeCalibrationDialog::detect(const std::shared_ptr<const Frame>& frame, const Pose& flange,
                                       DetectPurpose purpose) {
     purpose_ = purpose;
+    detecting_ = true;
     const calib::CalibrationBoard board = boardEditor_->board();
     const Intrinsics in = session_.snapshot()->intrinsics;
     detectRun_.setFuture(QtConcurrent::run([frame, flange, board, in, stereo = stereo_] {
@@ -242,7 +252,8 @@ void HandEyeCalibrationDialog::detect(const std::shared_ptr<const Frame>& frame,
         d->view.stereo.rightSize = frame->right.size();
         d->view.stereo.left = detector.detect(frame->left);
         if (!frame->right.empty()) d->view.stereo.right = detector.detect(frame->right);
-        const cv::Mat K = stereo ? stereo->K1 : calib::pinholeCameraMatrix(in.fx, in.fy, in.cx, in.cy);
+        const cv::Mat K =
+            stereo ? stereo->K1 : calib::pinholeCameraMatrix(in.fx, in.fy, in.cx, in.cy);
         const cv::Mat D = stereo ? stereo->D1 : cv::Mat();
         auto centre = calib::boardCentreInCamera(board, d->view.stereo.left, K, D);
         if (centre)
@@ -254,6 +265,7 @@ void HandEyeCalibrationDialog::detect(const std::shared_ptr<const Frame>& frame,
 }
 
 void HandEyeCalibrationDialog::onDetected() {
+    detecting_ = false;
     const std::shared_ptr<Detection> d = detectRun_.result();
     switch (purpose_) {
         case DetectPurpose::Propose: {
@@ -265,8 +277,8 @@ void HandEyeCalibrationDialog::onDetected() {
             settings.pivotInFlange = *d->boardCentre;
             settings.moveSpeedMmS = kMoveSpeedMmS;
             settings.moveAngularSpeedDegS = kMoveAngularSpeedDegS;
-            auto plan = calib::planHandEyePoses(d->view.flangeInBase, settings,
-                                                session_.safetyLimits());
+            auto plan =
+                calib::planHandEyePoses(d->view.flangeInBase, settings, session_.safetyLimits());
             if (!plan) {
                 setStatus(tr("Cannot propose poses: %1").arg(QString::fromStdString(plan.error())));
                 return;
@@ -276,6 +288,7 @@ void HandEyeCalibrationDialog::onDetected() {
             setStatus(tr("%1 poses proposed about the board %2 mm away; Run poses")
                           .arg(plan_->acceptedCount())
                           .arg(d->boardCentre->norm(), 0, 'f', 0));
+            updateButtons();
             emit posesProposed();
             return;
         }
@@ -291,6 +304,7 @@ void HandEyeCalibrationDialog::onDetected() {
             // The sequence goes on to the next pose whether or not the board was seen.
             if (planned) session_.calibrationSampleTaken();
             samplesLabel_->setText(tr("%1 samples").arg(views_.size()));
+            updateButtons();
             return;
         }
     }
@@ -298,7 +312,7 @@ void HandEyeCalibrationDialog::onDetected() {
 
 void HandEyeCalibrationDialog::proposePoses() {
     const auto s = session_.snapshot();
-    if (!s || !s->frame || detectRun_.isRunning()) return;
+    if (!s || !s->frame || detecting_) return;
     detect(s->frame, s->robot.toolInBase, DetectPurpose::Propose);
 }
 
@@ -343,7 +357,7 @@ void HandEyeCalibrationDialog::jog(int axis, double sign) {
 
 void HandEyeCalibrationDialog::takeSample() {
     const auto s = session_.snapshot();
-    if (!s || !s->frame || detectRun_.isRunning()) return;
+    if (!s || !s->frame || detecting_) return;
     const bool atRest = s->robot.toolVelocity.head<3>().norm() < kAtRestMmS &&
                         s->robot.toolVelocity.tail<3>().norm() < kAtRestRadS;
     if (!atRest || s->frame->timestampS < s->robot.timestampS - 0.5) {
@@ -356,6 +370,7 @@ void HandEyeCalibrationDialog::takeSample() {
 void HandEyeCalibrationDialog::solve() {
     if (busy() || views_.size() < 5) return;
     const calib::CalibrationBoard board = boardEditor_->board();
+    solving_ = true;
     solveRun_.setFuture(QtConcurrent::run([views = views_, board, stereo = stereo_] {
         auto out = std::make_shared<SolveOutcome>();
         cv::Mat K, D;
@@ -388,9 +403,11 @@ void HandEyeCalibrationDialog::solve() {
         return out;
     }));
     setStatus(tr("Solving with %1 samples…").arg(views_.size()));
+    updateButtons();
 }
 
 void HandEyeCalibrationDialog::onSolved() {
+    solving_ = false;
     const std::shared_ptr<SolveOutcome> out = solveRun_.result();
     if (!out->error.empty()) {
         setStatus(tr("Cannot solve: %1").arg(QString::fromStdString(out->error)));
@@ -404,6 +421,7 @@ void HandEyeCalibrationDialog::onSolved() {
     resultSamples_ = out->samples;
     table_->setResult(*result_);
     showChosen();
+    updateButtons();
     setStatus(tr("Solved from %1 samples").arg(resultSamples_));
     emit solved();
 }
@@ -431,10 +449,11 @@ void HandEyeCalibrationDialog::showPlan() {
     poses_->clear();
     if (!plan_) return;
     for (const auto& p : plan_->poses) {
-        auto* item = new QListWidgetItem(
-            p.accepted() ? QString::fromStdString(p.label)
-                         : tr("%1: refused, %2")
-                               .arg(QString::fromStdString(p.label), QString::fromStdString(p.refusal)));
+        auto* item =
+            new QListWidgetItem(p.accepted() ? QString::fromStdString(p.label)
+                                             : tr("%1: refused, %2")
+                                                   .arg(QString::fromStdString(p.label),
+                                                        QString::fromStdString(p.refusal)));
         if (!p.accepted()) item->setForeground(Qt::gray);
         poses_->addItem(item);
     }

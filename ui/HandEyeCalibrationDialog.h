@@ -58,7 +58,8 @@ class HandEyeCalibrationDialog : public QDialog {
     const calib::HandEyePosePlan* plan() const { return plan_.get(); }
     std::size_t sampleCount() const { return views_.size(); }
     const std::optional<calib::HandEyeResult>& result() const { return result_; }
-    bool busy() const { return detectRun_.isRunning() || solveRun_.isRunning(); }
+    // A detection or a solution is in a worker, or its result not shown yet.
+    bool busy() const { return detecting_ || solving_; }
     bool runningPoses() const;
     HandEyeSolutionTable* table() const { return table_; }
     QLabel* statusLabel() const { return status_; }
@@ -90,6 +91,7 @@ class HandEyeCalibrationDialog : public QDialog {
     void onDetected();
     void onSolved();
     void showPlan();
+    void updateButtons();
     void showChosen();
     void setStatus(const QString& text);
     void chooseStereoFile();
@@ -108,6 +110,8 @@ class HandEyeCalibrationDialog : public QDialog {
     std::uint64_t ourPlanId_ = 0;
     std::optional<std::size_t> sampleSentFor_;
     DetectPurpose purpose_ = DetectPurpose::Propose;
+    bool detecting_ = false;
+    bool solving_ = false;
     QTimer timer_;
     QFutureWatcher<std::shared_ptr<Detection>> detectRun_;
     QFutureWatcher<std::shared_ptr<SolveOutcome>> solveRun_;

@@ -20,15 +20,16 @@ QTableWidgetItem* cell(const QString& text, bool enabled) {
 HandEyeSolutionTable::HandEyeSolutionTable(QWidget* parent) : QTableWidget(parent) {
     setObjectName("HandEyeSolutionTable");
     setColumnCount(5);
-    setHorizontalHeaderLabels({tr("Method"), tr("AX−XB mm"), tr("AX−XB deg"), tr("At board mm"),
-                               tr("Reprojection px")});
+    setHorizontalHeaderLabels(
+        {tr("Method"), tr("AX−XB mm"), tr("AX−XB deg"), tr("At board mm"), tr("Reprojection px")});
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     verticalHeader()->hide();
     setSelectionBehavior(QAbstractItemView::SelectRows);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setEditTriggers(QAbstractItemView::NoEditTriggers);
-    setToolTip(tr("The best (smallest mismatch at the board) is preselected; select another "
-                  "row to save that method's mount"));
+    setToolTip(
+        tr("The best (smallest mismatch at the board) is preselected; select another "
+           "row to save that method's mount"));
     connect(this, &QTableWidget::itemSelectionChanged, this, [this] {
         if (filling_) return;
         const auto rows = selectionModel()->selectedRows();
@@ -43,6 +44,7 @@ void HandEyeSolutionTable::clearResult() { setRowCount(0); }
 
 void HandEyeSolutionTable::setResult(const calib::HandEyeResult& result) {
     filling_ = true;
+    clearSpans();
     setRowCount(static_cast<int>(result.solutions.size()));
     for (int row = 0; row < rowCount(); ++row) {
         const auto& s = result.solutions[static_cast<std::size_t>(row)];
@@ -57,13 +59,13 @@ void HandEyeSolutionTable::setResult(const calib::HandEyeResult& result) {
             setSpan(row, 1, 1, 4);
             continue;
         }
-        setSpan(row, 1, 1, 1);
         setItem(row, 1, cell(QString::number(s.residualMm, 'f', 3), true));
         setItem(row, 2, cell(QString::number(s.residualDeg, 'f', 4), true));
         setItem(row, 3, cell(QString::number(s.residualAtBoardMm, 'f', 3), true));
-        setItem(row, 4, cell(s.reprojectionPx ? QString::number(*s.reprojectionPx, 'f', 3)
-                                              : QStringLiteral("–"),
-                             true));
+        setItem(row, 4,
+                cell(s.reprojectionPx ? QString::number(*s.reprojectionPx, 'f', 3)
+                                      : QStringLiteral("–"),
+                     true));
     }
     selectRow(result.best);
     filling_ = false;

@@ -241,9 +241,10 @@ void MainWindow::openStereoCalibration() {
         connect(stereoCalibration_, &QObject::destroyed, this,
                 [this] { stereoCalibration_ = nullptr; });
         // The hand-eye page measures the board with the camera just calibrated.
-        connect(stereoCalibration_, &StereoCalibrationDialog::saved, this, [this](const QString& p) {
-            if (handEyeCalibration_) (void)handEyeCalibration_->loadStereoCalibration(p);
-        });
+        connect(stereoCalibration_, &StereoCalibrationDialog::saved, this,
+                [this](const QString& p) {
+                    if (handEyeCalibration_) (void)handEyeCalibration_->loadStereoCalibration(p);
+                });
     }
     stereoCalibration_->show();
     stereoCalibration_->raise();

@@ -25,7 +25,8 @@ void SampleThumbnails::addSample(const QImage& leftImage, const QString& caption
 void SampleThumbnails::removeSample(int index) { delete takeItem(index); }
 
 void SampleThumbnails::keyPressEvent(QKeyEvent* event) {
-    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && currentRow() >= 0) {
+    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) &&
+        currentRow() >= 0) {
         emit removeRequested(currentRow());
         return;
     }

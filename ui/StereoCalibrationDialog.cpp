@@ -81,11 +81,13 @@ StereoCalibrationDialog::StereoCalibrationDialog(OperatorSession& session, QWidg
     remove_ = new QPushButton(tr("Remove sample"), this);
     remove_->setToolTip(tr("Remove the selected sample (Delete)"));
     load_ = new QPushButton(tr("Load samples…"), this);
-    load_->setToolTip(tr("Calibrate again from a folder of image pairs (left-NNNN.png, "
-                         "right-NNNN.png), e.g. one saved here"));
+    load_->setToolTip(
+        tr("Calibrate again from a folder of image pairs (left-NNNN.png, "
+           "right-NNNN.png), e.g. one saved here"));
     fixIntrinsics_ = new QCheckBox(tr("Keep intrinsics of an earlier calibration"), this);
-    fixIntrinsics_->setToolTip(tr("Keep K1, D1, K2, D2 of a calibration file; solve the right "
-                                  "camera's pose (R, T) only"));
+    fixIntrinsics_->setToolTip(
+        tr("Keep K1, D1, K2, D2 of a calibration file; solve the right "
+           "camera's pose (R, T) only"));
     calibrate_ = new QPushButton(tr("Calibrate"), this);
     calibrate_->setObjectName("CalibrateButton");
     save_ = new QPushButton(tr("Save…"), this);
@@ -135,8 +137,9 @@ StereoCalibrationDialog::StereoCalibrationDialog(OperatorSession& session, QWidg
 
     setBoard(calib::CalibrationBoard{});
     showSampleState();
-    setStatus(tr("Hold the board in view of both cameras, then move it: across the image, near "
-                 "and far, tilted"));
+    setStatus(
+        tr("Hold the board in view of both cameras, then move it: across the image, near "
+           "and far, tilted"));
     resize(1280, 900);
 }
 
@@ -160,10 +163,9 @@ void StereoCalibrationDialog::onBoardChanged() {
 }
 
 void StereoCalibrationDialog::refresh() {
-    if (calibrationRun_.isRunning())
-        progressBar_->setValue(static_cast<int>(100.0 * progress_->load()));
+    if (calibrating_) progressBar_->setValue(static_cast<int>(100.0 * progress_->load()));
     const auto snapshot = session_.snapshot();
-    if (!snapshot || !snapshot->frame || examineRun_.isRunning() || loadRun_.isRunning()) return;
+    if (!snapshot || !snapshot->frame || examineRun_.isRunning() || loading_) return;
     if (snapshot->frame->sequence == lastFrameSequence_) return;
     lastFrameSequence_ = snapshot->frame->sequence;
     examine(snapshot->frame);
@@ -188,7 +190,7 @@ void StereoCalibrationDialog::onExamined() {
     rightView_->setPixmap(preview(d.right, d.sample.right));
     last_ = d;
     showLive(d);
-    if (calibrationRun_.isRunning()) return;  // the samples are being calibrated: keep them
+    if (calibrating_) return;  // the samples are being calibrated: keep them
     if (!d.seenInBoth()) {
         setStatus(d.sample.left.found()
                       ? tr("Board seen in the left image only")
@@ -215,7 +217,7 @@ void StereoCalibrationDialog::onExamined() {
 
 void StereoCalibrationDialog::removeSample(int index) {
     if (index < 0 || index >= static_cast<int>(samples_.samples().size())) return;
-    if (calibrationRun_.isRunning()) return;
+    if (calibrating_) return;
     samples_.remove(static_cast<std::size_t>(index));
     thumbnails_->removeSample(index);
     setStatus(tr("Sample removed: %1 left").arg(samples_.samples().size()));
@@ -225,7 +227,7 @@ void StereoCalibrationDialog::removeSample(int index) {
 void StereoCalibrationDialog::showSampleState() {
     coverage_->setProgress(samples_.coverage().progress());
     const bool ready = samples_.coverage().readyToCalibrate();
-    const bool busy = calibrationRun_.isRunning() || loadRun_.isRunning();
+    const bool busy = calibrating_ || loading_;
     calibrate_->setEnabled(ready && !busy);
     calibrate_->setToolTip(
         ready ? tr("Calibrate from the %1 samples").arg(samples_.samples().size())
@@ -236,7 +238,7 @@ void StereoCalibrationDialog::showSampleState() {
 }
 
 void StereoCalibrationDialog::startCalibration() {
-    if (calibrationRun_.isRunning() || samples_.samples().empty()) return;
+    if (calibrating_ || loading_ || samples_.samples().empty()) return;
     calib::StereoCalibrationOptions options;
     if (fixedIntrinsics_) {
         options.fixIntrinsics = true;
@@ -254,6 +256,7 @@ void StereoCalibrationDialog::startCalibration() {
             return std::make_shared<const Result<calib::StereoCalibration>>(
                 calib::calibrateStereo(samples, calib::BoardDetector(board), options));
         }));
+    calibrating_ = true;
     progressBar_->setValue(0);
     progressBar_->show();
     setStatus(tr("Calibrating from %1 samples…").arg(samples_.samples().size()));
@@ -261,6 +264,7 @@ void StereoCalibrationDialog::startCalibration() {
 }
 
 void StereoCalibrationDialog::onCalibrated() {
+    calibrating_ = false;
     progressBar_->hide();
     const auto result = calibrationRun_.result();
     if (!*result) {
@@ -364,7 +368,8 @@ void StereoCalibrationDialog::chooseSaveFolder() {
 }
 
 void StereoCalibrationDialog::loadSamplesFrom(const QString& directory) {
-    if (loadRun_.isRunning() || calibrationRun_.isRunning()) return;
+    if (loading_ || calibrating_) return;
+    loading_ = true;
     const calib::CalibrationBoard board = boardEditor_->board();
     loadRun_.setFuture(QtConcurrent::run([dir = directory.toStdString(), board] {
         auto loaded = std::make_shared<Loaded>();
@@ -377,6 +382,7 @@ void StereoCalibrationDialog::loadSamplesFrom(const QString& directory) {
 }
 
 void StereoCalibrationDialog::onLoaded() {
+    loading_ = false;
     const std::shared_ptr<Loaded> loaded = loadRun_.result();
     if (!loaded->outcome) {
         setStatus(tr("Cannot load: %1").arg(QString::fromStdString(loaded->outcome.error())));
@@ -388,8 +394,7 @@ void StereoCalibrationDialog::onLoaded() {
     samplesTaken_ = 0;
     for (const auto& s : samples_.samples()) {
         ++samplesTaken_;
-        thumbnails_->addSample(frameImageToQImage(s.left),
-                               QString::fromStdString(s.sample.name));
+        thumbnails_->addSample(frameImageToQImage(s.left), QString::fromStdString(s.sample.name));
     }
     QString text = tr("Loaded %1 samples").arg(samples_.samples().size());
     for (const auto& why : loaded->outcome.value())

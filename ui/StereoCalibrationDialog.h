@@ -51,8 +51,9 @@ class StereoCalibrationDialog : public QDialog {
     // The newest examined pair (its live checks once calibrated).
     const calib::PairDetection* lastDetection() const { return last_ ? &*last_ : nullptr; }
     std::uint64_t framesExamined() const { return framesExamined_; }
-    bool calibrating() const { return calibrationRun_.isRunning(); }
-    bool loading() const { return loadRun_.isRunning(); }
+    // True from Calibrate (or Load samples) until its result is shown.
+    bool calibrating() const { return calibrating_; }
+    bool loading() const { return loading_; }
 
     void removeSample(int index);
     void startCalibration();  // what Calibrate does
@@ -96,6 +97,8 @@ class StereoCalibrationDialog : public QDialog {
     std::uint64_t lastFrameSequence_ = 0;
     std::uint64_t framesExamined_ = 0;
     int samplesTaken_ = 0;  // numbers the thumbnails
+    bool calibrating_ = false;
+    bool loading_ = false;
     QTimer timer_;
     QFutureWatcher<calib::PairDetection> examineRun_;
     using CalibrationOutcome = std::shared_ptr<const Result<calib::StereoCalibration>>;

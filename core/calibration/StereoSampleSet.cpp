@@ -18,8 +18,8 @@ PairDetection detectStereoPair(const CalibrationBoard& board, const cv::Mat& lef
     d.sample.leftSize = left.size();
     d.sample.rightSize = right.size();
     d.sample.left = detector.detect(left);
-    d.sample.right = right.empty() ? BoardDetection{{}, {}, "no right image"}
-                                   : detector.detect(right);
+    d.sample.right =
+        right.empty() ? BoardDetection{{}, {}, "no right image"} : detector.detect(right);
     if (!d.sample.left.found() || !d.sample.right.found()) return d;
     d.view = viewParameters(board, d.sample.left, left.size());
     if (!calibration || !d.view) return d;

@@ -18,10 +18,10 @@ namespace vgr::calib {
 // live checks of it.
 struct PairDetection {
     StereoSample sample;
-    cv::Mat left, right;                  // the images (8-bit grey)
-    std::optional<ViewParameters> view;   // absent unless the board was found in both
+    cv::Mat left, right;                 // the images (8-bit grey)
+    std::optional<ViewParameters> view;  // absent unless the board was found in both
     std::optional<EpipolarError> epipolar;
-    std::optional<double> squareMm;       // the board's square size as triangulated
+    std::optional<double> squareMm;  // the board's square size as triangulated
     bool seenInBoth() const { return view.has_value(); }
 };
 

@@ -125,8 +125,7 @@ void ControlStage::noteCalibrationPhase(double nowS) {
 // Ends a calibration motion (another mode, a stop or a fault); the plan stays readable.
 void ControlStage::endCalibration() {
     if (!calibration_) return;
-    if (calibration_->phase() != calib::HandEyeSequence::Phase::Done)
-        calibration_->stop(limiter_);
+    if (calibration_->phase() != calib::HandEyeSequence::Phase::Done) calibration_->stop(limiter_);
     noteCalibrationPhase(lastTickS_);
     calibration_.reset();
 }

@@ -98,9 +98,9 @@ class RealtimeRuntime final : public OperatorSession {
         std::shared_ptr<const calib::HandEyePosePlan> plan;
     };
     struct CalibrationSampleTaken {};
-    using Action = std::variant<StartTracking, StartContour, StepRequest, AutotuneRequest,
-                                GainsRequest, FaultRequest, CalibrationMovesRequest,
-                                CalibrationSampleTaken>;
+    using Action =
+        std::variant<StartTracking, StartContour, StepRequest, AutotuneRequest, GainsRequest,
+                     FaultRequest, CalibrationMovesRequest, CalibrationSampleTaken>;
 
     void post(Action action);
     void trackerLoop();

@@ -205,7 +205,8 @@ class SceneLoaderTest : public QObject {
 
         const auto neither = loadScene("paper-trackin");
         QVERIFY(!neither.ok());
-        QVERIFY2(neither.error().find("neither a built-in scene (paper-tracking, contour-car, calibration-board)") !=
+        QVERIFY2(neither.error().find(
+                     "neither a built-in scene (paper-tracking, contour-car, calibration-board)") !=
                      std::string::npos,
                  neither.error().c_str());
         QVERIFY(!loadBuiltinScene("nope").ok());

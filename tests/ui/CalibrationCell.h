@@ -3,13 +3,13 @@
 // hand-eye pose plan about its board, and a drive loop that renders frames only while the robot
 // stands at a pose (as the lockstep calibration test does) and lets the dialog see each.
 
-#include "LockstepSimSession.h"
-
 #include "core/calibration/HandEyePoseGenerator.h"
 #include "drivers/sim/Scene.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+
+#include "LockstepSimSession.h"
 
 #include <functional>
 #include <numbers>
