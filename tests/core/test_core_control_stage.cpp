@@ -254,6 +254,49 @@ class TestControlStage : public QObject {
         QVERIFY(run->metrics.valid);
         QVERIFY(std::abs(run->samples.back().measured - 20.0) < 1.0);
     }
+
+    // Calibration motion: a plan of one far pose is driven within the limits, needs no camera,
+    // holds there; a robot state that stays stale stops it as in every mode; another mode ends
+    // it.
+    void calibrationMovesStayWithinLimitsAndStopOnStaleState() {
+        Rig rig;
+        auto plan = std::make_shared<calib::HandEyePosePlan>();
+        calib::PlannedPose far;
+        far.flangeInBase = lookingDown(300, 0, 600);
+        far.moveDurationS = 0.1;  // far too fast: the limiter holds it to the speed limit
+        plan->poses.push_back(far);
+        rig.stage->startCalibrationMoves(plan, rig.robot, rig.now);
+        QCOMPARE(rig.stage->mode(), OperatorMode::Calibrating);
+        Pose previous = rig.robot.toolInBase;
+        double fastest = 0.0;
+        for (int i = 0; i < 300; ++i) {
+            const ControlOutput out = rig.tick(nullptr);
+            QVERIFY(out.command.has_value());
+            fastest = std::max(
+                fastest,
+                (rig.robot.toolInBase.translation() - previous.translation()).norm() / kTick);
+            previous = rig.robot.toolInBase;
+        }
+        QVERIFY2(fastest <= rig.limits.maxLinearSpeed * 1.001,
+                 qPrintable(QString("%1 mm/s").arg(fastest)));
+        QVERIFY((rig.robot.toolInBase.translation() - far.flangeInBase.translation()).norm() < 0.5);
+        QVERIFY(rig.stage->calibrationMotion().readyForSample());
+
+        bool stopped = false;
+        for (int i = 0; i < 60 && !stopped; ++i) {
+            rig.now += kTick;  // the robot state is never refreshed
+            stopped = rig.stage->tick(rig.now, rig.robot, nullptr).stopRobot;
+        }
+        QVERIFY(stopped);
+        QCOMPARE(rig.stage->mode(), OperatorMode::Fault);
+        QCOMPARE(rig.stage->calibrationMotion().phase, calib::HandEyeSequence::Phase::Stopped);
+
+        rig.stage->startCalibrationMoves(plan, rig.robot, rig.now);
+        rig.tick(nullptr);
+        rig.stage->startTracking(rig.robot, rig.now);
+        QCOMPARE(rig.stage->calibrationMotion().phase, calib::HandEyeSequence::Phase::Stopped);
+        QCOMPARE(rig.stage->calibrationMotion().planId, std::uint64_t(2));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestControlStage)

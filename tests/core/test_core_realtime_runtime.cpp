@@ -1,5 +1,6 @@
 // The threaded runtime with a fake camera and a fake robot: selection by pixel starts tracking,
-// the robot converges on the plate, Stop reaches the robot at once, and shutdown joins quickly.
+// the robot converges on the plate, Stop reaches the robot at once, and shutdown joins quickly;
+// a calibration plan is visited pose by pose on the control thread, and Stop ends it mid-move.
 // Run under the tsan preset too (label "threads").
 
 #include "core/control/PidGains.h"
@@ -243,6 +244,65 @@ class TestRealtimeRuntime : public QObject {
         }
         QVERIFY2(status.find("pick a start and an end point") != std::string::npos, status.c_str());
         QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
+    }
+
+    // Calibration motion: the control thread moves to each pose, waits there for the sample,
+    // goes on when told; Stop ends it mid-move, at once.
+    void calibrationMovesVisitPosesAndStop() {
+        Rig rig;
+        std::this_thread::sleep_for(100ms);
+        const Pose start = rig.robot.pose();
+        auto plan = std::make_shared<calib::HandEyePosePlan>();
+        for (const Eigen::Vector3d& step :
+             {Eigen::Vector3d(20, 0, 0), Eigen::Vector3d(20, 40, 0)}) {
+            calib::PlannedPose p;
+            p.flangeInBase = start;
+            p.flangeInBase.translation() += step;
+            p.moveDurationS = 0.3;
+            plan->poses.push_back(p);
+        }
+        plan->returnDurationS = 0.3;
+        rig.runtime->startCalibrationMoves(plan);
+        auto ready = [&] {
+            for (int i = 0; i < 200; ++i) {
+                std::this_thread::sleep_for(10ms);
+                if (rig.runtime->snapshot()->calibration.readyForSample()) return true;
+            }
+            return false;
+        };
+        QVERIFY2(ready(), rig.runtime->snapshot()->statusText.c_str());
+        auto snap = rig.runtime->snapshot();
+        QCOMPARE(snap->mode, OperatorMode::Calibrating);
+        QCOMPARE(snap->calibration.poseIndex, std::size_t(0));
+        QVERIFY(snap->calibration.planId > 0);
+        QVERIFY(
+            (rig.robot.pose().translation() - plan->poses[0].flangeInBase.translation()).norm() <
+            0.1);
+
+        rig.runtime->calibrationSampleTaken();
+        bool moving = false;
+        for (int i = 0; i < 100 && !moving; ++i) {
+            std::this_thread::sleep_for(10ms);
+            const auto s = rig.runtime->snapshot();
+            moving = s->calibration.poseIndex == 1 &&
+                     s->calibration.phase == calib::HandEyeSequence::Phase::Moving;
+        }
+        QVERIFY(moving);
+        QCOMPARE(rig.runtime->snapshot()->calibration.samplesTaken, std::size_t(1));
+        std::this_thread::sleep_for(150ms);  // mid-move
+        rig.runtime->stop();
+        QVERIFY(rig.robot.stopped());
+        const int commandsAtStop = rig.robot.commands();
+        bool stopped = false;
+        for (int i = 0; i < 50 && !stopped; ++i) {
+            std::this_thread::sleep_for(10ms);
+            const auto s = rig.runtime->snapshot();
+            stopped = s->mode == OperatorMode::Idle &&
+                      s->calibration.phase == calib::HandEyeSequence::Phase::Stopped;
+        }
+        QVERIFY(stopped);
+        std::this_thread::sleep_for(100ms);
+        QCOMPARE(rig.robot.commands(), commandsAtStop);  // nothing after the stop
     }
 };
 

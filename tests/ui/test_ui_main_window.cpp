@@ -5,11 +5,13 @@
 #include "ui/CloudRenderer.h"
 #include "ui/CloudView.h"
 #include "ui/DriverDialog.h"
+#include "ui/HandEyeCalibrationDialog.h"
 #include "ui/ImageView.h"
 #include "ui/LoopStatusBar.h"
 #include "ui/MainWindow.h"
 #include "ui/ModeBar.h"
 #include "ui/StepTestPanel.h"
+#include "ui/StereoCalibrationDialog.h"
 #include "ui/Theme.h"
 #include "ui/TuningPanel.h"
 
@@ -251,6 +253,28 @@ class MainWindowTest : public QObject {
                      .value("cell/driverUri")
                      .toString(),
                  QString("sim:contour-car"));
+    }
+
+    // Cell -> Calibrate stereo… and Calibrate hand-eye… open one dialog each beside the window
+    // (a second trigger raises the same one); another cell closes them.
+    void calibrationDialogsOpenFromTheCellMenu() {
+        auto* stereo = window->findChild<QAction*>("CalibrateStereoAction");
+        auto* handEye = window->findChild<QAction*>("CalibrateHandEyeAction");
+        QVERIFY(stereo && handEye);
+        stereo->trigger();
+        handEye->trigger();
+        QVERIFY(window->stereoCalibrationDialog() &&
+                window->stereoCalibrationDialog()->isVisible());
+        QVERIFY(window->handEyeCalibrationDialog() &&
+                window->handEyeCalibrationDialog()->isVisible());
+        QVERIFY(!window->stereoCalibrationDialog()->isModal());
+        auto* first = window->stereoCalibrationDialog();
+        stereo->trigger();
+        QCOMPARE(window->stereoCalibrationDialog(), first);
+        window->setSession(nullptr);
+        QVERIFY(window->stereoCalibrationDialog() == nullptr);
+        QVERIFY(window->handEyeCalibrationDialog() == nullptr);
+        window->setSession(session.get());
     }
 
     void stepModeStartRunsTheStepTest() {
