@@ -46,10 +46,11 @@ void printTable(const calib::HandEyeResult& result) {
             std::printf("%-11s failed: %s\n", toString(s.method), s.problem.c_str());
             continue;
         }
+        char reprojection[32] = "-";
+        if (s.reprojectionPx)
+            std::snprintf(reprojection, sizeof reprojection, "%.4f", *s.reprojectionPx);
         std::printf("%-11s %10.3f %10.4f %12.3f %16s%s\n", toString(s.method), s.residualMm,
-                    s.residualDeg, s.residualAtBoardMm,
-                    s.reprojectionPx ? std::to_string(*s.reprojectionPx).substr(0, 6).c_str() : "-",
-                    mark);
+                    s.residualDeg, s.residualAtBoardMm, reprojection, mark);
     }
 }
 
