@@ -18,6 +18,7 @@ add_library(vgr_app STATIC
   CellFileSave.h CellFileSave.cpp
   BuiltinCells.h ${CMAKE_CURRENT_BINARY_DIR}/BuiltinCellTexts.cpp
   CellWindowController.h CellWindowController.cpp
+  HandEyeCalibrationCommand.h HandEyeCalibrationCommand.cpp
   CellConfiguration.h CellConfiguration.cpp
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   ExitCode.h

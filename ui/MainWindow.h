@@ -25,6 +25,8 @@ namespace vgr::ui {
 
 class CellMenu;
 class CloudView;
+class HandEyeCalibrationDialog;
+class StereoCalibrationDialog;
 class ImageView;
 class LoopStatusBar;
 class StopKeyFilter;
@@ -52,6 +54,8 @@ class MainWindow : public QMainWindow {
     CellMenu* cellMenu() const { return cellMenu_; }
     LoopStatusBar* loopStatus() const { return status_; }
     QTabWidget* sideTabs() const { return sideTabs_; }
+    StereoCalibrationDialog* stereoCalibrationDialog() const { return stereoCalibration_; }
+    HandEyeCalibrationDialog* handEyeCalibrationDialog() const { return handEyeCalibration_; }
     const UiSettings& settings() const { return settings_; }
     const ContourPoints& pendingContour() const { return contour_; }
     // The picked contour points where they are in the newest image: the picked pixels moved
@@ -79,6 +83,10 @@ class MainWindow : public QMainWindow {
     void onStart();
     void onStop();
     void chooseDriver();
+    // The calibration dialogs: one each, opened beside the window (not modal).
+    void openStereoCalibration();
+    void openHandEyeCalibration();
+    void closeCalibrationDialogs();
     void showHint(const QString& text);
     void updateViews(const SessionSnapshot& snapshot);
     void saveSettings();
@@ -96,6 +104,8 @@ class MainWindow : public QMainWindow {
     QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;
     StopKeyFilter* stopKeys_ = nullptr;
+    StereoCalibrationDialog* stereoCalibration_ = nullptr;
+    HandEyeCalibrationDialog* handEyeCalibration_ = nullptr;
     QTimer refreshTimer_;
 
     std::shared_ptr<const SessionSnapshot> lastSnapshot_;

@@ -51,3 +51,8 @@ set_tests_properties(test_app_cell_file PROPERTIES LABELS integration TIMEOUT 30
 
 # Cell → Open, a gain changed in the tuning panel, Cell → Save, and the cell opened again.
 vgr_add_app_test(test_app_cell_menu test_app_cell_menu.cpp)
+
+# --calibrate-hand-eye on the simulated calibration-board cell: table, mount, file, exit codes.
+add_test(NAME test_app_calibrate_hand_eye
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_hand_eye.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(test_app_calibrate_hand_eye PROPERTIES LABELS integration TIMEOUT 120)
