@@ -1,6 +1,7 @@
 #include "app/HandEyeCalibrationCommand.h"
 
 #include "app/CellConfiguration.h"
+#include "app/CellFile.h"
 #include "app/ExitCode.h"
 #include "app/StereoCalibrationCommand.h"
 #include "core/calibration/HandEyeCalibrationFile.h"
@@ -61,8 +62,11 @@ int runHandEyeCalibration(const HandEyeCalibrationOptions& options) {
     if (auto s = calib::validate(board, "--board"); !s) return badInput(s.message());
     auto scene = sim::loadScene(options.scenario);
     if (!scene) return badInput("--scenario: " + scene.error());
+    sim::SimCell cell(scene.value(), options.seed);
     AppOptions cellOptions;
-    auto config = makeCellConfiguration(cellOptions, scene.value());
+    // The scene's simulated cell, configured as --scenario configures it: from its drivers.
+    auto config = makeCellConfiguration(cellOptions, cellFromDriverUri("sim:" + options.scenario),
+                                        cell.robot()->capabilities());
     if (!config) return badInput(config.error());
     std::optional<calib::StereoCalibration> stereo;
     if (!options.stereoCalibrationPath.empty()) {
@@ -71,7 +75,6 @@ int runHandEyeCalibration(const HandEyeCalibrationOptions& options) {
         stereo = std::move(read).value();
     }
 
-    sim::SimCell cell(scene.value(), options.seed);
     auto robot = cell.robot();
     auto camera = cell.camera();
     if (Status s = robot->connect(); !s) {
