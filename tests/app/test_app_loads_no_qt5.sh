@@ -8,7 +8,9 @@ set -eu
 build="$1"
 xvfb="$2"
 prefix="$(mktemp -d)"
-trap 'rm -rf "$prefix"' EXIT
+# Xvfb (started by xvfb-run, and writing LD_DEBUG files too) may still be exiting when this
+# script ends: removing the folder is retried once, and never decides the test's outcome.
+trap 'rm -rf "$prefix" 2>/dev/null || { sleep 1; rm -rf "$prefix"; } || true' EXIT
 
 cmake --install "$build" --prefix "$prefix" > "$prefix/install.log" 2>&1 ||
   { cat "$prefix/install.log"; echo "FAIL: cmake --install $build failed"; exit 1; }
