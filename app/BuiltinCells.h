@@ -1,6 +1,6 @@
 #pragma once
 // The cell files of resources/cells/, compiled into the binary so that the executable needs no
-// data path. The table is generated at configure time (EmbedCells.cmake).
+// data path. The table is generated at configure time (packaging/cmake/VgrEmbedJson.cmake).
 
 #include <vector>
 

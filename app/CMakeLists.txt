@@ -2,9 +2,10 @@
 # Everything but main() is the vgr_app library, so that tests can drive the whole application.
 # Built-in cells: resources/cells/*.json compiled in (as the scenes are), so the binary needs no
 # data path.
-include(${CMAKE_CURRENT_SOURCE_DIR}/EmbedCells.cmake)
-vgr_embed_cells(
+include(VgrEmbedJson)
+vgr_embed_json(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/BuiltinCellTexts.cpp
+  HEADER app/BuiltinCells.h NAMESPACE vgr::app FUNCTION builtinCellTexts TYPE BuiltinCellText
   FILES
     ${PROJECT_SOURCE_DIR}/resources/cells/paper-tracking.json
     ${PROJECT_SOURCE_DIR}/resources/cells/contour-car.json)

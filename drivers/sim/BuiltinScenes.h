@@ -1,6 +1,6 @@
 #pragma once
 // The scene files of resources/scenes/, compiled into the binary so that the executable needs
-// no data path. The table is generated at configure time (EmbedScenes.cmake).
+// no data path. The table is generated at configure time (packaging/cmake/VgrEmbedJson.cmake).
 
 #include <vector>
 

@@ -1,8 +1,10 @@
 # Sources of drivers/sim, added to vgr::drivers: the simulated cell (scene files, a ray-cast
 # stereo camera, robot dynamics, lockstep and real-time clocks).
-include(${CMAKE_CURRENT_SOURCE_DIR}/EmbedScenes.cmake)
-vgr_embed_scenes(
+include(VgrEmbedJson)
+vgr_embed_json(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/BuiltinSceneTexts.cpp
+  HEADER drivers/sim/BuiltinScenes.h NAMESPACE vgr::sim FUNCTION builtinSceneTexts
+  TYPE BuiltinSceneText
   FILES
     ${PROJECT_SOURCE_DIR}/resources/scenes/paper-tracking.json
     ${PROJECT_SOURCE_DIR}/resources/scenes/contour-car.json
