@@ -1,24 +1,13 @@
 #include "app/CellConfiguration.h"
 
 #include "core/calibration/HandEyeCalibrationFile.h"
+#include "drivers/RobotLimits.h"
 
 #include <algorithm>
 
 namespace vgr::app {
 
 namespace {
-
-// The limits of an arm that reports them: its workspace, and speeds a tenth inside what it can
-// do, so that the controller, not the arm, is what limits a command.
-void limitsFromRobot(const RobotCapabilities& r, double rateHz, SafetyLimits& l) {
-    l.workspaceMin = r.workspaceMinMm;
-    l.workspaceMax = r.workspaceMaxMm;
-    l.maxLinearSpeed = 0.9 * r.maxLinearSpeedMmS;
-    l.maxLinearAcceleration = 0.9 * r.maxLinearAccelMmS2;
-    l.maxAngularSpeed = 0.9 * r.maxAngularSpeedRadS;
-    l.maxAngularAcceleration = 0.9 * r.maxAngularAccelRadS2;
-    l.maxLinearStepPerTick = l.maxLinearSpeed / rateHz;
-}
 
 void copyMotionLimits(const SafetyLimits& from, SafetyLimits& to) {
     to.workspaceMin = from.workspaceMin;
@@ -76,7 +65,7 @@ Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const
     if (cell.motionLimits)
         copyMotionLimits(*cell.motionLimits, c.limits);
     else if (reported)
-        limitsFromRobot(*reported, c.control.rateHz, c.limits);
+        limitsWithinArm(*reported, c.control.rateHz, c.limits);
     else if (cell.robotUri.empty())
         ;  // no robot (a playback): nothing is commanded, the defaults stand
     else

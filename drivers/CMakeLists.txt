@@ -9,6 +9,7 @@ target_link_libraries(vgr_drivers
 target_sources(vgr_drivers PRIVATE
   Camera.h
   Robot.h
+  RobotLimits.h RobotLimits.cpp
   CameraMountedRobot.h CameraMountedRobot.cpp
   DriverFactory.h DriverFactory.cpp)
 

@@ -16,6 +16,7 @@
 #include "core/control/RelayAutotuner.h"
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
+#include "drivers/RobotLimits.h"
 #include "drivers/sim/SimCell.h"
 
 #include "ClosedLoop.h"
@@ -40,20 +41,6 @@ GainProfile holdingGains() {
     return g;
 }
 
-// The cell's limits as the application derives them from the scene (app/CellConfiguration).
-SafetyLimits cellLimits(const sim::Scene& scene, double rateHz) {
-    const sim::RobotModel& r = scene.robot;
-    SafetyLimits l;
-    l.workspaceMin = r.workspaceMinMm;
-    l.workspaceMax = r.workspaceMaxMm;
-    l.maxLinearSpeed = 0.9 * r.maxLinearSpeedMmS;
-    l.maxLinearAcceleration = 0.9 * r.maxLinearAccelMmS2;
-    l.maxAngularSpeed = 0.9 * r.maxAngularSpeedRadS;
-    l.maxAngularAcceleration = 0.9 * r.maxAngularAccelRadS2;
-    l.maxLinearStepPerTick = l.maxLinearSpeed / rateHz;
-    return l;
-}
-
 std::optional<AutotuneRun> tuneOnCell(const sim::Scene& scene, Axis axis, std::string& why) {
     ControlSettings settings;
     settings.robotLatencyS = scene.robot.latencyS;
@@ -66,7 +53,10 @@ std::optional<AutotuneRun> tuneOnCell(const sim::Scene& scene, Axis axis, std::s
     }
     PoseHistory cameraPoses;
     TrackingStage tracking(PerceptionConfig{}, cameraPoses);
-    ControlStage control(holdingGains(), cellLimits(scene, settings.rateHz), settings, cameraPoses);
+    // The cell's limits as the application derives them from the arm (drivers/RobotLimits).
+    SafetyLimits limits;
+    limitsWithinArm(*robot->capabilities(), settings.rateHz, limits);
+    ControlStage control(holdingGains(), limits, settings, cameraPoses);
     const std::string target = scene.defaults.stepTarget;
     std::shared_ptr<const TargetObservation> observation;
     bool selected = false, tracking_ = false, tuning = false;
