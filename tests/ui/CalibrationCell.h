@@ -3,6 +3,7 @@
 // hand-eye pose plan about its board, and a drive loop that renders frames only while the robot
 // stands at a pose (as the lockstep calibration test does) and lets the dialog see each.
 
+#include "core/calibration/CalibrationBoard.h"
 #include "core/calibration/HandEyePoseGenerator.h"
 #include "drivers/sim/Scene.h"
 
@@ -15,6 +16,15 @@
 #include <numbers>
 
 namespace vgr::test {
+
+// The board of the calibration-board scene: 9 x 6 inner corners, 30 mm squares.
+inline calib::CalibrationBoard sceneBoard() {
+    calib::CalibrationBoard b;
+    b.cols = 9;
+    b.rows = 6;
+    b.squareMm = 30.0;
+    return b;
+}
 
 inline sim::Scene calibrationScene() {
     auto scene = sim::loadScene("calibration-board");

@@ -26,14 +26,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-calib::CalibrationBoard sceneBoard() {
-    calib::CalibrationBoard b;
-    b.cols = 9;
-    b.rows = 6;
-    b.squareMm = 30.0;
-    return b;
-}
-
 }  // namespace
 
 class HandEyeCalibrationDialogTest : public QObject {

@@ -27,14 +27,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-calib::CalibrationBoard sceneBoard() {
-    calib::CalibrationBoard b;
-    b.cols = 9;
-    b.rows = 6;
-    b.squareMm = 30.0;
-    return b;
-}
-
 // The dialog examines the newest frame; true once it has.
 bool examineNewest(ui::StereoCalibrationDialog& dialog) {
     const std::uint64_t before = dialog.framesExamined();
