@@ -43,4 +43,5 @@ add_subdirectory(drivers)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(tools)
+include(VgrPackage)  # install layout, man page, cpack DEB
 add_subdirectory(tests)

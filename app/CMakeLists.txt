@@ -12,8 +12,10 @@ vgr_embed_json(
 
 add_library(vgr_app STATIC
   CommandLine.h CommandLine.cpp
+  CommandLineOptions.h CommandLineOptions.cpp
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
+  PlaybackWatch.h PlaybackWatch.cpp
   StereoCalibrationCommand.h StereoCalibrationCommand.cpp
   CellFile.h CellFile.cpp
   CellFileSave.h CellFileSave.cpp
@@ -24,6 +26,7 @@ add_library(vgr_app STATIC
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   ExitCode.h
   RecordingSession.h RecordingSession.cpp
+  CellRecorder.h CellRecorder.cpp
   RunReport.h RunReport.cpp
   RunTelemetry.h RunTelemetry.cpp
   ScriptedOperator.h ScriptedOperator.cpp
@@ -43,9 +46,15 @@ vgr_set_warnings(vgr-operator)
 target_link_libraries(vgr-operator PRIVATE vgr::app)
 install(TARGETS vgr-operator RUNTIME DESTINATION bin)
 
-# Translations of the window's texts, compiled by lrelease and embedded as :/i18n/*.qm.
+# Translations of the window's texts, compiled by lrelease, embedded as :/i18n/*.qm and also
+# installed (share/vgr-operator/translations), where a plant can drop an updated one.
 # `cmake --build <dir> --target update_translations` refreshes the .ts files from the sources.
+set(VGR_TS_FILES ${PROJECT_SOURCE_DIR}/translations/vgr-operator_de.ts)
 qt_add_translations(vgr-operator
-  TS_FILES ${PROJECT_SOURCE_DIR}/translations/vgr-operator_de.ts
+  TS_FILES ${VGR_TS_FILES}
   SOURCES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app
   RESOURCE_PREFIX /i18n)
+foreach(ts IN LISTS VGR_TS_FILES)
+  get_filename_component(qm ${ts} NAME_WE)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${qm}.qm DESTINATION share/vgr-operator/translations)
+endforeach()

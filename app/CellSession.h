@@ -32,6 +32,8 @@ class CellSession {
     CellFile currentCell() const;
     // The simulated cell behind the drivers (its ground truth), or nullptr for real hardware.
     const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
+    // The camera driver (the window's recorder reads its frames).
+    const std::shared_ptr<Camera>& camera() const { return drivers_.camera; }
 
   private:
     CellSession() = default;

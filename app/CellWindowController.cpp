@@ -21,16 +21,21 @@ CellWindowController::CellWindowController(ui::MainWindow& window,
     showCell();
 }
 
-CellWindowController::~CellWindowController() {
-    // The window lets go of the session before the cell stops and joins its threads.
+CellWindowController::~CellWindowController() { closeCell(); }
+
+void CellWindowController::closeCell() {
+    // The window lets go of the session and the recorder before the cell stops and joins its
+    // threads; a recording still running is finished and closed first.
+    window_.setRecorder(nullptr);
     window_.setSession(nullptr);
+    if (recorder_) recorder_->stopRecording();
+    recorder_.reset();
     cell_.reset();
 }
 
 bool CellWindowController::openUri(const std::string& uri) {
-    window_.setSession(nullptr);
     const std::string previous = cell_ ? cell_->uri() : std::string();
-    cell_.reset();  // stops the robot and joins the old cell's threads
+    closeCell();  // stops the robot and joins the old cell's threads
     auto opened = CellSession::open(uri, options_);
     const bool ok = opened.ok();
     if (!ok) {
@@ -57,6 +62,8 @@ bool CellWindowController::saveCell(const std::string& path) {
 
 void CellWindowController::showCell() {
     if (!cell_) return;
+    recorder_ = std::make_unique<CellRecorder>(*cell_);
+    window_.setRecorder(recorder_.get());
     const std::string& uri = cell_->uri();
     // A cell read from a file is saved back into it; built-in cells and bare drivers are not.
     const bool fromFile =

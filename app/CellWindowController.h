@@ -4,6 +4,7 @@
 // the gains and settings in use (Cell → Save, atomically). A cell that fails to open is
 // reported and the previous one opened again.
 
+#include "app/CellRecorder.h"
 #include "app/CellSession.h"
 #include "ui/MainWindow.h"
 
@@ -30,9 +31,11 @@ class CellWindowController : public QObject {
 
   private:
     void showCell();
+    void closeCell();  // the recording ends and is closed, then the cell stops
 
     ui::MainWindow& window_;
     std::unique_ptr<CellSession> cell_;
+    std::unique_ptr<CellRecorder> recorder_;  // of cell_'s camera; destroyed before it
     AppOptions options_;
     std::function<void(const QString&)> warn_;
 };

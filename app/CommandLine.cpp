@@ -1,5 +1,7 @@
 #include "app/CommandLine.h"
 
+#include "app/CommandLineOptions.h"
+
 #include <QCommandLineParser>
 #include <QRegularExpression>
 
@@ -47,91 +49,49 @@ std::optional<std::pair<int, int>> toPixel(const QString& text) {
 
 ParseOutcome parseCommandLine(const QStringList& arguments) {
     QCommandLineParser p;
-    p.setApplicationDescription(
-        "Operator application for a vision-guided robot: a stereo camera on the flange of a "
-        "6-axis arm tracks a clicked target or follows a surface contour.\n"
-        "Without options it opens the operator window on the simulated cell.");
+    p.setApplicationDescription(applicationDescription());
     p.addHelpOption();
     p.addVersionOption();
-    const QCommandLineOption headless("headless", "Run without a window, on the simulated cell.");
-    const QCommandLineOption listScenes("list-scenes", "Print the built-in scene names and exit.");
-    const QCommandLineOption scenario("scenario", "Built-in scene name or scene JSON file.",
-                                      "NAME_OR_FILE");
-    const QCommandLineOption cell(
-        "cell",
-        "Cell file (JSON; resources/cells/README.md) or built-in cell name: the camera and "
-        "robot drivers, mount, limits, gains and perception settings of the cell.",
-        "FILE");
-    const QCommandLineOption driver("driver", "Driver URI: sim, sim:SCENE, playback:DIR.", "URI");
-    const QCommandLineOption robot("robot",
-                                   "Robot driver URI: egm:HOST:PORT (ABB EGM; HOST is the "
-                                   "controller, PORT the local UDP port). The simulated camera "
-                                   "then renders from the pose that robot reports.",
-                                   "URI");
-    const QCommandLineOption realtime(
-        "realtime",
-        "Headless: run in real time, the simulated arm and camera on their own threads, as a run "
-        "with --robot is (the figures to compare it with), instead of in lockstep.");
-    const QCommandLineOption mode("mode", "Headless mode: track, contour, step or watch.", "MODE");
-    const QCommandLineOption duration("duration", "Simulated seconds to run (headless).", "S");
-    const QCommandLineOption seed("seed", "Random seed of the simulated cell.", "N");
-    const QCommandLineOption targetSpeed("target-speed", "Speed of the scene's moving target.",
-                                         "MM_PER_S");
-    const QCommandLineOption gains("gains", "Gain profile: built-in name or JSON file.", "PROFILE");
-    const QCommandLineOption report("report", "Write the run's JSON report to FILE.", "FILE");
-    const QCommandLineOption record("record", "Record the frames seen into a new folder DIR.",
-                                    "DIR");
-    const QCommandLineOption target("target", "Track this scene object instead of the default.",
-                                    "NAME");
-    const QCommandLineOption stepAxis("step-axis", "Step test axis: x y z roll pitch yaw.", "AXIS");
-    const QCommandLineOption stepAmplitude("step-amplitude",
-                                           "Step amplitude, mm (x y z) or degrees.", "A");
-    const QCommandLineOption standoff("standoff", "Set distance camera to target, mm.", "MM");
-    const QCommandLineOption select("select", "GUI: click the image at pixel X,Y.", "X,Y");
-    const QCommandLineOption contour("contour", "Contour start and end pixels.", "X1,Y1:X2,Y2");
-    const QCommandLineOption screenshot("screenshot", "GUI: save the window to FILE.", "FILE");
-    const QCommandLineOption quitAfter("quit-after", "GUI: quit after S seconds.", "S");
-    const QCommandLineOption calibrateStereo(
-        "calibrate-stereo",
-        "Calibrate the stereo pair from the board images in DIR (left-NNNN.png and "
-        "right-NNNN.png, or sub-folders left/ and right/), then exit. Needs --board, --square "
-        "and --output.",
-        "DIR");
-    const QCommandLineOption board("board",
-                                   "Calibration board: inner corners (chessboard) or "
-                                   "squares (ChArUco), e.g. 9x6.",
-                                   "COLSxROWS");
-    const QCommandLineOption square("square", "Side of the board's squares.", "MM");
-    const QCommandLineOption charucoMarker(
-        "charuco-marker", "The board is a ChArUco board (DICT_5X5_100) with markers this big.",
-        "MM");
-    const QCommandLineOption output("output", "Calibration YAML file to write.", "FILE");
-    const QCommandLineOption fixIntrinsics(
-        "fix-intrinsics", "Keep K1, D1, K2, D2 of this calibration file; solve R and T only.",
-        "FILE");
-    const QCommandLineOption cameraMount(
-        "camera-mount", "Camera mount (flange -> left camera) from a hand-eye calibration YAML.",
-        "FILE");
-    const QCommandLineOption calibrateHandEye(
-        "calibrate-hand-eye",
-        "Calibrate the camera mount (flange -> left camera) on the simulated cell of --scenario: "
-        "visit the generated poses, solve with all five methods, write the mount YAML that "
-        "--camera-mount reads, then exit. Needs --board, --square and --output.");
-    const QCommandLineOption stereoCalibration(
-        "stereo", "Hand-eye: the left camera of this stereo calibration (else calibrated anew).",
-        "FILE");
-    const QCommandLineOption poses("poses", "Hand-eye: poses to visit, 12 to 20 (16).", "N");
-    p.addOption(cameraMount);
-    p.addOption(realtime);
-    p.addOption(cell);
-    p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics,
-                  calibrateHandEye, stereoCalibration, poses});
-    p.addOptions({headless,      listScenes,  scenario, driver,  robot,      mode,     duration,
-                  seed,          targetSpeed, gains,    report,  record,     target,   stepAxis,
-                  stepAmplitude, standoff,    select,   contour, screenshot, quitAfter});
+    // Every option of the table, in its order: --help lists them all, as the man page does.
+    for (const OptionSpec& spec : commandLineOptions()) p.addOption(toQtOption(spec));
+    const auto option = [](const char* name) { return toQtOption(commandLineOption(name)); };
+    const QCommandLineOption headless = option("headless");
+    const QCommandLineOption listScenes = option("list-scenes");
+    const QCommandLineOption helpMan = option("help-man");
+    const QCommandLineOption scenario = option("scenario");
+    const QCommandLineOption cell = option("cell");
+    const QCommandLineOption driver = option("driver");
+    const QCommandLineOption robot = option("robot");
+    const QCommandLineOption realtime = option("realtime");
+    const QCommandLineOption mode = option("mode");
+    const QCommandLineOption duration = option("duration");
+    const QCommandLineOption seed = option("seed");
+    const QCommandLineOption targetSpeed = option("target-speed");
+    const QCommandLineOption gains = option("gains");
+    const QCommandLineOption report = option("report");
+    const QCommandLineOption record = option("record");
+    const QCommandLineOption target = option("target");
+    const QCommandLineOption stepAxis = option("step-axis");
+    const QCommandLineOption stepAmplitude = option("step-amplitude");
+    const QCommandLineOption standoff = option("standoff");
+    const QCommandLineOption select = option("select");
+    const QCommandLineOption contour = option("contour");
+    const QCommandLineOption screenshot = option("screenshot");
+    const QCommandLineOption quitAfter = option("quit-after");
+    const QCommandLineOption calibrateStereo = option("calibrate-stereo");
+    const QCommandLineOption board = option("board");
+    const QCommandLineOption square = option("square");
+    const QCommandLineOption charucoMarker = option("charuco-marker");
+    const QCommandLineOption output = option("output");
+    const QCommandLineOption fixIntrinsics = option("fix-intrinsics");
+    const QCommandLineOption cameraMount = option("camera-mount");
+    const QCommandLineOption calibrateHandEye = option("calibrate-hand-eye");
+    const QCommandLineOption stereoCalibration = option("stereo");
+    const QCommandLineOption poses = option("poses");
 
     if (!p.parse(arguments)) return fail(p.errorText());
     if (p.isSet("help")) return ParseOutcome{std::nullopt, 0, p.helpText().toStdString()};
+    if (p.isSet(helpMan)) return ParseOutcome{std::nullopt, 0, manPage(VGR_VERSION)};
     if (p.isSet("version")) return ParseOutcome{std::nullopt, 0, "vgr-operator " VGR_VERSION};
     if (!p.positionalArguments().isEmpty())
         return fail("unexpected argument '" + p.positionalArguments().first() + "'");
@@ -287,8 +247,13 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     }
     o.screenshotPath = p.value(screenshot).toStdString();
 
-    if (o.headless && (!o.screenshotPath.empty() || o.selectPx))
-        return fail("--screenshot and --select need the window; drop --headless");
+    const bool playback = o.driver.rfind("playback:", 0) == 0;
+    if (o.headless && !o.screenshotPath.empty())
+        return fail("--screenshot needs the window; drop --headless");
+    if (o.headless && o.selectPx && !playback)
+        return fail(
+            "--select with --headless is for a playback (--driver playback:DIR); a simulated "
+            "run selects its scene's target");
     if (!o.headless && (!o.reportPath.empty() || o.modeGiven))
         return fail("--report and --mode are for --headless runs");
     return ParseOutcome{std::move(o), 0, {}};

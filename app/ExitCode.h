@@ -12,4 +12,21 @@ enum ExitCode : int {
     kExitOutputFailed = 4,  // the report or the recording could not be written
 };
 
+// What each code means, for the man page (and the README's table says the same).
+struct ExitCodeMeaning {
+    int code;
+    const char* meaning;
+};
+inline constexpr ExitCodeMeaning kExitCodeMeanings[] = {
+    {kExitFinished,
+     "Finished as asked: tracked for the whole duration, reached the contour's end, completed "
+     "the step test, recorded, or perceived every frame of a playback."},
+    {kExitStopped,
+     "Stopped: a fault or a target loss stopped the run, the task was not done, or a playback "
+     "had damaged frames."},
+    {kExitBadInput, "Bad input: an option, scene, cell or gain file is wrong; nothing ran."},
+    {kExitDriverFailed, "A driver could not be started."},
+    {kExitOutputFailed, "The report or the recording could not be written."},
+};
+
 }  // namespace vgr::app

@@ -74,9 +74,14 @@ int runGui(const AppOptions& options) {
         return 1;
     }
     ui::applyOperatorTheme(*app);
-    // The window speaks the operator's language where a translation exists (LANG=de_DE...).
+    // The window speaks the operator's language where a translation exists (LANG=de_DE...):
+    // an installed one first (share/vgr-operator/translations beside bin/, which a plant can
+    // update), else the one built in.
     auto* translator = new QTranslator(app);
-    if (translator->load(QLocale(), "vgr-operator", "_", ":/i18n"))
+    const QString installed =
+        QCoreApplication::applicationDirPath() + "/../share/vgr-operator/translations";
+    if (translator->load(QLocale(), "vgr-operator", "_", installed) ||
+        translator->load(QLocale(), "vgr-operator", "_", ":/i18n"))
         QCoreApplication::installTranslator(translator);
     QSettings store;
     const QStringList uris = knownDriverUris();

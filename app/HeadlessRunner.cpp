@@ -3,6 +3,7 @@
 #include "app/CellConfiguration.h"
 #include "app/ClosedLoopRunner.h"
 #include "app/ExitCode.h"
+#include "app/PlaybackWatch.h"
 #include "app/RecordingSession.h"
 #include "app/ScenarioSetup.h"
 #include "core/recording/RecordingWriter.h"
@@ -100,11 +101,45 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
     return kExitFinished;
 }
 
-// The cell of a headless run: --cell, else the simulated cell of --scenario (with --robot).
+// The cell of a headless run: --cell, else the driver of --driver or the simulated cell of
+// --scenario (with --robot's arm). A --driver headless cannot run is refused with the reason.
 static Result<CellFile> headlessCell(const AppOptions& options) {
+    using R = Result<CellFile>;
     if (!options.cellPath.empty()) return loadCell(options.cellPath);
-    CellFile cell = cellFromDriverUri(
-        "sim:" + (options.scenario.empty() ? std::string(kDefaultScenario) : options.scenario));
+    std::string cameraUri =
+        "sim:" + (options.scenario.empty() ? std::string(kDefaultScenario) : options.scenario);
+    if (!options.driver.empty()) {
+        const std::string& d = options.driver;
+        if (d.rfind("playback:", 0) == 0) {
+            if (d.size() == std::string("playback:").size())
+                return R::failure("--driver 'playback:': give the recording folder, playback:DIR");
+            if (!options.scenario.empty())
+                return R::failure("--driver " + d + " and --scenario: a playback has no scene; " +
+                                  "drop --scenario");
+            if (!options.robot.empty())
+                return R::failure("--driver " + d + " and --robot: a recording has no robot to " +
+                                  "move; drop --robot");
+            if (options.modeGiven && options.mode != RunMode::Watch)
+                return R::failure(
+                    "--driver " + d + " --mode " + toString(options.mode) +
+                    ": a recording cannot move a robot; a playback runs --mode watch");
+            if (!options.recordDir.empty())
+                return R::failure("--driver " + d + " and --record: the recording is already " +
+                                  "on disk; drop --record");
+            return cellFromDriverUri(d);
+        }
+        if (d == "sim" || d.rfind("sim:", 0) == 0) {
+            if (!options.scenario.empty())
+                return R::failure("--driver " + d +
+                                  " and --scenario both name the scene; give one");
+            if (d.size() > 4) cameraUri = d;
+        } else {
+            return R::failure("--driver '" + d +
+                              "': a headless run takes sim, sim:SCENE or playback:DIR (a robot "
+                              "is given with --robot egm:HOST:PORT)");
+        }
+    }
+    CellFile cell = cellFromDriverUri(cameraUri);
     if (!options.robot.empty()) cell.robotUri = options.robot;
     return cell;
 }
@@ -114,6 +149,17 @@ int runHeadless(const AppOptions& options) {
     if (!cell) {
         std::fprintf(stderr, "vgr-operator: %s\n", cell.error().c_str());
         return kExitBadInput;
+    }
+    // A recording: perception over its frames, nothing moved.
+    if (cell->cameraUri.rfind("playback:", 0) == 0) {
+        if (options.modeGiven && options.mode != RunMode::Watch) {
+            std::fprintf(stderr,
+                         "vgr-operator: %s: camera.uri: a recording cannot move a robot; a "
+                         "playback runs --mode watch\n",
+                         cell->source.c_str());
+            return kExitBadInput;
+        }
+        return runPlaybackWatch(options, cell.value());
     }
     if (cell->simulatedScene().empty()) {
         std::fprintf(stderr,

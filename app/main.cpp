@@ -21,7 +21,7 @@ bool needsWindow(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         for (const char* flag :
              {"--headless", "--list-scenes", "--calibrate-stereo", "--calibrate-hand-eye", "--help",
-              "-h", "--version", "-v", "--help-all"})
+              "-h", "--version", "-v", "--help-all", "--help-man"})
             if (std::strcmp(argv[i], flag) == 0) return false;
     }
     return true;

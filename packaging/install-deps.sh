@@ -8,6 +8,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config clang-format git
   qt6-base-dev qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libgl-dev libglx-mesa0 libgl1-mesa-dri
+  # Qt's SVG icon engine: the tool bar and transport icons are SVG.
+  libqt6svg6
   # Qt6Charts' CMake config needs Qt6OpenGL's, which qt6-charts-dev does not pull in.
   libqt6opengl6-dev
   libvtk9-dev libopencv-dev libeigen3-dev nlohmann-json3-dev
@@ -18,6 +20,8 @@ packages=(
   # ABB EGM: the protocol's protobuf messages.
   libprotobuf-dev protobuf-compiler
   xvfb xauth xdotool
+  # The Debian package: cpack's dpkg-shlibdeps, and the checks of its desktop entry and metainfo.
+  dpkg-dev appstream desktop-file-utils
 )
 for arg in "$@"; do
   case "$arg" in

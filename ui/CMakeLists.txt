@@ -25,8 +25,10 @@ target_sources(vgr_ui PRIVATE
   CloudRenderer.h CloudRenderer.cpp
   CloudView.h CloudView.cpp
   ModeBar.h ModeBar.cpp
+  SelectionFeedback.h SelectionFeedback.cpp
   StopKeyFilter.h StopKeyFilter.cpp
   LoopStatusBar.h LoopStatusBar.cpp
+  RecordControls.h RecordControls.cpp
   GainTable.h GainTable.cpp
   StepChart.h StepChart.cpp
   StepRunCsv.h StepRunCsv.cpp
@@ -44,5 +46,11 @@ target_sources(vgr_ui PRIVATE
   HandEyeSolutionTable.h HandEyeSolutionTable.cpp
   HandEyeCalibrationDialog.h HandEyeCalibrationDialog.cpp
   MainWindow.h MainWindow.cpp)
+# The tool bar and transport icons (SVG), as :/icons/NAME.svg; Qt's SVG icon engine plugin
+# (libqt6svg6, loaded at run time) draws them.
+qt_add_resources(vgr_ui vgr_ui_icons PREFIX /icons BASE icons FILES
+  icons/band-pass.svg icons/candidates.svg icons/prediction.svg icons/axes.svg
+  icons/fit-image.svg icons/reset-cloud.svg icons/record.svg
+  icons/play.svg icons/pause.svg icons/step-forward.svg icons/step-back.svg)
 # VTK's object factories (the OpenGL2 render window, FreeType text) register at start-up.
 vtk_module_autoinit(TARGETS vgr_ui MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType)

@@ -11,6 +11,7 @@
 #include "ui/LoopStatusBar.h"
 #include "ui/ObservationView.h"
 #include "ui/PickAnchor.h"
+#include "ui/RecordControls.h"
 #include "ui/StepTestPanel.h"
 #include "ui/StereoCalibrationDialog.h"
 #include "ui/StopKeyFilter.h"
@@ -18,6 +19,7 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -31,6 +33,10 @@ namespace vgr::ui {
 namespace {
 
 QPointF toQt(cv::Point2i p) { return QPointF(p.x, p.y); }
+
+QIcon toolIcon(const char* name) {
+    return QIcon(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(name)));
+}
 
 }  // namespace
 
@@ -73,7 +79,18 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     layout->addWidget(splitter, 1);
     setCentralWidget(central);
 
+    // The operator's hints in a label that wraps onto a second line, left of the loop figures:
+    // a status bar message would be cut where the figures begin.
+    hint_ = new QLabel(statusBar());
+    hint_->setObjectName("StatusHint");
+    hint_->setWordWrap(true);
+    hint_->setMinimumHeight(2 * hint_->fontMetrics().height() + 2);
+    statusBar()->addWidget(hint_, 1);
+    hintTimer_.setSingleShot(true);
+    connect(&hintTimer_, &QTimer::timeout, hint_, &QLabel::clear);
     status_ = new LoopStatusBar(statusBar());
+    record_ = new RecordControls(store_, this);
+    connect(record_, &RecordControls::message, this, [this](const QString& m) { showHint(m); });
     buildOverlayToolBar();
     buildMenus();
     QMenu* view = menuBar()->actions().at(1)->menu();
@@ -140,6 +157,7 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     tuning_->setGains(session.gains());
     modeBar_->setCanMovePlate(session.canDragHandTarget());
 
+    clock_.start();
     refreshTimer_.setTimerType(Qt::CoarseTimer);
     connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
     refreshTimer_.start(kRefreshIntervalMs);
@@ -156,26 +174,31 @@ void MainWindow::buildOverlayToolBar() {
     auto* bar = addToolBar(tr("Overlays"));
     bar->setObjectName("OverlayToolBar");
     bar->setMovable(false);
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    bar->setIconSize(QSize(20, 20));
     const struct {
+        const char* icon;
         QString text;
         QString tip;
         QString shortcut;
         bool OverlayLayers::*flag;
     } layers[] = {
-        {tr("Band-pass mask"), tr("Show the pixels inside the height band around the target"),
-         tr("Ctrl+1"), &OverlayLayers::bandPassMask},
-        {tr("Candidates"),
+        {"band-pass", tr("Band-pass mask"),
+         tr("Show the pixels inside the height band around the target"), tr("Ctrl+1"),
+         &OverlayLayers::bandPassMask},
+        {"candidates", tr("Candidates"),
          tr("Show every candidate blob with its id, score and why the chosen "
             "one won"),
          tr("Ctrl+2"), &OverlayLayers::blobs},
-        {tr("Prediction"), tr("Show where the target is predicted while it is not seen"),
-         tr("Ctrl+3"), &OverlayLayers::predicted},
-        {tr("Axes"), tr("Show the measured major (orange) and minor (blue) axes"), tr("Ctrl+4"),
-         &OverlayLayers::axes},
+        {"prediction", tr("Prediction"),
+         tr("Show where the target is predicted while it is not seen"), tr("Ctrl+3"),
+         &OverlayLayers::predicted},
+        {"axes", tr("Axes"), tr("Show the measured major (orange) and minor (blue) axes"),
+         tr("Ctrl+4"), &OverlayLayers::axes},
     };
     const OverlayLayers initial = image_->layers();
     for (const auto& l : layers) {
-        QAction* a = bar->addAction(l.text);
+        QAction* a = bar->addAction(toolIcon(l.icon), l.text);
         a->setCheckable(true);
         a->setChecked(initial.*(l.flag));
         a->setShortcut(QKeySequence(l.shortcut));
@@ -188,15 +211,20 @@ void MainWindow::buildOverlayToolBar() {
         });
     }
     bar->addSeparator();
-    QAction* fit = bar->addAction(tr("Fit image"));
+    QAction* fit = bar->addAction(toolIcon("fit-image"), tr("Fit image"));
     fit->setShortcut(QKeySequence(tr("Ctrl+0")));
     fit->setToolTip(tr("Show the whole image again (Ctrl+0)"));
     connect(fit, &QAction::triggered, image_, &ImageView::resetView);
-    QAction* resetCloud = bar->addAction(tr("Reset cloud view"));
+    QAction* resetCloud = bar->addAction(toolIcon("reset-cloud"), tr("Reset cloud view"));
     resetCloud->setShortcut(QKeySequence(tr("Ctrl+R")));
     resetCloud->setToolTip(
         tr("Frame the current cloud again, seen from behind the camera (Ctrl+R)"));
     connect(resetCloud, &QAction::triggered, cloud_, &CloudView::resetView);
+
+    auto* recording = addToolBar(tr("Recording"));
+    recording->setObjectName("RecordingToolBar");
+    recording->setMovable(false);
+    recording->addWidget(record_);
 }
 
 void MainWindow::buildMenus() {
@@ -204,12 +232,17 @@ void MainWindow::buildMenus() {
     cell->setObjectName("CellMenu");
     cellMenu_ = new CellMenu(
         cell, settings_, [this] { saveSettings(); }, this);
-    connect(cellMenu_, &CellMenu::message, this, &MainWindow::showHint);
+    connect(cellMenu_, &CellMenu::message, this, [this](const QString& m) { showHint(m); });
     cell->addSeparator();
     QAction* connectTo = cell->addAction(tr("&Connect to…"));
     connectTo->setShortcut(QKeySequence(tr("Ctrl+K")));
     connectTo->setToolTip(tr("Choose the camera and robot drivers (simulated cell or real)"));
     connect(connectTo, &QAction::triggered, this, &MainWindow::chooseDriver);
+    QAction* record = cell->addAction(tr("&Record…"));
+    record->setObjectName("RecordAction");
+    record->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+    record->setToolTip(tr("Record the live camera into a new folder under the one you choose"));
+    connect(record, &QAction::triggered, record_, &RecordControls::chooseFolderAndStart);
     cell->addSeparator();
     QAction* stereo = cell->addAction(tr("Calibrate &stereo…"));
     stereo->setObjectName("CalibrateStereoAction");
@@ -282,6 +315,7 @@ void MainWindow::closeCalibrationDialogs() {
 void MainWindow::setSession(OperatorSession* session) {
     closeCalibrationDialogs();
     session_ = session;
+    selection_.cancel();
     lastSnapshot_.reset();
     shownFrame_.reset();
     shownObservation_.reset();
@@ -295,7 +329,10 @@ void MainWindow::setSession(OperatorSession* session) {
         modeBar_->setState(OperatorMode::Idle, tr("not connected"));
 }
 
+void MainWindow::setRecorder(SessionRecorder* recorder) { record_->setRecorder(recorder); }
+
 void MainWindow::refresh() {
+    record_->refresh();  // the recording's figures move even when the snapshot does not
     if (!session_) return;
     auto snapshot = session_->snapshot();
     if (!snapshot) return;
@@ -353,6 +390,7 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
         image_->setBanner({}, modeColor(s.mode));
     status_->showSnapshot(s);
     tuning_->showSnapshot(s);
+    if (const auto answer = selection_.answer(s, clock_.elapsed())) showHint(*answer);
 
     // The cloud is rebuilt (a pass over every point, then a VTK render) only while its tab
     // is in front; behind the tuning tab it would take most of a core for nothing.
@@ -381,11 +419,10 @@ void MainWindow::onImageClicked(QPoint pixel) {
             selectedPixel_ = pixel;
             session_->selectTarget({pixel.x(), pixel.y()});
             if (modeBar_->startOnSelect()) session_->startTracking();
-            showHint(modeBar_->startOnSelect()
-                         ? tr("Target selected at (%1, %2): tracking").arg(pixel.x()).arg(pixel.y())
-                         : tr("Target selected at (%1, %2): press Start to track")
-                               .arg(pixel.x())
-                               .arg(pixel.y()));
+            // Said once the tracker answered (updateViews): a pick on bare table selects nothing.
+            showHint(selection_.clicked(pixel, modeBar_->startOnSelect(), lastSnapshot_.get(),
+                                        clock_.elapsed()),
+                     0);
             contourDirty_ = true;
             break;
         case PickMode::Contour:
@@ -493,7 +530,10 @@ void MainWindow::onStart() {
 void MainWindow::onStop() {
     // Straight to the session: its stop() is a non-blocking message to the control thread.
     if (session_) session_->stop();
+    selection_.cancel();
     showHint(tr("STOP sent"));
+    // STOP ends a recording too (after the frame in flight): the operator stopped the cell.
+    if (record_->recording()) record_->stop();
 }
 
 void MainWindow::chooseDriver() {
@@ -506,11 +546,21 @@ void MainWindow::chooseDriver() {
     emit driverChangeRequested(uri);
 }
 
-void MainWindow::showHint(const QString& text) { statusBar()->showMessage(text, 8000); }
+void MainWindow::showHint(const QString& text, int timeoutMs) {
+    hint_->setText(text);
+    hint_->setToolTip(text);
+    if (timeoutMs > 0)
+        hintTimer_.start(timeoutMs);
+    else
+        hintTimer_.stop();
+}
+
+QString MainWindow::hint() const { return hint_->text(); }
 
 void MainWindow::saveSettings() { saveUiSettings(settings_, store_); }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    record_->stop();  // closes session.json: the recording is complete
     store_.setValue("window/geometry", saveGeometry());
     store_.setValue("window/state", saveState());
     saveSettings();

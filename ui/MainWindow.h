@@ -5,12 +5,15 @@
 // calls never block. It owns no worker and knows no driver: the app builds the session and, when
 // the operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
 
+#include "core/recording/SessionRecorder.h"
 #include "core/runtime/OperatorSession.h"
 #include "core/runtime/PoseHistory.h"
 #include "ui/ImageOverlay.h"
 #include "ui/ModeBar.h"
+#include "ui/SelectionFeedback.h"
 #include "ui/UiSettings.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QStringList>
 #include <QTimer>
@@ -18,6 +21,7 @@
 #include <memory>
 
 class QAction;
+class QLabel;
 class QSettings;
 class QTabWidget;
 
@@ -29,6 +33,7 @@ class HandEyeCalibrationDialog;
 class StereoCalibrationDialog;
 class ImageView;
 class LoopStatusBar;
+class RecordControls;
 class StopKeyFilter;
 class TuningPanel;
 
@@ -43,6 +48,9 @@ class MainWindow : public QMainWindow {
 
     // Another session after a driver change; nullptr while the app rebuilds it.
     void setSession(OperatorSession* session);
+    // What Record and Cell → Record… record with (the app's, over the open cell's camera);
+    // nullptr while there is none. A running recording is stopped first.
+    void setRecorder(SessionRecorder* recorder);
     // Reads the newest snapshot and updates every view (the timer calls this).
     void refresh();
 
@@ -53,6 +61,9 @@ class MainWindow : public QMainWindow {
     // Cell → Open, Open recent, Save, Save as: the app answers its requests.
     CellMenu* cellMenu() const { return cellMenu_; }
     LoopStatusBar* loopStatus() const { return status_; }
+    RecordControls* recordControls() const { return record_; }
+    // The hint the status bar shows now (what the last click or action led to); empty when none.
+    QString hint() const;
     QTabWidget* sideTabs() const { return sideTabs_; }
     StereoCalibrationDialog* stereoCalibrationDialog() const { return stereoCalibration_; }
     HandEyeCalibrationDialog* handEyeCalibrationDialog() const { return handEyeCalibration_; }
@@ -87,7 +98,7 @@ class MainWindow : public QMainWindow {
     void openStereoCalibration();
     void openHandEyeCalibration();
     void closeCalibrationDialogs();
-    void showHint(const QString& text);
+    void showHint(const QString& text, int timeoutMs = 8000);
     void updateViews(const SessionSnapshot& snapshot);
     void saveSettings();
 
@@ -103,10 +114,15 @@ class MainWindow : public QMainWindow {
     TuningPanel* tuning_ = nullptr;
     QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;
+    RecordControls* record_ = nullptr;
     StopKeyFilter* stopKeys_ = nullptr;
     StereoCalibrationDialog* stereoCalibration_ = nullptr;
     HandEyeCalibrationDialog* handEyeCalibration_ = nullptr;
     QTimer refreshTimer_;
+    QElapsedTimer clock_;
+    QLabel* hint_ = nullptr;
+    QTimer hintTimer_;
+    SelectionFeedback selection_;  // a track click the tracker has not answered yet
 
     std::shared_ptr<const SessionSnapshot> lastSnapshot_;
     std::shared_ptr<const Frame> shownFrame_;

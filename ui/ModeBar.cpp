@@ -144,8 +144,13 @@ ModeBar::ModeBar(QWidget* parent) : QWidget(parent) {
 
     layout->addSpacing(12);
     state_ = new QLabel(this);
+    state_->setObjectName("ModeBarState");
     state_->setMinimumWidth(260);
-    state_->setToolTip(tr("What the cell is doing now, and why when it is not"));
+    // A long reason (a failed pick, a lost target) wraps onto a second line instead of being
+    // cut at the window's edge: two lines fit the height of the STOP button.
+    state_->setWordWrap(true);
+    state_->setMinimumHeight(56);
+    state_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
     layout->addWidget(state_, 1);
 
     stop_ = new QPushButton(tr("STOP"), this);
@@ -187,18 +192,32 @@ void ModeBar::updateForMode() {
     }
 }
 
+// The runtime's details often begin with the mode in its own words ("idle: select a target",
+// "target lost: …"); after the mode's label that would say it twice.
+QString detailWithoutMode(OperatorMode mode, const QString& detail) {
+    for (const QString& said : {modeLabel(mode), QString::fromLatin1(toString(mode))}) {
+        if (said.isEmpty() || !detail.startsWith(said, Qt::CaseInsensitive)) continue;
+        const QString rest = detail.mid(said.size());
+        if (rest.isEmpty()) return {};
+        if (rest.startsWith(QLatin1Char(':')) || rest.startsWith(QLatin1Char(' ')))
+            return rest.mid(1).trimmed();
+    }
+    return detail;
+}
+
 void ModeBar::setState(OperatorMode mode, const QString& detail, const QString& note) {
-    // "Tracking — tracking" says nothing twice: a detail that only repeats the mode is dropped.
-    const bool repeats = detail.compare(modeLabel(mode), Qt::CaseInsensitive) == 0;
     QStringList parts;
-    if (!detail.isEmpty() && !repeats) parts << detail;
+    const QString rest = detailWithoutMode(mode, detail);
+    if (!rest.isEmpty()) parts << rest;
     if (!note.isEmpty()) parts << note;
     const QString text = parts.isEmpty()
                              ? modeLabel(mode)
                              : QStringLiteral("%1 — %2").arg(modeLabel(mode), parts.join("; "));
     state_->setText(text);
+    // The whole text, also in the tooltip, for a reader who wants it in one line.
+    state_->setToolTip(tr("What the cell is doing now, and why when it is not:\n%1").arg(text));
     state_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; font-size: 16px;"
-                                         " font-weight: bold; padding: 8px 12px;"
+                                         " font-weight: bold; padding: 4px 12px;"
                                          " border-radius: 4px; }")
                               .arg(modeColor(mode).name()));
 }

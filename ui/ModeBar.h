@@ -24,6 +24,9 @@ QColor modeColor(OperatorMode mode);
 // for stale data a fifth of the time or more; empty otherwise.
 QString holdWarning(const SessionSnapshot& snapshot);
 inline constexpr double kHoldWarningFraction = 0.2;
+// `detail` without a leading repetition of the mode ("idle: select a target" → "select a
+// target" after "Idle"); empty when it says nothing else.
+QString detailWithoutMode(OperatorMode mode, const QString& detail);
 
 class ModeBar : public QWidget {
     Q_OBJECT

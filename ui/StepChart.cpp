@@ -51,9 +51,10 @@ QLineSeries* StepChart::addSeries(const QString& name, const QColor& color, Qt::
                                   qreal width) {
     auto* s = new QLineSeries;
     s->setName(name);
-    QPen pen(color, width, style);
-    s->setPen(pen);
+    // The pen after addSeries: adding a series applies the chart theme's next colour and a
+    // solid pen to it, which made a run's set point and response look alike.
     chart()->addSeries(s);
+    s->setPen(QPen(color, width, style));
     s->attachAxis(time_);
     s->attachAxis(value_);
     return s;
@@ -67,8 +68,9 @@ void StepChart::showRun(const StepRun& run) {
         const QString axis =
             QString::fromLatin1(axisName(run.axis).data(), int(axisName(run.axis).size()));
         RunSeries series;
-        series.setpoint = addSeries(tr("#%1 %2 set point").arg(run.id).arg(axis), c.darker(130),
-                                    Qt::DashLine, 1.5);
+        // Dashed in the run's own colour: which set point belongs to which response.
+        series.setpoint =
+            addSeries(tr("#%1 %2 set point").arg(run.id).arg(axis), c, Qt::DashLine, 1.5);
         series.response =
             addSeries(tr("#%1 %2 response").arg(run.id).arg(axis), c, Qt::SolidLine, 2.0);
         it = runs_.insert(run.id, series);
@@ -110,6 +112,16 @@ void StepChart::clearRuns() {
 int StepChart::pointCount(int runId) const {
     const auto it = runs_.find(runId);
     return it == runs_.end() ? -1 : static_cast<int>(it->response->count());
+}
+
+QPen StepChart::setpointPen(int runId) const {
+    const auto it = runs_.find(runId);
+    return it == runs_.end() ? QPen(Qt::NoPen) : it->setpoint->pen();
+}
+
+QPen StepChart::responsePen(int runId) const {
+    const auto it = runs_.find(runId);
+    return it == runs_.end() ? QPen(Qt::NoPen) : it->response->pen();
 }
 
 void StepChart::rescale() {

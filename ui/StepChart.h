@@ -7,6 +7,7 @@
 
 #include <QChartView>
 #include <QMap>
+#include <QPen>
 
 class QLineSeries;
 class QValueAxis;
@@ -25,6 +26,9 @@ class StepChart : public QChartView {
     void clearRuns();
     int runCount() const { return static_cast<int>(runs_.size()); }
     int pointCount(int runId) const;  // response points drawn for a run; -1 when not shown
+    // The pens a run is drawn with (set point, response); Qt::NoPen when it is not shown.
+    QPen setpointPen(int runId) const;
+    QPen responsePen(int runId) const;
     bool savePng(const QString& path);
 
   private:

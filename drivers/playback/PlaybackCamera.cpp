@@ -65,7 +65,15 @@ Result<Frame> PlaybackCamera::readFrame(std::size_t index) const {
     f.left = cv::imread(base + ".png", cv::IMREAD_GRAYSCALE);
     if (f.left.empty()) return Result<Frame>::failure(base + ".png: missing or unreadable");
     if (f.left.size() != f.cloud.size())
-        return Result<Frame>::failure(base + ": image and cloud sizes differ");
+        return Result<Frame>::failure(base + ".png: the image is " + std::to_string(f.left.cols) +
+                                      "x" + std::to_string(f.left.rows) + " but the cloud " +
+                                      std::to_string(f.cloud.cols) + "x" +
+                                      std::to_string(f.cloud.rows));
+    if (f.cloud.cols != intrinsics_.width || f.cloud.rows != intrinsics_.height)
+        return Result<Frame>::failure(
+            base + ".pcd: the cloud is " + std::to_string(f.cloud.cols) + "x" +
+            std::to_string(f.cloud.rows) + ", but session.json's camera is " +
+            std::to_string(intrinsics_.width) + "x" + std::to_string(intrinsics_.height));
     if (fs::exists(base + "_right.png"))
         f.right = cv::imread(base + "_right.png", cv::IMREAD_GRAYSCALE);
     return f;

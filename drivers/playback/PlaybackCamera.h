@@ -27,6 +27,8 @@ class PlaybackCamera final : public Camera {
     void setErrorHandler(ErrorHandler handler) override;
 
     std::size_t frameCount() const { return framePaths_.size(); }
+    // Frame `index`'s files without their extension (DIR/frames/NNNNNN).
+    const std::string& framePath(std::size_t index) const { return framePaths_.at(index); }
     // Reads frame `index` (0-based) from disk; used by the playback thread and by tests.
     Result<Frame> readFrame(std::size_t index) const;
 

@@ -21,6 +21,8 @@ endfunction()
 
 vgr_add_app_test(test_app_cloud test_app_cloud.cpp)
 vgr_add_app_test(test_app_tracking test_app_tracking.cpp)
+# A failed pick is not reported as tracking; status bar and mode bar agree; no text is cut.
+vgr_add_app_test(test_app_operator_messages test_app_operator_messages.cpp)
 
 # The installed executable links and loads no Qt5 library (ldd, then a 1 s run with LD_DEBUG).
 add_test(NAME test_app_loads_no_qt5
@@ -56,3 +58,16 @@ vgr_add_app_test(test_app_cell_menu test_app_cell_menu.cpp)
 add_test(NAME test_app_calibrate_hand_eye
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_hand_eye.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(test_app_calibrate_hand_eye PROPERTIES LABELS integration TIMEOUT 120)
+
+# --headless --driver playback:DIR --mode watch over a recording made with --record; damaged
+# frames; the drivers headless refuses. Runs vgr-operator (no display): label integration.
+add_executable(test_app_headless_playback test_app_headless_playback.cpp)
+vgr_set_warnings(test_app_headless_playback)
+set_target_properties(test_app_headless_playback PROPERTIES AUTOMOC ON)
+target_include_directories(test_app_headless_playback PRIVATE ${PROJECT_SOURCE_DIR}/tests/closedloop)
+target_link_libraries(test_app_headless_playback PRIVATE Qt6::Core Qt6::Test)
+target_compile_definitions(test_app_headless_playback PRIVATE
+  VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>")
+add_dependencies(test_app_headless_playback vgr-operator)
+add_test(NAME test_app_headless_playback COMMAND test_app_headless_playback)
+set_tests_properties(test_app_headless_playback PROPERTIES LABELS integration TIMEOUT 180)

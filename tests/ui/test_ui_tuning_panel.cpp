@@ -116,6 +116,50 @@ class TuningPanelTest : public QObject {
         QCOMPARE(panel->stepTests()->chart()->runCount(), 1);
     }
 
+    void setPointIsDashedInItsRunsColour() {
+        panel->showSnapshot(withStepRun(test::makeStepRun(1, Axis::X, 70.0, 0.5)));
+        panel->showSnapshot(withStepRun(test::makeStepRun(2, Axis::X, -70.0, 0.8)));
+        ui::StepChart* chart = panel->stepTests()->chart();
+        for (int id : {1, 2}) {
+            QCOMPARE(chart->setpointPen(id).style(), Qt::DashLine);
+            QCOMPARE(chart->responsePen(id).style(), Qt::SolidLine);
+            QCOMPARE(chart->setpointPen(id).color(), chart->responsePen(id).color());
+        }
+        QVERIFY(chart->setpointPen(1).color() != chart->setpointPen(2).color());
+
+        // On screen: along run 1's set point (70 mm) over the first 0.4 s, where its response
+        // is still far below, the run's colour comes and goes: dashes, not a solid line.
+        QTest::qWait(50);
+        const QImage image = chart->grab().toImage();
+        const QColor colour = chart->setpointPen(1).color();
+        auto* series = chart->chart()->series().at(0);
+        const QPointF from = chart->chart()->mapToPosition(QPointF(0.02, 70.0), series);
+        const QPointF to = chart->chart()->mapToPosition(QPointF(0.40, 70.0), series);
+        const qreal dpr = image.devicePixelRatio();
+        int inColour = 0, transitions = 0, columns = 0;
+        bool previous = false;
+        for (int x = int(from.x() * dpr); x <= int(to.x() * dpr); ++x, ++columns) {
+            bool hit = false;
+            for (int dy = -1; dy <= 1; ++dy) {
+                const QColor c = image.pixelColor(x, int(std::lround(from.y() * dpr)) + dy);
+                hit = hit ||
+                      (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+                           std::abs(c.blue() - colour.blue()) <
+                       90);
+            }
+            inColour += hit;
+            if (columns > 0 && hit != previous) ++transitions;
+            previous = hit;
+        }
+        qInfo("set point row: %d of %d columns in the run's colour, %d dash edges", inColour,
+              columns, transitions);
+        panel->grab().save(test::screenshotPath("tuning_panel_set_point_dashed.png"));
+        QVERIFY(columns > 20);
+        QVERIFY(inColour > columns / 4);       // drawn in the run's colour...
+        QVERIFY(inColour < columns * 9 / 10);  // ...with gaps
+        QVERIFY(transitions >= 4);
+    }
+
     void runningRunUpdatesLiveWithoutMetrics() {
         auto full = test::makeStepRun(4, Axis::Z, 70.0, 0.5);
         auto partial = std::make_shared<StepRun>(*full);
