@@ -44,7 +44,7 @@ RecordControls::RecordControls(QSettings& store, QWidget* parent) : QWidget(pare
     // Wide enough for "REC 59:59 · 99,999 frames · 999.9 GB" at once: the figures change
     // every frame and must not make the tool bar jump.
     status_->setMinimumWidth(
-        status_->fontMetrics().horizontalAdvance(tr("REC 00:00 · 00000 frames · 000.0 MB")) + 16);
+        status_->fontMetrics().horizontalAdvance(tr("REC 00:00 · frames: 00000 · 000.0 MiB")) + 16);
     layout->addWidget(status_);
     setRecorder(nullptr);
 }
@@ -120,7 +120,7 @@ void RecordControls::refresh() {
     const RecordingProgress p = recorder_->recordingProgress();
     if (p.take == 0 || (p.take == shownTake_ && !p.active && !wasActive_)) return;
     const QString figures =
-        tr("%1 · %n frame(s) · %2", "elapsed time, frames, size on disk", p.frames)
+        tr("%1 · frames: %n · %2", "elapsed time, frames, size on disk", p.frames)
             .arg(clock(p.elapsedS), QLocale().formattedDataSize(qint64(p.bytes), 1));
     if (p.active) {
         status_->setText(tr("REC %1").arg(figures));
@@ -138,12 +138,11 @@ void RecordControls::refresh() {
         }
         if (wasActive_ || p.take != shownTake_) {
             // Said once, when the recording ends.
-            emit message(
-                p.stoppedBecause.empty()
-                    ? tr("Recording finished: %1 in %2")
-                          .arg(tr("%n frame(s)", "", p.frames), QString::fromStdString(p.dir))
-                    : tr("Recording stopped: %1 (%n frame(s) kept)", "", p.frames)
-                          .arg(QString::fromStdString(p.stoppedBecause)));
+            emit message(p.stoppedBecause.empty()
+                             ? tr("Recording finished in %1 (frames: %n)", "", p.frames)
+                                   .arg(QString::fromStdString(p.dir))
+                             : tr("Recording stopped: %1 (frames kept: %n)", "", p.frames)
+                                   .arg(QString::fromStdString(p.stoppedBecause)));
         }
     }
     wasActive_ = p.active;

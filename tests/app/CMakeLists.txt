@@ -21,6 +21,8 @@ endfunction()
 
 vgr_add_app_test(test_app_cloud test_app_cloud.cpp)
 vgr_add_app_test(test_app_tracking test_app_tracking.cpp)
+# Record from the window: incremental, stops on STOP, on close and on a full disk.
+vgr_add_app_test(test_app_window_recording test_app_window_recording.cpp)
 # A failed pick is not reported as tracking; status bar and mode bar agree; no text is cut.
 vgr_add_app_test(test_app_operator_messages test_app_operator_messages.cpp)
 

@@ -25,6 +25,8 @@ CellWindowFixture::CellWindowFixture(const std::string& uri) {
     }
     window_ = std::make_unique<ui::MainWindow>(cell_->session(), *store_,
                                                QStringList{QString::fromStdString(uri)});
+    recorder_ = std::make_unique<app::CellRecorder>(*cell_);
+    window_->setRecorder(recorder_.get());
     window_->resize(1500, 920);
     window_->show();
     if (!QTest::qWaitForWindowExposed(window_.get())) error_ = "the window was never exposed";
@@ -32,8 +34,10 @@ CellWindowFixture::CellWindowFixture(const std::string& uri) {
 
 CellWindowFixture::~CellWindowFixture() {
     // As the app does: the window lets go of the session before the cell stops and joins.
+    if (window_) window_->setRecorder(nullptr);
     if (window_) window_->setSession(nullptr);
     window_.reset();
+    recorder_.reset();
     cell_.reset();
 }
 

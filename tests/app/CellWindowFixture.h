@@ -3,6 +3,7 @@
 // built from a driver URI (drivers + RealtimeRuntime, as app/GuiMain does) and a MainWindow on
 // it, shown on the test's X server. Ground truth comes from the simulated cell.
 
+#include "app/CellRecorder.h"
 #include "app/CellSession.h"
 #include "drivers/sim/SimCell.h"
 #include "ui/MainWindow.h"
@@ -29,6 +30,9 @@ class CellWindowFixture {
     ui::MainWindow& window() { return *window_; }
     OperatorSession& session() { return cell_->session(); }
     sim::SimCell& cell() { return *cell_->simCell(); }
+    // The window's recorder (Record, Cell → Record…), as the app gives it to the window.
+    app::CellRecorder& recorder() { return *recorder_; }
+    QSettings& store() { return *store_; }
 
     // Processes events until `done` holds on the newest snapshot or `timeoutS` passes; returns
     // the last snapshot seen (nullptr if none came).
@@ -49,6 +53,7 @@ class CellWindowFixture {
     QTemporaryDir settingsDir_;
     std::unique_ptr<QSettings> store_;
     std::unique_ptr<app::CellSession> cell_;
+    std::unique_ptr<app::CellRecorder> recorder_;
     std::unique_ptr<ui::MainWindow> window_;
     std::string error_;
 };
