@@ -1,6 +1,7 @@
 #include "app/CellSession.h"
 
 #include "drivers/CameraMountedRobot.h"
+#include "drivers/playback/PlaybackCamera.h"
 #include "drivers/sim/SimCell.h"
 
 #include <chrono>
@@ -146,6 +147,10 @@ CellFile CellSession::currentCell() const {
     if (!cell.robotLatencyS && !cell.robotUri.empty())
         cell.robotLatencyS = config_.control.robotLatencyS;
     return cell;
+}
+
+PlaybackTransport* CellSession::playback() const {
+    return dynamic_cast<PlaybackCamera*>(drivers_.camera.get());
 }
 
 CellSession::~CellSession() {

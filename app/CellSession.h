@@ -3,6 +3,7 @@
 // runtime on top of them. Destroying it stops the robot and joins every thread.
 
 #include "app/CellConfiguration.h"
+#include "core/recording/PlaybackTransport.h"
 #include "core/runtime/RealtimeRuntime.h"
 #include "drivers/DriverFactory.h"
 
@@ -34,6 +35,8 @@ class CellSession {
     const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
     // The camera driver (the window's recorder reads its frames).
     const std::shared_ptr<Camera>& camera() const { return drivers_.camera; }
+    // The transport of a playback camera (playback:DIR); nullptr for any other camera.
+    PlaybackTransport* playback() const;
 
   private:
     CellSession() = default;

@@ -27,6 +27,7 @@ void CellWindowController::closeCell() {
     // The window lets go of the session and the recorder before the cell stops and joins its
     // threads; a recording still running is finished and closed first.
     window_.setRecorder(nullptr);
+    window_.setPlayback(nullptr);
     window_.setSession(nullptr);
     if (recorder_) recorder_->stopRecording();
     recorder_.reset();
@@ -64,6 +65,7 @@ void CellWindowController::showCell() {
     if (!cell_) return;
     recorder_ = std::make_unique<CellRecorder>(*cell_);
     window_.setRecorder(recorder_.get());
+    window_.setPlayback(cell_->playback());
     const std::string& uri = cell_->uri();
     // A cell read from a file is saved back into it; built-in cells and bare drivers are not.
     const bool fromFile =

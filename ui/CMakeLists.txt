@@ -29,6 +29,7 @@ target_sources(vgr_ui PRIVATE
   StopKeyFilter.h StopKeyFilter.cpp
   LoopStatusBar.h LoopStatusBar.cpp
   RecordControls.h RecordControls.cpp
+  PlaybackBar.h PlaybackBar.cpp
   GainTable.h GainTable.cpp
   StepChart.h StepChart.cpp
   StepRunCsv.h StepRunCsv.cpp

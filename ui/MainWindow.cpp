@@ -11,6 +11,7 @@
 #include "ui/LoopStatusBar.h"
 #include "ui/ObservationView.h"
 #include "ui/PickAnchor.h"
+#include "ui/PlaybackBar.h"
 #include "ui/RecordControls.h"
 #include "ui/StepTestPanel.h"
 #include "ui/StereoCalibrationDialog.h"
@@ -77,6 +78,8 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     splitter->setStretchFactor(1, 2);
     splitter->setSizes({900, 600});
     layout->addWidget(splitter, 1);
+    playback_ = new PlaybackBar(central);
+    layout->addWidget(playback_);
     setCentralWidget(central);
 
     // The operator's hints in a label that wraps onto a second line, left of the loop figures:
@@ -91,6 +94,7 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     status_ = new LoopStatusBar(statusBar());
     record_ = new RecordControls(store_, this);
     connect(record_, &RecordControls::message, this, [this](const QString& m) { showHint(m); });
+    connect(playback_, &PlaybackBar::damagedFrame, this, [this](const QString& m) { showHint(m); });
     buildOverlayToolBar();
     buildMenus();
     QMenu* view = menuBar()->actions().at(1)->menu();
@@ -331,8 +335,11 @@ void MainWindow::setSession(OperatorSession* session) {
 
 void MainWindow::setRecorder(SessionRecorder* recorder) { record_->setRecorder(recorder); }
 
+void MainWindow::setPlayback(PlaybackTransport* transport) { playback_->setTransport(transport); }
+
 void MainWindow::refresh() {
     record_->refresh();  // the recording's figures move even when the snapshot does not
+    playback_->refresh();
     if (!session_) return;
     auto snapshot = session_->snapshot();
     if (!snapshot) return;

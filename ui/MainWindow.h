@@ -5,6 +5,7 @@
 // calls never block. It owns no worker and knows no driver: the app builds the session and, when
 // the operator picks another cell (driverChangeRequested), rebuilds it and calls setSession.
 
+#include "core/recording/PlaybackTransport.h"
 #include "core/recording/SessionRecorder.h"
 #include "core/runtime/OperatorSession.h"
 #include "core/runtime/PoseHistory.h"
@@ -33,6 +34,7 @@ class HandEyeCalibrationDialog;
 class StereoCalibrationDialog;
 class ImageView;
 class LoopStatusBar;
+class PlaybackBar;
 class RecordControls;
 class StopKeyFilter;
 class TuningPanel;
@@ -51,6 +53,8 @@ class MainWindow : public QMainWindow {
     // What Record and Cell → Record… record with (the app's, over the open cell's camera);
     // nullptr while there is none. A running recording is stopped first.
     void setRecorder(SessionRecorder* recorder);
+    // A playback cell's transport (the bar under the image); nullptr hides the bar.
+    void setPlayback(PlaybackTransport* transport);
     // Reads the newest snapshot and updates every view (the timer calls this).
     void refresh();
 
@@ -62,6 +66,7 @@ class MainWindow : public QMainWindow {
     CellMenu* cellMenu() const { return cellMenu_; }
     LoopStatusBar* loopStatus() const { return status_; }
     RecordControls* recordControls() const { return record_; }
+    PlaybackBar* playbackBar() const { return playback_; }
     // The hint the status bar shows now (what the last click or action led to); empty when none.
     QString hint() const;
     QTabWidget* sideTabs() const { return sideTabs_; }
@@ -115,6 +120,7 @@ class MainWindow : public QMainWindow {
     QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;
     RecordControls* record_ = nullptr;
+    PlaybackBar* playback_ = nullptr;
     StopKeyFilter* stopKeys_ = nullptr;
     StereoCalibrationDialog* stereoCalibration_ = nullptr;
     HandEyeCalibrationDialog* handEyeCalibration_ = nullptr;

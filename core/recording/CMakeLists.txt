@@ -4,5 +4,6 @@ target_sources(vgr_core PRIVATE
   PcdFile.h PcdFile.cpp
   RecordingWriter.h RecordingWriter.cpp
   SessionRecorder.h
+  PlaybackTransport.h
   LiveRecorder.h LiveRecorder.cpp)
 target_link_libraries(vgr_core PRIVATE opencv_imgcodecs)

@@ -1,3 +1,2 @@
-# Replay of recordings as a camera.
-target_sources(vgr_drivers PRIVATE
-  PlaybackCamera.h PlaybackCamera.cpp)
+#Replay of recordings as a camera.
+target_sources(vgr_drivers PRIVATE PlaybackCamera.h PlaybackCamera.cpp)

@@ -83,35 +83,154 @@ Status PlaybackCamera::start() {
     if (running_) return Status::success();
     stopRequested_ = false;
     running_ = true;
+    {
+        std::lock_guard lock(transportMutex_);
+        state_.count = framePaths_.size();
+    }
     thread_ = std::thread([this] { run(); });
     return Status::success();
 }
 
 void PlaybackCamera::stop() {
-    stopRequested_ = true;
-    if (thread_.joinable()) thread_.join();  // the loop checks the flag at least every period
+    {
+        std::lock_guard lock(transportMutex_);
+        stopRequested_ = true;
+    }
+    transportChanged_.notify_all();
+    if (thread_.joinable()) thread_.join();  // the loop waits at most one period
     running_ = false;
+}
+
+void PlaybackCamera::play() {
+    {
+        std::lock_guard lock(transportMutex_);
+        state_.playing = true;
+    }
+    transportChanged_.notify_all();
+}
+
+void PlaybackCamera::pause() {
+    std::lock_guard lock(transportMutex_);
+    state_.playing = false;
+}
+
+void PlaybackCamera::step(int frames) {
+    {
+        std::lock_guard lock(transportMutex_);
+        state_.playing = false;
+        pendingStep_ += frames;
+    }
+    transportChanged_.notify_all();
+}
+
+void PlaybackCamera::seek(std::size_t index) {
+    {
+        std::lock_guard lock(transportMutex_);
+        pendingSeek_ = std::min(index, framePaths_.size() - 1);
+        pendingStep_ = 0;
+    }
+    transportChanged_.notify_all();
+}
+
+void PlaybackCamera::setSpeed(double speed) {
+    std::lock_guard lock(transportMutex_);
+    state_.speed = speed <= 0.0 ? 0.0 : std::clamp(speed, 0.25, 4.0);
+}
+
+PlaybackState PlaybackCamera::playbackState() const {
+    std::lock_guard lock(transportMutex_);
+    PlaybackState s = state_;
+    s.count = framePaths_.size();
+    return s;
+}
+
+// Called with the transport lock held: a seek or a step first, else the next frame while
+// playing; waits (bounded) while paused with nothing asked.
+std::optional<PlaybackCamera::Next> PlaybackCamera::nextFrame(std::unique_lock<std::mutex>& lock) {
+    const auto count = static_cast<long>(framePaths_.size());
+    transportChanged_.wait_for(lock, std::chrono::milliseconds(50), [&] {
+        return stopRequested_ || state_.playing || pendingSeek_ || pendingStep_ != 0;
+    });
+    if (stopRequested_) return std::nullopt;
+    if (pendingSeek_) {
+        const std::size_t index = *pendingSeek_;
+        pendingSeek_.reset();
+        return Next{index, +1, false};
+    }
+    if (pendingStep_ != 0) {
+        const long target =
+            std::clamp(static_cast<long>(state_.index) + pendingStep_, 0L, count - 1);
+        const int direction = pendingStep_ > 0 ? +1 : -1;
+        pendingStep_ = 0;
+        return Next{static_cast<std::size_t>(target), direction, false};
+    }
+    if (!state_.playing) return std::nullopt;
+    const std::size_t index = shownAny_ ? (state_.index + 1) % framePaths_.size() : 0;
+    return Next{index, +1, true};
 }
 
 void PlaybackCamera::run() {
     using Clock = std::chrono::steady_clock;
-    const auto period = std::chrono::duration<double>(1.0 / fps_);
-    auto next = Clock::now();
-    std::size_t index = 0;
-    std::uint64_t sequence = 0;
     const auto t0 = Clock::now();
+    auto next = Clock::now();
+    std::uint64_t sequence = 0;
+    const std::size_t count = framePaths_.size();
     while (!stopRequested_) {
-        auto frame = readFrame(index);
-        if (!frame) {
-            reportError(frame.error());
-            break;
+        std::optional<Next> want;
+        double speed = 1.0;
+        {
+            std::unique_lock lock(transportMutex_);
+            want = nextFrame(lock);
+            speed = state_.speed;
         }
-        frame->sequence = ++sequence;  // keeps increasing across loops
+        if (!want) {
+            next = Clock::now();  // paused: playing again starts at once, without a burst
+            continue;
+        }
+        // A damaged frame is reported and skipped for the next good one in the direction of
+        // travel; a recording with no good frame at all pauses.
+        std::size_t index = want->index;
+        std::optional<Frame> frame;
+        for (std::size_t tries = 0; tries < count && !stopRequested_; ++tries) {
+            auto read = readFrame(index);
+            if (read) {
+                frame = std::move(read).value();
+                break;
+            }
+            reportError(read.error());
+            {
+                std::lock_guard lock(transportMutex_);
+                ++state_.damagedFrames;
+                state_.lastProblem = read.error();
+            }
+            index = (index + count + static_cast<std::size_t>(want->direction)) % count;
+        }
+        if (!frame) {
+            std::lock_guard lock(transportMutex_);
+            state_.playing = false;
+            continue;
+        }
+        frame->sequence = ++sequence;  // keeps increasing across loops, steps and seeks
         frame->timestampS = std::chrono::duration<double>(Clock::now() - t0).count();
-        frames_.publish(std::make_shared<const Frame>(std::move(frame).value()));
-        index = (index + 1) % framePaths_.size();
-        next += std::chrono::duration_cast<Clock::duration>(period);
-        std::this_thread::sleep_until(next);
+        frames_.publish(std::make_shared<const Frame>(std::move(*frame)));
+        {
+            std::lock_guard lock(transportMutex_);
+            state_.index = index;
+            state_.frameFile = fs::path(framePaths_[index]).filename().string() + ".pcd";
+            ++state_.framesPublished;
+            shownAny_ = true;
+        }
+        if (!want->paced || speed <= 0.0) {
+            next = Clock::now();
+            continue;
+        }
+        next += std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(1.0 / (fps_ * speed)));
+        // Wake early for a pause, a step or a seek; a slow read does not build up a burst.
+        if (next < Clock::now()) next = Clock::now();
+        std::unique_lock lock(transportMutex_);
+        transportChanged_.wait_until(
+            lock, next, [&] { return stopRequested_ || pendingSeek_ || pendingStep_ != 0; });
     }
     running_ = false;
 }

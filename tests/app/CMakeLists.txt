@@ -23,6 +23,11 @@ vgr_add_app_test(test_app_cloud test_app_cloud.cpp)
 vgr_add_app_test(test_app_tracking test_app_tracking.cpp)
 # Record from the window: incremental, stops on STOP, on close and on a full disk.
 vgr_add_app_test(test_app_window_recording test_app_window_recording.cpp)
+# The transport bar of a playback cell: pause, step, slider, speed, a damaged frame, perception.
+vgr_add_app_test(test_app_playback_transport test_app_playback_transport.cpp)
+target_compile_definitions(test_app_playback_transport PRIVATE
+  VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>")
+add_dependencies(test_app_playback_transport vgr-operator)
 # A failed pick is not reported as tracking; status bar and mode bar agree; no text is cut.
 vgr_add_app_test(test_app_operator_messages test_app_operator_messages.cpp)
 

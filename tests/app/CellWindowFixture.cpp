@@ -8,7 +8,7 @@
 
 namespace vgr::test {
 
-CellWindowFixture::CellWindowFixture(const std::string& uri) {
+CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth) {
     // A settings file of its own: no remembered geometry or dock layout from earlier runs.
     store_ = std::make_unique<QSettings>(settingsDir_.filePath("vgr-operator.ini"),
                                          QSettings::IniFormat);
@@ -19,7 +19,7 @@ CellWindowFixture::CellWindowFixture(const std::string& uri) {
         return;
     }
     cell_ = std::move(opened).value();
-    if (!cell_->simCell()) {
+    if (needsTruth && !cell_->simCell()) {
         error_ = uri + " is not a simulated cell: the tests need its ground truth";
         return;
     }
@@ -27,6 +27,7 @@ CellWindowFixture::CellWindowFixture(const std::string& uri) {
                                                QStringList{QString::fromStdString(uri)});
     recorder_ = std::make_unique<app::CellRecorder>(*cell_);
     window_->setRecorder(recorder_.get());
+    window_->setPlayback(cell_->playback());
     window_->resize(1500, 920);
     window_->show();
     if (!QTest::qWaitForWindowExposed(window_.get())) error_ = "the window was never exposed";

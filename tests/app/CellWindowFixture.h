@@ -21,7 +21,8 @@ namespace vgr::test {
 class CellWindowFixture {
   public:
     // Opens `uri` and shows the window; check ok() and error() afterwards.
-    explicit CellWindowFixture(const std::string& uri);
+    // `needsTruth`: refuse a cell without the simulator's ground truth (a playback has none).
+    explicit CellWindowFixture(const std::string& uri, bool needsTruth = true);
     ~CellWindowFixture();
 
     bool ok() const { return window_ != nullptr; }
@@ -29,6 +30,7 @@ class CellWindowFixture {
 
     ui::MainWindow& window() { return *window_; }
     OperatorSession& session() { return cell_->session(); }
+    app::CellSession& cellSession() { return *cell_; }
     sim::SimCell& cell() { return *cell_->simCell(); }
     // The window's recorder (Record, Cell → Record…), as the app gives it to the window.
     app::CellRecorder& recorder() { return *recorder_; }
