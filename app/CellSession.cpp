@@ -43,6 +43,8 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     cell->cellFile_ = cellFile;
     cell->drivers_ = std::move(drivers).value();
     DriverSet& d = cell->drivers_;
+    cell->simulator_ = sim::simulatedCellBehind(*d.camera);
+    const std::shared_ptr<sim::SimCell>& simulator = cell->simulator_;
 
     // Configuration: the cell file, and what the arm reports where the file is silent (under an
     // egm robot, the simulated arm the virtual controller plays).
@@ -54,10 +56,10 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     // reports (the cell's own arm stays unused).
     const bool externalRobot = cellFile.robotUri.rfind("egm:", 0) == 0;
     if (externalRobot) {
-        if (!d.cell)
+        if (!simulator)
             return R::failure("robot " + cellFile.robotUri +
                               ": the simulated camera is the only camera that can ride on it");
-        std::weak_ptr<sim::SimCell> weakCell = d.cell;
+        std::weak_ptr<sim::SimCell> weakCell = simulator;
         auto robot = makeRobot(
             cellFile.robotUri,
             [weakCell] {
@@ -67,18 +69,18 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
             cellFile.egm ? &*cellFile.egm : nullptr);
         if (!robot) return R::failure(robot.error());
         d.robot = robot.value();
-        const Pose initial = d.cell->scene().robot.initialToolInBase;
-        d.cell->followExternalTool([r = d.robot, initial](double t) {
+        const Pose initial = simulator->scene().robot.initialToolInBase;
+        simulator->followExternalTool([r = d.robot, initial](double t) {
             const RobotState s = r->state();
             return s.linkHealthy ? extrapolatedToolPose(s, t, 0.05)
                                  : (s.timestampS > 0.0 ? s.toolInBase : initial);
         });
     }
-    if (d.cell) {
-        if (Status s = d.cell->startRealtime(); !s)
+    if (simulator) {
+        if (Status s = simulator->startRealtime(); !s)
             return R::failure("simulated cell: " + s.message());
     }
-    const bool robotRequired = d.cell || externalRobot;
+    const bool robotRequired = simulator || externalRobot;
     if (Status s = d.robot->connect(); !s && robotRequired)
         return R::failure("robot: " + s.message());
     if (Status s = d.robot->setEnabled(true); !s && robotRequired)
@@ -86,9 +88,8 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     if (Status s = d.camera->start(); !s) return R::failure("camera: " + s.message());
 
     RobotPort port;
-    std::shared_ptr<sim::SimCell> simCell = d.cell;
-    port.clock = simCell ? std::function<double()>([simCell] { return simCell->now(); })
-                         : std::function<double()>(steadySeconds);
+    port.clock = simulator ? std::function<double()>([simulator] { return simulator->now(); })
+                           : std::function<double()>(steadySeconds);
     std::shared_ptr<Robot> robot = d.robot;
     if (config->cameraMount)
         robot = std::make_shared<CameraMountedRobot>(robot, *config->cameraMount);
@@ -107,33 +108,18 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     settings.startTrackingOnSelect = false;
     cell->runtime_ = std::make_unique<RealtimeRuntime>(d.camera->frames(), d.camera->intrinsics(),
                                                        port, settings);
-    if (d.cell) cell->installHandTarget();
     cell->runtime_->start();
     return cell;
 }
 
-void CellSession::installHandTarget() {
-    std::shared_ptr<sim::SimCell> simCell = drivers_.cell;
-    const std::string name = simCell->scene().defaults.trackTarget;
-    if (name.empty()) return;
-    const Intrinsics in = drivers_.camera->intrinsics();
-    runtime_->setHandTargetDragger([simCell, name, in](cv::Point2i px) {
-        // The operator slides the plate on its own plane: cast the pixel's ray onto it.
-        const sim::CellTruth truth = simCell->truthAt(simCell->now());
-        const sim::ObjectTruth* target = truth.find(name);
-        if (target == nullptr) return;
-        const Eigen::Vector3d ray =
-            truth.cameraInBase.linear() *
-            Eigen::Vector3d((px.x - in.cx) / in.fx, (px.y - in.cy) / in.fy, 1.0);
-        const Eigen::Vector3d origin = truth.cameraInBase.translation();
-        const double planeZ = target->poseInBase.translation().z();
-        if (std::abs(ray.z()) < 1e-6) return;
-        const double s = (planeZ - origin.z()) / ray.z();
-        if (s <= 0.0) return;
-        Pose pose = target->poseInBase;
-        pose.translation() = origin + s * ray;
-        simCell->setObjectOverride(name, pose);
-    });
+std::function<void(cv::Point2i)> CellSession::handTargetMover() const {
+    if (!simulator_) return {};
+    const std::string name = simulator_->scene().defaults.trackTarget;
+    if (name.empty()) return {};
+    std::weak_ptr<sim::SimCell> cell = simulator_;
+    return [cell, name](cv::Point2i px) {
+        if (const auto c = cell.lock()) c->slideObjectToPixel(name, Eigen::Vector2d(px.x, px.y));
+    };
 }
 
 CellFile CellSession::currentCell() const {
@@ -152,7 +138,7 @@ CellSession::~CellSession() {
     if (runtime_) runtime_->shutdown();  // stops the robot first
     if (drivers_.camera) drivers_.camera->stop();
     if (drivers_.robot) drivers_.robot->disconnect();
-    if (drivers_.cell) drivers_.cell->stopRealtime();
+    if (simulator_) simulator_->stopRealtime();
 }
 
 }  // namespace vgr::app

@@ -5,7 +5,11 @@
 #include "app/CellConfiguration.h"
 #include "core/runtime/RealtimeRuntime.h"
 #include "drivers/DriverFactory.h"
+#include "drivers/sim/SimCell.h"
 
+#include <opencv2/core/types.hpp>
+
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -31,16 +35,19 @@ class CellSession {
     // watchdog ages and perception settings the runtime runs on, written out in full.
     CellFile currentCell() const;
     // The simulated cell behind the drivers (its ground truth), or nullptr for real hardware.
-    const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
+    const std::shared_ptr<sim::SimCell>& simCell() const { return simulator_; }
+    // Moves the simulated cell's hand-moved target to under a pixel; empty when the cell has
+    // none (real hardware, or a scene without a track target).
+    std::function<void(cv::Point2i)> handTargetMover() const;
 
   private:
     CellSession() = default;
-    void installHandTarget();
 
     std::string uri_;
     CellFile cellFile_;
     CellConfiguration config_;
     DriverSet drivers_;
+    std::shared_ptr<sim::SimCell> simulator_;  // what only the simulated cell has
     std::unique_ptr<RealtimeRuntime> runtime_;
 };
 

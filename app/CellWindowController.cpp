@@ -57,6 +57,7 @@ bool CellWindowController::saveCell(const std::string& path) {
 
 void CellWindowController::showCell() {
     if (!cell_) return;
+    window_.setHandTargetMover(cell_->handTargetMover());
     const std::string& uri = cell_->uri();
     // A cell read from a file is saved back into it; built-in cells and bare drivers are not.
     const bool fromFile =

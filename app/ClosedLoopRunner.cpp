@@ -8,8 +8,7 @@
 #include "app/ScriptedOperator.h"
 #include "app/TruthMeasurement.h"
 #include "core/recording/RecordingWriter.h"
-#include "core/runtime/ControlStage.h"
-#include "core/runtime/TrackingStage.h"
+#include "core/runtime/CellLoop.h"
 #include "drivers/CameraMountedRobot.h"
 #include "drivers/DriverFactory.h"
 #include "drivers/sim/SimCell.h"
@@ -148,11 +147,26 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     }
     if (Status s = camera->start(); !s) return fail(kExitDriverFailed, "camera: " + s.message());
 
-    PoseHistory cameraPoses;
-    TrackingStage tracking(cfg.perception, cameraPoses);
-    ControlStage control(cfg.gains, cfg.limits, cfg.control, cameraPoses);
-    tracking.setIntrinsics(camera->intrinsics());
-    tracking.setContourPreview(cfg.control.contourSpeedMmS * cfg.contourPreviewS);
+    // The same wiring of stages as the window's runtime; this runner owns only the clock (the
+    // simulated one, or the steady clock's ticks in real time) and the scripted operator.
+    RobotPort port;
+    port.clock = [&cell] { return cell.now(); };
+    port.state = [robot] { return robot->state(); };
+    port.send = [robot](const RobotCommand& c) { return robot->send(c); };
+    port.stopNow = [robot] { robot->stopNow(); };
+    port.enable = [robot] { return robot->setEnabled(true); };
+    port.linkStatus = [robot] { return robot->linkStatus(); };
+    RuntimeSettings settings;
+    settings.perception = cfg.perception;
+    settings.control = cfg.control;
+    settings.limits = cfg.limits;
+    settings.gains = cfg.gains;
+    settings.contourPreviewS = cfg.contourPreviewS;
+    settings.startTrackingOnSelect = true;
+    // The report reads the step run every tick: the snapshots follow the control rate.
+    settings.snapshotRateHz = cfg.control.rateHz;
+    CellLoop loop(camera->frames(), camera->intrinsics(), port, settings);
+    const ControlStage& control = loop.controlStage();
     ScriptedOperator scriptedOperator(options, scene, targetName);
 
     std::optional<RecordingWriter> recorder;
@@ -179,16 +193,12 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
 
     bool stepStarted = false;
     double startedAtS = 0.0;
-    std::shared_ptr<const TargetObservation> observation;
     std::optional<ContourPath> contourPath;
     std::vector<ResponseSample> stepTruth;
     double stepT0 = -1.0;
     int frames = 0;
     const auto ticks = static_cast<long>(std::llround(durationS / tickS));
-    {
-        const RobotState initial = robot->state();
-        cameraPoses.push(initial.timestampS, initial.toolInBase);
-    }
+    loop.sampleRobot();  // the pose the first frame was taken from
 
     // Real time: ticks on the steady clock from here; frames are taken from the camera's mailbox.
     const auto wallStart = std::chrono::steady_clock::now();
@@ -202,7 +212,6 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
             std::this_thread::sleep_until(
                 wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                 std::chrono::duration<double>(now)));
-            now = cell.now();
             delivered.clear();
             auto [frame, version] = camera->frames().latestWithVersion();
             if (frame && version != seenFrame) delivered.push_back(frame);
@@ -210,28 +219,21 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
         } else {
             delivered = cell.advanceTo(now);
         }
-        const RobotState state = robot->state();
-        cameraPoses.push(state.timestampS, state.toolInBase);
+        const RobotSample sample = loop.sampleRobot();
+        now = sample.nowS;
 
         for (const auto& frame : delivered) {
             ++frames;
             const auto truth = cell.truthOfFrame(frame->sequence);
-            if (Status s = scriptedOperator.beforeFrame(cell, truth ? &*truth : nullptr, tracking);
-                !s)
+            if (Status s = scriptedOperator.beforeFrame(cell, truth ? &*truth : nullptr, loop); !s)
                 return fail(kExitBadInput, s.message());
             const bool wasStarted = scriptedOperator.started();
-            TrackingResult result = tracking.process(*frame);
-            observation = result.observation;
-            auto go = scriptedOperator.afterFrame(result);
+            const TrackingResult result = loop.processFrame(*frame);
+            auto go = scriptedOperator.afterFrame(result, loop);
             if (!go) return fail(kExitStopped, go.error());
             if (go.value()) {
                 startedAtS = now;
-                if (contourMode) {
-                    contourPath = result.contourPath;
-                    control.startContour(*contourPath, state, now);
-                } else {
-                    control.startTracking(state, now);
-                }
+                if (contourMode) contourPath = result.contourPath;
             }
 
             if (wasStarted && truth) {
@@ -255,7 +257,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                     }
                 } else {
                     TrackedFrame f;
-                    f.observation = observation.get();
+                    f.observation = result.observation.get();
                     f.truth = &*truth;
                     f.targetName = targetName;
                     f.perceptionMs = result.perceptionMs;
@@ -273,24 +275,22 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                 Status s = recorder->writeFrame(*frame);
                 if (s)
                     s = recorder->appendTelemetry(frameTelemetryLine(
-                        *frame, *observation, truth ? &*truth : nullptr, targetName));
+                        *frame, *result.observation, truth ? &*truth : nullptr, targetName));
                 if (!s) return fail(kExitOutputFailed, "--record: " + s.message());
             }
         }
 
         const bool started = scriptedOperator.started();
         if (stepMode && started && !stepStarted && now - startedAtS >= 1.0) {
-            control.startStepTest(step.axis, step.amplitude, step.recordS, state, now);
+            loop.startStepTest(step.axis, step.amplitude, step.recordS);
             stepStarted = true;
         }
 
-        const ControlOutput out = control.tick(now, state, observation);
+        const ControlOutput out = loop.controlTick(sample);
         if (stepT0 < 0.0 && control.stepStartTime()) stepT0 = *control.stepStartTime();
-        if (out.stopRobot) robot->stopNow();
-        if (out.command) robot->send(*out.command);
-        control.refreshSnapshots(now);
         if (recorder) {
-            if (Status s = recorder->appendTelemetry(tickTelemetryLine(now, state, control, out));
+            if (Status s =
+                    recorder->appendTelemetry(tickTelemetryLine(now, sample.state, control, out));
                 !s)
                 return fail(kExitOutputFailed, "--record: " + s.message());
         }

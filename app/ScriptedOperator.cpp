@@ -42,7 +42,7 @@ ScriptedOperator::ScriptedOperator(const AppOptions& options, const sim::Scene& 
       targetName_(std::move(targetName)) {}
 
 Status ScriptedOperator::beforeFrame(const sim::SimCell& cell, const sim::CellTruth* truth,
-                                     TrackingStage& tracking) {
+                                     OperatorSession& session) {
     if (started_ || requested_) return Status::success();
     if (contour_) {
         ContourPoints points;
@@ -59,7 +59,7 @@ Status ScriptedOperator::beforeFrame(const sim::SimCell& cell, const sim::CellTr
             points.startPx = *a;
             points.endPx = *b;
         }
-        tracking.requestContour(points);
+        session.setContourPoints(points);
         requested_ = true;
         return Status::success();
     }
@@ -67,13 +67,13 @@ Status ScriptedOperator::beforeFrame(const sim::SimCell& cell, const sim::CellTr
     const sim::ObjectTruth* t = truth->find(targetName_);
     if (t == nullptr || !clearOfNearerObjects(*truth, *t)) return Status::success();
     if (auto px = pixelOf(cell, t->poseInBase.translation())) {
-        tracking.requestSelect(*px);
+        session.selectTarget(*px);
         requested_ = true;
     }
     return Status::success();
 }
 
-Result<bool> ScriptedOperator::afterFrame(const TrackingResult& result) {
+Result<bool> ScriptedOperator::afterFrame(const TrackingResult& result, OperatorSession& session) {
     if (started_) return false;
     if (!requested_) return false;
     if (!result.problem.empty()) lastProblem_ = result.problem;
@@ -81,6 +81,7 @@ Result<bool> ScriptedOperator::afterFrame(const TrackingResult& result) {
                                 : result.observation->status == TargetStatus::Locked;
     if (ready) {
         started_ = true;
+        if (contour_) session.startContour();  // the path has depth: it starts on the next tick
         return true;
     }
     requested_ = false;  // try again on the next frame

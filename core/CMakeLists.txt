@@ -22,6 +22,7 @@ target_sources(vgr_core PRIVATE
   runtime/TrackingStage.h runtime/TrackingStage.cpp
   runtime/ContourGuide.h runtime/ContourGuide.cpp
   runtime/ControlStage.h runtime/ControlStage.cpp
+  runtime/CellLoop.h runtime/CellLoop.cpp
   runtime/RealtimeRuntime.h runtime/RealtimeRuntime.cpp)
 
 # Each area lists its own sources, so that work in one never edits another's list.

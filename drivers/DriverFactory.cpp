@@ -36,10 +36,11 @@ Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& optio
     if (scheme == "sim") {
         auto scene = sim::loadScene(rest.empty() ? "paper-tracking" : rest);
         if (!scene) return R::failure("driver '" + uri + "': " + scene.error());
+        // Both faces keep the cell alive (shared ownership of the cell, pointing at its face).
+        const auto cell = sim::SimCell::create(std::move(scene).value(), options.seed);
         DriverSet set;
-        set.cell = std::make_shared<sim::SimCell>(std::move(scene).value(), options.seed);
-        set.camera = set.cell->camera();
-        set.robot = set.cell->robot();
+        set.camera = std::shared_ptr<Camera>(cell, cell->camera().get());
+        set.robot = std::shared_ptr<Robot>(cell, cell->robot().get());
         return set;
     }
     if (scheme == "playback") {

@@ -18,14 +18,12 @@
 #include <string>
 
 namespace vgr {
-namespace sim {
-class SimCell;
-}
 
+// The drivers of a cell, whatever they are. What only a simulated cell has (its truth, the
+// hand-moved target) is asked for apart: sim::simulatedCellBehind(*camera).
 struct DriverSet {
     std::shared_ptr<Camera> camera;
     std::shared_ptr<Robot> robot;
-    std::shared_ptr<sim::SimCell> cell;  // set for the simulated cell only
 };
 
 struct DriverOptions {

@@ -122,7 +122,7 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     });
     connect(image_, &ImageView::pixelClicked, this, &MainWindow::onImageClicked);
     connect(image_, &ImageView::handTargetDragged, this, [this](QPoint px) {
-        if (session_ && session_->canDragHandTarget()) session_->dragHandTarget({px.x(), px.y()});
+        if (session_ && handTargetMover_) handTargetMover_({px.x(), px.y()});
     });
 
     connect(tuning_, &TuningPanel::gainsChanged, this, [this](const GainProfile& p) {
@@ -138,7 +138,7 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     });
 
     tuning_->setGains(session.gains());
-    modeBar_->setCanMovePlate(session.canDragHandTarget());
+    modeBar_->setCanMovePlate(false);
 
     refreshTimer_.setTimerType(Qt::CoarseTimer);
     connect(&refreshTimer_, &QTimer::timeout, this, &MainWindow::refresh);
@@ -279,6 +279,11 @@ void MainWindow::closeCalibrationDialogs() {
     delete handEyeCalibration_;
 }
 
+void MainWindow::setHandTargetMover(std::function<void(cv::Point2i)> mover) {
+    handTargetMover_ = std::move(mover);
+    modeBar_->setCanMovePlate(static_cast<bool>(handTargetMover_));
+}
+
 void MainWindow::setSession(OperatorSession* session) {
     closeCalibrationDialogs();
     session_ = session;
@@ -288,7 +293,7 @@ void MainWindow::setSession(OperatorSession* session) {
     selectedPixel_.reset();
     clearContour();
     cloud_->frameNextCloud();  // another cell: its cloud can be anywhere
-    modeBar_->setCanMovePlate(session_ && session_->canDragHandTarget());
+    setHandTargetMover({});
     if (session_)
         tuning_->setGains(session_->gains());
     else

@@ -15,6 +15,7 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -43,6 +44,10 @@ class MainWindow : public QMainWindow {
 
     // Another session after a driver change; nullptr while the app rebuilds it.
     void setSession(OperatorSession* session);
+    // The simulated cell's hand-moved target (the paper's Perspex plate), dragged to a pixel:
+    // only a simulator has one, so the app gives it apart from the session (empty: none). A
+    // new session forgets it.
+    void setHandTargetMover(std::function<void(cv::Point2i)> mover);
     // Reads the newest snapshot and updates every view (the timer calls this).
     void refresh();
 
@@ -92,6 +97,7 @@ class MainWindow : public QMainWindow {
     void saveSettings();
 
     OperatorSession* session_;
+    std::function<void(cv::Point2i)> handTargetMover_;
     QSettings& store_;
     QStringList driverUris_;
     UiSettings settings_;

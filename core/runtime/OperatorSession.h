@@ -137,10 +137,6 @@ class OperatorSession {
 
     virtual GainProfile gains() const = 0;
     virtual void setGains(const GainProfile& profile) = 0;
-
-    // The simulated cell's hand-moved target (the paper's Perspex plate), dragged to a pixel.
-    virtual bool canDragHandTarget() const = 0;
-    virtual void dragHandTarget(cv::Point2i pixel) = 0;
 };
 
 }  // namespace vgr

@@ -1,48 +1,18 @@
 #pragma once
-// The real-time runtime (docs/architecture.md, "Threads"): a tracker thread that waits for each new
-// camera frame and runs perception, and a control thread at a fixed rate that runs the six loops
-// and sends one command per tick. They talk through newest-value mailboxes; the GUI reads coalesced
-// snapshots and sends operator actions as messages, so no call here blocks the caller on a worker.
-//
-// The runtime knows the hardware only through ports (functions), so core stays free of drivers.
+// The real-time runtime (docs/architecture.md, "Threads"): the cell's loop (CellLoop) on two
+// threads, a tracker thread that waits for each new camera frame and runs perception, and a
+// control thread at a fixed rate that runs the six loops and sends one command per tick. They
+// talk through newest-value mailboxes; the GUI reads coalesced snapshots and sends operator
+// actions as messages, so no call here blocks the caller on a worker.
 
-#include "core/runtime/ControlStage.h"
-#include "core/runtime/Mailbox.h"
-#include "core/runtime/OperatorSession.h"
-#include "core/runtime/TrackingStage.h"
+#include "core/runtime/CellLoop.h"
 
 #include <atomic>
-#include <functional>
-#include <mutex>
 #include <thread>
-#include <variant>
-#include <vector>
 
 namespace vgr {
 
-struct RobotPort {
-    std::function<double()> clock;  // seconds, the clock of frame and robot-state timestamps
-    std::function<RobotState()> state;
-    std::function<Status(const RobotCommand&)> send;
-    std::function<void()> stopNow;  // callable from any thread
-    // Called on the control thread when the operator starts a motion: a robot that stopped, or
-    // whose link was lost, moves again only then. Optional.
-    std::function<Status()> enable;
-    // The link to the controller, for the GUI (allocates; called at the snapshot rate). Optional.
-    std::function<RobotLinkStatus()> linkStatus;
-};
-
-struct RuntimeSettings {
-    PerceptionConfig perception;
-    ControlSettings control;
-    SafetyLimits limits;
-    GainProfile gains;
-    bool startTrackingOnSelect = true;  // the paper's behaviour; else the operator presses Start
-    double snapshotRateHz = 30.0;
-    double contourPreviewS = 0.25;  // contour slant measured this far ahead at the set speed
-};
-
-class RealtimeRuntime final : public OperatorSession {
+class RealtimeRuntime final : public CellLoop {
   public:
     RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, RobotPort robot,
                     RuntimeSettings settings);
@@ -52,88 +22,12 @@ class RealtimeRuntime final : public OperatorSession {
     // Stops the robot, then joins both threads (each wakes at least every 50 ms).
     void shutdown();
 
-    // OperatorSession
-    std::shared_ptr<const SessionSnapshot> snapshot() const override;
-    void selectTarget(cv::Point2i pixel) override;
-    void startTracking() override;
-    void setContourPoints(const ContourPoints& points) override;
-    void startContour() override;
-    void startStepTest(Axis axis, double amplitude, double durationS) override;
-    void startAutotune(Axis axis) override;
-    void startCalibrationMoves(std::shared_ptr<const calib::HandEyePosePlan> plan) override;
-    void calibrationSampleTaken() override;
-    SafetyLimits safetyLimits() const override { return settings_.limits; }
-    void stop() override;
-    GainProfile gains() const override;
-    void setGains(const GainProfile& profile) override;
-    bool canDragHandTarget() const override { return static_cast<bool>(handTargetDragger_); }
-    void dragHandTarget(cv::Point2i pixel) override;
-
-    // The simulated cell's hand-moved target; set before start().
-    void setHandTargetDragger(std::function<void(cv::Point2i)> dragger) {
-        handTargetDragger_ = std::move(dragger);
-    }
-    void setStartTrackingOnSelect(bool on) { startOnSelect_ = on; }
-
   private:
-    struct StartTracking {};
-    struct StartContour {
-        ContourPath path;
-    };
-    struct StepRequest {
-        Axis axis;
-        double amplitude;
-        double durationS;
-    };
-    struct AutotuneRequest {
-        Axis axis;
-    };
-    struct GainsRequest {
-        GainProfile gains;
-    };
-    struct FaultRequest {
-        std::string why;
-    };
-    struct CalibrationMovesRequest {
-        std::shared_ptr<const calib::HandEyePosePlan> plan;
-    };
-    struct CalibrationSampleTaken {};
-    using Action =
-        std::variant<StartTracking, StartContour, StepRequest, AutotuneRequest, GainsRequest,
-                     FaultRequest, CalibrationMovesRequest, CalibrationSampleTaken>;
-
-    void post(Action action);
     void trackerLoop();
     void controlLoop();
-    void apply(const Action& action, const RobotState& robot, double nowS);
-    void publishSnapshot(double nowS, const RobotState& robot);
 
     Mailbox<Frame>& frames_;
-    Intrinsics intrinsics_;
-    RobotPort robot_;
-    RuntimeSettings settings_;
-    PoseHistory cameraPoses_;
-    TrackingStage tracking_;
-    ControlStage control_;  // control thread only
-    Mailbox<TargetObservation> observations_;
-    Mailbox<SessionSnapshot> snapshots_;
-    std::function<void(cv::Point2i)> handTargetDragger_;
-
-    mutable std::mutex actionMutex_;
-    std::vector<Action> actions_;
-    mutable std::mutex gainsMutex_;
-    GainProfile gainsCopy_;
-    mutable std::mutex contourMutex_;
-    std::optional<ContourPoints> contourPoints_;
-    std::optional<ContourPath> contourPath_;
-    std::string trackerProblem_;
-    std::atomic<bool> startOnSelect_{true};
-    std::atomic<bool> pendingStartOnLock_{false};
-    std::atomic<bool> pendingStartOnContour_{false};  // Start pressed before the path had depth
-    std::atomic<bool> stopRequested_{false};
     std::atomic<bool> quit_{false};
-    std::atomic<double> cameraFps_{0.0};
-    std::atomic<double> perceptionMs_{0.0};
     std::thread trackerThread_;
     std::thread controlThread_;
 };

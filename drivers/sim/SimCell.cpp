@@ -3,6 +3,8 @@
 #include "drivers/sim/SimCellCore.h"
 #include "drivers/sim/SimFacades.h"
 
+#include <cmath>
+
 namespace vgr::sim {
 
 const ObjectTruth* CellTruth::find(const std::string& name) const {
@@ -24,7 +26,18 @@ SimCell::SimCell(Scene scene, std::uint64_t seed) : impl_(std::make_unique<Impl>
     impl_->robot = std::make_shared<SimRobot>(impl_->core);
 }
 
+std::shared_ptr<SimCell> SimCell::create(Scene scene, std::uint64_t seed) {
+    auto cell = std::make_shared<SimCell>(std::move(scene), seed);
+    cell->impl_->camera->setOwner(cell);
+    return cell;
+}
+
 SimCell::~SimCell() { impl_->core->stopRealtime(); }
+
+std::shared_ptr<SimCell> simulatedCellBehind(const Camera& camera) {
+    const auto* simCamera = dynamic_cast<const SimCamera*>(&camera);
+    return simCamera ? simCamera->owner() : nullptr;
+}
 
 const Scene& SimCell::scene() const { return impl_->core->scene(); }
 std::shared_ptr<Camera> SimCell::camera() { return impl_->camera; }
@@ -50,6 +63,26 @@ void SimCell::followExternalTool(std::function<Pose(double timeS)> source) {
 
 void SimCell::setObjectOverride(const std::string& name, std::optional<Pose> poseInBase) {
     impl_->core->setObjectOverride(name, poseInBase);
+}
+
+bool SimCell::slideObjectToPixel(const std::string& name, const Eigen::Vector2d& pixel) {
+    const CellTruth truth = truthAt(now());
+    const ObjectTruth* target = truth.find(name);
+    if (target == nullptr) return false;
+    const Intrinsics in = impl_->camera->intrinsics();
+    // The pixel's ray in the base frame, cast onto the object's horizontal plane.
+    const Eigen::Vector3d ray =
+        truth.cameraInBase.linear() *
+        Eigen::Vector3d((pixel.x() - in.cx) / in.fx, (pixel.y() - in.cy) / in.fy, 1.0);
+    const Eigen::Vector3d origin = truth.cameraInBase.translation();
+    const double planeZ = target->poseInBase.translation().z();
+    if (std::abs(ray.z()) < 1e-6) return false;
+    const double s = (planeZ - origin.z()) / ray.z();
+    if (s <= 0.0) return false;
+    Pose pose = target->poseInBase;
+    pose.translation() = origin + s * ray;
+    setObjectOverride(name, pose);
+    return true;
 }
 
 std::optional<Eigen::Vector2d> SimCell::project(const Eigen::Vector3d& pointInBase) const {

@@ -46,6 +46,8 @@ struct CellTruth {
 class SimCell {
   public:
     SimCell(Scene scene, std::uint64_t seed);
+    // A cell whose camera knows it (simulatedCellBehind): the driver factory's way.
+    static std::shared_ptr<SimCell> create(Scene scene, std::uint64_t seed);
     ~SimCell();
     SimCell(const SimCell&) = delete;
     SimCell& operator=(const SimCell&) = delete;
@@ -77,6 +79,9 @@ class SimCell {
 
     // The hand-moved target: the operator drags it; while set, this pose replaces its motion.
     void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);
+    // Slides an object on its own plane to under a pixel of the current left image, as the
+    // paper's operator moved the Perspex plate; false when the pixel's ray misses that plane.
+    bool slideObjectToPixel(const std::string& name, const Eigen::Vector2d& pixel);
 
     // Projects a base-frame point into the current left image (pixels), for tests and defaults.
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
@@ -85,5 +90,10 @@ class SimCell {
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+// What only a simulator has (the ground truth, the hand-moved target, lockstep stepping) is not
+// part of the Camera and Robot interfaces every cell has: a runner or the window asks for it
+// here. The cell behind a camera made by SimCell::create, else nullptr (real hardware).
+std::shared_ptr<SimCell> simulatedCellBehind(const Camera& camera);
 
 }  // namespace vgr::sim

@@ -9,6 +9,7 @@
 
 namespace vgr::sim {
 
+class SimCell;
 class SimCellCore;
 
 class SimCamera final : public Camera {
@@ -23,8 +24,13 @@ class SimCamera final : public Camera {
     std::string describe() const override;
     void setErrorHandler(ErrorHandler handler) override;
 
+    // The cell this camera belongs to, when it was made by SimCell::create.
+    void setOwner(std::weak_ptr<SimCell> owner) { owner_ = std::move(owner); }
+    std::shared_ptr<SimCell> owner() const { return owner_.lock(); }
+
   private:
     std::shared_ptr<SimCellCore> core_;
+    std::weak_ptr<SimCell> owner_;
 };
 
 class SimRobot final : public Robot {

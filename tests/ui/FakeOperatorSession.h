@@ -47,8 +47,6 @@ class FakeOperatorSession : public OperatorSession {
         gains_ = profile;
         ++setGainsCalls;
     }
-    bool canDragHandTarget() const override { return true; }
-    void dragHandTarget(cv::Point2i pixel) override { drags.push_back(pixel); }
 
     // Publishes a new snapshot (as the workers would).
     void publish(std::shared_ptr<const SessionSnapshot> snapshot);
@@ -57,7 +55,6 @@ class FakeOperatorSession : public OperatorSession {
     std::vector<cv::Point2i> selections;
     std::vector<ContourPoints> contourCalls;
     std::vector<Axis> autotuneAxes;
-    std::vector<cv::Point2i> drags;
     struct StepRequest {
         Axis axis;
         double amplitude;

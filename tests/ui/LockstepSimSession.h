@@ -39,8 +39,6 @@ class LockstepSimSession : public OperatorSession {
     void stop() override;
     GainProfile gains() const override { return {}; }
     void setGains(const GainProfile&) override {}
-    bool canDragHandTarget() const override { return false; }
-    void dragHandTarget(cv::Point2i) override {}
 
   private:
     void publish();

@@ -307,6 +307,10 @@ class MainWindowTest : public QObject {
     }
 
     void handTargetDragInTheSimulatedCell() {
+        // Only a simulator has a hand-moved target: the app gives the window its mover.
+        std::vector<cv::Point2i> drags;
+        window->setHandTargetMover([&drags](cv::Point2i px) { drags.push_back(px); });
+        QVERIFY(window->modeBar()->movePlateButton()->isVisibleTo(window.get()));
         window->modeBar()->movePlateButton()->setChecked(true);
         ImageView* view = window->imageView();
         // Magnified, so that every image pixel has a widget pixel of its own.
@@ -317,10 +321,13 @@ class MainWindowTest : public QObject {
                          Qt::LeftButton, Qt::NoModifier);
         QCoreApplication::sendEvent(view, &move);
         QTest::mouseRelease(view, Qt::LeftButton, {}, widgetPosOf({320, 210}));
-        QCOMPARE(session->drags.size(), size_t(2));
-        QCOMPARE(session->drags[0], cv::Point2i(300, 200));
-        QCOMPARE(session->drags[1], cv::Point2i(320, 210));
+        QCOMPARE(drags.size(), size_t(2));
+        QCOMPARE(drags[0], cv::Point2i(300, 200));
+        QCOMPARE(drags[1], cv::Point2i(320, 210));
         QCOMPARE(session->selections.size(), size_t(0));  // dragging is not selecting
+        window->setHandTargetMover({});
+        QVERIFY(!window->modeBar()->movePlateButton()->isVisibleTo(window.get()));
+        QVERIFY(!window->modeBar()->movePlateButton()->isChecked());
     }
 
     void observationIsDrawnInBothViews() {
