@@ -6,7 +6,11 @@
 #include "core/recording/PlaybackTransport.h"
 #include "core/runtime/RealtimeRuntime.h"
 #include "drivers/DriverFactory.h"
+#include "drivers/sim/SimCell.h"
 
+#include <opencv2/core/types.hpp>
+
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -32,7 +36,10 @@ class CellSession {
     // watchdog ages and perception settings the runtime runs on, written out in full.
     CellFile currentCell() const;
     // The simulated cell behind the drivers (its ground truth), or nullptr for real hardware.
-    const std::shared_ptr<sim::SimCell>& simCell() const { return drivers_.cell; }
+    const std::shared_ptr<sim::SimCell>& simCell() const { return simulator_; }
+    // Moves the simulated cell's hand-moved target to under a pixel; empty when the cell has
+    // none (real hardware, or a scene without a track target).
+    std::function<void(cv::Point2i)> handTargetMover() const;
     // The camera driver (the window's recorder reads its frames).
     const std::shared_ptr<Camera>& camera() const { return drivers_.camera; }
     // The transport of a playback camera (playback:DIR); nullptr for any other camera.
@@ -40,12 +47,12 @@ class CellSession {
 
   private:
     CellSession() = default;
-    void installHandTarget();
 
     std::string uri_;
     CellFile cellFile_;
     CellConfiguration config_;
     DriverSet drivers_;
+    std::shared_ptr<sim::SimCell> simulator_;  // what only the simulated cell has
     std::unique_ptr<RealtimeRuntime> runtime_;
 };
 

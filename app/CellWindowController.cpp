@@ -66,6 +66,7 @@ void CellWindowController::showCell() {
     recorder_ = std::make_unique<CellRecorder>(*cell_);
     window_.setRecorder(recorder_.get());
     window_.setPlayback(cell_->playback());
+    window_.setHandTargetMover(cell_->handTargetMover());
     const std::string& uri = cell_->uri();
     // A cell read from a file is saved back into it; built-in cells and bare drivers are not.
     const bool fromFile =

@@ -19,6 +19,7 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -55,6 +56,10 @@ class MainWindow : public QMainWindow {
     void setRecorder(SessionRecorder* recorder);
     // A playback cell's transport (the bar under the image); nullptr hides the bar.
     void setPlayback(PlaybackTransport* transport);
+    // The simulated cell's hand-moved target (the paper's Perspex plate), dragged to a pixel:
+    // only a simulator has one, so the app gives it apart from the session (empty: none). A
+    // new session forgets it.
+    void setHandTargetMover(std::function<void(cv::Point2i)> mover);
     // Reads the newest snapshot and updates every view (the timer calls this).
     void refresh();
 
@@ -108,6 +113,7 @@ class MainWindow : public QMainWindow {
     void saveSettings();
 
     OperatorSession* session_;
+    std::function<void(cv::Point2i)> handTargetMover_;
     QSettings& store_;
     QStringList driverUris_;
     UiSettings settings_;
