@@ -24,6 +24,7 @@ add_library(vgr_app STATIC
   ClosedLoopRunner.h ClosedLoopRunner.cpp
   ExitCode.h
   RecordingSession.h RecordingSession.cpp
+  RunRecording.h RunRecording.cpp
   RunReport.h RunReport.cpp
   RunTelemetry.h RunTelemetry.cpp
   ScriptedOperator.h ScriptedOperator.cpp

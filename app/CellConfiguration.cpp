@@ -86,16 +86,4 @@ Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const
     return c;
 }
 
-nlohmann::json cameraJson(const sim::Scene& scene) {
-    const auto& cam = scene.camera;
-    return {{"width", cam.width},
-            {"height", cam.height},
-            {"fx", cam.focalPx},
-            {"fy", cam.focalPx},
-            {"cx", (cam.width - 1) / 2.0},
-            {"cy", (cam.height - 1) / 2.0},
-            {"baseline_mm", cam.baselineMm},
-            {"fps", cam.fps}};
-}
-
 }  // namespace vgr::app

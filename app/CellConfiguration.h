@@ -37,6 +37,5 @@ struct CellConfiguration {
 // limits and the latency a cell file leaves out.
 Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const CellFile& cell,
                                                 const std::optional<RobotCapabilities>& reported);
-nlohmann::json cameraJson(const sim::Scene& scene);
 
 }  // namespace vgr::app

@@ -2,12 +2,10 @@
 
 #include "app/CellConfiguration.h"
 #include "app/ExitCode.h"
-#include "app/RecordingSession.h"
+#include "app/RunRecording.h"
 #include "app/RunReport.h"
-#include "app/RunTelemetry.h"
 #include "app/ScriptedOperator.h"
 #include "app/TruthMeasurement.h"
-#include "core/recording/RecordingWriter.h"
 #include "core/runtime/CellLoop.h"
 #include "drivers/CameraMountedRobot.h"
 #include "drivers/DriverFactory.h"
@@ -169,13 +167,13 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     const ControlStage& control = loop.controlStage();
     ScriptedOperator scriptedOperator(options, scene, targetName);
 
-    std::optional<RecordingWriter> recorder;
+    std::optional<RunRecording> recorder;
     if (!options.recordDir.empty()) {
         recorder.emplace();
-        if (Status s =
-                recorder->open(options.recordDir, recordingSessionJson(options, scene, 0, false));
-            !s)
-            return fail(kExitBadInput, "--record: " + s.message());
+        const RecordedSession session = simulatedRunSession(options, scene, camera->intrinsics(),
+                                                            realtime ? "realtime" : "lockstep");
+        if (Status s = recorder->open(options.recordDir, session); !s)
+            return fail(kExitBadInput, s.message());
     }
 
     RunReportInput reportInput{scene.name,
@@ -272,11 +270,10 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                 }
             }
             if (recorder) {
-                Status s = recorder->writeFrame(*frame);
-                if (s)
-                    s = recorder->appendTelemetry(frameTelemetryLine(
-                        *frame, *result.observation, truth ? &*truth : nullptr, targetName));
-                if (!s) return fail(kExitOutputFailed, "--record: " + s.message());
+                if (Status s = recorder->addFrame(*frame, *result.observation,
+                                                  truth ? &*truth : nullptr, targetName);
+                    !s)
+                    return fail(kExitOutputFailed, s.message());
             }
         }
 
@@ -289,10 +286,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
         const ControlOutput out = loop.controlTick(sample);
         if (stepT0 < 0.0 && control.stepStartTime()) stepT0 = *control.stepStartTime();
         if (recorder) {
-            if (Status s =
-                    recorder->appendTelemetry(tickTelemetryLine(now, sample.state, control, out));
-                !s)
-                return fail(kExitOutputFailed, "--record: " + s.message());
+            if (Status s = recorder->addTick(now, sample.state, control, out); !s)
+                return fail(kExitOutputFailed, s.message());
         }
         if (contourMode && started && control.mode() == OperatorMode::Idle) break;
         if (stepMode && stepStarted && control.stepRun() && control.stepRun()->complete) break;
@@ -315,8 +310,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     robot->stopNow();
     camera->stop();
     if (recorder) {
-        if (Status s = recorder->close(recordingSessionJson(options, scene, frames, true)); !s)
-            return fail(kExitOutputFailed, "--record: " + s.message());
+        if (Status s = recorder->close(); !s) return fail(kExitOutputFailed, s.message());
     }
 
     const std::string text = report.toJson();

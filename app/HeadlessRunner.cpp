@@ -3,7 +3,7 @@
 #include "app/CellConfiguration.h"
 #include "app/ClosedLoopRunner.h"
 #include "app/ExitCode.h"
-#include "app/RecordingSession.h"
+#include "app/RunRecording.h"
 #include "app/ScenarioSetup.h"
 #include "core/recording/RecordingWriter.h"
 #include "drivers/sim/SimCell.h"
@@ -53,11 +53,12 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
         return kExitDriverFailed;
     }
 
+    RecordedSession session =
+        simulatedRunSession(options, cell.scene(), camera->intrinsics(), "lockstep");
     std::optional<RecordingWriter> recorder;
     if (!options.recordDir.empty()) {
         recorder.emplace();
-        const Status s = recorder->open(options.recordDir,
-                                        recordingSessionJson(options, cell.scene(), 0, false));
+        const Status s = recorder->open(options.recordDir, recordingSessionJson(session));
         if (!s) {
             std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
             return kExitBadInput;
@@ -88,8 +89,9 @@ static int runWatch(const AppOptions& options, const sim::Scene& scene) {
     camera->stop();
     robot->disconnect();
     if (recorder) {
-        if (Status s = recorder->close(recordingSessionJson(options, cell.scene(), frames, true));
-            !s) {
+        session.frames = frames;
+        session.complete = true;
+        if (Status s = recorder->close(recordingSessionJson(session)); !s) {
             std::fprintf(stderr, "vgr-operator: --record: %s\n", s.message().c_str());
             return kExitOutputFailed;
         }

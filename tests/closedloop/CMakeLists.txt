@@ -6,7 +6,8 @@ function(vgr_add_closedloop_test name)
   add_executable(${name} ${name}.cpp HeadlessRun.h)
   vgr_set_warnings(${name})
   target_link_libraries(${name} PRIVATE Qt6::Test)
-  target_compile_definitions(${name} PRIVATE VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>")
+  target_compile_definitions(${name} PRIVATE VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>"
+    VGR_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
   add_dependencies(${name} vgr-operator)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 900

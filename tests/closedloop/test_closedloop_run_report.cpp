@@ -3,6 +3,9 @@
 // tracking errors, a run that stops exits 1, and the tracking figures hold at both ends of the
 // standoff range the defaults support.
 
+#include <QFile>
+#include <QJsonDocument>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include "HeadlessRun.h"
@@ -112,6 +115,42 @@ class TestClosedloopRunReport : public QObject {
         // The paper's target is 120 x 100: modulo 180 degrees.
         const auto rectangle = runHeadless({"--scenario", "paper-tracking", "--duration", "3"});
         QCOMPARE(at(rectangle.report, "error.yaw_symmetry_deg"), 180.0);
+    }
+    void recordingsSessionFileHasTheOneLayout() {
+        // session.json: the cell, how the run was made, and the camera as its driver reports it
+        // (a 1280 x 960 camera of f 2000 px here, from the scene through the camera driver).
+        QTemporaryDir dir;
+        QFile in(VGR_SCENES_DIR "/paper-tracking.json");
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QJsonObject scene = QJsonDocument::fromJson(in.readAll()).object();
+        QJsonObject camera = scene["camera"].toObject();
+        camera["width"] = 1280;
+        camera["height"] = 960;
+        camera["focal_px"] = 2000.0;
+        scene["camera"] = camera;
+        scene["name"] = "paper-hd";
+        const QString scenePath = dir.filePath("paper-hd.json");
+        QFile out(scenePath);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(QJsonDocument(scene).toJson());
+        out.close();
+        const QString rec = dir.filePath("rec");
+        const auto r = runHeadless({"--scenario", scenePath, "--duration", "0.5", "--record", rec});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        QFile f(rec + "/session.json");
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject session = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(session.keys(), (QStringList{"application", "camera", "cell", "clock", "complete",
+                                              "duration_s", "frames", "mode", "seed", "source"}));
+        QCOMPARE(session.value("cell").toString(), QString("paper-hd"));
+        QCOMPARE(session.value("source").toString(), scenePath);
+        QCOMPARE(session.value("clock").toString(), QString("lockstep"));
+        QCOMPARE(session.value("complete").toBool(), true);
+        QCOMPARE(at(session, "frames"), 15.0);
+        QCOMPARE(at(session, "camera.width"), 1280.0);
+        QCOMPARE(at(session, "camera.fx"), 2000.0);
+        QCOMPARE(at(session, "camera.cx"), 639.5);
+        QCOMPARE(at(session, "camera.fps"), 30.0);
     }
     void reportSaysWhichClockRan() {
         // --realtime runs the in-process arm and camera on their own threads, as an external
