@@ -37,7 +37,7 @@ QJsonObject poseJson(const Pose& p) {
 
 // paper-tracking with the camera on the mount; the robot's initial pose is the flange's, so
 // that the camera starts where it does in the plain scene.
-QString writeMountedScene(const QTemporaryDir& dir) {
+QString writeMountedScene(const QTemporaryDir& dir, bool turning = false) {
     QFile in(VGR_SCENES_DIR "/paper-tracking.json");
     if (!in.open(QIODevice::ReadOnly)) return {};
     QJsonObject scene = QJsonDocument::fromJson(in.readAll()).object();
@@ -53,6 +53,19 @@ QString writeMountedScene(const QTemporaryDir& dir) {
                        r[1].toDouble() * kDeg, r[2].toDouble() * kDeg);
     robot["initial_tool"] = poseJson(cameraStart * kMount.inverse());
     scene["robot"] = robot;
+    if (turning) {  // the target turns with its path, as a part on a conveyor's curve does
+        QJsonArray objects = scene["objects"].toArray();
+        for (int i = 0; i < objects.size(); ++i) {
+            QJsonObject o = objects[i].toObject();
+            if (o["name"].toString() != "target") continue;
+            QJsonObject motion = o["motion"].toObject();
+            motion["align_with_path"] = true;
+            o["motion"] = motion;
+            objects[i] = o;
+        }
+        scene["objects"] = objects;
+        scene["name"] = "paper-tracking-mounted-turning";
+    }
     const QString path = dir.filePath("paper-tracking-mounted.json");
     QFile out(path);
     if (!out.open(QIODevice::WriteOnly)) return {};
@@ -145,6 +158,38 @@ class TestCameraMount : public QObject {
         QEXPECT_FAIL("", "issue 14: without the mount the 500 mm/s run still meets 10 mm (9.72)",
                      Continue);
         QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") > 10.0);
+    }
+
+    // A target turning with its path: the robot turns the camera, and without the mount the
+    // flange's turn swings the camera on its 100 mm lever.
+    void turningTargetHoldsItsFiguresOnlyWithTheMount() {
+        QTemporaryDir dir;
+        const QString scene = writeMountedScene(dir, true);
+        QVERIFY(!scene.isEmpty());
+        const QString mount = writeCalibratedMount(dir);
+        const QStringList common{"--scenario", scene, "--mode", "track", "--duration", "20"};
+        const Run calibrated = runOperator(common + QStringList{"--camera-mount", mount});
+        show("turning at 100 mm/s with the calibrated mount", calibrated);
+        const Run uncalibrated = runOperator(common);
+        show("turning at 100 mm/s without the mount", uncalibrated);
+        // Measured: with the mount lateral 0.63 mm, standoff 2.37 mm, yaw 8.10 deg RMS, the
+        // figures of the same turning scene with no mount at all (0.62, 2.36, 8.11); without it
+        // lateral 1.28 mm (2.0x), standoff 1.55 mm, yaw 7.80 deg.
+        QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.stderrText));
+        QCOMPARE(at(calibrated.report, "target.identity_switches"), 0.0);
+        QVERIFY(at(calibrated.report, "target.locked_fraction") >= 0.99);
+        QVERIFY(at(calibrated.report, "error.lateral_mm.rms") <= 0.8);
+        QVERIFY2(uncalibrated.exitCode == 0, qPrintable(uncalibrated.stderrText));
+        QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") >=
+                1.8 * at(calibrated.report, "error.lateral_mm.rms"));
+        QEXPECT_FAIL("", "issue 12: a target turning with its path: yaw RMS 8.1 deg (2 asked)",
+                     Continue);
+        QVERIFY(at(calibrated.report, "error.yaw_deg.rms") <= 2.0);
+        QEXPECT_FAIL("",
+                     "issue 14: the loops close on the image, so without the mount the turning "
+                     "run still meets the 3 mm lateral figure (1.28 mm)",
+                     Continue);
+        QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") > 3.0);
     }
 
     void aBadMountFileIsRefused() {
