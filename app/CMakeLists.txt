@@ -27,6 +27,7 @@ add_library(vgr_app STATIC
   ExitCode.h
   RecordingSession.h RecordingSession.cpp
   CellRecorder.h CellRecorder.cpp
+  RunRecording.h RunRecording.cpp
   RunReport.h RunReport.cpp
   RunTelemetry.h RunTelemetry.cpp
   ScriptedOperator.h ScriptedOperator.cpp

@@ -1,46 +1,43 @@
 #include "app/RecordingSession.h"
 
-#include "app/CellConfiguration.h"
-
 #include <nlohmann/json.hpp>
 
 namespace vgr::app {
 
-std::string recordingSessionJson(const AppOptions& options, const sim::Scene& scene, int frames,
-                                 bool complete) {
-    const nlohmann::json session{{"application", "vgr-operator " VGR_VERSION},
-                                 {"scenario", scene.name},
-                                 {"scene_source", scene.source},
-                                 {"mode", toString(options.mode)},
-                                 {"seed", options.seed},
-                                 {"duration_s", options.durationS},
-                                 {"clock", options.realtime ? "realtime" : "lockstep"},
-                                 {"camera", cameraJson(scene)},
-                                 {"frames", frames},
-                                 {"complete", complete}};
+std::string recordingSessionJson(const RecordedSession& s) {
+    nlohmann::json camera{{"width", s.camera.width},
+                          {"height", s.camera.height},
+                          {"fx", s.camera.fx},
+                          {"fy", s.camera.fy},
+                          {"cx", s.camera.cx},
+                          {"cy", s.camera.cy},
+                          {"baseline_mm", s.camera.baselineMm}};
+    if (s.fps) camera["fps"] = *s.fps;
+    nlohmann::json session{{"application", "vgr-operator " VGR_VERSION},
+                           {"cell", s.cell},
+                           {"source", s.source},
+                           {"mode", s.mode},
+                           {"clock", s.clock},
+                           {"camera", camera},
+                           {"frames", s.frames},
+                           {"complete", s.complete}};
+    if (s.seed) session["seed"] = *s.seed;
+    if (s.durationS) session["duration_s"] = *s.durationS;
     return session.dump(2);
 }
 
 std::string windowRecordingSessionJson(const WindowRecordingInfo& info, int frames, double fps,
                                        bool complete) {
-    const Intrinsics& in = info.intrinsics;
-    const nlohmann::json camera{{"width", in.width},
-                                {"height", in.height},
-                                {"fx", in.fx},
-                                {"fy", in.fy},
-                                {"cx", in.cx},
-                                {"cy", in.cy},
-                                {"baseline_mm", in.baselineMm},
-                                {"fps", fps > 0.0 ? fps : info.nominalFps}};
-    const nlohmann::json session{{"application", "vgr-operator " VGR_VERSION},
-                                 {"scenario", info.cellName},
-                                 {"scene_source", info.cellSource},
-                                 {"mode", "window"},
-                                 {"clock", "realtime"},
-                                 {"camera", camera},
-                                 {"frames", frames},
-                                 {"complete", complete}};
-    return session.dump(2);
+    RecordedSession session;
+    session.cell = info.cellName;
+    session.source = info.cellSource;
+    session.mode = "window";
+    session.clock = "realtime";
+    session.camera = info.intrinsics;
+    session.fps = fps > 0.0 ? fps : info.nominalFps;
+    session.frames = frames;
+    session.complete = complete;
+    return recordingSessionJson(session);
 }
 
 }  // namespace vgr::app
