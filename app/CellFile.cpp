@@ -7,7 +7,9 @@
 #include "core/control/GainProfileJson.h"
 #include "core/control/SafetyLimitsJson.h"
 #include "core/perception/PerceptionConfigJson.h"
+#include "core/stereo/StereoMatcherSettingsJson.h"
 #include "drivers/sim/Scene.h"
+#include "drivers/stereo/StereoCameraSettings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -96,12 +98,32 @@ std::string readCamera(JsonReader& top, const std::string& baseDir, CellFile& ce
         else
             cell.cameraUri = "playback:" + dir;
         refuseSettings(r, "a playback takes no settings: its session.json describes the camera");
+    } else if (scheme == "stereo") {
+        auto settings = stereo::parseStereoUri(rest);
+        if (!settings) {
+            r.errors().add("camera.uri", "out of range: " + settings.error());
+        } else {
+            stereo::StereoCameraSettings& s = settings.value();
+            // Files and a calibration named in the URI are relative to the cell file too.
+            if (s.kind == stereo::StereoSourceKind::Files) {
+                s.left = resolved(s.left, baseDir);
+                s.right = resolved(s.right, baseDir);
+            }
+            s.calibrationFile = resolved(s.calibrationFile, baseDir);
+            if (const json* node = r.child("settings");
+                node && JsonReader::expectObject(*node, "camera.settings", r.errors())) {
+                JsonReader settingsReader(*node, "camera.settings", r.errors());
+                stereo::readStereoCameraSettings(settingsReader, s);
+                settingsReader.rejectUnknownKeys();
+            }
+            cell.cameraUri = uri;
+            cell.stereoCamera = s;
+        }
     } else if (scheme == "egm") {
         r.errors().add("camera.uri", "out of range: egm is a robot driver; put it under robot.uri");
     } else {
         r.errors().add("camera.uri", "unknown value '" + uri +
-                                         "' (expected sim:SCENE or playback:DIR; a stereo "
-                                         "camera driver is not part of this version)");
+                                         "' (expected sim:SCENE, playback:DIR or stereo:SOURCE)");
     }
     r.rejectUnknownKeys();
     return uri;
@@ -126,7 +148,8 @@ void readEgmSettings(JsonReader& r, egm::EgmSettings& s) {
 void readRobot(JsonReader& top, const std::string& writtenCameraUri, CellFile& cell) {
     const json* node = top.child("robot");
     if (!node) {
-        if (schemeOf(writtenCameraUri) != "playback")
+        // A camera alone (a playback, a stereo camera to watch through) needs no robot.
+        if (schemeOf(writtenCameraUri) != "playback" && schemeOf(writtenCameraUri) != "stereo")
             top.errors().add("robot", "missing required field");
         return;
     }
@@ -160,10 +183,10 @@ void readRobot(JsonReader& top, const std::string& writtenCameraUri, CellFile& c
             cell.robotUri = uri;
             cell.egm = settings.value();
         }
-        if (schemeOf(cell.cameraUri) != "sim" && !cell.cameraUri.empty())
+        if (schemeOf(cell.cameraUri) == "playback")
             r.errors().add("robot.uri",
-                           "out of range: in this version only the simulated "
-                           "camera (sim:SCENE) can ride on an egm robot");
+                           "out of range: a playback cannot ride on an egm robot; give a "
+                           "simulated (sim:SCENE) or stereo camera (stereo:SOURCE)");
     } else {
         r.errors().add("robot.uri",
                        "unknown value '" + uri + "' (expected sim:SCENE or egm:HOST:PORT)");
@@ -252,6 +275,14 @@ void readSettings(JsonReader& top, const std::string& baseDir, CellFile& cell) {
             top.errors().add("perception", "out of range: " + v.message());
         cell.perception = p;
     }
+    if (const json* node = top.child("stereo_matcher");
+        node && JsonReader::expectObject(*node, "stereo_matcher", top.errors())) {
+        JsonReader r(*node, "stereo_matcher", top.errors());
+        stereo::StereoMatcherSettings m;
+        stereo::readMatcherSettings(r, m);
+        r.rejectUnknownKeys();
+        cell.stereoMatcher = m;
+    }
     cell.calibrationFile = resolved(top.string("calibration", ""), baseDir);
     if (!cell.calibrationFile.empty())
         if (auto c = calib::readStereoCalibration(cell.calibrationFile); !c)
@@ -305,8 +336,6 @@ Result<CellFile> parseCellFile(const std::string& jsonText, const std::string& s
     readRobot(top, writtenCameraUri, cell);
     readMountAndTool(top, baseDir, cell);
     readSettings(top, baseDir, cell);
-    // Reserved: no stereo matcher runs in this version (the simulated camera delivers its
-    // cloud), so a "stereo_matcher" block is refused as unknown rather than silently ignored.
     top.rejectUnknownKeys();
     if (!problems.empty()) return Result<CellFile>::failure(problems.joined());
     return cell;
@@ -337,6 +366,8 @@ std::string cellFileToJson(const CellFile& cell) {
     doc["name"] = cell.name;
     if (!cell.description.empty()) doc["description"] = cell.description;
     doc["camera"] = {{"uri", cell.cameraUri}};
+    if (cell.stereoCamera)
+        doc["camera"]["settings"] = stereo::stereoCameraSettingsJson(*cell.stereoCamera);
     if (!cell.robotUri.empty()) {
         json robot{{"uri", cell.robotUri}};
         if (cell.robotLatencyS) robot["latency_s"] = *cell.robotLatencyS;
@@ -359,6 +390,8 @@ std::string cellFileToJson(const CellFile& cell) {
     else if (!cell.gainsProfile.empty())
         doc["gains"] = cell.gainsProfile;
     if (cell.perception) doc["perception"] = perceptionConfigJson(*cell.perception);
+    if (cell.stereoMatcher)
+        doc["stereo_matcher"] = stereo::matcherSettingsJson(*cell.stereoMatcher);
     if (!cell.calibrationFile.empty()) doc["calibration"] = cell.calibrationFile;
     return doc.dump(2) + "\n";
 }

@@ -11,7 +11,9 @@
 #include "core/control/SafetyLimits.h"
 #include "core/geometry/Pose.h"
 #include "core/perception/PerceptionConfig.h"
+#include "core/stereo/StereoMatcherSettings.h"
 #include "drivers/egm/EgmSettings.h"
+#include "drivers/stereo/StereoCameraSettings.h"
 
 #include <Eigen/Core>
 
@@ -34,8 +36,10 @@ struct CellFile {
     std::string name;
     std::string description;
 
-    std::string cameraUri;  // sim:SCENE or playback:DIR
-    std::string robotUri;   // sim:SCENE (the camera's scene) or egm:HOST:PORT; empty: none
+    std::string cameraUri;  // sim:SCENE, playback:DIR or stereo:SOURCE
+    // A stereo camera's source and settings (the URI's options, then the file's settings).
+    std::optional<stereo::StereoCameraSettings> stereoCamera;
+    std::string robotUri;  // sim:SCENE (the camera's scene) or egm:HOST:PORT; empty: none
     std::optional<egm::EgmSettings> egm;  // with an egm robot: its settings (address from the URI)
     std::optional<double> robotLatencyS;  // command to motion; absent: what the driver reports
 
@@ -56,6 +60,9 @@ struct CellFile {
     std::string gainsProfile;
     std::optional<GainProfile> gains;
     std::optional<PerceptionConfig> perception;
+    // The stereo camera's matcher; absent: the defaults (StereoMatcherSettings). Used by a
+    // stereo: camera and by a simulated camera whose scene matches its images.
+    std::optional<stereo::StereoMatcherSettings> stereoMatcher;
     std::string calibrationFile;  // stereo calibration YAML; checked when the cell is read
 
     // The scene behind a simulated camera (its URI without "sim:"), or empty.

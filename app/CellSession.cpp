@@ -35,6 +35,10 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     using R = Result<std::unique_ptr<CellSession>>;
     DriverOptions driverOptions;
     driverOptions.seed = options.seed;
+    driverOptions.clock = steadySeconds;  // a real camera stamps its frames on the runtime's clock
+    driverOptions.stereoCamera = cellFile.stereoCamera;
+    driverOptions.calibrationFile = cellFile.calibrationFile;
+    driverOptions.matcher = cellFile.stereoMatcher;
     auto drivers = makeDrivers(cellFile.cameraUri, driverOptions);
     if (!drivers) return R::failure(drivers.error());
 
@@ -53,10 +57,13 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     // An egm robot: the arm is a controller over EGM; the simulated camera rides on the pose it
     // reports (the cell's own arm stays unused).
     const bool externalRobot = cellFile.robotUri.rfind("egm:", 0) == 0;
-    if (externalRobot) {
-        if (!d.cell)
-            return R::failure("robot " + cellFile.robotUri +
-                              ": the simulated camera is the only camera that can ride on it");
+    if (externalRobot && !d.cell) {
+        // A real camera on a real arm: both on the steady clock.
+        auto robot =
+            makeRobot(cellFile.robotUri, steadySeconds, cellFile.egm ? &*cellFile.egm : nullptr);
+        if (!robot) return R::failure(robot.error());
+        d.robot = robot.value();
+    } else if (externalRobot) {
         std::weak_ptr<sim::SimCell> weakCell = d.cell;
         auto robot = makeRobot(
             cellFile.robotUri,

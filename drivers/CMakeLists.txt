@@ -16,3 +16,4 @@ target_sources(vgr_drivers PRIVATE
 add_subdirectory(sim)
 add_subdirectory(playback)
 add_subdirectory(egm)
+add_subdirectory(stereo)

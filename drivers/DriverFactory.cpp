@@ -3,6 +3,9 @@
 #include "drivers/egm/EgmDriver.h"
 #include "drivers/playback/PlaybackCamera.h"
 #include "drivers/sim/SimCell.h"
+#include "drivers/stereo/StereoCamera.h"
+
+#include <chrono>
 
 namespace vgr {
 
@@ -54,12 +57,29 @@ Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& optio
     if (scheme == "egm")
         return R::failure("driver '" + uri +
                           "': egm is a robot; give it with --robot and keep a camera driver");
-    if (scheme == "stereo")
-        return R::failure("driver '" + uri +
-                          "': the stereo driver is not part of this version; use sim or "
-                          "playback:DIR");
+    if (scheme == "stereo") {
+        auto settings = options.stereoCamera
+                            ? Result<stereo::StereoCameraSettings>(*options.stereoCamera)
+                            : stereo::parseStereoUri(rest);
+        if (!settings) return R::failure("driver '" + uri + "': " + settings.error());
+        if (settings->calibrationFile.empty()) settings->calibrationFile = options.calibrationFile;
+        if (options.matcher) settings->matcher = *options.matcher;
+        std::function<double()> clock = options.clock;
+        if (!clock)
+            clock = [] {
+                return std::chrono::duration<double>(
+                           std::chrono::steady_clock::now().time_since_epoch())
+                    .count();
+            };
+        auto camera = stereo::StereoCamera::create(settings.value(), std::move(clock));
+        if (!camera) return R::failure("driver '" + uri + "': " + camera.error());
+        DriverSet set;
+        set.camera = camera.value();
+        set.robot = std::make_shared<NoRobot>("a stereo camera alone has no robot");
+        return set;
+    }
     return R::failure("driver '" + uri + "': unknown scheme '" + scheme +
-                      "' (expected sim, sim:SCENE, playback:DIR)");
+                      "' (expected sim, sim:SCENE, playback:DIR, stereo:SOURCE)");
 }
 
 Result<std::shared_ptr<Robot>> makeRobot(const std::string& uri, std::function<double()> clock,

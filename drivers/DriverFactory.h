@@ -5,16 +5,20 @@
 //   playback:DIR          replays a recording made with --record (camera only)
 //   egm:HOST:PORT         ABB Externally Guided Motion (robot only; HOST is the controller,
 //                         PORT the local UDP port it sends to): see makeRobot
-//   stereo:DEVICE         a stereo camera                            -- not in this version
+//   stereo:SOURCE         a stereo camera (camera only): stereo:v4l2:/dev/video0,/dev/video2,
+//                         stereo:sbs:/dev/video0, stereo:files:LEFT_PATTERN,RIGHT_PATTERN[@FPS],
+//                         each with ?OPTIONS (drivers/stereo/StereoCameraSettings.h)
 
 #include "core/common/Status.h"
 #include "drivers/Camera.h"
 #include "drivers/Robot.h"
 #include "drivers/egm/EgmSettings.h"
+#include "drivers/stereo/StereoCameraSettings.h"
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace vgr {
@@ -30,6 +34,14 @@ struct DriverSet {
 
 struct DriverOptions {
     std::uint64_t seed = 1;
+    // The runtime's clock (seconds): a real camera stamps its frames with it. Empty: the steady
+    // clock's seconds.
+    std::function<double()> clock;
+    // A stereo camera's: its settings from a cell file (they override the URI's options), the
+    // cell's calibration file (when the URI names none) and matcher.
+    std::optional<stereo::StereoCameraSettings> stereoCamera;
+    std::string calibrationFile;
+    std::optional<stereo::StereoMatcherSettings> matcher;
 };
 
 Result<DriverSet> makeDrivers(const std::string& uri, const DriverOptions& options = {});

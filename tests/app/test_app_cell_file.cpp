@@ -110,8 +110,8 @@ class TestAppCellFile : public QObject {
     void unknownKeyIsRefusedWithItsPath() {
         QCOMPARE(problemsOf(cellWith(R"("colour": "red")")),
                  QString("my-cell.json: colour: unknown key (known keys here: calibration, camera, "
-                         "description, gains, limits, mount, name, perception, robot, tool, "
-                         "watchdog)"));
+                         "description, gains, limits, mount, name, perception, robot, "
+                         "stereo_matcher, tool, watchdog)"));
         QCOMPARE(problemsOf(cellWith(R"("watchdog": {"robotStateHoldAge": 0.1})")),
                  QString("my-cell.json: watchdog.robotStateHoldAge: unknown key (known keys here: "
                          "observationHoldAgeS, observationStopAgeS, predictionFollowMaxS, "
@@ -121,9 +121,33 @@ class TestAppCellFile : public QObject {
                                 "robot": {"uri": "sim:paper-tracking", "latncy_s": 0.02}})"),
                  QString("my-cell.json: robot.latncy_s: unknown key (known keys here: latency_s, "
                          "settings, uri)"));
-        // No stereo matcher exists: its block is refused, not ignored.
-        QVERIFY(problemsOf(cellWith(R"("stereo_matcher": {})"))
-                    .startsWith("my-cell.json: stereo_matcher: unknown key"));
+        QVERIFY(problemsOf(cellWith(R"("stereo_matcher": {"blocksize": 5})"))
+                    .startsWith("my-cell.json: stereo_matcher.blocksize: unknown key (known keys "
+                                "here: P1, P2, algorithm, blockSize,"));
+    }
+
+    // The matcher block: read with its checks across fields, written back as read.
+    void stereoMatcherBlockIsReadCheckedAndSaved() {
+        QCOMPARE(problemsOf(cellWith(R"("stereo_matcher": {"numDisparities": 120,
+                                                           "algorithm": "census"})")),
+                 QString("my-cell.json: stereo_matcher.algorithm: unknown value 'census' "
+                         "(expected one of: sgbm, hh, 3way, bm)\n"
+                         "my-cell.json: stereo_matcher.numDisparities: out of range: must be a "
+                         "positive multiple of 16 (got 120)"));
+        const auto cell =
+            parseCellFile(cellWith(R"("stereo_matcher": {"algorithm": "3way", "minDisparity": 64,
+                                           "blockSize": 7, "P2": 2000})"),
+                          "my-cell.json", "");
+        QVERIFY2(cell.ok(), cell.ok() ? "" : cell.error().c_str());
+        QVERIFY(cell->stereoMatcher.has_value());
+        QVERIFY(cell->stereoMatcher->algorithm == stereo::MatcherAlgorithm::Sgbm3Way);
+        QCOMPARE(cell->stereoMatcher->minDisparity, 64);
+        QCOMPARE(cell->stereoMatcher->effectiveP1(), 8 * 7 * 7);
+        QCOMPARE(cell->stereoMatcher->p2, 2000);
+        const auto back = parseCellFile(cellFileToJson(cell.value()), "saved.json", "");
+        QVERIFY(back.ok());
+        QVERIFY(back->stereoMatcher == cell->stereoMatcher);
+        QVERIFY(!parseCellFile(cellWith(""), "c.json", "")->stereoMatcher.has_value());
     }
 
     void wrongTypeIsReported() {

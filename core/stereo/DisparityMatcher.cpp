@@ -1,0 +1,65 @@
+#include "core/stereo/DisparityMatcher.h"
+
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+
+namespace vgr::stereo {
+
+namespace {
+
+int sgbmMode(MatcherAlgorithm a) {
+    switch (a) {
+        case MatcherAlgorithm::SgbmHH:
+            return cv::StereoSGBM::MODE_HH;
+        case MatcherAlgorithm::Sgbm3Way:
+            return cv::StereoSGBM::MODE_SGBM_3WAY;
+        default:
+            return cv::StereoSGBM::MODE_SGBM;
+    }
+}
+
+}  // namespace
+
+DisparityMatcher::DisparityMatcher(const StereoMatcherSettings& s) : settings_(s) {
+    if (s.algorithm == MatcherAlgorithm::Bm) {
+        bm_ = cv::StereoBM::create(s.numDisparities, s.blockSize);
+        bm_->setMinDisparity(s.minDisparity);
+        bm_->setUniquenessRatio(s.uniquenessRatio);
+        bm_->setTextureThreshold(s.textureThreshold);
+        bm_->setSpeckleWindowSize(s.speckleWindowSize);
+        bm_->setSpeckleRange(s.speckleRange);
+        bm_->setDisp12MaxDiff(s.disp12MaxDiff);
+        bm_->setPreFilterCap(s.preFilterCap);
+    } else {
+        sgbm_ = cv::StereoSGBM::create(s.minDisparity, s.numDisparities, s.blockSize,
+                                       s.effectiveP1(), s.effectiveP2(), s.disp12MaxDiff,
+                                       s.preFilterCap, s.uniquenessRatio, s.speckleWindowSize,
+                                       s.speckleRange, sgbmMode(s.algorithm));
+    }
+}
+
+void DisparityMatcher::computeFixedPoint(const cv::Mat& left, const cv::Mat& right,
+                                         cv::Mat& disparity16, int minDisparity,
+                                         int numDisparities) {
+    if (bm_) {
+        bm_->setMinDisparity(minDisparity);
+        bm_->setNumDisparities(numDisparities);
+        bm_->compute(left, right, disparity16);
+    } else {
+        sgbm_->setMinDisparity(minDisparity);
+        sgbm_->setNumDisparities(numDisparities);
+        sgbm_->compute(left, right, disparity16);
+    }
+}
+
+void fixedPointToPixels(const cv::Mat& disparity16, int minDisparity, cv::Mat& disparityPx,
+                        cv::Mat& valid) {
+    // The smallest fixed-point value that is a match: inside the band and in front of infinity.
+    const short lowest = static_cast<short>(std::max(minDisparity * 16, 1));
+    cv::compare(disparity16, cv::Scalar(lowest), valid, cv::CMP_GE);
+    disparity16.convertTo(disparityPx, CV_32F, 1.0 / 16.0);
+    disparityPx.setTo(0.0f, ~valid);
+}
+
+}  // namespace vgr::stereo
