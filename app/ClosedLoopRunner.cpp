@@ -10,6 +10,7 @@
 #include "core/recording/RecordingWriter.h"
 #include "core/runtime/ControlStage.h"
 #include "core/runtime/TrackingStage.h"
+#include "core/stereo/StereoFocusPrediction.h"
 #include "drivers/CameraMountedRobot.h"
 #include "drivers/DriverFactory.h"
 #include "drivers/sim/SimCell.h"
@@ -222,6 +223,10 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
             const bool wasStarted = scriptedOperator.started();
             TrackingResult result = tracking.process(*frame);
             observation = result.observation;
+            // A matching simulated camera matches where the tracker expects its target next.
+            if (scene.camera.matchedDepth && observation)
+                cell.setStereoFocus(stereo::predictFocus(*observation, camera->intrinsics(),
+                                                         1.0 / scene.camera.fps));
             auto go = scriptedOperator.afterFrame(result);
             if (!go) return fail(kExitStopped, go.error());
             if (go.value()) {

@@ -5,6 +5,7 @@
 
 #include "core/common/Status.h"
 #include "core/geometry/Pose.h"
+#include "core/stereo/StereoMatcherSettings.h"
 
 #include <Eigen/Core>
 
@@ -88,6 +89,10 @@ struct CameraModel {
     std::array<double, 5> distortionLeft{};
     std::array<double, 5> distortionRight{};
     Pose rightOffset = Pose::Identity();
+    // Where the cloud comes from: the ray-cast depth with a matcher's faults imitated (the
+    // default), or the stereo pipeline run on the left and right images ("depth": "matched").
+    bool matchedDepth = false;
+    stereo::StereoMatcherSettings matcher;  // with matchedDepth
     // The right camera's pose in the left camera's frame.
     Pose rightInLeft() const;
     bool hasDistortion() const;

@@ -3,6 +3,7 @@
 // any problem is refused as a whole.
 
 #include "core/common/JsonReader.h"
+#include "core/stereo/StereoMatcherSettingsJson.h"
 #include "drivers/sim/BuiltinScenes.h"
 #include "drivers/sim/Scene.h"
 
@@ -83,6 +84,20 @@ void readCamera(JsonReader& top, CameraModel& cam) {
     };
     readDistortion("distortion_left", cam.distortionLeft);
     readDistortion("distortion_right", cam.distortionRight);
+    cam.matchedDepth = r.choice("depth", {"ray-cast", "matched"}, 0) == 1;
+    if (const json* matcher = r.child("matcher");
+        matcher && JsonReader::expectObject(*matcher, "camera.matcher", r.errors())) {
+        JsonReader m(*matcher, "camera.matcher", r.errors());
+        stereo::readMatcherSettings(m, cam.matcher);
+        m.rejectUnknownKeys();
+        if (!cam.matchedDepth) r.errors().add("camera.matcher", "only with \"depth\": \"matched\"");
+    }
+    if (cam.matchedDepth && !cam.renderRight)
+        r.errors().add("camera.render_right", "must be true with \"depth\": \"matched\"");
+    if (cam.matchedDepth && (cam.hasDistortion() || !cam.rightOffset.isApprox(Pose::Identity())))
+        r.errors().add("camera.depth",
+                       "out of range: \"matched\" needs a rectified pair in this version: "
+                       "leave out distortion_left, distortion_right and right_offset");
     r.rejectUnknownKeys();
 }
 

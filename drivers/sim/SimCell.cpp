@@ -48,6 +48,10 @@ void SimCell::followExternalTool(std::function<Pose(double timeS)> source) {
     impl_->core->followExternalTool(std::move(source));
 }
 
+void SimCell::setStereoFocus(std::optional<stereo::StereoFocus> focus) {
+    impl_->core->setStereoFocus(std::move(focus));
+}
+
 void SimCell::setObjectOverride(const std::string& name, std::optional<Pose> poseInBase) {
     impl_->core->setObjectOverride(name, poseInBase);
 }

@@ -11,6 +11,7 @@
 // Ground truth (true object and camera poses) is exposed here only, never in a Frame.
 
 #include "core/geometry/Pose.h"
+#include "core/stereo/StereoPipeline.h"
 #include "drivers/Camera.h"
 #include "drivers/Robot.h"
 #include "drivers/sim/Scene.h"
@@ -77,6 +78,12 @@ class SimCell {
 
     // The hand-moved target: the operator drags it; while set, this pose replaces its motion.
     void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);
+
+    // With "depth": "matched": where the tracker expects its target in the next frames; the
+    // matcher then matches that region and band at full quality and the rest of the frame at
+    // half resolution (StereoPipeline::processFocused). Nothing: the whole frame at full
+    // quality. Any thread.
+    void setStereoFocus(std::optional<stereo::StereoFocus> focus);
 
     // Projects a base-frame point into the current left image (pixels), for tests and defaults.
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;

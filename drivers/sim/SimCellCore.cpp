@@ -36,6 +36,19 @@ SimCellCore::SimCellCore(Scene scene, std::uint64_t seed)
       renderer_(scene_),
       dynamics_(scene_.robot) {
     for (const auto& o : scene_.objects) motions_.emplace_back(o);
+    if (scene_.camera.matchedDepth) {
+        // The scene's pair is rendered rectified (the parser refuses distortion and a right
+        // camera off its place with matched depth), with the renderer's pinhole.
+        auto pipeline = stereo::StereoPipeline::create(
+            stereo::StereoRectification::alreadyRectified(intrinsics_), scene_.camera.matcher);
+        // The parser checked the settings; a failure here is a programming error.
+        if (pipeline) matcher_ = std::move(pipeline).value();
+    }
+}
+
+void SimCellCore::setStereoFocus(std::optional<stereo::StereoFocus> focus) {
+    std::lock_guard lock(focusMutex_);
+    focus_ = std::move(focus);
 }
 
 // ---- clock ----------------------------------------------------------------------------------
@@ -91,6 +104,20 @@ std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index,
     frame->timestampS = t;
     renderer_.render(cameraInBase, poses, mix(seed_ ^ mix(index)), scene_.camera.renderRight,
                      *frame);
+    if (matcher_) {
+        // The cloud a real stereo camera would give: matched on the rendered pair (checked
+        // to be the pipeline's size when the scene was read).
+        std::optional<stereo::StereoFocus> focus;
+        {
+            std::lock_guard lock(focusMutex_);
+            focus = focus_;
+        }
+        if (focus)
+            matcher_->processFocused(frame->left, frame->right, *focus, {}, matched_);
+        else
+            matcher_->process(frame->left, frame->right, matched_);
+        frame->cloud = matched_.cloud.clone();
+    }
 
     CellTruth truth;
     truth.timeS = t;

@@ -9,6 +9,7 @@
 // the lockstep caller, or the camera thread while real time runs (advanceTo is refused then).
 
 #include "core/robot/RobotTypes.h"
+#include "core/stereo/StereoPipeline.h"
 #include "drivers/Camera.h"
 #include "drivers/sim/ObjectMotion.h"
 #include "drivers/sim/RobotDynamics.h"
@@ -50,6 +51,7 @@ class SimCellCore {
     CellTruth truthAt(double timeS) const;
     std::optional<CellTruth> truthOfFrame(std::uint64_t sequence) const;
     void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);
+    void setStereoFocus(std::optional<stereo::StereoFocus> focus);
     void followExternalTool(std::function<Pose(double)> source);
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
 
@@ -92,6 +94,12 @@ class SimCellCore {
     const Intrinsics intrinsics_;
     std::vector<ObjectMotionModel> motions_;
     StereoRenderer renderer_;
+    // With "depth": "matched": the stereo camera's pipeline, run on the rendered pair; used by
+    // whichever thread renders (as the renderer is).
+    std::unique_ptr<stereo::StereoPipeline> matcher_;
+    stereo::StereoResult matched_;
+    std::mutex focusMutex_;
+    std::optional<stereo::StereoFocus> focus_;
 
     mutable std::mutex robotMutex_;
     RobotDynamics dynamics_;

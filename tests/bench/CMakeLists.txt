@@ -12,6 +12,7 @@ add_executable(vgr-bench
   BenchRows.h BenchRows.cpp
   PeerSegmentation.h PeerSegmentation.cpp PclPeer.cpp
   StageRows.h StageRows.cpp
+  StereoRows.h StereoRows.cpp
   PcdRows.h PcdRows.cpp
   BandPassAlternatives.h BandPassAlternatives.cpp
   HistogramSelector.h HistogramSelector.cpp)

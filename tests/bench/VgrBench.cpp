@@ -12,6 +12,7 @@
 #include "tests/bench/PcdRows.h"
 #include "tests/bench/PeerSegmentation.h"
 #include "tests/bench/StageRows.h"
+#include "tests/bench/StereoRows.h"
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <pcl/console/print.h>
@@ -214,6 +215,7 @@ void printRun(const ResolutionRun& run) {
 
 int main(int argc, char** argv) {
     Options o;
+    bool stereoOnly = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--json" && i + 1 < argc)
@@ -222,10 +224,20 @@ int main(int argc, char** argv) {
             o.steps = std::max(10, std::atoi(argv[++i]));
         else if (a == "--stages-only")
             o.stagesOnly = true;
+        else if (a == "--stereo")
+            stereoOnly = true;
         else {
-            std::fprintf(stderr, "usage: vgr-bench [--json FILE] [--steps N] [--stages-only]\n");
+            std::fprintf(stderr,
+                         "usage: vgr-bench [--json FILE] [--steps N] [--stages-only] [--stereo]\n");
             return a == "--help" ? 0 : 2;
         }
+    }
+    if (stereoOnly) {
+        // The stereo table alone: the matchers on the simulator's truth (StereoRows.h).
+        bool ok = false;
+        const nlohmann::json j = runStereoRows({}, ok);
+        if (ok && !o.jsonPath.empty()) std::ofstream(o.jsonPath) << j.dump(2) << "\n";
+        return ok ? 0 : 1;
     }
     pcl::console::setVerbosityLevel(pcl::console::L_ERROR);  // PassThrough warns on every call
     cv::setNumThreads(1);
