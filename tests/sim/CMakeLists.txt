@@ -11,3 +11,12 @@ endforeach()
 set_tests_properties(test_sim_cell PROPERTIES LABELS "unit;threads")
 # The renderer casts a car's rows on its helper thread (WorkerThread): under tsan too.
 set_tests_properties(test_sim_stereo_renderer PROPERTIES LABELS "unit;threads")
+# A scene whose cloud the stereo pipeline matches (resources/scenes/matched).
+add_executable(test_sim_matched_depth test_sim_matched_depth.cpp)
+target_link_libraries(test_sim_matched_depth PRIVATE vgr::drivers Qt6::Test)
+target_compile_definitions(test_sim_matched_depth PRIVATE
+  VGR_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+set_target_properties(test_sim_matched_depth PROPERTIES AUTOMOC ON)
+vgr_set_warnings(test_sim_matched_depth)
+add_test(NAME test_sim_matched_depth COMMAND test_sim_matched_depth)
+set_tests_properties(test_sim_matched_depth PROPERTIES LABELS unit TIMEOUT 120)
