@@ -62,7 +62,8 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         "Cell file (JSON; resources/cells/README.md) or built-in cell name: the camera and "
         "robot drivers, mount, limits, gains and perception settings of the cell.",
         "FILE");
-    const QCommandLineOption driver("driver", "Driver URI: sim, sim:SCENE, playback:DIR, stereo:SOURCE (README).", "URI");
+    const QCommandLineOption driver(
+        "driver", "Driver URI: sim, sim:SCENE, playback:DIR, stereo:SOURCE (README).", "URI");
     const QCommandLineOption robot("robot",
                                    "Robot driver URI: egm:HOST:PORT (ABB EGM; HOST is the "
                                    "controller, PORT the local UDP port). The simulated camera "
