@@ -24,7 +24,7 @@ constexpr OptionSpec kOptions[] = {
     {"help-man", nullptr, QT_TRANSLATE_NOOP("CommandLine", "Print this help as a man page (roff) and exit."), kInfo},
     {"scenario", "NAME_OR_FILE", QT_TRANSLATE_NOOP("CommandLine", "Built-in scene name or scene JSON file."), kCell},
     {"cell", "FILE", QT_TRANSLATE_NOOP("CommandLine", "Cell file (JSON; resources/cells/README.md) or built-in cell name: the camera and robot drivers, mount, limits, gains and perception settings of the cell."), kCell},
-    {"driver", "URI", QT_TRANSLATE_NOOP("CommandLine", "Driver URI: sim, sim:SCENE, playback:DIR."), kCell},
+    {"driver", "URI", QT_TRANSLATE_NOOP("CommandLine", "Driver URI: sim, sim:SCENE, playback:DIR, stereo:SOURCE (README)."), kCell},
     {"robot", "URI", QT_TRANSLATE_NOOP("CommandLine", "Robot driver URI: egm:HOST:PORT (ABB EGM; HOST is the controller, PORT the local UDP port). The simulated camera then renders from the pose that robot reports."), kCell},
     {"camera-mount", "FILE", QT_TRANSLATE_NOOP("CommandLine", "Camera mount (flange -> left camera) from a hand-eye calibration YAML."), kCell},
     {"gains", "PROFILE", QT_TRANSLATE_NOOP("CommandLine", "Gain profile: built-in name or JSON file."), kCell},
