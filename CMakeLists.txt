@@ -22,19 +22,23 @@ include(VgrWarnings)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# The fuzz preset builds the EGM decoders and their libFuzzer target alone, with clang.
-option(VGR_FUZZ_ONLY "Build only the EGM parser fuzzer (the fuzz preset)" OFF)
-if(VGR_FUZZ_ONLY)
-  add_subdirectory(drivers/egm)
-  add_subdirectory(tests/egm/fuzz)
-  return()
-endif()
+# The fuzz preset (clang, libFuzzer) builds the parsers' libraries and one fuzzer per input the
+# application reads (tests/fuzz, tests/egm/fuzz); no widgets, no application, no test suite.
+option(VGR_FUZZ_ONLY "Build only the parsers and their libFuzzer targets (the fuzz preset)" OFF)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+if(VGR_FUZZ_ONLY)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+  add_subdirectory(core)
+  add_subdirectory(drivers)
+  add_subdirectory(tests/egm/fuzz)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 # Qt6 before PCL (tests/): PCL's config pulls in VTK's Qt5 module, whose versionless Qt:: targets
 # would otherwise clash with Qt6's.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Concurrent Test LinguistTools)
-find_package(Threads REQUIRED)
 
 enable_testing()
 

@@ -14,6 +14,7 @@ add_library(vgr_app STATIC
   CommandLine.h CommandLine.cpp
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
+  SoakRunner.h SoakRunner.cpp
   StereoCalibrationCommand.h StereoCalibrationCommand.cpp
   CellFile.h CellFile.cpp
   CellFileSave.h CellFileSave.cpp

@@ -1,27 +1,16 @@
 #include "app/CellFileSave.h"
 
-#include <QSaveFile>
-#include <QString>
+#include "core/common/AtomicFile.h"
 
 namespace vgr::app {
 
+// Through the core's syncing helper rather than QSaveFile: Qt 6.4's QSaveFile takes a short
+// write (a full disk, a file-size limit) for a complete one and commits the truncated file
+// (test_app_atomic_files).
 Status saveCellFile(const CellFile& cell, const std::string& path) {
-    const QString name = QString::fromStdString(path);
-    QSaveFile file(name);
-    if (!file.open(QIODevice::WriteOnly))
-        return Status::failure("cannot save the cell file '" + path +
-                               "': " + file.errorString().toStdString());
-    const std::string text = cellFileToJson(cell);
-    if (file.write(text.data(), static_cast<qint64>(text.size())) !=
-        static_cast<qint64>(text.size())) {
-        file.cancelWriting();
-        return Status::failure("cannot save the cell file '" + path +
-                               "': " + file.errorString().toStdString());
-    }
-    if (!file.commit())
-        return Status::failure("cannot save the cell file '" + path +
-                               "': " + file.errorString().toStdString());
-    return Status::success();
+    const Status s = writeFileAtomically(path, cellFileToJson(cell));
+    if (!s) return Status::failure("cannot save the cell file: " + s.message());
+    return s;
 }
 
 }  // namespace vgr::app

@@ -195,6 +195,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     const double clockStart = realtime ? cell.now() : 0.0;
     std::uint64_t seenFrame = 0;
     std::vector<std::shared_ptr<const Frame>> delivered;
+    LatencyHistogram captureToCommand;
+    double lastCommandedCaptureS = -1.0;
 
     for (long k = 1; k <= ticks; ++k) {
         double now = static_cast<double>(k) * tickS;
@@ -287,7 +289,13 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
         const ControlOutput out = control.tick(now, state, observation);
         if (stepT0 < 0.0 && control.stepStartTime()) stepT0 = *control.stepStartTime();
         if (out.stopRobot) robot->stopNow();
-        if (out.command) robot->send(*out.command);
+        if (out.command) {
+            robot->send(*out.command);
+            if (observation && observation->timestampS > lastCommandedCaptureS) {
+                lastCommandedCaptureS = observation->timestampS;
+                captureToCommand.record(1000.0 * (now - observation->timestampS));
+            }
+        }
         control.refreshSnapshots(now);
         if (recorder) {
             if (Status s = recorder->appendTelemetry(tickTelemetryLine(now, state, control, out));
@@ -302,6 +310,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     report.setSafety(control.clampedCommands(), control.watchdogHolds(),
                      robot->state().clampedCommands);
     report.setFinalStatus(control.statusText());
+    report.setCaptureToCommand(captureToCommand);
     std::optional<std::string> unfinished =
         unfinishedBecause(options.mode, control, report, scriptedOperator.started());
     if (stepMode) {

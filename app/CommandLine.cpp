@@ -123,6 +123,13 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption poses("poses", "Hand-eye: poses to visit, 12 to 20 (16).", "N");
     p.addOption(cameraMount);
     p.addOption(realtime);
+    const QCommandLineOption soak(
+        "soak",
+        "Headless and real time: run the threaded runtime (tracker and control threads) for S "
+        "seconds tracking the scene's target, then print and report memory, frames, control "
+        "ticks, tick jitter and latencies.",
+        "S");
+    p.addOption(soak);
     p.addOption(cell);
     p.addOptions({calibrateStereo, board, square, charucoMarker, output, fixIntrinsics,
                   calibrateHandEye, stereoCalibration, poses});
@@ -217,6 +224,14 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     o.robot = p.value(robot).toStdString();
     o.realtime = p.isSet(realtime) || !o.robot.empty();
     if (p.isSet(realtime) && !o.headless) return fail("--realtime is for --headless runs");
+    if (p.isSet(soak)) {
+        const auto v = toNumber(p.value(soak));
+        if (!v || *v <= 0.0 || *v > 7.0 * 86400.0)
+            return fail("--soak '" + p.value(soak) + "': expected seconds above 0, at most a week");
+        if (!o.headless || !p.isSet(realtime))
+            return fail("--soak runs the real-time runtime: give --headless --realtime");
+        o.soakS = v;
+    }
     if (!o.robot.empty() && o.robot.rfind("egm:", 0) != 0)
         return fail("--robot '" + p.value(robot) + "': expected egm:HOST:PORT");
     if (p.isSet(mode)) {

@@ -53,6 +53,7 @@ struct AppOptions {
     std::string driver;     // driver URI; overrides scenario when given
     std::string robot;      // robot driver URI (egm:HOST:PORT); the simulated camera rides on it
     bool realtime = false;  // headless on the cell's own threads and clock, as --robot runs
+    std::optional<double> soakS;  // --soak: the threaded runtime for this long, measured
     RunMode mode = RunMode::Track;
     bool modeGiven = false;
     double durationS = 20.0;

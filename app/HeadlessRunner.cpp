@@ -5,6 +5,7 @@
 #include "app/ExitCode.h"
 #include "app/RecordingSession.h"
 #include "app/ScenarioSetup.h"
+#include "app/SoakRunner.h"
 #include "core/recording/RecordingWriter.h"
 #include "drivers/sim/SimCell.h"
 
@@ -130,6 +131,7 @@ int runHeadless(const AppOptions& options) {
         std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
         return kExitBadInput;
     }
+    if (run.soakS) return runSoak(run, scene.value(), cell.value());
     if (run.mode == RunMode::Watch) return runWatch(run, scene.value());
     return runClosedLoop(run, scene.value(), cell.value());
 }

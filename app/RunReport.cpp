@@ -221,6 +221,13 @@ std::string RunReport::toJson() const {
     }
     if (!error.empty()) r["error"] = error;
     putIf(r, "perception_ms", medianP99(perceptionMs_));
+    if (captureToCommand_.count() > 0)
+        r["latency_ms"] = {{"capture_to_first_command",
+                            {{"p50", captureToCommand_.percentileMs(0.5)},
+                             {"p99", captureToCommand_.percentileMs(0.99)},
+                             {"max", captureToCommand_.maxMs()},
+                             {"count", captureToCommand_.count()}}},
+                           {"clock", in_.clock}};
     if (haveStep_) {
         json step = metricsJson(stepTruth_);
         step["axis"] = stepAxis_;

@@ -6,6 +6,7 @@
 
 #include "core/control/StepMetrics.h"
 #include "core/perception/TargetObservation.h"
+#include "core/runtime/LatencyHistogram.h"
 #include "drivers/sim/SimCell.h"
 
 #include <optional>
@@ -67,6 +68,9 @@ class RunReport {
         frames_ = frames;
     }
     void setFinalStatus(const std::string& s) { finalStatus_ = s; }
+    // Capture of a frame to the first command computed from it, on the run's clock (the
+    // simulated one in lockstep, where it counts the ticks a frame waits for the control tick).
+    void setCaptureToCommand(const LatencyHistogram& latency) { captureToCommand_ = latency; }
 
     // Contour mode, by the truth: how far the surface point under the optical axis, on the last
     // frame that had one, is from the end point (and along the path: negative is short of it).
@@ -106,6 +110,7 @@ class RunReport {
     StepMetrics stepTruth_, stepMeasured_;
     std::uint64_t clamped_ = 0, watchdogHolds_ = 0, robotClamped_ = 0;
     std::string finalStatus_;
+    LatencyHistogram captureToCommand_{0.01, 1.0};
 };
 
 }  // namespace vgr::app

@@ -11,6 +11,7 @@ target_link_libraries(vgr_core
 target_sources(vgr_core PRIVATE
   common/Status.h
   common/JsonReader.h common/JsonReader.cpp
+  common/AtomicFile.h common/AtomicFile.cpp
   camera/Frame.h
   geometry/Pose.h geometry/Pose.cpp
   geometry/SteadyTurn.h geometry/SteadyTurn.cpp
@@ -19,6 +20,7 @@ target_sources(vgr_core PRIVATE
   runtime/OperatorSession.h runtime/OperatorSession.cpp
   runtime/PoseHistory.h runtime/PoseHistory.cpp
   runtime/RunStatistics.h runtime/RunStatistics.cpp
+  runtime/LatencyHistogram.h runtime/LatencyHistogram.cpp
   runtime/TrackingStage.h runtime/TrackingStage.cpp
   runtime/ContourGuide.h runtime/ContourGuide.cpp
   runtime/ControlStage.h runtime/ControlStage.cpp

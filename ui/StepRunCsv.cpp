@@ -1,6 +1,6 @@
 #include "ui/StepRunCsv.h"
 
-#include <QSaveFile>
+#include "core/common/AtomicFile.h"
 
 #include <numbers>
 
@@ -26,16 +26,9 @@ QString stepRunToCsv(const StepRun& run) {
     return out;
 }
 
+// Not QSaveFile: Qt 6.4's takes a short write (a full disk) for a complete one.
 Status writeStepRunCsv(const StepRun& run, const QString& path) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text))
-        return Status::failure("cannot write " + path.toStdString() + ": " +
-                               file.errorString().toStdString());
-    const QByteArray bytes = stepRunToCsv(run).toUtf8();
-    if (file.write(bytes) != bytes.size() || !file.commit())
-        return Status::failure("writing " + path.toStdString() +
-                               " failed: " + file.errorString().toStdString());
-    return Status::success();
+    return writeFileAtomically(path.toStdString(), stepRunToCsv(run).toStdString());
 }
 
 }  // namespace vgr::ui

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 namespace vgr::calib {
 
@@ -39,23 +40,28 @@ Status writeHandEyeCalibration(const HandEyeResult& result, std::size_t sampleCo
     });
 }
 
-Result<Pose> readCameraMount(const std::string& path) {
+namespace {
+
+// `open` opens the storage (from a file or from text); `path` names the source in messages.
+Result<Pose> readMount(const std::function<void(cv::FileStorage&)>& open, const std::string& path) {
     using R = Result<Pose>;
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        return R::failure(path + ": cannot be opened (no such file)");
     cv::Mat m;
     try {
-        cv::FileStorage fs(path, cv::FileStorage::READ);
+        cv::FileStorage fs;
+        open(fs);
         if (!fs.isOpened()) return R::failure(path + ": cannot be opened");
-        if (fs["camera_in_flange"].empty()) return R::failure(path + ": camera_in_flange: missing");
-        fs["camera_in_flange"] >> m;
+        const cv::FileNode node = fs["camera_in_flange"];
+        if (node.empty()) return R::failure(path + ": camera_in_flange: missing");
+        if (const std::string problem = opencvMatrixProblem(node, 16); !problem.empty())
+            return R::failure(path + ": camera_in_flange: " + problem);
+        node >> m;
     } catch (const cv::Exception& e) {
         return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
     }
-    if (m.rows != 4 || m.cols != 4)
+    if (m.rows != 4 || m.cols != 4 || m.channels() != 1)
         return R::failure(path + ": camera_in_flange: expected a 4x4 matrix, got " +
-                          std::to_string(m.rows) + "x" + std::to_string(m.cols));
+                          std::to_string(m.rows) + "x" + std::to_string(m.cols) + "x" +
+                          std::to_string(m.channels()));
     m.convertTo(m, CV_64F);
     Eigen::Matrix4d matrix;
     cv::cv2eigen(m, matrix);
@@ -75,6 +81,23 @@ Result<Pose> readCameraMount(const std::string& path) {
     Pose p = Pose::Identity();
     p.matrix() = matrix;
     return p;
+}
+
+}  // namespace
+
+Result<Pose> readCameraMount(const std::string& path) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+        return Result<Pose>::failure(path + ": cannot be opened (no such file)");
+    return readMount([&path](cv::FileStorage& fs) { fs.open(path, cv::FileStorage::READ); }, path);
+}
+
+Result<Pose> parseCameraMount(const std::string& text, const std::string& sourceName) {
+    return readMount(
+        [&text](cv::FileStorage& fs) {
+            fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+        },
+        sourceName);
 }
 
 }  // namespace vgr::calib

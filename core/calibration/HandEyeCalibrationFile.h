@@ -14,5 +14,7 @@ namespace vgr::calib {
 Status writeHandEyeCalibration(const HandEyeResult& result, std::size_t sampleCount,
                                const std::string& path);
 Result<Pose> readCameraMount(const std::string& path);
+// The same from the file's text (what the fuzzer feeds); `sourceName` names it in messages.
+Result<Pose> parseCameraMount(const std::string& text, const std::string& sourceName);
 
 }  // namespace vgr::calib

@@ -1,7 +1,11 @@
 #include "core/calibration/StereoCalibrationFile.h"
 
+#include "core/common/AtomicFile.h"
+
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -17,9 +21,26 @@ std::string text(double v) {
     return buffer;
 }
 
+// Values per matrix element of an OpenCV "dt" string ("d", "3f", "2if"), or 0 if it is not one.
+int valuesPerElement(const std::string& dt) {
+    int total = 0;
+    for (std::size_t i = 0; i < dt.size();) {
+        int count = 0;
+        while (i < dt.size() && std::isdigit(static_cast<unsigned char>(dt[i])) && count < 1000)
+            count = 10 * count + (dt[i++] - '0');
+        if (i >= dt.size() || std::string("ucwsifdhr").find(dt[i]) == std::string::npos) return 0;
+        total += std::max(count, 1);
+        ++i;
+    }
+    return total;
+}
+
 const char* boardKindName(BoardKind k) {
     return k == BoardKind::Chessboard ? "chessboard" : "charuco";
 }
+
+// More elements than any calibration matrix here has (per-view errors of a thousand views).
+constexpr int kMaxMatrixElements = 100000;
 
 class FieldReader {
   public:
@@ -41,6 +62,13 @@ class FieldReader {
             fail(field, "missing");
             return m;
         }
+        // OpenCV allocates rows x cols before it reads the data: check them first, so that a
+        // corrupt header is a message, not an allocation of gigabytes.
+        if (const std::string problem = opencvMatrixProblem(node, kMaxMatrixElements);
+            !problem.empty()) {
+            fail(field, problem);
+            return m;
+        }
         try {
             node >> m;
         } catch (const cv::Exception&) {
@@ -56,8 +84,9 @@ class FieldReader {
             fail(field, "not an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)");
             return m;
         }
-        if ((rows > 0 && m.rows != rows) || m.cols != cols) {
+        if ((rows > 0 && m.rows != rows) || m.cols != cols || m.channels() != 1) {
             fail(field, "is " + std::to_string(m.rows) + "x" + std::to_string(m.cols) +
+                            (m.channels() != 1 ? "x" + std::to_string(m.channels()) : "") +
                             ", expected " + (rows > 0 ? std::to_string(rows) : std::string("N")) +
                             "x" + std::to_string(cols));
             return cv::Mat();
@@ -75,7 +104,7 @@ class FieldReader {
         cv::Mat m = rawMatrix(field);
         if (failed()) return cv::Mat();
         const int n = static_cast<int>(m.total());
-        if (m.empty() || (m.rows != 1 && m.cols != 1) ||
+        if (m.empty() || m.channels() != 1 || (m.rows != 1 && m.cols != 1) ||
             !(n == 4 || n == 5 || n == 8 || n == 12 || n == 14)) {
             fail(field, "expected 4, 5, 8, 12 or 14 distortion coefficients");
             return cv::Mat();
@@ -131,21 +160,39 @@ class FieldReader {
 
 }  // namespace
 
+std::string opencvMatrixProblem(const cv::FileNode& node, int maxElements) {
+    if (!node.isMap()) return "not an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)";
+    const cv::FileNode rows = node["rows"], cols = node["cols"], dt = node["dt"],
+                       data = node["data"];
+    if (!rows.isInt() || !cols.isInt() || !dt.isString() || !data.isSeq())
+        return "not an OpenCV matrix (rows and cols must be integers, dt a type, data a list)";
+    const long long r = static_cast<int>(rows), c = static_cast<int>(cols);
+    const int perElement = valuesPerElement(static_cast<std::string>(dt));
+    if (r < 0 || c < 0 || r * c > maxElements)
+        return "a matrix of " + std::to_string(r) + "x" + std::to_string(c) +
+               " is not what this file holds";
+    if (perElement <= 0) return "dt '" + static_cast<std::string>(dt) + "' is not an OpenCV type";
+    if (static_cast<long long>(data.size()) != r * c * perElement)
+        return "data holds " + std::to_string(data.size()) + " values, rows x cols says " +
+               std::to_string(r * c * perElement);
+    return {};
+}
+
 Status writeYamlAtomically(const std::string& path,
                            const std::function<void(cv::FileStorage&)>& write) {
-    const std::string temporary = path + ".part";
+    // Written in memory, then through the syncing helper: FileStorage itself does not report a
+    // failed write (a full disk would leave a truncated file to be renamed into place).
+    std::string text;
     try {
-        cv::FileStorage fs(temporary, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+        cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY |
+                                        cv::FileStorage::FORMAT_YAML);
         if (!fs.isOpened()) return Status::failure(path + ": cannot be written");
         write(fs);
-        fs.release();
-        std::filesystem::rename(temporary, path);
-    } catch (const std::exception& e) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
-        return Status::failure(path + ": cannot be written: " + e.what());
+        text = fs.releaseAndGetString();
+    } catch (const cv::Exception& e) {
+        return Status::failure(path + ": cannot be written: " + e.err);
     }
-    return Status::success();
+    return writeFileAtomically(path, text);
 }
 
 Status writeStereoCalibration(const StereoCalibration& c, const std::string& path) {
@@ -185,17 +232,11 @@ Status writeStereoCalibration(const StereoCalibration& c, const std::string& pat
     });
 }
 
-Result<StereoCalibration> readStereoCalibration(const std::string& path) {
+namespace {
+
+// The fields of an opened calibration file; `path` names it in messages.
+Result<StereoCalibration> readStereoFields(const cv::FileStorage& fs, const std::string& path) {
     using R = Result<StereoCalibration>;
-    cv::FileStorage fs;
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        return R::failure(path + ": cannot be opened (no such file)");
-    try {
-        if (!fs.open(path, cv::FileStorage::READ)) return R::failure(path + ": cannot be opened");
-    } catch (const cv::Exception& e) {
-        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
-    }
     FieldReader in(fs, path);
     StereoCalibration c;
     c.imageSize.width = static_cast<int>(in.number("image_width", 1, 100000));
@@ -261,6 +302,46 @@ Result<StereoCalibration> readStereoCalibration(const std::string& path) {
     }
     if (in.failed()) return R::failure(in.problem());
     return c;
+}
+
+// OpenCV throws from the parser and from a node read as the wrong type (a string where a list
+// of names is expected): either is the file's fault, answered as a problem of the file.
+Result<StereoCalibration> readStereoStorage(cv::FileStorage& fs, const std::string& path) {
+    using R = Result<StereoCalibration>;
+    try {
+        if (!fs.isOpened()) return R::failure(path + ": cannot be opened");
+        return readStereoFields(fs, path);
+    } catch (const cv::Exception& e) {
+        return R::failure(path + ": not a valid OpenCV YAML/XML calibration file: " + e.err);
+    }
+}
+
+}  // namespace
+
+Result<StereoCalibration> readStereoCalibration(const std::string& path) {
+    using R = Result<StereoCalibration>;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+        return R::failure(path + ": cannot be opened (no such file)");
+    cv::FileStorage fs;
+    try {
+        fs.open(path, cv::FileStorage::READ);
+    } catch (const cv::Exception& e) {
+        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
+    }
+    return readStereoStorage(fs, path);
+}
+
+Result<StereoCalibration> parseStereoCalibration(const std::string& text,
+                                                 const std::string& sourceName) {
+    using R = Result<StereoCalibration>;
+    cv::FileStorage fs;
+    try {
+        fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    } catch (const cv::Exception& e) {
+        return R::failure(sourceName + ": not an OpenCV YAML/XML file: " + e.err);
+    }
+    return readStereoStorage(fs, sourceName);
 }
 
 }  // namespace vgr::calib

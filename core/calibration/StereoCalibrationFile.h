@@ -10,17 +10,25 @@
 #include <string>
 
 namespace cv {
+class FileNode;
 class FileStorage;
-}
+}  // namespace cv
 
 namespace vgr::calib {
 
-// Written to a temporary file beside `path`, then renamed over it.
-// Writes an OpenCV FileStorage YAML file through a temporary file and a rename: a reader sees
-// the old file or the new one, never half of one. The calibration files all go through it.
+// Writes an OpenCV FileStorage YAML file atomically (core/common/AtomicFile.h): a reader sees
+// the old file or the new one, never half of one, and a failed write says so and leaves the old
+// file. The calibration files all go through it.
 Status writeYamlAtomically(const std::string& path,
                            const std::function<void(cv::FileStorage&)>& write);
+// What is wrong with `node` as an OpenCV matrix (!!opencv-matrix), checked before OpenCV
+// allocates it from its header: rows and cols integers with at most `maxElements` elements, a
+// known dt, and as many data values as they say. Empty when it is fine.
+std::string opencvMatrixProblem(const cv::FileNode& node, int maxElements);
 Status writeStereoCalibration(const StereoCalibration& calibration, const std::string& path);
 Result<StereoCalibration> readStereoCalibration(const std::string& path);
+// The same from the file's text (what the fuzzer feeds); `sourceName` names it in messages.
+Result<StereoCalibration> parseStereoCalibration(const std::string& text,
+                                                 const std::string& sourceName);
 
 }  // namespace vgr::calib

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -44,14 +45,26 @@ Result<nlohmann::json> parseJsonText(const std::string& text, const std::string&
         return Result<nlohmann::json>::failure(sourceName + ": line " + std::to_string(line) +
                                                ", column " + std::to_string(column) +
                                                ": not valid JSON: " + what);
+    } catch (const nlohmann::json::exception& e) {
+        // A number too large for a double (1e400) is an out_of_range error, not a parse error.
+        return Result<nlohmann::json>::failure(sourceName + ": not valid JSON: " + e.what());
     }
 }
 
 Result<std::string> readTextFile(const std::string& path, const std::string& what) {
+    using R = Result<std::string>;
+    // Configuration files are small; a device (/dev/zero) or a huge file is a wrong path.
+    constexpr std::uintmax_t kMaxBytes = 64u << 20;
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (!error && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        return R::failure("cannot open " + what + " '" + path + "': not a regular file");
     std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return Result<std::string>::failure("cannot open " + what + " '" + path +
-                                            "': " + std::strerror(errno));
+    if (!in) return R::failure("cannot open " + what + " '" + path + "': " + std::strerror(errno));
+    const auto size = std::filesystem::file_size(path, error);
+    if (!error && size > kMaxBytes)
+        return R::failure(what + " '" + path + "': " + std::to_string(size) +
+                          " bytes is too large for a configuration file (at most 64 MiB)");
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();

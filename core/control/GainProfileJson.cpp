@@ -18,9 +18,11 @@ void readAxis(JsonReader& axes, Axis axis, bool perSample, double rateHz, GainPr
     JsonReader r(*node, path, axes.errors());
     PidGains g;
     const NumberRange nonNegative = NumberRange::nonNegative();
-    g.kp = r.number("kp", g.kp, nonNegative);
-    g.ki = r.number("ki", g.ki, nonNegative);
-    g.kd = r.number("kd", g.kd, nonNegative);
+    // A gain past a million is a typing error, and scaling it by the rate could overflow.
+    const NumberRange gain = NumberRange::closed(0.0, 1e6);
+    g.kp = r.number("kp", g.kp, gain);
+    g.ki = r.number("ki", g.ki, gain);
+    g.kd = r.number("kd", g.kd, gain);
     g.derivativeFilterS = r.number("derivativeFilterS", g.derivativeFilterS, nonNegative);
     g.outputLimit = r.number("outputLimit", g.outputLimit, nonNegative);
     g.rateLimit = r.number("rateLimit", g.rateLimit, nonNegative);

@@ -1,12 +1,8 @@
 #include "core/control/PidGains.h"
 
+#include "core/common/AtomicFile.h"
 #include "core/control/BuiltinGainProfiles.h"
 #include "core/control/GainProfileJson.h"
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <system_error>
 
 namespace vgr {
 
@@ -20,12 +16,9 @@ Result<GainProfile> parseGainProfile(const std::string& jsonText, const std::str
 }
 
 Result<GainProfile> loadGainProfileFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        return Result<GainProfile>::failure(path + ": cannot open the gain profile for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseGainProfile(text.str(), path);
+    auto text = readTextFile(path, "gain profile");
+    if (!text) return Result<GainProfile>::failure(text.error());
+    return parseGainProfile(text.value(), path);
 }
 
 Result<GainProfile> loadBuiltinGainProfile(const std::string& name) {
@@ -56,24 +49,7 @@ std::string gainProfileToJson(const GainProfile& profile) {
 }
 
 Status saveGainProfileFile(const GainProfile& profile, const std::string& path) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    fs::path tmp = target;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return Status::failure(tmp.string() + ": cannot open for writing");
-        out << gainProfileToJson(profile);
-        out.flush();
-        if (!out) return Status::failure(tmp.string() + ": write failed");
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        return Status::failure(path + ": cannot replace the file: " + ec.message());
-    }
-    return Status::success();
+    return writeFileAtomically(path, gainProfileToJson(profile));
 }
 
 }  // namespace vgr

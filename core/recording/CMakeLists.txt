@@ -2,5 +2,6 @@
 target_sources(vgr_core PRIVATE
   PcdHeader.h PcdHeader.cpp
   PcdFile.h PcdFile.cpp
-  RecordingWriter.h RecordingWriter.cpp)
+  RecordingWriter.h RecordingWriter.cpp
+  RecordingSessionFile.h RecordingSessionFile.cpp)
 target_link_libraries(vgr_core PRIVATE opencv_imgcodecs)

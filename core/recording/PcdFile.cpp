@@ -3,11 +3,13 @@
 #include "core/recording/PcdHeader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <vector>
 
 namespace vgr {
@@ -36,6 +38,17 @@ Status writeOrganizedPcd(const std::string& path, const cv::Mat& cloud) {
 namespace {
 
 using CloudResult = Result<cv::Mat>;
+
+// Bytes left in `in` from where it stands. A header may claim any size: the reader allocates
+// only what the file can actually hold, so a corrupt header is an error, never a huge allocation.
+std::size_t bytesLeft(std::istream& in) {
+    const std::streampos here = in.tellg();
+    if (here < 0) return 0;
+    in.seekg(0, std::ios::end);
+    const std::streampos end = in.tellg();
+    in.seekg(here);
+    return end > here ? static_cast<std::size_t>(end - here) : 0;
+}
 
 // LZF (liblzf's format, which PCL's binary_compressed uses). Returns the bytes written, or -1
 // when the input is corrupt or does not fit `out`.
@@ -94,6 +107,10 @@ void extractXyz(const PcdHeader& h, const unsigned char* const fieldStart[3],
 
 CloudResult readBinary(std::istream& in, const PcdHeader& h, const std::string& path) {
     const std::size_t points = static_cast<std::size_t>(h.points);
+    if (bytesLeft(in) < points * h.pointBytes)
+        return CloudResult::failure(
+            path + ": truncated: the header promises " + std::to_string(points * h.pointBytes) +
+            " bytes of points, the file holds " + std::to_string(bytesLeft(in)));
     std::vector<unsigned char> data(points * h.pointBytes);
     in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size()));
     if (static_cast<std::size_t>(in.gcount()) != data.size())
@@ -127,6 +144,16 @@ CloudResult readCompressed(std::istream& in, const PcdHeader& h, const std::stri
         return CloudResult::failure(path + ": the compressed data holds " +
                                     std::to_string(sizes[1]) + " bytes, the header says " +
                                     std::to_string(points * h.pointBytes));
+    // LZF expands at most 264 bytes from 3 (a longest back reference), so more than 100 times
+    // the compressed size is corruption, as is a compressed block longer than the file.
+    if (sizes[0] > bytesLeft(in))
+        return CloudResult::failure(path + ": truncated in the compressed data (" +
+                                    std::to_string(bytesLeft(in)) + " of " +
+                                    std::to_string(sizes[0]) + " bytes)");
+    if (static_cast<std::uint64_t>(sizes[1]) > 100ull * sizes[0] + 64)
+        return CloudResult::failure(path + ": the compressed data is corrupt (" +
+                                    std::to_string(sizes[0]) + " bytes cannot hold " +
+                                    std::to_string(sizes[1]) + ")");
     std::vector<unsigned char> packed(sizes[0]), data(sizes[1]);
     in.read(reinterpret_cast<char*>(packed.data()), static_cast<std::streamsize>(packed.size()));
     if (static_cast<std::size_t>(in.gcount()) != packed.size())
@@ -154,6 +181,12 @@ CloudResult readCompressed(std::istream& in, const PcdHeader& h, const std::stri
 }
 
 CloudResult readAscii(std::istream& in, const PcdHeader& h, const std::string& path) {
+    // Each value takes at least one character and a separator.
+    const std::size_t values =
+        static_cast<std::size_t>(h.points) * static_cast<std::size_t>(h.valuesPerPoint);
+    if (bytesLeft(in) + 1 < 2 * values)
+        return CloudResult::failure(path + ": truncated: the header promises " +
+                                    std::to_string(values) + " values, the file is too short");
     cv::Mat cloud(h.height, h.width, CV_32FC3);
     std::string tok;
     for (int r = 0; r < h.height; ++r) {
@@ -183,14 +216,39 @@ CloudResult readAscii(std::istream& in, const PcdHeader& h, const std::string& p
 Result<cv::Mat> readOrganizedPcd(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return CloudResult::failure(path + ": cannot open");
-    auto header = readPcdHeader(in, path);
-    if (!header) return CloudResult::failure(header.error());
-    const PcdHeader& h = header.value();
+    return readOrganizedPcd(in, path);
+}
+
+namespace {
+
+// An infinity (written as such, or a double too large for a float) becomes NaN, PCL's "no
+// measurement", which the preprocessor drops: no infinity reaches the tracker. NaN stays NaN,
+// so our own files still round-trip exactly.
+void markInfinitiesUnmeasured(cv::Mat& cloud) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (int r = 0; r < cloud.rows; ++r) {
+        float* p = cloud.ptr<float>(r);
+        for (int k = 0; k < 3 * cloud.cols; ++k)
+            if (std::isinf(p[k])) p[k] = nan;
+    }
+}
+
+CloudResult readPoints(std::istream& in, const PcdHeader& h, const std::string& path) {
     if (h.data == "binary") return readBinary(in, h, path);
     if (h.data == "binary_compressed") return readCompressed(in, h, path);
     if (h.data == "ascii") return readAscii(in, h, path);
     return CloudResult::failure(path + ": DATA " + h.data +
                                 " is not a PCD data format (ascii, binary, binary_compressed)");
+}
+
+}  // namespace
+
+Result<cv::Mat> readOrganizedPcd(std::istream& in, const std::string& path) {
+    auto header = readPcdHeader(in, path);
+    if (!header) return CloudResult::failure(header.error());
+    auto cloud = readPoints(in, header.value(), path);
+    if (cloud) markInfinitiesUnmeasured(cloud.value());
+    return cloud;
 }
 
 }  // namespace vgr

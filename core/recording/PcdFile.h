@@ -7,6 +7,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <istream>
 #include <string>
 
 namespace vgr {
@@ -16,5 +17,8 @@ Status writeOrganizedPcd(const std::string& path, const cv::Mat& cloud);
 // Reads an organized PCD into CV_32FC3: x, y and z from any field layout PCL writes (any
 // order, type and COUNT; ascii, binary or binary_compressed), other fields skipped.
 Result<cv::Mat> readOrganizedPcd(const std::string& path);
+// The same from a stream (seekable: its size bounds what the header may claim); `path` names
+// the source in messages.
+Result<cv::Mat> readOrganizedPcd(std::istream& in, const std::string& path);
 
 }  // namespace vgr

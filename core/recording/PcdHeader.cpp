@@ -95,6 +95,9 @@ Result<PcdHeader> readPcdHeader(std::istream& in, const std::string& path) {
         return R::failure(path + ": FIELDS names " + std::to_string(n) + " fields but SIZE has " +
                           std::to_string(sizes.size()) + ", TYPE " + std::to_string(types.size()) +
                           " and COUNT " + std::to_string(counts.size()) + " entries");
+    // Bounds that no camera reaches, so that sizes computed from them cannot overflow.
+    constexpr int kMaxSide = 1 << 16;
+    constexpr std::size_t kMaxPointBytes = 1 << 16;
     std::size_t offset = 0;
     int token = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -106,6 +109,12 @@ Result<PcdHeader> readPcdHeader(std::istream& in, const std::string& path) {
             return R::failure(path + ": field '" + f.name + "' has TYPE " + f.type + ", SIZE " +
                               std::to_string(f.size) + ", COUNT " + std::to_string(f.count) +
                               ", which PCD does not define");
+        if (static_cast<std::size_t>(f.count) > kMaxPointBytes ||
+            offset + static_cast<std::size_t>(f.size) * static_cast<std::size_t>(f.count) >
+                kMaxPointBytes)
+            return R::failure(path + ": field '" + f.name + "' makes a point longer than " +
+                              std::to_string(kMaxPointBytes) + " bytes (COUNT " +
+                              std::to_string(f.count) + ")");
         f.offset = offset;
         for (int k = 0; k < 3; ++k)
             if (h.xyz[k] < 0 && f.name == std::string(1, static_cast<char>('x' + k))) {
@@ -122,6 +131,10 @@ Result<PcdHeader> readPcdHeader(std::istream& in, const std::string& path) {
     if (h.width <= 0 || h.height <= 1)
         return R::failure(path + ": not an organized cloud (WIDTH " + std::to_string(h.width) +
                           ", HEIGHT " + std::to_string(h.height) + ")");
+    if (h.width > kMaxSide || h.height > kMaxSide)
+        return R::failure(path + ": WIDTH " + std::to_string(h.width) + " x HEIGHT " +
+                          std::to_string(h.height) + " is larger than " + std::to_string(kMaxSide) +
+                          " on a side");
     const long long expected = static_cast<long long>(h.width) * h.height;
     if (h.points < 0) h.points = expected;
     if (h.points != expected)

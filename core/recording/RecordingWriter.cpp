@@ -12,21 +12,6 @@ namespace vgr {
 
 namespace fs = std::filesystem;
 
-Status writeFileAtomically(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".part";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) return Status::failure(path + ": cannot open for writing");
-        out << text;
-        out.flush();
-        if (!out) return Status::failure(path + ": write failed (disk full?)");
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) return Status::failure(path + ": cannot move into place: " + ec.message());
-    return Status::success();
-}
-
 Status RecordingWriter::open(const std::string& dir, const std::string& sessionJson) {
     std::error_code ec;
     if (fs::exists(fs::path(dir) / "session.json", ec))

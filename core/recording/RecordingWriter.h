@@ -8,6 +8,7 @@
 // It does file I/O: call it from a recorder or runner thread, never from the control tick.
 
 #include "core/camera/Frame.h"
+#include "core/common/AtomicFile.h"  // writeFileAtomically, used here for session.json
 #include "core/common/Status.h"
 
 #include <fstream>
@@ -31,9 +32,5 @@ class RecordingWriter {
     std::ofstream telemetry_;
     int framesWritten_ = 0;
 };
-
-// Writes `text` to `path` through a temporary file and a rename: readers see the old or the new
-// file, never half of one.
-Status writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace vgr

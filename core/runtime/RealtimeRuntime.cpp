@@ -2,14 +2,33 @@
 
 #include "core/runtime/RunStatistics.h"
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 namespace vgr {
 
 namespace {
 
 constexpr auto kWakeUp = std::chrono::milliseconds(50);
+
+// SCHED_FIFO at `priority` for `thread`, where the user has the right to it; the answer says
+// what the thread got, and how to grant the right when it was refused.
+std::string raiseToRealtimePriority(std::thread& thread, int priority) {
+    if (priority <= 0) return "normal priority";
+    sched_param param{};
+    param.sched_priority = std::clamp(priority, sched_get_priority_min(SCHED_FIFO),
+                                      sched_get_priority_max(SCHED_FIFO));
+    const int error = pthread_setschedparam(thread.native_handle(), SCHED_FIFO, &param);
+    if (error == 0) return "real-time priority " + std::to_string(param.sched_priority);
+    return "normal priority: real-time priority " + std::to_string(param.sched_priority) +
+           " refused (" + std::strerror(error) +
+           "); grant it with an 'rtprio' line in /etc/security/limits.conf (README)";
+}
 
 template <class... Ts>
 struct Overloaded : Ts... {
@@ -29,8 +48,12 @@ RealtimeRuntime::RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, 
       tracking_(settings_.perception, cameraPoses_),
       control_(settings_.gains, settings_.limits, settings_.control, cameraPoses_),
       gainsCopy_(settings_.gains),
-      startOnSelect_(settings_.startTrackingOnSelect) {
+      startOnSelect_(settings_.startTrackingOnSelect),
+      // Ticks per second over the last second: deadline pacing runs a few ticks back to back
+      // after a stall, whose inverted periods would read as thousands of hertz.
+      loopRate_(1.0, static_cast<std::size_t>(4.0 * settings_.control.rateHz) + 16) {
     actions_.reserve(16);
+    pendingActions_.reserve(16);
     tracking_.setIntrinsics(intrinsics_);
     tracking_.setContourPreview(settings_.control.contourSpeedMmS * settings_.contourPreviewS);
     snapshots_.publish(std::make_shared<const SessionSnapshot>());
@@ -43,6 +66,7 @@ void RealtimeRuntime::start() {
     quit_ = false;
     trackerThread_ = std::thread([this] { trackerLoop(); });
     controlThread_ = std::thread([this] { controlLoop(); });
+    schedulingNote_ = raiseToRealtimePriority(controlThread_, settings_.controlThreadPriority);
 }
 
 void RealtimeRuntime::shutdown() {
@@ -153,44 +177,63 @@ void RealtimeRuntime::dragHandTarget(cv::Point2i pixel) {
 
 void RealtimeRuntime::trackerLoop() {
     std::uint64_t seen = 0;
-    double lastFrameS = -1.0;
     while (!quit_) {
         auto [frame, version] = frames_.waitNewer(seen, kWakeUp);
         if (quit_) break;
         if (!frame || version == seen) continue;
         seen = version;
-        TrackingResult result = tracking_.process(*frame);
-        observations_.publish(result.observation);
-        // Smoothed figures for the status bar.
-        if (lastFrameS >= 0.0 && frame->timestampS > lastFrameS) {
-            const double fps = 1.0 / (frame->timestampS - lastFrameS);
-            cameraFps_ = 0.9 * cameraFps_.load() + 0.1 * fps;
-        }
-        lastFrameS = frame->timestampS;
-        if (result.perceptionMs)
-            perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * *result.perceptionMs;
-        if (result.contourPath || !result.problem.empty()) {
-            std::lock_guard lock(contourMutex_);
-            // A contour result for points the operator has since re-picked (the frame was in
-            // work when the new click came) is neither the path nor its problem: the next frame
-            // measures the new points.
-            if (result.contourRequest && result.contourRequest != contourPoints_) {
-                result.contourPath.reset();
-                result.problem.clear();
-            } else {
-                if (result.contourPath) contourPath_ = result.contourPath;
-                trackerProblem_ = result.problem;
-            }
-        }
-        if (result.contourPath && pendingStartOnContour_.exchange(false))
-            post(StartContour{*result.contourPath});
-        if (!result.problem.empty() && pendingStartOnContour_.exchange(false))
-            post(FaultRequest{result.problem});
-        if (pendingStartOnLock_ && result.observation->status == TargetStatus::Locked) {
-            pendingStartOnLock_ = false;
-            post(StartTracking{});
+        trackFrame(*frame);
+    }
+}
+
+void RealtimeRuntime::trackFrame(const Frame& frame) {
+    RuntimeMeasurements& m = measured_;
+    if (robot_.clock) m.deliveryMs.record(1000.0 * (robot_.clock() - frame.timestampS));
+    if (m.firstFrameSequence == 0) m.firstFrameSequence = frame.sequence;
+    m.lastFrameSequence = frame.sequence;
+    ++m.framesProcessed;
+    TrackingResult result = tracking_.process(frame);
+    if (result.perceptionMs) m.perceptionMs.record(*result.perceptionMs);
+    observations_.publish(result.observation);
+    // Smoothed figures for the status bar.
+    if (lastFrameS_ >= 0.0 && frame.timestampS > lastFrameS_) {
+        const double fps = 1.0 / (frame.timestampS - lastFrameS_);
+        cameraFps_ = 0.9 * cameraFps_.load() + 0.1 * fps;
+    }
+    lastFrameS_ = frame.timestampS;
+    if (result.perceptionMs)
+        perceptionMs_ = 0.9 * perceptionMs_.load() + 0.1 * *result.perceptionMs;
+    if (result.contourPath || !result.problem.empty()) {
+        std::lock_guard lock(contourMutex_);
+        // A contour result for points the operator has since re-picked (the frame was in work
+        // when the new click came) is neither the path nor its problem: the next frame measures
+        // the new points.
+        if (result.contourRequest && result.contourRequest != contourPoints_) {
+            result.contourPath.reset();
+            result.problem.clear();
+        } else {
+            if (result.contourPath) contourPath_ = result.contourPath;
+            trackerProblem_ = result.problem;
         }
     }
+    if (result.contourPath && pendingStartOnContour_.exchange(false))
+        post(StartContour{*result.contourPath});
+    if (!result.problem.empty() && pendingStartOnContour_.exchange(false))
+        post(FaultRequest{result.problem});
+    if (pendingStartOnLock_ && result.observation->status == TargetStatus::Locked) {
+        pendingStartOnLock_ = false;
+        post(StartTracking{});
+    }
+}
+
+void RealtimeRuntime::stepLockstep(double wallS) {
+    if (trackerThread_.joinable()) return;  // the threads run: they do this themselves
+    const auto [frame, version] = frames_.latestWithVersion();
+    if (frame && version != lockstepFrameSeen_) {
+        lockstepFrameSeen_ = version;
+        trackFrame(*frame);
+    }
+    controlTick(wallS);
 }
 
 void RealtimeRuntime::apply(const Action& action, const RobotState& robot, double nowS) {
@@ -225,80 +268,91 @@ void RealtimeRuntime::controlLoop() {
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / settings_.control.rateHz));
     auto next = Clock::now();
-    std::vector<Action> pending;
-    pending.reserve(16);
-    // Ticks per second over the last second: deadline pacing runs a few ticks back to back
-    // after a stall, whose inverted periods would read as thousands of hertz.
-    LoopRateMeter loopRate(1.0, static_cast<std::size_t>(4.0 * settings_.control.rateHz) + 16);
-    double lastSnapshotS = -1.0;
-    double latencyMs = 0.0;
     const auto wallEpoch = Clock::now();
-
+    const double periodMs = 1000.0 / settings_.control.rateHz;
     while (!quit_) {
-        const RobotState robot = robot_.state();
-        const double nowS = robot_.clock();  // after the state, so its stamp is not in the future
-        cameraPoses_.push(robot.timestampS, robot.toolInBase);
-
-        if (stopRequested_.exchange(false)) control_.operatorStop();
-        {
-            std::lock_guard lock(actionMutex_);
-            pending.swap(actions_);
-        }
-        for (const Action& a : pending) apply(a, robot, nowS);
-        pending.clear();
-
-        const auto observation = observations_.latest();
-        const ControlOutput out = control_.tick(nowS, robot, observation);
-        if (out.stopRobot) robot_.stopNow();
-        if (out.command) {
-            robot_.send(*out.command);
-            if (observation)
-                latencyMs = 0.9 * latencyMs + 0.1 * 1000.0 * (nowS - observation->timestampS);
-        }
-
-        // Loop figures on the wall clock.
-        const double wall = std::chrono::duration<double>(Clock::now() - wallEpoch).count();
-        loopRate.tick(wall);
-
-        // After the command: the snapshot for the GUI, at its rate.
-        if (lastSnapshotS < 0.0 || nowS - lastSnapshotS >= 1.0 / settings_.snapshotRateHz) {
-            lastSnapshotS = nowS;
-            control_.refreshSnapshots(nowS);
-            LoopStats stats;
-            stats.cameraFps = cameraFps_;
-            stats.perceptionMs = perceptionMs_;
-            stats.controlRateHz = loopRate.rateHz();
-            stats.controlJitterMs = loopRate.periodStdDevMs();
-            stats.cameraToCommandLatencyMs = latencyMs;
-            auto snap = std::make_shared<SessionSnapshot>();
-            snap->mode = control_.mode();
-            snap->statusText = control_.statusText();
-            snap->frame = frames_.latest();
-            snap->intrinsics = intrinsics_;
-            snap->observation = observation;
-            snap->robot = robot;
-            if (robot_.linkStatus) snap->link = robot_.linkStatus();
-            snap->stats = stats;
-            {
-                std::lock_guard lock(contourMutex_);
-                snap->contour = contourPoints_;
-                if (snap->mode == OperatorMode::Idle && !trackerProblem_.empty())
-                    snap->statusText = trackerProblem_;
-            }
-            snap->stepRun = control_.stepRun();
-            snap->autotuneRun = control_.autotuneRun();
-            snap->clampedCommands = control_.clampedCommands() + robot.clampedCommands;
-            snap->watchdogHolds = control_.watchdogHolds();
-            snap->holds = control_.holds();
-            snap->calibration = control_.calibrationMotion();
-            snapshots_.publish(std::move(snap));
-        }
-
+        const double lateMs =
+            std::chrono::duration<double, std::milli>(Clock::now() - next).count();
+        measured_.tickLatenessMs.record(lateMs);
+        if (lateMs > 0.5 * periodMs) ++measured_.lateTicks;
+        controlTick(std::chrono::duration<double>(Clock::now() - wallEpoch).count());
         next += period;
         const auto nowWall = Clock::now();
         if (next < nowWall - 5 * period) next = nowWall;  // fell far behind: do not burst
         std::this_thread::sleep_until(next);
     }
+}
+
+void RealtimeRuntime::controlTick(double wallS) {
+    const RobotState robot = robot_.state();
+    const double nowS = robot_.clock();  // after the state, so its stamp is not in the future
+    cameraPoses_.push(robot.timestampS, robot.toolInBase);
+
+    if (stopRequested_.exchange(false)) control_.operatorStop();
+    {
+        std::lock_guard lock(actionMutex_);
+        pendingActions_.swap(actions_);
+    }
+    for (const Action& a : pendingActions_) apply(a, robot, nowS);
+    pendingActions_.clear();
+
+    const auto observation = observations_.latest();
+    const ControlOutput out = control_.tick(nowS, robot, observation);
+    if (out.stopRobot) robot_.stopNow();
+    if (out.command) {
+        robot_.send(*out.command);
+        if (observation) {
+            latencyMs_ = 0.9 * latencyMs_ + 0.1 * 1000.0 * (nowS - observation->timestampS);
+            // The first command computed from this frame: capture to the command on its way.
+            if (observation->timestampS > measured_.lastCommandedCaptureS) {
+                measured_.lastCommandedCaptureS = observation->timestampS;
+                measured_.captureToCommandMs.record(1000.0 *
+                                                    (robot_.clock() - observation->timestampS));
+            }
+        }
+    }
+    ++measured_.controlTicks;
+
+    // Loop figures on the wall clock.
+    loopRate_.tick(wallS);
+
+    // After the command: the snapshot for the GUI, at its rate.
+    if (lastSnapshotS_ < 0.0 || nowS - lastSnapshotS_ >= 1.0 / settings_.snapshotRateHz)
+        publishSnapshot(nowS, robot, observation);
+}
+
+void RealtimeRuntime::publishSnapshot(double nowS, const RobotState& robot,
+                                      const std::shared_ptr<const TargetObservation>& observation) {
+    lastSnapshotS_ = nowS;
+    control_.refreshSnapshots(nowS);
+    LoopStats stats;
+    stats.cameraFps = cameraFps_;
+    stats.perceptionMs = perceptionMs_;
+    stats.controlRateHz = loopRate_.rateHz();
+    stats.controlJitterMs = loopRate_.periodStdDevMs();
+    stats.cameraToCommandLatencyMs = latencyMs_;
+    auto snap = std::make_shared<SessionSnapshot>();
+    snap->mode = control_.mode();
+    snap->statusText = control_.statusText();
+    snap->frame = frames_.latest();
+    snap->intrinsics = intrinsics_;
+    snap->observation = observation;
+    snap->robot = robot;
+    if (robot_.linkStatus) snap->link = robot_.linkStatus();
+    snap->stats = stats;
+    {
+        std::lock_guard lock(contourMutex_);
+        snap->contour = contourPoints_;
+        if (snap->mode == OperatorMode::Idle && !trackerProblem_.empty())
+            snap->statusText = trackerProblem_;
+    }
+    snap->stepRun = control_.stepRun();
+    snap->autotuneRun = control_.autotuneRun();
+    snap->clampedCommands = control_.clampedCommands() + robot.clampedCommands;
+    snap->watchdogHolds = control_.watchdogHolds();
+    snap->holds = control_.holds();
+    snap->calibration = control_.calibrationMotion();
+    snapshots_.publish(std::move(snap));
 }
 
 }  // namespace vgr

@@ -7,13 +7,16 @@
 // The runtime knows the hardware only through ports (functions), so core stays free of drivers.
 
 #include "core/runtime/ControlStage.h"
+#include "core/runtime/LatencyHistogram.h"
 #include "core/runtime/Mailbox.h"
 #include "core/runtime/OperatorSession.h"
+#include "core/runtime/RunStatistics.h"
 #include "core/runtime/TrackingStage.h"
 
 #include <atomic>
 #include <functional>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -32,6 +35,29 @@ struct RobotPort {
     std::function<RobotLinkStatus()> linkStatus;
 };
 
+// What the runtime measured since it was made, for soak and latency runs: read it after
+// shutdown() (or between lockstep steps), never while the threads run. Each thread writes its
+// own fields, into histograms allocated up front, so measuring costs the tick no allocation.
+struct RuntimeMeasurements {
+    // Tracker thread.
+    std::uint64_t framesProcessed = 0;
+    std::uint64_t firstFrameSequence = 0;  // of the frames the tracker saw (0: none)
+    std::uint64_t lastFrameSequence = 0;
+    LatencyHistogram deliveryMs;    // frame capture to the tracker taking it
+    LatencyHistogram perceptionMs;  // the tracking stage's own time per frame
+    // Control thread.
+    std::uint64_t controlTicks = 0;
+    std::uint64_t lateTicks = 0;          // started more than half a period after their deadline
+    LatencyHistogram tickLatenessMs;      // tick start minus its deadline (threads only)
+    LatencyHistogram captureToCommandMs;  // frame capture to the first command computed from it
+    double lastCommandedCaptureS = -1.0;
+
+    // Frames the camera delivered between the first and the last the tracker saw.
+    std::uint64_t framesDelivered() const {
+        return firstFrameSequence ? lastFrameSequence - firstFrameSequence + 1 : 0;
+    }
+};
+
 struct RuntimeSettings {
     PerceptionConfig perception;
     ControlSettings control;
@@ -40,6 +66,10 @@ struct RuntimeSettings {
     bool startTrackingOnSelect = true;  // the paper's behaviour; else the operator presses Start
     double snapshotRateHz = 30.0;
     double contourPreviewS = 0.25;  // contour slant measured this far ahead at the set speed
+    // Real-time (SCHED_FIFO) priority of the control thread, 1..99; 0 leaves it at the normal
+    // priority. Needs the right to it (RLIMIT_RTPRIO, "rtprio" in limits.conf, or
+    // CAP_SYS_NICE); without it the thread runs at normal priority and schedulingNote() says so.
+    int controlThreadPriority = 0;
 };
 
 class RealtimeRuntime final : public OperatorSession {
@@ -51,6 +81,15 @@ class RealtimeRuntime final : public OperatorSession {
     void start();
     // Stops the robot, then joins both threads (each wakes at least every 50 ms).
     void shutdown();
+    const RuntimeMeasurements& measurements() const { return measured_; }
+    // How the control thread is scheduled: "normal priority", "real-time priority N", or why
+    // the real-time priority was refused. Set by start().
+    const std::string& schedulingNote() const { return schedulingNote_; }
+    // Lockstep, instead of start(): the owner advances the cell's clock by one control period,
+    // then calls this on its own thread; the newest frame, if it is new, goes through the
+    // tracker, then one control tick runs: the code the two threads run, in a fixed order, so
+    // a seed gives the same run. `wallS` is the time the loop figures are measured on.
+    void stepLockstep(double wallS);
 
     // OperatorSession
     std::shared_ptr<const SessionSnapshot> snapshot() const override;
@@ -104,9 +143,12 @@ class RealtimeRuntime final : public OperatorSession {
 
     void post(Action action);
     void trackerLoop();
+    void trackFrame(const Frame& frame);  // tracker thread (or lockstep)
     void controlLoop();
+    void controlTick(double wallS);  // control thread (or lockstep)
     void apply(const Action& action, const RobotState& robot, double nowS);
-    void publishSnapshot(double nowS, const RobotState& robot);
+    void publishSnapshot(double nowS, const RobotState& robot,
+                         const std::shared_ptr<const TargetObservation>& observation);
 
     Mailbox<Frame>& frames_;
     Intrinsics intrinsics_;
@@ -136,6 +178,15 @@ class RealtimeRuntime final : public OperatorSession {
     std::atomic<double> perceptionMs_{0.0};
     std::thread trackerThread_;
     std::thread controlThread_;
+
+    double lastFrameS_ = -1.0;             // tracker thread only
+    std::uint64_t lockstepFrameSeen_ = 0;  // lockstep only
+    std::vector<Action> pendingActions_;   // control thread only, allocated once
+    LoopRateMeter loopRate_;               // control thread only
+    double lastSnapshotS_ = -1.0;          // control thread only
+    double latencyMs_ = 0.0;               // control thread only
+    RuntimeMeasurements measured_;         // each field written by one thread (see there)
+    std::string schedulingNote_ = "normal priority";
 };
 
 }  // namespace vgr

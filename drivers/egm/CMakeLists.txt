@@ -1,7 +1,7 @@
 # drivers/egm: ABB Externally Guided Motion. The wire format (egm.proto, its codec and the
 # malformed variants the fault path sends) is its own small library that needs only Eigen and
-# protobuf, so that the fuzz preset builds it alone; the driver and the virtual controller go
-# into vgr::drivers.
+# protobuf, which the EGM fuzzer links; the driver and the virtual controller go into
+# vgr::drivers.
 find_package(Protobuf REQUIRED)
 
 add_library(vgr_egm_codec STATIC)
@@ -16,10 +16,6 @@ target_include_directories(vgr_egm_codec
   PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(vgr_egm_codec PUBLIC Eigen3::Eigen PRIVATE protobuf::libprotobuf)
-
-if(VGR_FUZZ_ONLY)
-  return()
-endif()
 
 target_link_libraries(vgr_drivers PUBLIC vgr::egm_codec)
 target_sources(vgr_drivers PRIVATE

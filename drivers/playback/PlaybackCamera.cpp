@@ -1,14 +1,14 @@
 #include "drivers/playback/PlaybackCamera.h"
 
+#include "core/common/JsonReader.h"
 #include "core/recording/PcdFile.h"
+#include "core/recording/RecordingSessionFile.h"
 
-#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 
 namespace vgr {
 
@@ -17,26 +17,17 @@ namespace fs = std::filesystem;
 Result<std::shared_ptr<PlaybackCamera>> PlaybackCamera::open(const std::string& dir) {
     using R = Result<std::shared_ptr<PlaybackCamera>>;
     const fs::path sessionPath = fs::path(dir) / "session.json";
-    std::ifstream in(sessionPath);
-    if (!in) return R::failure(sessionPath.string() + ": cannot open (is this a recording?)");
+    std::error_code exists;
+    if (!fs::is_regular_file(sessionPath, exists))
+        return R::failure(sessionPath.string() + ": cannot open (is this a recording?)");
+    auto text = readTextFile(sessionPath.string(), "recording session");
+    if (!text) return R::failure(text.error());
+    auto recorded = parseRecordedCamera(text.value(), sessionPath.string());
+    if (!recorded) return R::failure(recorded.error());
     auto camera = std::shared_ptr<PlaybackCamera>(new PlaybackCamera);
     camera->dir_ = dir;
-    try {
-        const auto session = nlohmann::json::parse(in);
-        const auto& c = session.at("camera");
-        camera->intrinsics_.width = c.at("width").get<int>();
-        camera->intrinsics_.height = c.at("height").get<int>();
-        camera->intrinsics_.fx = c.at("fx").get<double>();
-        camera->intrinsics_.fy = c.at("fy").get<double>();
-        camera->intrinsics_.cx = c.at("cx").get<double>();
-        camera->intrinsics_.cy = c.at("cy").get<double>();
-        camera->intrinsics_.baselineMm = c.value("baseline_mm", 0.0);
-        camera->fps_ = c.value("fps", 30.0);
-    } catch (const std::exception& e) {
-        return R::failure(sessionPath.string() + ": " + e.what());
-    }
-    if (!(camera->fps_ > 0.0 && camera->fps_ < 1000.0))
-        return R::failure(sessionPath.string() + ": camera.fps must be in (0, 1000)");
+    camera->intrinsics_ = recorded.value().intrinsics;
+    camera->fps_ = recorded.value().fps;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(fs::path(dir) / "frames", ec)) {
         if (entry.path().extension() == ".pcd")

@@ -56,3 +56,12 @@ vgr_add_app_test(test_app_cell_menu test_app_cell_menu.cpp)
 add_test(NAME test_app_calibrate_hand_eye
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_calibrate_hand_eye.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(test_app_calibrate_hand_eye PROPERTIES LABELS integration TIMEOUT 120)
+
+# Every saved file is atomic: a failed write (a file-size limit standing in for a full disk)
+# leaves the old file and reports the error.
+add_executable(test_app_atomic_files test_app_atomic_files.cpp)
+vgr_set_warnings(test_app_atomic_files)
+set_target_properties(test_app_atomic_files PROPERTIES AUTOMOC ON)
+target_link_libraries(test_app_atomic_files PRIVATE vgr::app Qt6::Test)
+add_test(NAME test_app_atomic_files COMMAND test_app_atomic_files)
+set_tests_properties(test_app_atomic_files PROPERTIES LABELS unit TIMEOUT 60)

@@ -25,3 +25,12 @@ target_compile_definitions(test_closedloop_camera_mount PRIVATE
 add_dependencies(test_closedloop_camera_mount vgr-operator)
 add_test(NAME test_closedloop_camera_mount COMMAND test_closedloop_camera_mount)
 set_tests_properties(test_closedloop_camera_mount PROPERTIES LABELS integration TIMEOUT 600)
+
+# The operator monkey: a seeded random operator on the real session, in lockstep on the
+# simulated cell, every invariant checked after every action (OperatorMonkey.h).
+add_executable(test_closedloop_operator_monkey test_closedloop_operator_monkey.cpp
+  OperatorMonkey.h OperatorMonkey.cpp SessionInvariants.h SessionInvariants.cpp)
+vgr_set_warnings(test_closedloop_operator_monkey)
+target_link_libraries(test_closedloop_operator_monkey PRIVATE vgr::app)
+add_test(NAME test_closedloop_operator_monkey COMMAND test_closedloop_operator_monkey 3 40)
+set_tests_properties(test_closedloop_operator_monkey PROPERTIES LABELS integration TIMEOUT 300)
