@@ -57,6 +57,9 @@ Result<Pose> readMount(const std::function<void(cv::FileStorage&)>& open, const 
         node >> m;
     } catch (const cv::Exception& e) {
         return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
+    } catch (const std::exception& e) {
+        // OpenCV's parser also throws standard exceptions (found by fuzzing the stereo file).
+        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.what());
     }
     if (m.rows != 4 || m.cols != 4 || m.channels() != 1)
         return R::failure(path + ": camera_in_flange: expected a 4x4 matrix, got " +

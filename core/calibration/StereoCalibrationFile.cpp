@@ -313,6 +313,8 @@ Result<StereoCalibration> readStereoStorage(cv::FileStorage& fs, const std::stri
         return readStereoFields(fs, path);
     } catch (const cv::Exception& e) {
         return R::failure(path + ": not a valid OpenCV YAML/XML calibration file: " + e.err);
+    } catch (const std::exception& e) {
+        return R::failure(path + ": not a valid OpenCV YAML/XML calibration file: " + e.what());
     }
 }
 
@@ -328,6 +330,8 @@ Result<StereoCalibration> readStereoCalibration(const std::string& path) {
         fs.open(path, cv::FileStorage::READ);
     } catch (const cv::Exception& e) {
         return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
+    } catch (const std::exception& e) {
+        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.what());
     }
     return readStereoStorage(fs, path);
 }
@@ -340,6 +344,9 @@ Result<StereoCalibration> parseStereoCalibration(const std::string& text,
         fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     } catch (const cv::Exception& e) {
         return R::failure(sourceName + ": not an OpenCV YAML/XML file: " + e.err);
+    } catch (const std::exception& e) {
+        // OpenCV's parser also throws standard exceptions (found by fuzzing).
+        return R::failure(sourceName + ": not an OpenCV YAML/XML file: " + e.what());
     }
     return readStereoStorage(fs, sourceName);
 }
