@@ -99,8 +99,8 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
     settings.limits = cfg.limits;
     settings.gains = cfg.gains;
     settings.contourPreviewS = cfg.contourPreviewS;
-    settings.controlThreadPriority = kControlThreadPriority;
     RealtimeRuntime runtime(camera->frames(), camera->intrinsics(), port, settings);
+    runtime.setControlThreadPriority(kControlThreadPriority);
     runtime.start();
     std::printf("soak: %s, %.0f s, control thread at %s\n", scene.name.c_str(), soakS,
                 runtime.schedulingNote().c_str());

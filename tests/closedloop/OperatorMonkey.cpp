@@ -3,7 +3,7 @@
 #include "app/CellConfiguration.h"
 #include "app/CellFile.h"
 #include "core/control/PidGains.h"
-#include "core/runtime/RealtimeRuntime.h"
+#include "core/runtime/CellLoop.h"
 #include "drivers/sim/SimCell.h"
 
 #include "SessionInvariants.h"
@@ -25,7 +25,8 @@ struct MonkeyCell {
     std::shared_ptr<Camera> camera;
     app::CellConfiguration config;
     std::unique_ptr<SessionInvariants> invariants;
-    std::unique_ptr<RealtimeRuntime> runtime;
+    std::unique_ptr<CellLoop> runtime;  // the session's wiring, as the runtime's threads run it
+    std::uint64_t frameSeen = 0;
     bool robotConnected = true;
     double lastFreshStateS = 0.0;
     double newestFrameS = 0.0;
@@ -66,8 +67,8 @@ std::string buildCell(MonkeyCell& m, const std::string& sceneName, std::uint64_t
     settings.gains = m.config.gains;
     settings.startTrackingOnSelect = true;
     settings.snapshotRateHz = 10.0 * m.config.control.rateHz;  // a snapshot after every tick
-    m.runtime = std::make_unique<RealtimeRuntime>(m.camera->frames(), m.camera->intrinsics(), port,
-                                                  settings);
+    m.runtime =
+        std::make_unique<CellLoop>(m.camera->frames(), m.camera->intrinsics(), port, settings);
     return {};
 }
 
@@ -84,7 +85,14 @@ void tick(MonkeyCell& m) {
     }
     const RobotState state = m.robot->state();
     if (m.robotConnected && state.linkHealthy) m.lastFreshStateS = state.timestampS;
-    m.runtime->stepLockstep(now);
+    // The tracker's turn on the newest frame, if new, then the control tick: what the
+    // runtime's two threads do, in a fixed order.
+    const auto [frame, version] = m.camera->frames().latestWithVersion();
+    if (frame && version != m.frameSeen) {
+        m.frameSeen = version;
+        m.runtime->processFrame(*frame);
+    }
+    m.runtime->controlTick(m.runtime->sampleRobot());
     const auto snapshot = m.runtime->snapshot();
     m.invariants->tickEnded(now, *snapshot, now - state.timestampS, now - m.newestFrameS);
 }

@@ -1,7 +1,7 @@
 #pragma once
-// A seeded random operator on the real operator session (RealtimeRuntime, the GUI's
-// OperatorSession) in lockstep on the simulated cell: it clicks anywhere (on the target, off
-// the image), re-picks, starts and stops, picks contours, runs step tests and auto-tune, loads
+// A seeded random operator on the real operator session (CellLoop, which RealtimeRuntime runs
+// on its threads for the GUI) in lockstep on the simulated cell: it clicks anywhere (on the target,
+// off the image), re-picks, starts and stops, picks contours, runs step tests and auto-tune, loads
 // bad and extreme gain profiles, disconnects and reconnects the robot and the camera, and feeds
 // stale frames. SessionInvariants checks every command and snapshot after each action.
 
