@@ -1,8 +1,10 @@
 #include "core/common/AtomicFile.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -20,9 +22,19 @@ Status failed(const std::string& path, const char* step, int error) {
 }  // namespace
 
 Status writeFileAtomically(const std::string& path, const std::string& text) {
-    const std::string temporary = path + ".part";
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    // A unique name beside the target (two savers never share one), rw-r--r-- as the files
+    // it replaces (mkostemp makes it private; reading the umask would change it process-wide).
+    // The name is cut to fit NAME_MAX (255) with the suffix, so that any name that can be
+    // saved can be saved this way.
+    const std::filesystem::path target(path);
+    const std::string name = target.filename().string();
+    std::string temporary =
+        (target.parent_path() / ("." + name.substr(0, std::min<std::size_t>(name.size(), 240))))
+            .string() +
+        ".XXXXXX";
+    const int fd = ::mkostemp(temporary.data(), O_CLOEXEC);
     if (fd < 0) return failed(path, "open", errno);
+    ::fchmod(fd, 0644);
     auto abandon = [&](const char* step) {
         const int error = errno;
         ::close(fd);

@@ -1,5 +1,7 @@
 #include "core/control/GainProfileJson.h"
 
+#include <utility>
+
 namespace vgr {
 
 namespace {
@@ -18,11 +20,16 @@ void readAxis(JsonReader& axes, Axis axis, bool perSample, double rateHz, GainPr
     JsonReader r(*node, path, axes.errors());
     PidGains g;
     const NumberRange nonNegative = NumberRange::nonNegative();
+    g.kp = r.number("kp", g.kp, nonNegative);
+    g.ki = r.number("ki", g.ki, nonNegative);
+    g.kd = r.number("kd", g.kd, nonNegative);
     // A gain past a million is a typing error, and scaling it by the rate could overflow.
-    const NumberRange gain = NumberRange::closed(0.0, 1e6);
-    g.kp = r.number("kp", g.kp, gain);
-    g.ki = r.number("ki", g.ki, gain);
-    g.kd = r.number("kd", g.kd, gain);
+    constexpr double kMaxGain = 1e6;
+    for (const auto& [key, value] : {std::pair{"kp", &g.kp}, {"ki", &g.ki}, {"kd", &g.kd}})
+        if (*value > kMaxGain) {
+            axes.errors().add(r.childPath(key), "out of range: must be <= 1e+06");
+            *value = 0.0;
+        }
     g.derivativeFilterS = r.number("derivativeFilterS", g.derivativeFilterS, nonNegative);
     g.outputLimit = r.number("outputLimit", g.outputLimit, nonNegative);
     g.rateLimit = r.number("rateLimit", g.rateLimit, nonNegative);

@@ -13,8 +13,10 @@
 #include <QtTest>
 
 #include "HeadlessRun.h"
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -291,16 +293,23 @@ class TestAppCellFile : public QObject {
         CellFile changed = cell.value();
         changed.gains = loadGainProfile("paper").value();
 
-        // A name so long that the temporary file beside it cannot be made: the save fails
-        // before the old file is touched (also for root, whom a read-only folder does not stop).
-        const std::string longName = dir.filePath(QString(250, 'c')).toStdString();
-        QVERIFY(saveCellFile(cell.value(), longName).ok());
-        const std::string before = readAll(longName);
-        const Status failed = saveCellFile(changed, longName);
+        // A file-size limit below the new file's size stands in for a full disk (and stops root
+        // too, whom a read-only folder does not): the save fails and the old file stays.
+        const std::string savedPath = dir.filePath("cell.json").toStdString();
+        QVERIFY(saveCellFile(cell.value(), savedPath).ok());
+        const std::string before = readAll(savedPath);
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit saved{};
+        getrlimit(RLIMIT_FSIZE, &saved);
+        rlimit limit = saved;
+        limit.rlim_cur = before.size() / 2;
+        QVERIFY(setrlimit(RLIMIT_FSIZE, &limit) == 0);
+        const Status failed = saveCellFile(changed, savedPath);
+        setrlimit(RLIMIT_FSIZE, &saved);
         QVERIFY(!failed.ok());
         QVERIFY2(failed.message().find("cannot save the cell file") != std::string::npos,
                  failed.message().c_str());
-        QCOMPARE(readAll(longName), before);
+        QCOMPARE(readAll(savedPath), before);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files).size(), 1);
     }
 
