@@ -16,6 +16,7 @@ add_library(vgr_app STATIC
   ScenarioSetup.h ScenarioSetup.cpp
   HeadlessRunner.h HeadlessRunner.cpp
   PlaybackWatch.h PlaybackWatch.cpp
+  SoakRunner.h SoakRunner.cpp
   StereoCalibrationCommand.h StereoCalibrationCommand.cpp
   CellFile.h CellFile.cpp
   CellFileSave.h CellFileSave.cpp

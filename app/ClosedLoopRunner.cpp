@@ -204,6 +204,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     const double clockStart = realtime ? cell.now() : 0.0;
     std::uint64_t seenFrame = 0;
     std::vector<std::shared_ptr<const Frame>> delivered;
+    LatencyHistogram captureToCommand;
+    double lastCommandedCaptureS = -1.0, newestCaptureS = -1.0;
 
     for (long k = 1; k <= ticks; ++k) {
         double now = static_cast<double>(k) * tickS;
@@ -232,6 +234,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
             if (scene.camera.matchedDepth && result.observation)
                 cell.setStereoFocus(stereo::predictFocus(*result.observation, camera->intrinsics(),
                                                          1.0 / scene.camera.fps));
+            newestCaptureS = frame->timestampS;
             auto go = scriptedOperator.afterFrame(result, loop);
             if (!go) return fail(kExitStopped, go.error());
             if (go.value()) {
@@ -290,6 +293,11 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
 
         const ControlOutput out = loop.controlTick(sample);
         if (stepT0 < 0.0 && control.stepStartTime()) stepT0 = *control.stepStartTime();
+        // The first command computed from a frame: capture to command on the run's clock.
+        if (out.command && newestCaptureS > lastCommandedCaptureS) {
+            lastCommandedCaptureS = newestCaptureS;
+            captureToCommand.record(1000.0 * (now - newestCaptureS));
+        }
         if (recorder) {
             if (Status s = recorder->addTick(now, sample.state, control, out); !s)
                 return fail(kExitOutputFailed, s.message());
@@ -302,6 +310,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     report.setSafety(control.clampedCommands(), control.watchdogHolds(),
                      robot->state().clampedCommands);
     report.setFinalStatus(control.statusText());
+    report.setCaptureToCommand(captureToCommand);
     std::optional<std::string> unfinished =
         unfinishedBecause(options.mode, control, report, scriptedOperator.started());
     if (stepMode) {

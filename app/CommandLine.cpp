@@ -63,6 +63,7 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption driver = option("driver");
     const QCommandLineOption robot = option("robot");
     const QCommandLineOption realtime = option("realtime");
+    const QCommandLineOption soak = option("soak");
     const QCommandLineOption mode = option("mode");
     const QCommandLineOption duration = option("duration");
     const QCommandLineOption seed = option("seed");
@@ -177,6 +178,14 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     o.robot = p.value(robot).toStdString();
     o.realtime = p.isSet(realtime) || !o.robot.empty();
     if (p.isSet(realtime) && !o.headless) return fail("--realtime is for --headless runs");
+    if (p.isSet(soak)) {
+        const auto v = toNumber(p.value(soak));
+        if (!v || *v <= 0.0 || *v > 7.0 * 86400.0)
+            return fail("--soak '" + p.value(soak) + "': expected seconds above 0, at most a week");
+        if (!o.headless || !p.isSet(realtime))
+            return fail("--soak runs the real-time runtime: give --headless --realtime");
+        o.soakS = v;
+    }
     if (!o.robot.empty() && o.robot.rfind("egm:", 0) != 0)
         return fail("--robot '" + p.value(robot) + "': expected egm:HOST:PORT");
     if (p.isSet(mode)) {

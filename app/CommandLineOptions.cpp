@@ -29,6 +29,7 @@ constexpr OptionSpec kOptions[] = {
     {"camera-mount", "FILE", QT_TRANSLATE_NOOP("CommandLine", "Camera mount (flange -> left camera) from a hand-eye calibration YAML."), kCell},
     {"gains", "PROFILE", QT_TRANSLATE_NOOP("CommandLine", "Gain profile: built-in name or JSON file."), kCell},
     {"realtime", nullptr, QT_TRANSLATE_NOOP("CommandLine", "Headless: run in real time, the simulated arm and camera on their own threads, as a run with --robot is (the figures to compare it with), instead of in lockstep."), kHeadless},
+    {"soak", "S", QT_TRANSLATE_NOOP("CommandLine", "Headless and real time: run the threaded runtime (tracker and control threads) for S seconds tracking the scene's target, then print and report memory, frames, control ticks, tick jitter and latencies."), kHeadless},
     {"mode", "MODE", QT_TRANSLATE_NOOP("CommandLine", "Headless mode: track, contour, step or watch."), kHeadless},
     {"duration", "S", QT_TRANSLATE_NOOP("CommandLine", "Simulated seconds to run (headless)."), kHeadless},
     {"seed", "N", QT_TRANSLATE_NOOP("CommandLine", "Random seed of the simulated cell."), kHeadless},

@@ -6,6 +6,7 @@
 #include "app/PlaybackWatch.h"
 #include "app/RunRecording.h"
 #include "app/ScenarioSetup.h"
+#include "app/SoakRunner.h"
 #include "core/recording/RecordingWriter.h"
 #include "drivers/sim/SimCell.h"
 
@@ -178,6 +179,7 @@ int runHeadless(const AppOptions& options) {
         std::fprintf(stderr, "vgr-operator: %s\n", scene.error().c_str());
         return kExitBadInput;
     }
+    if (run.soakS) return runSoak(run, scene.value(), cell.value());
     if (run.mode == RunMode::Watch) return runWatch(run, scene.value());
     return runClosedLoop(run, scene.value(), cell.value());
 }

@@ -5,5 +5,7 @@ target_sources(vgr_core PRIVATE
   RecordingWriter.h RecordingWriter.cpp
   SessionRecorder.h
   PlaybackTransport.h
-  LiveRecorder.h LiveRecorder.cpp)
+  LiveRecorder.h LiveRecorder.cpp
+
+  RecordingSessionFile.h RecordingSessionFile.cpp)
 target_link_libraries(vgr_core PRIVATE opencv_imgcodecs)

@@ -1,6 +1,11 @@
 #include "core/runtime/RealtimeRuntime.h"
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 
 namespace vgr {
 
@@ -8,11 +13,27 @@ namespace {
 
 constexpr auto kWakeUp = std::chrono::milliseconds(50);
 
+// SCHED_FIFO at `priority` for `thread`, where the user has the right to it; the answer says
+// what the thread got, and how to grant the right when it was refused.
+std::string raiseToRealtimePriority(std::thread& thread, int priority) {
+    if (priority <= 0) return "normal priority";
+    sched_param param{};
+    param.sched_priority = std::clamp(priority, sched_get_priority_min(SCHED_FIFO),
+                                      sched_get_priority_max(SCHED_FIFO));
+    const int error = pthread_setschedparam(thread.native_handle(), SCHED_FIFO, &param);
+    if (error == 0) return "real-time priority " + std::to_string(param.sched_priority);
+    return "normal priority: real-time priority " + std::to_string(param.sched_priority) +
+           " refused (" + std::strerror(error) +
+           "); grant it with an 'rtprio' line in /etc/security/limits.conf (README)";
+}
+
 }  // namespace
 
 RealtimeRuntime::RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, RobotPort robot,
                                  RuntimeSettings settings)
-    : CellLoop(frames, intrinsics, std::move(robot), std::move(settings)), frames_(frames) {}
+    : CellLoop(frames, intrinsics, robot, std::move(settings)),
+      frames_(frames),
+      clock_(std::move(robot.clock)) {}
 
 RealtimeRuntime::~RealtimeRuntime() { shutdown(); }
 
@@ -21,6 +42,7 @@ void RealtimeRuntime::start() {
     quit_ = false;
     trackerThread_ = std::thread([this] { trackerLoop(); });
     controlThread_ = std::thread([this] { controlLoop(); });
+    schedulingNote_ = raiseToRealtimePriority(controlThread_, controlPriority_);
 }
 
 void RealtimeRuntime::shutdown() {
@@ -38,7 +60,14 @@ void RealtimeRuntime::trackerLoop() {
         if (quit_) break;
         if (!frame || version == seen) continue;
         seen = version;
-        processFrame(*frame);
+        RuntimeMeasurements& m = measured_;
+        if (clock_) m.deliveryMs.record(1000.0 * (clock_() - frame->timestampS));
+        if (m.firstFrameSequence == 0) m.firstFrameSequence = frame->sequence;
+        m.lastFrameSequence = frame->sequence;
+        ++m.framesProcessed;
+        const TrackingResult result = processFrame(*frame);
+        if (result.perceptionMs) m.perceptionMs.record(*result.perceptionMs);
+        newestProcessedCaptureS_ = frame->timestampS;
     }
 }
 
@@ -47,8 +76,21 @@ void RealtimeRuntime::controlLoop() {
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / settings().control.rateHz));
     auto next = Clock::now();
+    const double periodMs = 1000.0 / settings().control.rateHz;
+    RuntimeMeasurements& m = measured_;
     while (!quit_) {
-        controlTick(sampleRobot());
+        const double lateMs =
+            std::chrono::duration<double, std::milli>(Clock::now() - next).count();
+        m.tickLatenessMs.record(lateMs);
+        if (lateMs > 0.5 * periodMs) ++m.lateTicks;
+        const double captureS = newestProcessedCaptureS_;
+        const ControlOutput out = controlTick(sampleRobot());
+        ++m.controlTicks;
+        // The first command computed from a frame: capture to the command on its way.
+        if (out.command && captureS > m.lastCommandedCaptureS && clock_) {
+            m.lastCommandedCaptureS = captureS;
+            m.captureToCommandMs.record(1000.0 * (clock_() - captureS));
+        }
         next += period;
         const auto nowWall = Clock::now();
         if (next < nowWall - 5 * period) next = nowWall;  // fell far behind: do not burst

@@ -6,11 +6,36 @@
 // actions as messages, so no call here blocks the caller on a worker.
 
 #include "core/runtime/CellLoop.h"
+#include "core/runtime/LatencyHistogram.h"
 
 #include <atomic>
+#include <string>
 #include <thread>
 
 namespace vgr {
+
+// What the runtime measured since it was made, for soak and latency runs: read it after
+// shutdown(), never while the threads run. Each thread writes its own fields, into histograms
+// allocated up front, so measuring costs the tick no allocation.
+struct RuntimeMeasurements {
+    // Tracker thread.
+    std::uint64_t framesProcessed = 0;
+    std::uint64_t firstFrameSequence = 0;  // of the frames the tracker saw (0: none)
+    std::uint64_t lastFrameSequence = 0;
+    LatencyHistogram deliveryMs;    // frame capture to the tracker taking it
+    LatencyHistogram perceptionMs;  // the tracking stage's own time per frame
+    // Control thread.
+    std::uint64_t controlTicks = 0;
+    std::uint64_t lateTicks = 0;          // started more than half a period after their deadline
+    LatencyHistogram tickLatenessMs;      // tick start minus its deadline
+    LatencyHistogram captureToCommandMs;  // frame capture to the first command computed from it
+    double lastCommandedCaptureS = -1.0;
+
+    // Frames the camera delivered between the first and the last the tracker saw.
+    std::uint64_t framesDelivered() const {
+        return firstFrameSequence ? lastFrameSequence - firstFrameSequence + 1 : 0;
+    }
+};
 
 class RealtimeRuntime final : public CellLoop {
   public:
@@ -22,14 +47,29 @@ class RealtimeRuntime final : public CellLoop {
     // Stops the robot, then joins both threads (each wakes at least every 50 ms).
     void shutdown();
 
+    // Real-time (SCHED_FIFO) priority of the control thread, 1..99, asked for by start(); 0
+    // (the default) leaves it at normal priority. Needs the right to it (RLIMIT_RTPRIO, an
+    // "rtprio" line in limits.conf, or CAP_SYS_NICE); without it the thread runs at normal
+    // priority and schedulingNote() says so.
+    void setControlThreadPriority(int priority) { controlPriority_ = priority; }
+    const std::string& schedulingNote() const { return schedulingNote_; }
+    const RuntimeMeasurements& measurements() const { return measured_; }
+
   private:
     void trackerLoop();
     void controlLoop();
 
     Mailbox<Frame>& frames_;
+    std::function<double()> clock_;  // the robot port's, for the latencies
     std::atomic<bool> quit_{false};
     std::thread trackerThread_;
     std::thread controlThread_;
+    int controlPriority_ = 0;
+    std::string schedulingNote_ = "normal priority";
+    RuntimeMeasurements measured_;  // each field written by one thread (see there)
+    // The capture time of the newest frame the tracker finished: the control thread's latency
+    // reference (a frame finishing during a tick is counted on the next one).
+    std::atomic<double> newestProcessedCaptureS_{-1.0};
 };
 
 }  // namespace vgr

@@ -78,3 +78,12 @@ target_compile_definitions(test_app_headless_playback PRIVATE
 add_dependencies(test_app_headless_playback vgr-operator)
 add_test(NAME test_app_headless_playback COMMAND test_app_headless_playback)
 set_tests_properties(test_app_headless_playback PROPERTIES LABELS integration TIMEOUT 180)
+
+# Every saved file is atomic: a failed write (a file-size limit standing in for a full disk)
+# leaves the old file and reports the error.
+add_executable(test_app_atomic_files test_app_atomic_files.cpp)
+vgr_set_warnings(test_app_atomic_files)
+set_target_properties(test_app_atomic_files PROPERTIES AUTOMOC ON)
+target_link_libraries(test_app_atomic_files PRIVATE vgr::app Qt6::Test)
+add_test(NAME test_app_atomic_files COMMAND test_app_atomic_files)
+set_tests_properties(test_app_atomic_files PROPERTIES LABELS unit TIMEOUT 60)
