@@ -86,4 +86,25 @@ Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const
     return c;
 }
 
+RuntimeSettings runtimeSettings(const CellConfiguration& config) {
+    RuntimeSettings settings;
+    settings.perception = config.perception;
+    settings.control = config.control;
+    settings.limits = config.limits;
+    settings.gains = config.gains;
+    settings.contourPreviewS = config.contourPreviewS;
+    return settings;
+}
+
+RobotPort robotPort(std::shared_ptr<Robot> robot, std::function<double()> clock) {
+    RobotPort port;
+    port.clock = std::move(clock);
+    port.state = [robot] { return robot->state(); };
+    port.send = [robot](const RobotCommand& c) { return robot->send(c); };
+    port.stopNow = [robot] { robot->stopNow(); };
+    port.enable = [robot] { return robot->setEnabled(true); };
+    port.linkStatus = [robot] { return robot->linkStatus(); };
+    return port;
+}
+
 }  // namespace vgr::app

@@ -7,6 +7,7 @@
 #include "core/control/PidGains.h"
 #include "core/control/SafetyLimits.h"
 #include "core/perception/PerceptionConfig.h"
+#include "core/runtime/CellLoop.h"
 #include "core/runtime/ControlStage.h"
 #include "drivers/Robot.h"
 #include "drivers/sim/Scene.h"
@@ -37,5 +38,10 @@ struct CellConfiguration {
 // limits and the latency a cell file leaves out.
 Result<CellConfiguration> makeCellConfiguration(const AppOptions& options, const CellFile& cell,
                                                 const std::optional<RobotCapabilities>& reported);
+
+// What the cell's loop runs on: perception, control, limits, gains and the contour preview.
+RuntimeSettings runtimeSettings(const CellConfiguration& config);
+// The loop's port to a robot driver, on `clock` (the clock of its states and frames).
+RobotPort robotPort(std::shared_ptr<Robot> robot, std::function<double()> clock);
 
 }  // namespace vgr::app

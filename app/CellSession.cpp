@@ -95,23 +95,13 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
         return R::failure("robot: " + s.message());
     if (Status s = d.camera->start(); !s) return R::failure("camera: " + s.message());
 
-    RobotPort port;
-    port.clock = simulator ? std::function<double()>([simulator] { return simulator->now(); })
-                           : std::function<double()>(steadySeconds);
     std::shared_ptr<Robot> robot = d.robot;
     if (config->cameraMount)
         robot = std::make_shared<CameraMountedRobot>(robot, *config->cameraMount);
-    port.state = [robot] { return robot->state(); };
-    port.send = [robot](const RobotCommand& c) { return robot->send(c); };
-    port.stopNow = [robot] { robot->stopNow(); };
-    port.enable = [robot] { return robot->setEnabled(true); };
-    port.linkStatus = [robot] { return robot->linkStatus(); };
-
-    RuntimeSettings settings;
-    settings.perception = config->perception;
-    settings.control = config->control;
-    settings.limits = config->limits;
-    settings.gains = config->gains;
+    const RobotPort port = robotPort(
+        robot, simulator ? std::function<double()>([simulator] { return simulator->now(); })
+                         : std::function<double()>(steadySeconds));
+    RuntimeSettings settings = runtimeSettings(config.value());
     // The window decides when tracking starts (its "Start on click" setting).
     settings.startTrackingOnSelect = false;
     cell->runtime_ = std::make_unique<RealtimeRuntime>(d.camera->frames(), d.camera->intrinsics(),

@@ -148,19 +148,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
 
     // The same wiring of stages as the window's runtime; this runner owns only the clock (the
     // simulated one, or the steady clock's ticks in real time) and the scripted operator.
-    RobotPort port;
-    port.clock = [&cell] { return cell.now(); };
-    port.state = [robot] { return robot->state(); };
-    port.send = [robot](const RobotCommand& c) { return robot->send(c); };
-    port.stopNow = [robot] { robot->stopNow(); };
-    port.enable = [robot] { return robot->setEnabled(true); };
-    port.linkStatus = [robot] { return robot->linkStatus(); };
-    RuntimeSettings settings;
-    settings.perception = cfg.perception;
-    settings.control = cfg.control;
-    settings.limits = cfg.limits;
-    settings.gains = cfg.gains;
-    settings.contourPreviewS = cfg.contourPreviewS;
+    const RobotPort port = robotPort(robot, [&cell] { return cell.now(); });
+    RuntimeSettings settings = runtimeSettings(cfg);
     settings.startTrackingOnSelect = true;
     // The report reads the step run every tick: the snapshots follow the control rate.
     settings.snapshotRateHz = cfg.control.rateHz;

@@ -87,18 +87,8 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
     auto camera = cell.camera();
     if (Status s = camera->start(); !s) return fail(kExitDriverFailed, "camera: " + s.message());
 
-    RobotPort port;
-    port.clock = [&cell] { return cell.now(); };
-    port.state = [robot] { return robot->state(); };
-    port.send = [robot](const RobotCommand& c) { return robot->send(c); };
-    port.stopNow = [robot] { robot->stopNow(); };
-    port.enable = [robot] { return robot->setEnabled(true); };
-    RuntimeSettings settings;
-    settings.perception = cfg.perception;
-    settings.control = cfg.control;
-    settings.limits = cfg.limits;
-    settings.gains = cfg.gains;
-    settings.contourPreviewS = cfg.contourPreviewS;
+    const RobotPort port = robotPort(robot, [&cell] { return cell.now(); });
+    const RuntimeSettings settings = runtimeSettings(cfg);
     RealtimeRuntime runtime(camera->frames(), camera->intrinsics(), port, settings);
     runtime.setControlThreadPriority(kControlThreadPriority);
     runtime.start();
