@@ -245,15 +245,15 @@ class TestAppCellFile : public QObject {
         QCOMPARE(
             test::runHeadless({"--cell", "paper-tracking", "--scenario", "contour-car"}).exitCode,
             2);
-        // A recording has no truth to judge a headless run against.
+        // A recording cannot move a robot: a playback cell runs --mode watch only.
         QDir(dir.path()).mkpath("recording");
         const std::string playback = dir.filePath("playback.json").toStdString();
         writeFile(playback, R"({"name": "p", "camera": {"uri": "playback:recording"}})");
-        const test::HeadlessRun noTruth =
-            test::runHeadless({"--cell", QString::fromStdString(playback)});
-        QCOMPARE(noTruth.exitCode, 2);
-        QVERIFY2(noTruth.stderrText.contains(": camera.uri: a headless run"),
-                 qPrintable(noTruth.stderrText));
+        const test::HeadlessRun tracked =
+            test::runHeadless({"--cell", QString::fromStdString(playback), "--mode", "track"});
+        QCOMPARE(tracked.exitCode, 2);
+        QVERIFY2(tracked.stderrText.contains(": camera.uri: a recording cannot move a robot"),
+                 qPrintable(tracked.stderrText));
     }
 
     void savedCellReadsBackEqual() {
