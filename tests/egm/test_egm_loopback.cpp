@@ -163,9 +163,27 @@ class EgmLoopbackTest : public QObject {
         rig.startCommanding();
         sleepS(0.5);
         rig.controller().setSending(false);
-        QVERIFY(rig.waitFor([&] { return !rig.driver().state().linkHealthy; }, 1.0) >= 0.0);
-        const double detectedAt = rig.controller().now();
-        const double detectionMs = 1000.0 * (detectedAt - rig.controller().snapshot().lastSentS);
+        // The driver's own clock brackets the moment it calls the link lost: the last reading
+        // taken before a state that was still healthy, and the first taken after one that was
+        // not. Both against the arrival of the newest message (state().timestampS, same clock),
+        // so neither this thread's late wake-ups nor the socket's delivery enter the figure.
+        double lastHealthyS = -1.0, firstLostS = -1.0, newestArrivalS = -1.0, lostOnControllerS = 0;
+        const double giveUpS = steadyS() + 1.0;
+        while (steadyS() < giveUpS) {
+            const double before = steadyS();
+            const RobotState st = rig.driver().state();
+            if (!st.linkHealthy) {
+                firstLostS = steadyS();
+                lostOnControllerS = rig.controller().now();
+                break;
+            }
+            lastHealthyS = before;
+            newestArrivalS = st.timestampS;
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+        QVERIFY2(firstLostS >= 0.0, "the link was never called lost after the controller went quiet");
+        const double stillHealthyMs = 1000.0 * (lastHealthyS - newestArrivalS);
+        const double detectionMs = 1000.0 * (lostOnControllerS - rig.controller().snapshot().lastSentS);
         QCOMPARE(rig.driver().state().mode, RobotMode::Disconnected);
         QVERIFY(!rig.driver().send(RobotCommand{steadyS(), rig.startPose(), {}}).ok());
         sleepS(2.0);
@@ -177,13 +195,18 @@ class EgmLoopbackTest : public QObject {
         sleepS(0.5);  // the command thread sends all along
         const double moved = distance(before, rig.controller().snapshot().pose);
         qInfo(
-            "link loss seen %.1f ms after the last message; link back %.1f ms after the "
-            "controller resumed; moved %.4f mm before a start",
-            detectionMs, recoveryMs, moved);
+            "link loss seen %.1f ms after the last message was sent (the state was last healthy "
+            "%.2f ms after it arrived); link back %.1f ms after the controller resumed; moved "
+            "%.4f mm before a start",
+            detectionMs, stillHealthyMs, recoveryMs, moved);
         // Declared as soon as the 50 ms have passed, from the age of the newest message, however
-        // late the I/O thread wakes: measured 50.9 ms, of which up to 1 ms is this test polling
-        // the state every millisecond.
-        QVERIFY2(detectionMs <= 50.0 + 2.0, qPrintable(QString("%1 ms").arg(detectionMs)));
+        // late the I/O thread wakes: no reading taken more than 50 ms after the newest arrival
+        // may show a healthy link. The end-to-end figure above (50.9 ms on an idle machine) also
+        // holds this thread's wake-up latency, so it is reported, not asserted.
+        QVERIFY2(newestArrivalS > 0.0 && stillHealthyMs <= 50.0,
+                 qPrintable(QString("healthy %1 ms after the newest message").arg(stillHealthyMs)));
+        QVERIFY2(1000.0 * (firstLostS - newestArrivalS) > 50.0,
+                 "the link was called lost before its 50 ms had passed");
         QVERIFY(moved < 0.01);
         QCOMPARE(rig.driver().counters().sessions, std::uint64_t{2});
         QVERIFY(rig.driver().setEnabled(true).ok());
