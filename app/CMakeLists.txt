@@ -34,6 +34,7 @@ add_library(vgr_app STATIC
   ScriptedOperator.h ScriptedOperator.cpp
   TruthMeasurement.h TruthMeasurement.cpp
   CellSession.h CellSession.cpp
+  PacedLockstepRuntime.h PacedLockstepRuntime.cpp
   GuiMain.h GuiMain.cpp)
 add_library(vgr::app ALIAS vgr_app)
 vgr_set_warnings(vgr_app)

@@ -84,7 +84,9 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
                                  : (s.timestampS > 0.0 ? s.toolInBase : initial);
         });
     }
-    if (simulator) {
+    // The simulated clock needs the cell's own arm: an external one moves in real time.
+    const bool lockstep = simulator && !externalRobot && options.simulatedClock;
+    if (simulator && !lockstep) {
         if (Status s = simulator->startRealtime(); !s)
             return R::failure("simulated cell: " + s.message());
     }
@@ -104,9 +106,17 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     RuntimeSettings settings = runtimeSettings(config.value());
     // The window decides when tracking starts (its "Start on click" setting).
     settings.startTrackingOnSelect = false;
-    cell->runtime_ = std::make_unique<RealtimeRuntime>(d.camera->frames(), d.camera->intrinsics(),
-                                                       port, settings);
-    cell->runtime_->start();
+    if (lockstep) {
+        cell->lockstep_ = std::make_unique<PacedLockstepRuntime>(simulator, d.camera->intrinsics(),
+                                                                 port, settings);
+        cell->loop_ = cell->lockstep_.get();
+        cell->lockstep_->start();
+    } else {
+        cell->realtime_ = std::make_unique<RealtimeRuntime>(d.camera->frames(),
+                                                            d.camera->intrinsics(), port, settings);
+        cell->loop_ = cell->realtime_.get();
+        cell->realtime_->start();
+    }
     return cell;
 }
 
@@ -122,7 +132,7 @@ std::function<void(cv::Point2i)> CellSession::handTargetMover() const {
 
 CellFile CellSession::currentCell() const {
     CellFile cell = cellFile_;
-    cell.gains = runtime_->gains();
+    cell.gains = loop_->gains();
     cell.gainsProfile.clear();
     cell.motionLimits = config_.limits;
     cell.watchdog = config_.limits;
@@ -137,7 +147,9 @@ PlaybackTransport* CellSession::playback() const {
 }
 
 CellSession::~CellSession() {
-    if (runtime_) runtime_->shutdown();  // stops the robot first
+    // Each stops the robot first, then joins its threads.
+    if (realtime_) realtime_->shutdown();
+    if (lockstep_) lockstep_->shutdown();
     if (drivers_.camera) drivers_.camera->stop();
     if (drivers_.robot) drivers_.robot->disconnect();
     if (simulator_) simulator_->stopRealtime();

@@ -3,6 +3,7 @@
 // runtime on top of them. Destroying it stops the robot and joins every thread.
 
 #include "app/CellConfiguration.h"
+#include "app/PacedLockstepRuntime.h"
 #include "core/recording/PlaybackTransport.h"
 #include "core/runtime/RealtimeRuntime.h"
 #include "drivers/DriverFactory.h"
@@ -27,7 +28,10 @@ class CellSession {
                                                      const AppOptions& options);
     ~CellSession();
 
-    OperatorSession& session() { return *runtime_; }
+    OperatorSession& session() { return *loop_; }
+    // Whether the cell runs on the simulated clock (AppOptions::simulatedClock), stepped in
+    // lockstep; else on the steady clock, on the runtime's threads.
+    bool simulatedClock() const { return lockstep_ != nullptr; }
     const std::string& uri() const { return uri_; }
     // The cell as it was opened, and the configuration the runtime started with.
     const CellFile& cellFile() const { return cellFile_; }
@@ -53,7 +57,10 @@ class CellSession {
     CellConfiguration config_;
     DriverSet drivers_;
     std::shared_ptr<sim::SimCell> simulator_;  // what only the simulated cell has
-    std::unique_ptr<RealtimeRuntime> runtime_;
+    // One of the two runs the loop: real time, or the simulated cell in lockstep.
+    std::unique_ptr<RealtimeRuntime> realtime_;
+    std::unique_ptr<PacedLockstepRuntime> lockstep_;
+    CellLoop* loop_ = nullptr;
 };
 
 }  // namespace vgr::app

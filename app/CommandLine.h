@@ -53,6 +53,9 @@ struct AppOptions {
     std::string driver;     // driver URI; overrides scenario when given
     std::string robot;      // robot driver URI (egm:HOST:PORT); the simulated camera rides on it
     bool realtime = false;  // headless on the cell's own threads and clock, as --robot runs
+    // The window's simulated cell on the simulated clock (PacedLockstepRuntime): in lockstep,
+    // never ahead of the wall clock, slower instead of dropping frames on a busy machine.
+    bool simulatedClock = false;
     std::optional<double> soakS;  // --soak: the threaded runtime for this long, measured
     RunMode mode = RunMode::Track;
     bool modeGiven = false;

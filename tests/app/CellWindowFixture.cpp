@@ -8,11 +8,14 @@
 
 namespace vgr::test {
 
-CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth) {
+CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth, Clock clock)
+    : clock_(clock) {
+    wall_.start();
     // A settings file of its own: no remembered geometry or dock layout from earlier runs.
     store_ = std::make_unique<QSettings>(settingsDir_.filePath("vgr-operator.ini"),
                                          QSettings::IniFormat);
     app::AppOptions options;
+    options.simulatedClock = clock == Clock::Simulated;
     auto opened = app::CellSession::open(uri, options);
     if (!opened) {
         error_ = opened.error();
@@ -21,6 +24,10 @@ CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth) {
     cell_ = std::move(opened).value();
     if (needsTruth && !cell_->simCell()) {
         error_ = uri + " is not a simulated cell: the tests need its ground truth";
+        return;
+    }
+    if (clock == Clock::Simulated && !cell_->simulatedClock()) {
+        error_ = uri + " cannot run on the simulated clock";
         return;
     }
     window_ = std::make_unique<ui::MainWindow>(cell_->session(), *store_,
@@ -42,21 +49,46 @@ CellWindowFixture::~CellWindowFixture() {
     cell_.reset();
 }
 
+double CellWindowFixture::now() const {
+    if (clock_ == Clock::Simulated) return cell_->simCell()->now();
+    return static_cast<double>(wall_.nsecsElapsed()) * 1e-9;
+}
+
+// On the simulated clock a wait is bounded in wall time too, however slow the machine: by then
+// a test has failed anyway, and it must not hang.
+namespace {
+constexpr double kWallPerSimulatedSecond = 20.0;
+constexpr double kWallSlackS = 10.0;
+}  // namespace
+
 std::shared_ptr<const SessionSnapshot> CellWindowFixture::waitFor(
     const std::function<bool(const SessionSnapshot&)>& done, double timeoutS) {
-    QElapsedTimer clock;
-    clock.start();
+    QElapsedTimer wall;
+    wall.start();
+    const double wallLimitS = kWallPerSimulatedSecond * timeoutS + kWallSlackS;
+    const double until = now() + timeoutS;
     std::shared_ptr<const SessionSnapshot> last;
-    while (clock.elapsed() < static_cast<qint64>(timeoutS * 1000.0)) {
+    while (now() < until && static_cast<double>(wall.elapsed()) < 1000.0 * wallLimitS) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
         last = session().snapshot();
         if (last && done(*last)) return last;
-        QTest::qWait(10);
+        QTest::qWait(clock_ == Clock::Simulated ? 2 : 10);
     }
     return last;
 }
 
-void CellWindowFixture::pump(double seconds) { QTest::qWait(static_cast<int>(seconds * 1000.0)); }
+void CellWindowFixture::pump(double seconds) {
+    if (clock_ == Clock::RealTime) {
+        QTest::qWait(static_cast<int>(seconds * 1000.0));
+        return;
+    }
+    QElapsedTimer wall;
+    wall.start();
+    const double wallLimitS = kWallPerSimulatedSecond * seconds + kWallSlackS;
+    const double until = now() + seconds;
+    while (now() < until && static_cast<double>(wall.elapsed()) < 1000.0 * wallLimitS)
+        QTest::qWait(2);
+}
 
 std::optional<QPoint> CellWindowFixture::pixelOf(const Eigen::Vector3d& pointInBase) const {
     const auto px = cell_->simCell()->project(pointInBase);

@@ -8,6 +8,7 @@
 #include "drivers/sim/SimCell.h"
 #include "ui/MainWindow.h"
 
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QTemporaryDir>
 
@@ -20,9 +21,17 @@ namespace vgr::test {
 
 class CellWindowFixture {
   public:
+    // How a simulated cell keeps time. Simulated: in lockstep, never ahead of the wall clock
+    // (app::PacedLockstepRuntime), and waitFor()/pump() count simulated seconds, so a busy
+    // machine slows the cell down instead of changing what a test measures. RealTime: the
+    // cell's own threads on the steady clock, as the app runs by default; for tests of the
+    // real-time behaviour itself (rates, recording), which measure their own rate.
+    enum class Clock { Simulated, RealTime };
+
     // Opens `uri` and shows the window; check ok() and error() afterwards.
     // `needsTruth`: refuse a cell without the simulator's ground truth (a playback has none).
-    explicit CellWindowFixture(const std::string& uri, bool needsTruth = true);
+    explicit CellWindowFixture(const std::string& uri, bool needsTruth = true,
+                               Clock clock = Clock::RealTime);
     ~CellWindowFixture();
 
     bool ok() const { return window_ != nullptr; }
@@ -36,12 +45,14 @@ class CellWindowFixture {
     app::CellRecorder& recorder() { return *recorder_; }
     QSettings& store() { return *store_; }
 
-    // Processes events until `done` holds on the newest snapshot or `timeoutS` passes; returns
-    // the last snapshot seen (nullptr if none came).
+    // Processes events until `done` holds on the newest snapshot or `timeoutS` passes (on the
+    // cell's clock); returns the last snapshot seen (nullptr if none came).
     std::shared_ptr<const SessionSnapshot> waitFor(
         const std::function<bool(const SessionSnapshot&)>& done, double timeoutS);
-    // Processes events for `seconds`.
-    static void pump(double seconds);
+    // Processes events for `seconds` on the cell's clock.
+    void pump(double seconds);
+    // The cell's clock now (simulated seconds on the simulated clock, else wall seconds).
+    double now() const;
 
     // Where a base-frame point appears in the current left image, in whole pixels.
     std::optional<QPoint> pixelOf(const Eigen::Vector3d& pointInBase) const;
@@ -58,6 +69,8 @@ class CellWindowFixture {
     std::unique_ptr<app::CellRecorder> recorder_;
     std::unique_ptr<ui::MainWindow> window_;
     std::string error_;
+    Clock clock_ = Clock::RealTime;
+    QElapsedTimer wall_;
 };
 
 }  // namespace vgr::test

@@ -1,5 +1,6 @@
-// Contour following on the whole application: in the real window on the real-time simulated
-// cell (scene contour-car), the operator switches to contour mode, clicks the start and the end
+// Contour following on the whole application: in the real window on the simulated cell (scene
+// contour-car, on the simulated clock, so a busy machine slows the cell down instead of
+// changing the figures), the operator switches to contour mode, clicks the start and the end
 // point on the image view (zoomed, so the click mapping is really exercised), sees the path
 // drawn, re-picks a point before starting, and presses Start. The robot approaches the start,
 // follows the bonnet and windscreen to the end and stops there; the ground truth of the cell
@@ -88,7 +89,8 @@ class AppContourTest : public QObject {
     void pickRepickAndRunTheContourToItsEnd() {
         QElapsedTimer wall;
         wall.start();
-        test::CellWindowFixture app("sim:contour-car");
+        test::CellWindowFixture app("sim:contour-car", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         const sim::SceneDefaults& defaults = app.cell().scene().defaults;
         QVERIFY2(defaults.hasContour, "contour-car names no contour start and end");
@@ -183,23 +185,22 @@ class AppContourTest : public QObject {
         const double startedAtS = wall.elapsed() / 1000.0;
 
         // Approach, then about 330 mm at 50 mm/s; the runtime says when the end is reached.
-        // A line every 2 s says how it goes (ground truth distance to the end, camera rate,
-        // watchdog holds), so a failure explains itself. The 14 s allowed are for motion: time
-        // the watchdog held the robot for stale camera data (a machine too busy for the real-
-        // time camera) is added, up to 45 s in all, and reported.
+        // A line every 2 simulated seconds says how it goes (ground truth distance to the end,
+        // camera rate, watchdog holds), so a failure explains itself. The 14 s allowed are for
+        // motion: time the watchdog held the robot for stale camera data is added, up to 45 s
+        // in all, and reported (none on the simulated clock).
         bool sawRunning = false;
         double nextReportS = 0.0, fpsSum = 0.0;
         int fpsSamples = 0;
         const std::uint64_t holdsAtStart = app.session().snapshot()->watchdogHolds;
         double heldS = 0.0;
-        QElapsedTimer running;
-        running.start();
+        const double runningFromS = app.now();
         const auto finished = app.waitFor(
             [&](const SessionSnapshot& s) {
                 if (s.mode == OperatorMode::ContourRunning) sawRunning = true;
                 fpsSum += s.stats.cameraFps;
                 ++fpsSamples;
-                const double t = running.elapsed() / 1000.0;
+                const double t = app.now() - runningFromS;
                 heldS = static_cast<double>(s.watchdogHolds - holdsAtStart) /
                         std::max(1.0, s.stats.controlRateHz);
                 if (t >= nextReportS) {
@@ -271,9 +272,8 @@ class AppContourTest : public QObject {
                                 .arg(heldS, 0, 'f', 1)));
 
         // Stopped, and stopped at the end: the car's surface under the image centre is near the
-        // scene's end point (plan view) and at its height, far from the start. 0.6 mm in the
-        // review's run, 1.0-2.0 mm in 14 runs at 30 fps: the bound is 4 mm, scaled by 30 fps over
-        // the mean camera rate when that is lower (the end is judged on older frames).
+        // scene's end point (plan view) and at its height, far from the start: 1.2-1.3 mm in
+        // two runs on the simulated clock at load 7 (1.0-2.0 mm in 14 real-time runs at 30 fps).
         const auto atRest = app.waitFor(
             [](const SessionSnapshot& s) { return s.robot.toolVelocity.head<3>().norm() < 1.0; },
             1.5);
@@ -288,8 +288,7 @@ class AppContourTest : public QObject {
             "at rest: image centre on (%.1f, %.1f, %.1f) mm; %.1f mm from the end point "
             "(plan), %.1f mm from the start; whole test %.1f s",
             surface->x(), surface->y(), surface->z(), toEnd, fromStart, wall.elapsed() / 1000.0);
-        const double endBound =
-            4.0 * std::max(1.0, app.cell().scene().camera.fps / std::max(meanFps, 1.0));
+        const double endBound = 2.5;
         qInfo("distance to the end bound %.1f mm", endBound);
         QVERIFY(fromStart > 150.0);
         QVERIFY(toEnd < endBound);

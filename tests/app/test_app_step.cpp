@@ -1,4 +1,4 @@
-// A step test from the tuning panel of the real window on the real-time simulated cell: the
+// A step test from the tuning panel of the real window on the simulated cell (simulated clock): the
 // "Run step" button starts it, the run completes, and its metrics appear in the panel's table.
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
@@ -15,7 +15,6 @@
 #include "ScreenshotDir.h"
 
 #include <algorithm>
-#include <set>
 
 using namespace vgr;
 
@@ -23,7 +22,8 @@ class AppStepTest : public QObject {
     Q_OBJECT
   private slots:
     void stepTestFromTheTuningPanelCompletesWithMetrics() {
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
         // The operator clicks an image the window shows: its refresh may trail the first frame,
@@ -56,23 +56,8 @@ class AppStepTest : public QObject {
         const int rowsBefore = panel.metricsTable()->rowCount();
         QTest::mouseClick(run, Qt::LeftButton);
 
-        // The step's samples are the tracker's measurements, one per measured frame: how many
-        // to expect follows from the rate of measured observations the window sees while the
-        // step test runs (on a busy machine the camera and the tracker run slower than 30 fps).
-        double fpsSum = 0.0;
-        int fpsSamples = 0;
-        std::set<double> measuredAt;  // observation timestamps, simulated clock
         const auto done = app.waitFor(
-            [&](const SessionSnapshot& s) {
-                if (s.mode == OperatorMode::StepTest) {
-                    fpsSum += s.stats.cameraFps;
-                    ++fpsSamples;
-                    if (s.observation && s.observation->measured())
-                        measuredAt.insert(s.observation->timestampS);
-                }
-                return s.stepRun && s.stepRun->complete;
-            },
-            12.0);
+            [](const SessionSnapshot& s) { return s.stepRun && s.stepRun->complete; }, 12.0);
         QVERIFY2(done && done->stepRun && done->stepRun->complete,
                  done ? qPrintable(
                             QStringLiteral("not complete: %1: %2, %3 samples; tracker: %4")
@@ -84,31 +69,22 @@ class AppStepTest : public QObject {
                       : "no snapshot");
         app.pump(0.2);  // the window shows the completed run on its next refresh
         const StepRun& r = *done->stepRun;
-        const double meanFps = fpsSamples > 0 ? fpsSum / fpsSamples : 0.0;
         const double sceneFps = app.cell().scene().camera.fps;
-        const double spanS =
-            measuredAt.size() > 1 ? *measuredAt.rbegin() - *measuredAt.begin() : 0.0;
-        const double measuredHz = spanS > 0.0 ? (measuredAt.size() - 1) / spanS : 0.0;
         qInfo(
-            "step x 30 mm: rise %.3f s, overshoot %.1f %%, settling %.3f s; %zu samples in "
-            "%.1f s; measured observations at %.1f Hz, camera %.1f fps (scene %.0f fps)",
+            "step x 30 mm: rise %.3f s, overshoot %.1f %%, settling %.3f s; %zu samples in %.1f s",
             r.metrics.riseTimeS, r.metrics.overshootPct, r.metrics.settlingTimeS, r.samples.size(),
-            r.durationS, measuredHz, meanFps, sceneFps);
+            r.durationS);
         QCOMPARE(r.axis, Axis::X);
         QCOMPARE(r.amplitude, 30.0);
-        // One sample per measured observation over the recording: at least 80 % of what the
-        // observation rate gives (about 120 at 30 fps), at most one per frame of the scene.
-        QVERIFY(measuredHz > 0.0);
-        QVERIFY2(double(r.samples.size()) >= 0.8 * r.durationS * measuredHz,
+        // One sample per measured frame of the recording, on the simulated clock: 120 of the
+        // 120 frames of 4 s at 30 fps in two runs at load 8.
+        QVERIFY2(double(r.samples.size()) >= 0.95 * r.durationS * sceneFps,
                  qPrintable(QString("%1 samples").arg(r.samples.size())));
         QVERIFY(double(r.samples.size()) <= r.durationS * sceneFps + 2.0);
-        // The rise: 1.1 s in the review's run at 30 fps (the step starts while the robot still
-        // closes on its target, see below). The loop's delay grows as the camera slows, so the
-        // bound, 1.6 s, is scaled by 30 fps over the rate measured when that is lower.
-        const double riseBound = 1.6 * std::max(1.0, sceneFps / std::max(meanFps, 1.0));
-        qInfo("rise bound %.2f s", riseBound);
+        // The rise: 1.04-1.07 s in two runs (the step starts while the robot still closes on its
+        // target, see below).
         QVERIFY(r.metrics.riseTimeS > 0.0);
-        QVERIFY(r.metrics.riseTimeS < riseBound);
+        QVERIFY(r.metrics.riseTimeS < 1.3);
 
         QTableWidget* table = panel.metricsTable();
         QCOMPARE(table->rowCount(), rowsBefore + 1);

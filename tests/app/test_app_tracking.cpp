@@ -1,5 +1,6 @@
 // Tracking on the whole application: the operator clicks the plate in the image view of the
-// real window on the real-time simulated cell; the cell's robot follows it. STOP (the button,
+// real window on the simulated cell, on the simulated clock (so a busy machine slows the cell
+// instead of changing the figures); the cell's robot follows it. STOP (the button,
 // Esc, Space) halts the robot: tracking ends at once and the robot decelerates to rest.
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
@@ -42,7 +43,8 @@ class AppTrackingTest : public QObject {
     Q_OBJECT
   private slots:
     void clickOnTargetLocksAndTheRobotFollows() {
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
         app.pump(0.2);  // the image is on screen
@@ -69,18 +71,15 @@ class AppTrackingTest : public QObject {
         const double moved = (app.cameraInBase() - cameraBefore).norm();
         const double plateMoved = (app.trackTargetInBase() - plateBefore).norm();
         const double offsetAfter = lateralOffsetMm(app);
-        // The camera over the plate: 1.1 mm off in the review's run at 30 fps. The robot follows
-        // the plate's predicted motion, so the offset grows with the loop's delay, which grows
-        // as the camera slows on a busy machine: the bound, 5 mm, is scaled by 30 fps over the
-        // camera rate when that is lower. A loop without the plate's motion lags it by 100 mm/s
-        // times the delay, 10 mm and more.
-        const double sceneFps = app.cell().scene().camera.fps;
-        const double offsetBound =
-            5.0 * std::max(1.0, sceneFps / std::max(now->stats.cameraFps, 1.0));
+        // The camera over the plate 1.5 s after the click, from some 75 mm off: 2.6-3.2 mm in
+        // three runs at load 8 (on the simulated clock the load does not change the figure).
+        // A loop without the plate's motion lags it by 100 mm/s times the delay, 10 mm and
+        // more.
+        const double offsetBound = 4.0;
         qInfo(
             "plate moved %.1f mm, camera %.1f mm; lateral offset to the plate %.1f mm -> %.1f mm "
-            "(bound %.1f mm, camera %.1f fps)",
-            plateMoved, moved, offsetBefore, offsetAfter, offsetBound, now->stats.cameraFps);
+            "(bound %.1f mm)",
+            plateMoved, moved, offsetBefore, offsetAfter, offsetBound);
         // The plate went well away from where it was clicked (100 mm/s for about 1.5 s), and the
         // camera went with it.
         QVERIFY(plateMoved > 100.0);
@@ -94,11 +93,9 @@ class AppTrackingTest : public QObject {
         qInfo("after 4 s: %s, %s; lateral offset %.1f mm", toString(later->mode),
               later->statusText.c_str(), offsetLater);
         // Past the turntable plates that hide it in part near t = 2.5 s: still the target, and
-        // centred (while part of it is hidden its x, y are not trusted and the robot follows
-        // the prediction: twice the bound above, scaled in the same way).
+        // centred: 0.2-0.7 mm in three runs.
         QVERIFY(later->mode == OperatorMode::Tracking);
-        QVERIFY(offsetLater <
-                10.0 * std::max(1.0, sceneFps / std::max(later->stats.cameraFps, 1.0)));
+        QVERIFY(offsetLater < 1.5);
     }
 
     void stopHaltsTheRobot_data() {
@@ -110,7 +107,8 @@ class AppTrackingTest : public QObject {
 
     void stopHaltsTheRobot() {
         QFETCH(QString, how);
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
         app.pump(0.2);
