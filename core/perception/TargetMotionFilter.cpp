@@ -115,6 +115,7 @@ void TargetMotionFilter::startArc(const Arc& arc, const CleanSample& from) {
     // Restart the mean from the last clean view, carried along the arc to now; the uncertainty
     // is the current one (it has grown since).
     arc_ = arc;
+    arc_.axialSpeed = from.velocity.dot(arc.axis);
     x_.head<3>() = from.position;
     x_.segment<3>(3) = from.velocity;
     x_.tail<3>() = arc.rate * arc.axis.cross(from.velocity);
@@ -123,6 +124,14 @@ void TargetMotionFilter::startArc(const Arc& arc, const CleanSample& from) {
     timeS_ = from.timeS;
     predict(now);
     p_ = p;
+}
+
+void TargetMotionFilter::holdArcAxialSpeed() {
+    if (!arc_.active) return;
+    Eigen::Vector3d v = x_.segment<3>(3);
+    v += (arc_.axialSpeed - v.dot(arc_.axis)) * arc_.axis;
+    x_.segment<3>(3) = v;
+    x_.tail<3>() = arc_.rate * arc_.axis.cross(v);
 }
 
 void TargetMotionFilter::forgetAcceleration() {
@@ -171,6 +180,7 @@ void TargetMotionFilter::predictSinger(double dt) {
 
 void TargetMotionFilter::predictOnArc(double dt) {
     // The uncertainty grows as the Singer model's does; the mean turns at the steady rate.
+    holdArcAxialSpeed();
     const State before = x_;
     predictSinger(dt);
     const TurnMotion turn = turnAtSteadyRate(before.segment<3>(3), arc_.axis, arc_.rate, dt);
@@ -221,6 +231,7 @@ bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d&
     if (arc_.active && r.trace() < p_.topLeftCorner<3, 3>().trace()) arc_ = Arc{};
     x_ = x;
     p_ = p;
+    holdArcAxialSpeed();
     if (view == View::Clean) {
         history_[historyNext_] = {timeS_, position(), velocity()};
         historyNext_ = (historyNext_ + 1) % kHistory;

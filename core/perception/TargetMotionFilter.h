@@ -108,11 +108,14 @@ class TargetMotionFilter {
     double timeS() const { return timeS_; }
 
   private:
-    // A steady turn: the axis and rate (rad/s) of the velocity's rotation.
+    // A steady turn: the axis and rate (rad/s) of the velocity's rotation, and the speed along
+    // the axis, which a steady turn keeps (zero for a turntable: the motion stays in the plane
+    // of the turn).
     struct Arc {
         bool active = false;
         Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
         double rate = 0.0;
+        double axialSpeed = 0.0;
     };
     // The estimates after the clean measurements (the whole target seen) of the last two
     // seconds: a steady turn is one whose velocity turned at the same rate over both halves of
@@ -130,6 +133,9 @@ class TargetMotionFilter {
     const CleanSample* sampleNear(double timeS) const;
     const CleanSample* newestSample() const;
     void startArc(const Arc& arc, const CleanSample& from);
+    // On an arc, the velocity along its axis is the turn's own: a measurement that constrains
+    // only part of the position (a partly hidden target's height) must not tilt the turn.
+    void holdArcAxialSpeed();
     Arc steadyTurn() const;
 
     Settings settings_;

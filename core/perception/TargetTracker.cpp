@@ -473,7 +473,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
                 xyMeasured ? sigma + 2.0 * reference_.halfDiagonalMm * hiddenShare : 1e5;
             if (!xyMeasured) filter_.forgetAcceleration();
             // A view nearly whole (the area ratio's own noise is a percent or two) is clean.
-            const bool clean = xyMeasured && a.areaRatio >= config_.trust.minVisibleForYaw;
+            const bool clean = xyMeasured && a.areaRatio >= kMinVisibleForYawRate;
             filter_.update(
                 obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma),
                 clean ? TargetMotionFilter::View::Clean : TargetMotionFilter::View::Partial);

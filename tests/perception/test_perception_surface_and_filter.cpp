@@ -309,6 +309,53 @@ class SurfaceAndFilterTest : public QObject {
         Q_UNUSED(unsteady);
     }
 
+    // A partly hidden target gives its height but not its centre: on the turntable, such a
+    // height 4 mm off the turn's plane, with xy left free, must not tilt the coasting turn. A
+    // velocity along the turn's axis would carry the prediction out of the height band the
+    // target is searched in (70 mm/s of it lost the 60 s turntable run at 53.8 s).
+    void heightOnlyViewKeepsTheTurnInItsPlane() {
+        const double radius = 110.0, omega = 2.0 * std::numbers::pi / 4.0;
+        const auto at = [&](double t) {
+            return Eigen::Vector3d(radius * std::cos(omega * t), radius * std::sin(omega * t),
+                                   600.0);
+        };
+        TargetMotionFilter::Settings settings;
+        TargetMotionFilter f;
+        f.configure(settings);
+        std::mt19937 rng(7);
+        std::normal_distribution<double> n(0.0, 0.5);
+        f.initialize(at(0.0), 0.0);
+        int i = 1;
+        for (; i <= 75; ++i) {  // 2.5 s seen whole
+            const double t = i / 30.0;
+            f.predict(t);
+            f.update(at(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
+        }
+        f.predict(i / 30.0);
+        f.forgetAcceleration();  // hidden: coasts along the turn
+        QVERIFY(f.coastingOnArc());
+        // Three height-only views, 4 mm above the plane, then 1 s hidden.
+        for (int k = 0; k < 3; ++k, ++i) {
+            const double t = i / 30.0;
+            f.predict(t);
+            f.update(at(t) + Eigen::Vector3d(0.0, 0.0, 4.0), Eigen::Vector3d(1e5, 1e5, 1.5),
+                     TargetMotionFilter::View::Partial);
+        }
+        QVERIFY(f.coastingOnArc());
+        const double axial = std::abs(f.velocity().z());
+        const double t1 = i / 30.0 + 1.0;
+        const Eigen::Vector3d predicted = f.predict(t1);
+        const double heightOff = std::abs(predicted.z() - at(t1).z());
+        const double planeOff = (predicted - at(t1)).head<2>().norm();
+        qInfo(
+            "after height-only views and 1 s hidden: %.2f mm/s along the axis, %.1f mm off the "
+            "plane, %.1f mm off in it",
+            axial, heightOff, planeOff);
+        QVERIFY(axial < 1.0);
+        QVERIFY(heightOff < 5.0);  // the views' 4 mm at most, never growing with the coast
+        QVERIFY(planeOff < 45.0);  // 36.6 mm: the arc from the last whole view, 1.1 s on
+    }
+
     void filterFollowsTheCameraMotion() {
         TargetMotionFilter f;
         f.configure(200.0, 0.3, 1.0, 100.0);
