@@ -182,6 +182,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
     bool stepStarted = false;
     double startedAtS = 0.0;
     std::optional<ContourPath> contourPath;
+    std::optional<TruePath> truePath;  // what the report judges the travel against
     std::vector<ResponseSample> stepTruth;
     double stepT0 = -1.0;
     int frames = 0;
@@ -228,7 +229,13 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
             if (!go) return fail(kExitStopped, go.error());
             if (go.value()) {
                 startedAtS = now;
-                if (contourMode) contourPath = result.contourPath;
+                if (contourMode) {
+                    contourPath = result.contourPath;
+                    if (truth) truePath = truePathOf(cell, *truth, contourPath->pixels);
+                    if (truePath)
+                        report.setContourPicks(contourPath->startMm, contourPath->endMm,
+                                               truePath->startMm, truePath->endMm);
+                }
             }
 
             if (wasStarted && truth) {
@@ -240,8 +247,8 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                     if (running || settled) {
                         ContourFrame f;
                         f.truth = &*truth;
-                        f.startMm = contourPath->startMm;
-                        f.endMm = contourPath->endMm;
+                        f.startMm = truePath ? truePath->startMm : contourPath->startMm;
+                        f.endMm = truePath ? truePath->endMm : contourPath->endMm;
                         if (const auto surface = surfaceUnderAxis(*truth)) {
                             f.trueRangeMm = surface->rangeMm;
                             f.trueTiltRad = surface->tiltRad;

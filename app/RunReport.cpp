@@ -211,6 +211,12 @@ std::string RunReport::toJson() const {
         if (endOffsetMm_) path["end_offset_along_path_mm"] = *endOffsetMm_;
         putIf(path, "speed_mm_s", meanStd(contourSpeed_));
         putIf(path, "path_deviation_mm", summary(pathDeviation_));
+        // Without them the path is judged against the points as measured (not by the truth).
+        path["judged_against"] = pickErrorMm_ ? "true picked points" : "measured picked points";
+        if (pickErrorMm_) {
+            path["picked_start_error_mm"] = pickErrorMm_->first;
+            path["picked_end_error_mm"] = pickErrorMm_->second;
+        }
         r["path"] = path;
     } else {
         putIf(error, "lateral_mm", summary(lateral_));

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vgr::app {
@@ -68,6 +69,14 @@ class RunReport {
         frames_ = frames;
     }
     void setFinalStatus(const std::string& s) { finalStatus_ = s; }
+    // Contour mode: the picked points as the camera put them in the base frame (through the
+    // camera mount the loops were given) and as the truth has them. The travel is judged against
+    // the true ones; how far the measured ones are off is the mount's error in the base frame.
+    void setContourPicks(const Eigen::Vector3d& measuredStartMm,
+                         const Eigen::Vector3d& measuredEndMm, const Eigen::Vector3d& trueStartMm,
+                         const Eigen::Vector3d& trueEndMm) {
+        pickErrorMm_ = {(measuredStartMm - trueStartMm).norm(), (measuredEndMm - trueEndMm).norm()};
+    }
     // Capture of a frame to the first command computed from it, on the run's clock (the
     // simulated one in lockstep, where it counts the ticks a frame waits for the control tick).
     void setCaptureToCommand(const LatencyHistogram& latency) { captureToCommand_ = latency; }
@@ -83,6 +92,7 @@ class RunReport {
 
   private:
     RunReportInput in_;
+    std::optional<std::pair<double, double>> pickErrorMm_;  // start, end
     int frames_ = 0;
     double simDurationS_ = 0.0;
     int framesSinceStart_ = 0;

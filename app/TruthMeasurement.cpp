@@ -11,6 +11,14 @@ std::optional<SurfaceUnderAxis> surfaceUnderAxis(const sim::CellTruth& truth) {
                             std::acos(std::clamp(-truth.centreNormalInCamera.z(), -1.0, 1.0))};
 }
 
+std::optional<TruePath> truePathOf(const sim::SimCell& cell, const sim::CellTruth& truth,
+                                   const ContourPoints& picked) {
+    const auto start = cell.surfacePointAtPixel(truth, {picked.startPx.x, picked.startPx.y});
+    const auto end = cell.surfacePointAtPixel(truth, {picked.endPx.x, picked.endPx.y});
+    if (!start || !end) return std::nullopt;
+    return TruePath{*start, *end};
+}
+
 std::optional<double> targetOffsetOnAxis(const sim::CellTruth& truth, const std::string& targetName,
                                          Axis axis, double standoffMm) {
     const sim::ObjectTruth* t = truth.find(targetName);

@@ -4,6 +4,7 @@
 // report (RunReport) is built from these, never from what the camera measured.
 
 #include "core/control/Axis.h"
+#include "core/runtime/TrackingStage.h"
 #include "drivers/sim/SimCell.h"
 
 #include <optional>
@@ -17,6 +18,17 @@ struct SurfaceUnderAxis {
 
 // Absent when the optical axis meets no surface.
 std::optional<SurfaceUnderAxis> surfaceUnderAxis(const sim::CellTruth& truth);
+
+// The path the operator picked, by the truth: the surface points under the picked pixels in
+// the frame the camera measured them on. A contour's travel is judged against it, not against
+// the path as the camera measured it, which a wrong camera mount puts somewhere else in the
+// base frame. Absent when a pixel's ray meets no surface.
+struct TruePath {
+    Eigen::Vector3d startMm = Eigen::Vector3d::Zero();
+    Eigen::Vector3d endMm = Eigen::Vector3d::Zero();
+};
+std::optional<TruePath> truePathOf(const sim::SimCell& cell, const sim::CellTruth& truth,
+                                   const ContourPoints& picked);
 
 // The target's offset on `axis` in the camera frame (mm; radians for the angles), the standoff
 // taken off z: what a step on that axis moves.

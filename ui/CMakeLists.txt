@@ -43,6 +43,7 @@ target_sources(vgr_ui PRIVATE
   CoverageBars.h CoverageBars.cpp
   SampleThumbnails.h SampleThumbnails.cpp
   BoardPreview.h BoardPreview.cpp
+  LiveBoardView.h LiveBoardView.cpp
   StereoCalibrationDialog.h StereoCalibrationDialog.cpp
   HandEyeSolutionTable.h HandEyeSolutionTable.cpp
   HandEyeCalibrationDialog.h HandEyeCalibrationDialog.cpp

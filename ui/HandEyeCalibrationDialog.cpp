@@ -5,6 +5,7 @@
 #include "core/calibration/StereoCalibrationFile.h"
 #include "ui/CalibrationBoardEditor.h"
 #include "ui/HandEyeSolutionTable.h"
+#include "ui/LiveBoardView.h"
 
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -31,6 +32,7 @@ constexpr double kMoveAngularSpeedDegS = 20.0;
 // A robot slower than this stands still for a manual sample.
 constexpr double kAtRestMmS = 0.5;
 constexpr double kAtRestRadS = 0.002;
+constexpr int kLiveViewWidth = 560;
 
 }  // namespace
 
@@ -41,6 +43,22 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     auto* layout = new QVBoxLayout(this);
     boardEditor_ = new CalibrationBoardEditor(this);
     layout->addWidget(boardEditor_);
+    // The live left image with the board found on it, beside the camera and the pose plan: the
+    // operator sees what the page will sample before moving anything.
+    // The row is a widget of its own with the view's height as its minimum: the word-wrapped
+    // labels beside the view make the dialog's layout size the row by height-for-width, which
+    // left alone ignores the view's minimum and lets the rows below overlap it.
+    auto* topRow = new QWidget(this);
+    topRow->setMinimumHeight(kLiveViewWidth * 3 / 4);
+    auto* top = new QHBoxLayout(topRow);
+    top->setContentsMargins(0, 0, 0, 0);
+    live_ = new LiveBoardView(topRow);
+    live_->setObjectName("HandEyeLiveView");
+    live_->setMinimumSize(kLiveViewWidth, kLiveViewWidth * 3 / 4);
+    top->addWidget(live_, 3);
+    auto* side = new QVBoxLayout;
+    top->addLayout(side, 2);
+    layout->addWidget(topRow, 1);
     auto* cameraRow = new QHBoxLayout;
     camera_ = new QLabel(this);
     camera_->setWordWrap(true);
@@ -48,7 +66,11 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     loadStereo->setToolTip(tr("Measure the board with the left camera of this calibration"));
     cameraRow->addWidget(camera_, 1);
     cameraRow->addWidget(loadStereo);
-    layout->addLayout(cameraRow);
+    side->addLayout(cameraRow);
+    liveState_ = new QLabel(this);
+    liveState_->setObjectName("HandEyeLiveState");
+    liveState_->setWordWrap(true);
+    side->addWidget(liveState_);
 
     auto* motionBox = new QGroupBox(tr("Poses"), this);
     auto* motion = new QVBoxLayout(motionBox);
@@ -66,8 +88,8 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     planRow->addStretch(1);
     motion->addLayout(planRow);
     poses_ = new QListWidget(this);
-    poses_->setMaximumHeight(150);
-    motion->addWidget(poses_);
+    motion->addWidget(poses_, 1);
+    side->addWidget(motionBox, 1);
     auto* jogRow = new QHBoxLayout;
     jogRow->addWidget(new QLabel(tr("Jog by"), this));
     jogMm_ = new QDoubleSpinBox(this);
@@ -94,8 +116,7 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     take_->setToolTip(tr("Take the board as seen now, at the robot's pose (it must stand still)"));
     jogRow->addWidget(take_);
     jogRow->addStretch(1);
-    motion->addLayout(jogRow);
-    layout->addWidget(motionBox);
+    layout->addLayout(jogRow);
 
     status_ = new QLabel(this);
     status_->setObjectName("HandEyeStatus");
@@ -139,7 +160,9 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     connect(table_, &HandEyeSolutionTable::methodChosen, this, [this](calib::HandEyeMethod m) {
         if (result_ && result_->choose(m)) showChosen();
     });
+    connect(live_, &LiveBoardView::shown, this, &HandEyeCalibrationDialog::showLiveState);
     connect(boardEditor_, &CalibrationBoardEditor::boardChanged, this, [this] {
+        live_->setBoard(boardEditor_->board());
         views_.clear();
         result_.reset();
         table_->clearResult();
@@ -155,13 +178,15 @@ HandEyeCalibrationDialog::HandEyeCalibrationDialog(OperatorSession& session, QWi
     showPlan();
     showChosen();
     setStatus(tr("Bring the board into view, then Propose poses"));
-    resize(980, 820);
+    live_->setBoard(boardEditor_->board());
+    resize(1180, 900);
 }
 
 HandEyeCalibrationDialog::~HandEyeCalibrationDialog() = default;
 
 void HandEyeCalibrationDialog::setBoard(const calib::CalibrationBoard& board) {
     boardEditor_->setBoard(board);
+    live_->setBoard(boardEditor_->board());
 }
 
 void HandEyeCalibrationDialog::setStereoCalibration(
@@ -197,6 +222,16 @@ bool HandEyeCalibrationDialog::runningPoses() const {
 void HandEyeCalibrationDialog::refresh() {
     const auto s = session_.snapshot();
     if (!s) return;
+    if (s->frame) {
+        // The axes are placed with the camera the samples will be measured with.
+        if (stereo_)
+            live_->setCamera(stereo_->K1, stereo_->D1);
+        else
+            live_->setCamera(calib::pinholeCameraMatrix(s->intrinsics.fx, s->intrinsics.fy,
+                                                        s->intrinsics.cx, s->intrinsics.cy),
+                             cv::Mat());
+        live_->offer(s->frame);
+    }
     const CalibrationMotion& m = s->calibration;
     if (awaitingPlan_ && m.planId > planIdBefore_) {
         awaitingPlan_ = false;
@@ -473,6 +508,19 @@ void HandEyeCalibrationDialog::chooseSaveFile() {
     if (path.isEmpty()) return;
     if (Status s = saveTo(path); !s)
         QMessageBox::warning(this, windowTitle(), QString::fromStdString(s.message()));
+}
+
+void HandEyeCalibrationDialog::showLiveState() {
+    const calib::BoardDetection& d = live_->detection();
+    if (!d.found()) {
+        liveState_->setText(
+            tr("Live: no board in view (%1)").arg(QString::fromStdString(d.problem)));
+        return;
+    }
+    liveState_->setText(live_->axes()
+                            ? tr("Live: board found, %1 corners; its axes: x red, y green, z blue")
+                                  .arg(d.corners.size())
+                            : tr("Live: board found, %1 corners").arg(d.corners.size()));
 }
 
 void HandEyeCalibrationDialog::setStatus(const QString& text) { status_->setText(text); }

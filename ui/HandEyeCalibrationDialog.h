@@ -6,8 +6,9 @@
 // Instead, the operator may jog the robot and press Take sample. Solve runs in a worker: the
 // stereo pair is calibrated from the samples unless a calibration was loaded, then all five
 // methods are solved and shown side by side, the best selected; Save writes the mount YAML
-// that --camera-mount reads. The robot's reported tool pose is taken as the flange: run the cell
-// without --camera-mount while calibrating.
+// that --camera-mount reads. The live left image shows the board found on it, with its axes
+// (LiveBoardView, detected in a worker). The robot's reported tool pose is taken as the flange:
+// run the cell without --camera-mount while calibrating.
 
 #include "core/calibration/HandEyeCalibrator.h"
 #include "core/calibration/HandEyePoseGenerator.h"
@@ -30,6 +31,7 @@ namespace vgr::ui {
 
 class CalibrationBoardEditor;
 class HandEyeSolutionTable;
+class LiveBoardView;
 
 class HandEyeCalibrationDialog : public QDialog {
     Q_OBJECT
@@ -62,6 +64,8 @@ class HandEyeCalibrationDialog : public QDialog {
     bool busy() const { return detecting_ || solving_; }
     bool runningPoses() const;
     HandEyeSolutionTable* table() const { return table_; }
+    // The live left image with the board's corners and axes drawn (detected in a worker).
+    LiveBoardView* liveView() const { return live_; }
     QLabel* statusLabel() const { return status_; }
 
   signals:
@@ -94,6 +98,7 @@ class HandEyeCalibrationDialog : public QDialog {
     void updateButtons();
     void showChosen();
     void setStatus(const QString& text);
+    void showLiveState();
     void chooseStereoFile();
     void chooseSaveFile();
 
@@ -117,6 +122,8 @@ class HandEyeCalibrationDialog : public QDialog {
     QFutureWatcher<std::shared_ptr<SolveOutcome>> solveRun_;
 
     CalibrationBoardEditor* boardEditor_ = nullptr;
+    LiveBoardView* live_ = nullptr;
+    QLabel* liveState_ = nullptr;
     QLabel* camera_ = nullptr;
     QListWidget* poses_ = nullptr;
     QLabel* status_ = nullptr;

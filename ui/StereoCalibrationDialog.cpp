@@ -1,10 +1,10 @@
 #include "ui/StereoCalibrationDialog.h"
 
 #include "core/calibration/StereoCalibrationFile.h"
-#include "ui/BoardPreview.h"
 #include "ui/CalibrationBoardEditor.h"
 #include "ui/CoverageBars.h"
 #include "ui/ImageOverlay.h"
+#include "ui/LiveBoardView.h"
 #include "ui/SampleThumbnails.h"
 
 #include <QCheckBox>
@@ -32,11 +32,6 @@ calib::SampleCoverage::Settings coverageSettings() {
     return s;
 }
 
-QPixmap preview(const cv::Mat& image, const calib::BoardDetection& detection) {
-    return QPixmap::fromImage(
-        boardPreview(image, detection).scaledToWidth(kPreviewWidth, Qt::SmoothTransformation));
-}
-
 }  // namespace
 
 StereoCalibrationDialog::StereoCalibrationDialog(OperatorSession& session, QWidget* parent)
@@ -52,13 +47,14 @@ StereoCalibrationDialog::StereoCalibrationDialog(OperatorSession& session, QWidg
     layout->addWidget(boardEditor_);
 
     auto* views = new QHBoxLayout;
-    leftView_ = new QLabel(tr("waiting for the camera…"), this);
-    rightView_ = new QLabel(this);
-    for (QLabel* v : {leftView_, rightView_}) {
+    leftView_ = new LiveBoardView(this);
+    rightView_ = new LiveBoardView(this);
+    leftView_->setObjectName("StereoLeftView");
+    rightView_->setObjectName("StereoRightView");
+    rightView_->clear();
+    for (LiveBoardView* v : {leftView_, rightView_}) {
         v->setMinimumSize(kPreviewWidth, kPreviewWidth * 3 / 4);
-        v->setAlignment(Qt::AlignCenter);
-        v->setStyleSheet(QStringLiteral("background: #202327; color: #c8c8c8;"));
-        views->addWidget(v);
+        views->addWidget(v, 1);
     }
     auto* coverageBox = new QGroupBox(tr("Coverage"), this);
     auto* coverageLayout = new QVBoxLayout(coverageBox);
@@ -186,8 +182,8 @@ void StereoCalibrationDialog::examine(std::shared_ptr<const Frame> frame) {
 void StereoCalibrationDialog::onExamined() {
     calib::PairDetection d = examineRun_.result();
     ++framesExamined_;
-    leftView_->setPixmap(preview(d.left, d.sample.left));
-    rightView_->setPixmap(preview(d.right, d.sample.right));
+    leftView_->showDetection(d.left, d.sample.left);
+    rightView_->showDetection(d.right, d.sample.right);
     last_ = d;
     showLive(d);
     if (calibrating_) return;  // the samples are being calibrated: keep them

@@ -29,6 +29,7 @@ namespace vgr::ui {
 
 class CalibrationBoardEditor;
 class CoverageBars;
+class LiveBoardView;
 class SampleThumbnails;
 
 class StereoCalibrationDialog : public QDialog {
@@ -111,8 +112,8 @@ class StereoCalibrationDialog : public QDialog {
     std::shared_ptr<std::atomic<double>> progress_;
 
     CalibrationBoardEditor* boardEditor_ = nullptr;
-    QLabel* leftView_ = nullptr;
-    QLabel* rightView_ = nullptr;
+    LiveBoardView* leftView_ = nullptr;
+    LiveBoardView* rightView_ = nullptr;
     QLabel* status_ = nullptr;
     CoverageBars* coverage_ = nullptr;
     SampleThumbnails* thumbnails_ = nullptr;

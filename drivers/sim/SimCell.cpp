@@ -93,4 +93,9 @@ std::optional<Eigen::Vector2d> SimCell::project(const Eigen::Vector3d& pointInBa
     return impl_->core->project(pointInBase);
 }
 
+std::optional<Eigen::Vector3d> SimCell::surfacePointAtPixel(const CellTruth& truth,
+                                                            const Eigen::Vector2d& pixel) const {
+    return impl_->core->surfacePointAtPixel(truth, pixel);
+}
+
 }  // namespace vgr::sim

@@ -92,6 +92,11 @@ class SimCell {
 
     // Projects a base-frame point into the current left image (pixels), for tests and defaults.
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
+    // The true surface point (base frame, noise-free) under a pixel of a frame's left image, by
+    // that frame's truth: what an operator clicking the pixel pointed at. Nothing where the
+    // pixel's ray meets no surface. The scenes' pinhole model (no lens distortion undone).
+    std::optional<Eigen::Vector3d> surfacePointAtPixel(const CellTruth& truth,
+                                                       const Eigen::Vector2d& pixel) const;
 
   private:
     struct Impl;

@@ -384,6 +384,18 @@ std::optional<Eigen::Vector2d> SimCellCore::project(const Eigen::Vector3d& point
     return uv;
 }
 
+std::optional<Eigen::Vector3d> SimCellCore::surfacePointAtPixel(
+    const CellTruth& truth, const Eigen::Vector2d& pixel) const {
+    std::vector<Pose> poses;
+    for (const auto& o : truth.objects) poses.push_back(o.poseInBase);
+    // castRay reads only what the scene fixed at construction: safe beside a rendering thread.
+    const Eigen::Vector3d ray((pixel.x() - intrinsics_.cx) / intrinsics_.fx,
+                              (pixel.y() - intrinsics_.cy) / intrinsics_.fy, 1.0);
+    const auto hit = renderer_.castRay(truth.cameraInBase, poses, ray);
+    if (!hit) return std::nullopt;
+    return truth.cameraInBase * (ray * hit->depthMm);
+}
+
 void SimCellCore::followExternalTool(std::function<Pose(double)> source) {
     std::lock_guard lock(robotMutex_);
     externalTool_ = std::move(source);

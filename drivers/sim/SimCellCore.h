@@ -54,6 +54,8 @@ class SimCellCore {
     void setStereoFocus(std::optional<stereo::StereoFocus> focus);
     void followExternalTool(std::function<Pose(double)> source);
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
+    std::optional<Eigen::Vector3d> surfacePointAtPixel(const CellTruth& truth,
+                                                       const Eigen::Vector2d& pixel) const;
 
     // Robot facade.
     Status robotConnect();

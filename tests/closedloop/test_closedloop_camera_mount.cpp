@@ -1,8 +1,14 @@
-// Tracking with the camera on a bracket: the paper scene with the camera 100 mm and 5 degrees
-// off the flange (the robot is commanded in the flange). With the calibrated mount
-// (--camera-mount, here the truth off by 1 mm and 0.2 degrees) the tracking figures of the plain
-// scene hold; without it the loops command the flange as if it were the camera, and the figures
-// are missed. Both runs are shown.
+// The camera on a bracket: the paper and car scenes with the camera 100 mm and 5 degrees off
+// the flange (the robot is commanded in the flange), run with the calibrated mount
+// (--camera-mount, here the truth off by 1 mm and 0.2 degrees) and without it. Both runs are
+// shown.
+//
+// Where the mount is used open loop, a missing calibration breaks the figures: contour
+// following measures the picked path in the camera and follows it in the base frame, so without
+// the mount the path lands 114 mm off and the run never reaches its end. Tracking closes its
+// loops on the image, and a wrong mount only shows as a mismatch of the loops' Jacobian: the
+// tracking figures grow (1.1x to 2x) but are still met without the mount. Those are tracked as
+// expected failures: the physics of visual servoing, not a fault to hide.
 
 #include "core/geometry/Pose.h"
 
@@ -35,13 +41,14 @@ QJsonObject poseJson(const Pose& p) {
                        {"rpy_deg", array3(rpyFromRotation(p.linear()) / kDeg)}};
 }
 
-// paper-tracking with the camera on the mount; the robot's initial pose is the flange's, so
-// that the camera starts where it does in the plain scene.
-QString writeMountedScene(const QTemporaryDir& dir, bool turning = false) {
-    QFile in(VGR_SCENES_DIR "/paper-tracking.json");
+// A built-in scene (paper-tracking by default) with the camera on the mount; the robot's initial
+// pose is the flange's, so that the camera starts where it does in the plain scene.
+QString writeMountedScene(const QTemporaryDir& dir, bool turning = false,
+                          const QString& base = "paper-tracking") {
+    QFile in(VGR_SCENES_DIR "/" + base + ".json");
     if (!in.open(QIODevice::ReadOnly)) return {};
     QJsonObject scene = QJsonDocument::fromJson(in.readAll()).object();
-    scene["name"] = "paper-tracking-mounted";
+    scene["name"] = base + "-mounted";
     QJsonObject camera = scene["camera"].toObject();
     camera["mount"] = poseJson(kMount);
     scene["camera"] = camera;
@@ -66,7 +73,7 @@ QString writeMountedScene(const QTemporaryDir& dir, bool turning = false) {
         scene["objects"] = objects;
         scene["name"] = "paper-tracking-mounted-turning";
     }
-    const QString path = dir.filePath("paper-tracking-mounted.json");
+    const QString path = dir.filePath(base + "-mounted.json");
     QFile out(path);
     if (!out.open(QIODevice::WriteOnly)) return {};
     out.write(QJsonDocument(scene).toJson());
@@ -104,13 +111,25 @@ void show(const char* what, const Run& r) {
         at(r.report, "error.yaw_deg.rms"));
 }
 
+void showContour(const char* what, const Run& r) {
+    const QJsonObject path = r.report.value("path").toObject();
+    qInfo(
+        "%s: exit %d, reached end %s, end %.2f mm from it, picked points %.2f and %.2f mm off "
+        "the truth, path deviation rms %.2f mm, standoff rms %.2f mm, tilt rms %.2f deg (%s)",
+        what, r.exitCode, path.value("reached_end").toBool() ? "yes" : "no",
+        at(r.report, "path.end_distance_mm"), at(r.report, "path.picked_start_error_mm"),
+        at(r.report, "path.picked_end_error_mm"), at(r.report, "path.path_deviation_mm.rms"),
+        at(r.report, "error.standoff_mm.rms"), at(r.report, "error.tilt_deg.rms"),
+        qPrintable(r.report.value("final_status").toString()));
+}
+
 }  // namespace
 
 class TestCameraMount : public QObject {
     Q_OBJECT
   private slots:
     // 100 mm/s, the paper's speed: with the mount the plain scene's figures hold; without it the
-    // lateral error grows by half (measured 0.90 against 1.39 mm RMS). The servo closes its loops
+    // lateral error grows by 60 % (measured 0.89 against 1.44 mm RMS). The servo closes its loops
     // on the image, so the target is still held: the mount error shows as error, not as a loss.
     void paperSpeedHoldsItsFiguresOnlyWithTheMount() {
         QTemporaryDir dir;
@@ -130,7 +149,7 @@ class TestCameraMount : public QObject {
         QVERIFY(at(calibrated.report, "error.lateral_mm.rms") <= 3.0);
         QVERIFY(at(calibrated.report, "error.standoff_mm.rms") <= 2.0);
         QVERIFY2(uncalibrated.exitCode == 0, qPrintable(uncalibrated.stderrText));
-        // Measured with the default gains tuned on the full cell: 1.39 against 0.90 mm (1.54x).
+        // Measured with the default gains tuned on the full cell: 1.44 against 0.89 mm (1.62x).
         QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") >=
                 1.4 * at(calibrated.report, "error.lateral_mm.rms"));
         QEXPECT_FAIL("", "issue 14: yaw RMS 2.28 deg on the mounted scene (1.85 on the plain one)",
@@ -138,8 +157,11 @@ class TestCameraMount : public QObject {
         QVERIFY(at(calibrated.report, "error.yaw_deg.rms") <= 2.0);
     }
 
-    // 500 mm/s: the fast-target figure (lateral RMS within 10 mm) holds with the mount (8.71 mm);
-    // without it the run should miss it, and does not yet (9.72 mm): a tracked expected failure.
+    // 500 mm/s: the fast-target figure (lateral RMS within 10 mm) holds with the mount (8.68 mm);
+    // without it the error grows to 9.81 mm and the figure is still met: the loops close on the
+    // image, so a wrong mount only mismatches how a tool motion moves the target in the image
+    // (the latency compensation's camera motion is off by the 100 mm lever times the small turn
+    // rates of this run). A tracked expected failure, as the issue asks for a miss.
     void fastTargetMeetsItsFigureOnlyWithTheMount() {
         QTemporaryDir dir;
         const QString scene = writeMountedScene(dir);
@@ -154,8 +176,8 @@ class TestCameraMount : public QObject {
         QCOMPARE(at(calibrated.report, "target.identity_switches"), 0.0);
         QVERIFY(at(calibrated.report, "error.lateral_mm.rms") <= 10.0);
         QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") >
-                at(calibrated.report, "error.lateral_mm.rms"));  // 9.72 against 8.71 mm
-        QEXPECT_FAIL("", "issue 14: without the mount the 500 mm/s run still meets 10 mm (9.72)",
+                at(calibrated.report, "error.lateral_mm.rms"));  // 9.81 against 8.68 mm
+        QEXPECT_FAIL("", "issue 14: without the mount the 500 mm/s run still meets 10 mm (9.81)",
                      Continue);
         QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") > 10.0);
     }
@@ -190,6 +212,47 @@ class TestCameraMount : public QObject {
                      "run still meets the 3 mm lateral figure (1.28 mm)",
                      Continue);
         QVERIFY(at(uncalibrated.report, "error.lateral_mm.rms") > 3.0);
+    }
+
+    // Contour following is where the mount is used open loop: the picked points are measured in
+    // the camera at the pick and become a path in the base frame through the mount, and the
+    // approach moves the camera over the start by the mount alone (the travel then closes depth,
+    // slant and the cross-track error on the live cloud, relative to that path). The report
+    // judges the travel against the true picked points.
+    void contourReachesItsEndOnlyWithTheMount() {
+        QTemporaryDir dir;
+        const QString scene = writeMountedScene(dir, false, "contour-car");
+        QVERIFY(!scene.isEmpty());
+        const QString mount = writeCalibratedMount(dir);
+        const QStringList common{"--scenario", scene, "--mode", "contour", "--duration", "20"};
+        const Run calibrated = runOperator(common + QStringList{"--camera-mount", mount});
+        showContour("contour with the calibrated mount", calibrated);
+        const Run uncalibrated = runOperator(common);
+        showContour("contour without the mount", uncalibrated);
+
+        // Measured (seeds 1-3): the picked points 3.0-3.1 mm off the truth, which is the
+        // calibration's own 1 mm and 0.2 degrees seen from the pick's 700 mm (the plain scene:
+        // 0.05 mm); path deviation RMS 3.5 mm, end 3.8 mm from the end point (tolerance 5 mm),
+        // standoff RMS 2.1 mm, tilt RMS 2.9 degrees: the plain scene's standoff and tilt
+        // figures (3 mm, 3.2 degrees) hold.
+        QVERIFY2(calibrated.exitCode == 0, qPrintable(calibrated.stderrText));
+        const QJsonObject calibratedPath = calibrated.report.value("path").toObject();
+        QCOMPARE(calibratedPath.value("judged_against").toString(), QString("true picked points"));
+        QVERIFY(calibratedPath.value("reached_end").toBool());
+        QVERIFY(at(calibrated.report, "path.picked_start_error_mm") <= 4.0);
+        QVERIFY(at(calibrated.report, "path.path_deviation_mm.rms") <= 4.5);
+        QVERIFY(at(calibrated.report, "path.end_distance_mm") <= 5.0);
+        QVERIFY(at(calibrated.report, "error.standoff_mm.rms") <= 3.0);
+        QVERIFY(at(calibrated.report, "error.tilt_deg.rms") <= 3.2);
+
+        // Without the mount the picked points land 114 mm off in the base frame (the mount's
+        // 100 mm and 5 degrees at 700 mm); the approach puts the camera beside the start, and
+        // the travel runs off the car ("no depth under the image centre"): the run stops 194 mm
+        // from the end point (seed 1), never within the 5 mm tolerance, and exits 1.
+        QCOMPARE(uncalibrated.exitCode, 1);
+        QVERIFY(!uncalibrated.report.value("path").toObject().value("reached_end").toBool());
+        QVERIFY(at(uncalibrated.report, "path.picked_start_error_mm") > 50.0);
+        QVERIFY(at(uncalibrated.report, "path.end_distance_mm") > 10.0 * 5.0);
     }
 
     void aBadMountFileIsRefused() {

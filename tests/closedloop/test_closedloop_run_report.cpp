@@ -33,6 +33,12 @@ class TestClosedloopRunReport : public QObject {
         // 0.66 mm by the truth (seed 1); the tolerance is 5 mm.
         QVERIFY(at(r.report, "path.end_distance_mm") <= 2.0);
         QCOMPARE(at(r.report, "path.frames_axis_missed_surface"), 0.0);
+        // The travel is judged against the surface points under the picked pixels by the truth;
+        // the camera measured them 0.05 and 0.04 mm off (seed 1).
+        QCOMPARE(r.report.value("path").toObject().value("judged_against").toString(),
+                 QString("true picked points"));
+        QVERIFY(at(r.report, "path.picked_start_error_mm") <= 0.5);
+        QVERIFY(at(r.report, "path.picked_end_error_mm") <= 0.5);
         QVERIFY(at(r.report, "error.standoff_mm.samples") > 100);
     }
     void contourCutShortIsNotReported() {

@@ -2,11 +2,12 @@
 // about the board it sees, the control stage visits them through its safety limiter while the
 // page takes a sample at each, and the five methods are solved side by side (the best selected,
 // another selectable). The saved mount is within 1 mm and 0.2 degrees of the cell's true mount.
-// STOP ends the moves at once.
+// STOP ends the moves at once. The live left image shows the board with its corners and axes.
 
 #include "core/calibration/HandEyeCalibrationFile.h"
 #include "ui/HandEyeCalibrationDialog.h"
 #include "ui/HandEyeSolutionTable.h"
+#include "ui/LiveBoardView.h"
 
 #include <QLabel>
 #include <QPushButton>
@@ -31,6 +32,35 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 class HandEyeCalibrationDialogTest : public QObject {
     Q_OBJECT
 
+    // The live left image shows the board the page sees, found off the GUI thread: every
+    // corner drawn, and the board's axes (x red, y green, z blue) from its pose.
+    static void checkLiveViewShowsTheBoard(ui::HandEyeCalibrationDialog& dialog) {
+        ui::LiveBoardView* live = dialog.liveView();
+        QVERIFY(waitUntil([&] { return live->framesShown() > 0 && live->detection().found(); }));
+        const calib::BoardDetection& d = live->detection();
+        QCOMPARE(static_cast<int>(d.corners.size()), sceneBoard().cornerCount());
+        QVERIFY(live->axes().has_value());
+        QVERIFY(!live->pixmap().isNull());
+        const QImage& shown = live->shownImage();
+        QCOMPARE(shown.size(), QSize(640, 480));
+        // A green dot on each corner (the axes, drawn last, cover the few along them).
+        int green = 0;
+        for (const auto& c : d.corners)
+            if (shown.pixelColor(QPoint(qRound(c.x), qRound(c.y))) == QColor(40, 220, 90)) ++green;
+        std::printf("live view: %d of %zu corners drawn green, axes from (%.0f, %.0f)\n", green,
+                    d.corners.size(), live->axes()->origin.x(), live->axes()->origin.y());
+        QVERIFY(green >= static_cast<int>(d.corners.size()) - 8);
+        auto colourHalfway = [&](const QPointF& end) {
+            return shown.pixelColor(((live->axes()->origin + end) / 2.0).toPoint());
+        };
+        QCOMPARE(colourHalfway(live->axes()->x), QColor(235, 50, 50));
+        QCOMPARE(colourHalfway(live->axes()->y), QColor(40, 220, 90));
+        QCOMPARE(colourHalfway(live->axes()->z), QColor(60, 120, 255));
+        QVERIFY2(dialog.findChild<QLabel*>("HandEyeLiveState")->text().contains("board found"),
+                 qPrintable(dialog.findChild<QLabel*>("HandEyeLiveState")->text()));
+        dialog.grab().save(screenshotPath("hand-eye-calibration-live.png"));
+    }
+
   private slots:
     void solvesAndSavesTheMount() {
         const sim::Scene scene = calibrationScene();
@@ -48,6 +78,7 @@ class HandEyeCalibrationDialogTest : public QObject {
         QVERIFY(waitUntil([&] { return proposed.count() == 1; }));
         QVERIFY(dialog.plan() != nullptr);
         QCOMPARE(dialog.plan()->acceptedCount(), 16);
+        checkLiveViewShowsTheBoard(dialog);
 
         dialog.runPoses();
         QCOMPARE(session.control().mode(), OperatorMode::Calibrating);
