@@ -222,7 +222,8 @@ bool HandEyeCalibrationDialog::runningPoses() const {
 void HandEyeCalibrationDialog::refresh() {
     const auto s = session_.snapshot();
     if (!s) return;
-    if (s->frame) {
+    // A closed page (hidden, its timer still running for the plan) looks for no board.
+    if (s->frame && isVisible()) {
         // The axes are placed with the camera the samples will be measured with.
         if (stereo_)
             live_->setCamera(stereo_->K1, stereo_->D1);

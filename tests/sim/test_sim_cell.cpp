@@ -100,6 +100,34 @@ class SimCellTest : public QObject {
         QVERIFY(!sameBytes(fa.back()->cloud, fc.back()->cloud));
     }
 
+    // The true surface under a pixel: the target's top centre under the pixel it projects to,
+    // and under the principal point the surface on the optical axis (what the contour report
+    // judges picked points by).
+    void surfacePointAtPixelIsTheTrueSurface() {
+        SimCell cell(paperScene(), 1);
+        QVERIFY(cell.camera()->start().ok());
+        const auto frames = cell.advanceTo(0.02);
+        QCOMPARE(frames.size(), std::size_t(1));
+        const auto frameTruth = cell.truthOfFrame(frames[0]->sequence);
+        QVERIFY(frameTruth);
+        const CellTruth& truth = *frameTruth;
+        const ObjectTruth* target = truth.find(cell.scene().defaults.trackTarget);
+        QVERIFY(target);
+        const auto uv = cell.project(target->poseInBase.translation());
+        QVERIFY(uv);
+        const auto onTarget = cell.surfacePointAtPixel(truth, *uv);
+        QVERIFY(onTarget);
+        QVERIFY((*onTarget - target->poseInBase.translation()).norm() < 1e-6);
+        // The principal point's ray is the optical axis, whose surface the truth already has.
+        const Intrinsics in = cell.camera()->intrinsics();
+        const auto centre = cell.surfacePointAtPixel(truth, Eigen::Vector2d(in.cx, in.cy));
+        QVERIFY(centre);
+        QVERIFY(truth.centreDepthMm > 0.0);
+        const Eigen::Vector3d onAxis =
+            truth.cameraInBase * Eigen::Vector3d(0.0, 0.0, truth.centreDepthMm);
+        QVERIFY((*centre - onAxis).norm() < 1e-6);
+    }
+
     void defaultTargetIsInViewNearTheCentre() {
         SimCell cell(paperScene(), 1);
         const CellTruth truth = cell.truthAt(0.0);
