@@ -181,9 +181,11 @@ class EgmLoopbackTest : public QObject {
             newestArrivalS = st.timestampS;
             std::this_thread::sleep_for(std::chrono::microseconds(200));
         }
-        QVERIFY2(firstLostS >= 0.0, "the link was never called lost after the controller went quiet");
+        QVERIFY2(firstLostS >= 0.0,
+                 "the link was never called lost after the controller went quiet");
         const double stillHealthyMs = 1000.0 * (lastHealthyS - newestArrivalS);
-        const double detectionMs = 1000.0 * (lostOnControllerS - rig.controller().snapshot().lastSentS);
+        const double detectionMs =
+            1000.0 * (lostOnControllerS - rig.controller().snapshot().lastSentS);
         QCOMPARE(rig.driver().state().mode, RobotMode::Disconnected);
         QVERIFY(!rig.driver().send(RobotCommand{steadyS(), rig.startPose(), {}}).ok());
         sleepS(2.0);
