@@ -48,13 +48,24 @@ vgr_set_warnings(vgr-operator)
 target_link_libraries(vgr-operator PRIVATE vgr::app)
 install(TARGETS vgr-operator RUNTIME DESTINATION bin)
 
-# Translations of the window's texts, compiled by lrelease, embedded as :/i18n/*.qm and also
-# installed (share/vgr-operator/translations), where a plant can drop an updated one.
-# `cmake --build <dir> --target update_translations` refreshes the .ts files from the sources.
-set(VGR_TS_FILES ${PROJECT_SOURCE_DIR}/translations/vgr-operator_de.ts)
-qt_add_translations(vgr-operator
+# Translations of the window's texts, compiled by lrelease, embedded in vgr_app as :/i18n/*.qm
+# (so the app and its tests have them) and also installed (share/vgr-operator/translations),
+# where a plant can drop an updated one. `cmake --build <dir> --target update_translations`
+# refreshes the .ts files from the sources (messages gone from the sources are dropped, not kept
+# as obsolete); test_i18n_ts_up_to_date fails when a .ts file is behind the sources or has an
+# unfinished message, with the same sources and options (global properties below).
+set(VGR_TS_FILES
+  ${PROJECT_SOURCE_DIR}/translations/vgr-operator_de.ts
+  ${PROJECT_SOURCE_DIR}/translations/vgr-operator_zh_CN.ts)
+set(VGR_TS_SOURCES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app)
+set(VGR_LUPDATE_OPTIONS -no-obsolete -locations absolute)
+set_property(GLOBAL PROPERTY VGR_TS_FILES ${VGR_TS_FILES})
+set_property(GLOBAL PROPERTY VGR_TS_SOURCES ${VGR_TS_SOURCES})
+set_property(GLOBAL PROPERTY VGR_LUPDATE_OPTIONS ${VGR_LUPDATE_OPTIONS})
+qt_add_translations(vgr_app
   TS_FILES ${VGR_TS_FILES}
-  SOURCES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app
+  SOURCES ${VGR_TS_SOURCES}
+  LUPDATE_OPTIONS ${VGR_LUPDATE_OPTIONS}
   RESOURCE_PREFIX /i18n)
 foreach(ts IN LISTS VGR_TS_FILES)
   get_filename_component(qm ${ts} NAME_WE)

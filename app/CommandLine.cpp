@@ -79,6 +79,7 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
     const QCommandLineOption contour = option("contour");
     const QCommandLineOption screenshot = option("screenshot");
     const QCommandLineOption quitAfter = option("quit-after");
+    const QCommandLineOption language = option("language");
     const QCommandLineOption calibrateStereo = option("calibrate-stereo");
     const QCommandLineOption board = option("board");
     const QCommandLineOption square = option("square");
@@ -255,6 +256,14 @@ ParseOutcome parseCommandLine(const QStringList& arguments) {
         o.contourPx = PixelPair{a->first, a->second, b->first, b->second};
     }
     o.screenshotPath = p.value(screenshot).toStdString();
+    if (p.isSet(language)) {
+        // main() installed its translations already; here only its form is checked.
+        static const QRegularExpression code(QStringLiteral("^[a-z]{2,3}(_[A-Z][A-Za-z]{1,3})?$"));
+        if (!code.match(p.value(language)).hasMatch())
+            return fail("--language '" + p.value(language) +
+                        "': expected a language code such as en, de or zh_CN");
+        o.language = p.value(language).toStdString();
+    }
 
     const bool playback = o.driver.rfind("playback:", 0) == 0;
     if (o.headless && !o.screenshotPath.empty())

@@ -72,6 +72,7 @@ struct AppOptions {
     std::optional<PixelPair> contourPx;
     std::string screenshotPath;
     std::optional<double> quitAfterS;
+    std::string language;  // --language: installed by main() before parsing; empty: not given
 };
 
 struct ParseOutcome {

@@ -44,6 +44,7 @@ constexpr OptionSpec kOptions[] = {
     {"select", "X,Y", QT_TRANSLATE_NOOP("CommandLine", "Click the image at pixel X,Y (the window; headless, the first frame of a playback)."), kWindow},
     {"screenshot", "FILE", QT_TRANSLATE_NOOP("CommandLine", "Save the window to FILE (PNG) when --quit-after ends the run."), kWindow},
     {"quit-after", "S", QT_TRANSLATE_NOOP("CommandLine", "Close the window after S seconds."), kWindow},
+    {"language", "CODE", QT_TRANSLATE_NOOP("CommandLine", "Language of the window and of this help: en, de or zh_CN (a translation in share/vgr-operator/translations counts too). Default: the choice in View > Language, else the system's."), kWindow},
     {"calibrate-stereo", "DIR", QT_TRANSLATE_NOOP("CommandLine", "Calibrate the stereo pair from the board images in DIR (left-NNNN.png and right-NNNN.png, or sub-folders left/ and right/), then exit. Needs --board, --square and --output."), kCalibration},
     {"calibrate-hand-eye", nullptr, QT_TRANSLATE_NOOP("CommandLine", "Calibrate the camera mount (flange -> left camera) on the simulated cell of --scenario: visit the generated poses, solve with all five methods, write the mount YAML that --camera-mount reads, then exit. Needs --board, --square and --output."), kCalibration},
     {"board", "COLSxROWS", QT_TRANSLATE_NOOP("CommandLine", "Calibration board: inner corners (chessboard) or squares (ChArUco), e.g. 9x6."), kCalibration},

@@ -14,11 +14,9 @@
 #include "ui/UiSettings.h"
 
 #include <QApplication>
-#include <QLocale>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTimer>
-#include <QTranslator>
 
 #include <cstdio>
 #include <memory>
@@ -74,15 +72,7 @@ int runGui(const AppOptions& options) {
         return 1;
     }
     ui::applyOperatorTheme(*app);
-    // The window speaks the operator's language where a translation exists (LANG=de_DE...):
-    // an installed one first (share/vgr-operator/translations beside bin/, which a plant can
-    // update), else the one built in.
-    auto* translator = new QTranslator(app);
-    const QString installed =
-        QCoreApplication::applicationDirPath() + "/../share/vgr-operator/translations";
-    if (translator->load(QLocale(), "vgr-operator", "_", installed) ||
-        translator->load(QLocale(), "vgr-operator", "_", ":/i18n"))
-        QCoreApplication::installTranslator(translator);
+    // The translations are installed by main() before the command line is parsed (Languages).
     QSettings store;
     const QStringList uris = knownDriverUris();
     const bool scripted = !options.screenshotPath.empty() || options.quitAfterS.has_value();
@@ -107,9 +97,11 @@ int runGui(const AppOptions& options) {
     if (!opened) {
         std::fprintf(stderr, "vgr-operator: %s\n", opened.error().c_str());
         if (scripted || !options.cellPath.empty()) return kExitBadInput;
-        QMessageBox::critical(
-            nullptr, "vgr-operator",
-            QString::fromStdString(opened.error()) + "\n\nOpening the simulated cell instead.");
+        // The error itself comes from core/drivers, in English (a diagnostic text).
+        QMessageBox::critical(nullptr, QStringLiteral("vgr-operator"),
+                              QCoreApplication::translate("GuiMain",
+                                                          "%1\n\nOpening the simulated cell instead.")
+                                  .arg(QString::fromStdString(opened.error())));
         opened = CellSession::open(std::string("sim:") + kDefaultScenario, options);
         if (!opened) return kExitBadInput;
     }

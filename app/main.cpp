@@ -6,9 +6,11 @@
 #include "app/HeadlessRunner.h"
 #include "app/StereoCalibrationCommand.h"
 #include "drivers/sim/Scene.h"
+#include "ui/Languages.h"
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QSettings>
 
 #include <cstdio>
 #include <cstring>
@@ -27,6 +29,19 @@ bool needsWindow(int argc, char** argv) {
     return true;
 }
 
+// --language CODE (or --language=CODE) before the parser runs: the parser's --help is to speak
+// it; parseCommandLine checks the value. Without it, the window's remembered choice (View →
+// Language), else the system's language (empty).
+QString requestedLanguage(const QStringList& arguments) {
+    for (int i = 1; i < arguments.size(); ++i) {
+        if (arguments[i] == QLatin1String("--language") && i + 1 < arguments.size())
+            return arguments[i + 1];
+        if (arguments[i].startsWith(QLatin1String("--language=")))
+            return arguments[i].section('=', 1);
+    }
+    return vgr::ui::savedLanguage(QSettings());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,6 +53,8 @@ int main(int argc, char** argv) {
     QCoreApplication::setOrganizationName("vgr");
     QCoreApplication::setApplicationName("vgr-operator");
     QCoreApplication::setApplicationVersion(VGR_VERSION);
+
+    (void)vgr::ui::installTranslations(requestedLanguage(qtApp->arguments()));
 
     const vgr::app::ParseOutcome parsed = vgr::app::parseCommandLine(qtApp->arguments());
     if (!parsed.options) {

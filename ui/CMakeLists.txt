@@ -38,6 +38,8 @@ target_sources(vgr_ui PRIVATE
   TuningPanel.h TuningPanel.cpp
   DriverDialog.h DriverDialog.cpp
   CellMenu.h CellMenu.cpp
+  Languages.h Languages.cpp
+  LanguageMenu.h LanguageMenu.cpp
   ObservationView.h ObservationView.cpp
   CalibrationBoardEditor.h CalibrationBoardEditor.cpp
   CoverageBars.h CoverageBars.cpp

@@ -45,7 +45,7 @@ CellMenu::CellMenu(QMenu* menu, UiSettings& settings, std::function<void()> reme
     });
     QAction* saveAs = menu->addAction(tr("Save cell &as…"));
     saveAs->setObjectName("SaveCellAsAction");
-    saveAs->setShortcut(QKeySequence(tr("Ctrl+Shift+S")));
+    saveAs->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+S"), QKeySequence::PortableText));
     connect(saveAs, &QAction::triggered, this, &CellMenu::chooseFileToSave);
     rebuildRecent();
 }

@@ -58,9 +58,14 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     browseCell->setToolTip(tr("Pick a cell JSON file (resources/cells/README.md)"));
     auto* browse = new QPushButton(tr("Scene file…"), this);
     browse->setToolTip(tr("Pick a scene JSON file for the simulated cell"));
+    auto* browseRecording = new QPushButton(tr("Recording…"), this);
+    browseRecording->setObjectName("BrowseRecording");
+    browseRecording->setToolTip(
+        tr("Pick a recording's folder (made with Record or --record) to play it back"));
     customRow->addWidget(custom_, 1);
     customRow->addWidget(browseCell);
     customRow->addWidget(browse);
+    customRow->addWidget(browseRecording);
     layout->addLayout(customRow);
 
     description_ = new QLabel(this);
@@ -76,6 +81,7 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     connect(custom_, &QLineEdit::textChanged, this, describe);
     connect(list_, &QListWidget::itemDoubleClicked, this, &QDialog::accept);
     connect(browse, &QPushButton::clicked, this, &DriverDialog::browseSceneFile);
+    connect(browseRecording, &QPushButton::clicked, this, &DriverDialog::browseRecording);
     connect(browseCell, &QPushButton::clicked, this, [this] {
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Cell file"), {}, tr("Cells (*.json)"));
@@ -83,8 +89,11 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     });
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    chooseDirectory_ = [](QWidget* parent, const QString& title, const QString& start) {
+        return QFileDialog::getExistingDirectory(parent, title, start);
+    };
     describe();
-    resize(520, 360);
+    resize(620, 360);
 }
 
 QString DriverDialog::selectedUri() const {
@@ -98,6 +107,15 @@ void DriverDialog::browseSceneFile() {
     const QString path =
         QFileDialog::getOpenFileName(this, tr("Scene file"), {}, tr("Scenes (*.json)"));
     if (!path.isEmpty()) custom_->setText(QStringLiteral("sim:") + path);
+}
+
+// A recording is a folder (frames/, session.json), not a file: a folder chooser, starting at
+// the one typed or chosen last if it is a playback.
+void DriverDialog::browseRecording() {
+    const QString uri = selectedUri();
+    const QString start = uri.startsWith(QLatin1String("playback:")) ? uri.section(':', 1) : QString();
+    const QString dir = chooseDirectory_(this, tr("Recording folder"), start);
+    if (!dir.isEmpty()) custom_->setText(QStringLiteral("playback:") + dir);
 }
 
 std::optional<QString> chooseDriverAtStartup(QSettings& store, const QStringList& uris,

@@ -5,6 +5,7 @@
 #include <QDialog>
 #include <QStringList>
 
+#include <functional>
 #include <optional>
 
 class QLabel;
@@ -23,12 +24,20 @@ class DriverDialog : public QDialog {
     DriverDialog(const QStringList& uris, const QString& current, QWidget* parent = nullptr);
     QString selectedUri() const;
 
+    // Asks for a recording's folder (parent, title, start folder); empty: cancelled. By default
+    // QFileDialog::getExistingDirectory; tests give their own.
+    using DirectoryChooser =
+        std::function<QString(QWidget* parent, const QString& title, const QString& start)>;
+    void setDirectoryChooser(DirectoryChooser chooser) { chooseDirectory_ = std::move(chooser); }
+
   private:
     void browseSceneFile();
+    void browseRecording();
 
     QListWidget* list_ = nullptr;
     QLineEdit* custom_ = nullptr;
     QLabel* description_ = nullptr;
+    DirectoryChooser chooseDirectory_;
 };
 
 // At start-up: the remembered driver unless `alwaysAsk` or none is remembered, else the dialog.

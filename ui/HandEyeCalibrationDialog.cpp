@@ -210,7 +210,7 @@ void HandEyeCalibrationDialog::refresh() {
                           .arg(plan_->poses.size())
                           .arg(QString::fromLatin1(toString(m.phase))));
         else if (m.phase == calib::HandEyeSequence::Phase::Done) {
-            setStatus(tr("Poses done: %1 samples; Solve").arg(views_.size()));
+            setStatus(tr("Poses done, samples: %n; Solve", nullptr, int(views_.size())));
             ourPlanId_ = 0;
         } else {
             setStatus(tr("Poses stopped at pose %1: %2")
@@ -285,8 +285,8 @@ void HandEyeCalibrationDialog::onDetected() {
             }
             plan_ = std::make_shared<const calib::HandEyePosePlan>(std::move(plan).value());
             showPlan();
-            setStatus(tr("%1 poses proposed about the board %2 mm away; Run poses")
-                          .arg(plan_->acceptedCount())
+            setStatus(tr("Poses proposed: %n, about the board %1 mm away; Run poses", nullptr,
+                             int(plan_->acceptedCount()))
                           .arg(d->boardCentre->norm(), 0, 'f', 0));
             updateButtons();
             emit posesProposed();
@@ -303,7 +303,7 @@ void HandEyeCalibrationDialog::onDetected() {
             }
             // The sequence goes on to the next pose whether or not the board was seen.
             if (planned) session_.calibrationSampleTaken();
-            samplesLabel_->setText(tr("%1 samples").arg(views_.size()));
+            samplesLabel_->setText(tr("Samples: %n", nullptr, int(views_.size())));
             updateButtons();
             return;
         }
@@ -382,7 +382,9 @@ void HandEyeCalibrationDialog::solve() {
             for (const auto& v : views) pairs.push_back(v.stereo);
             auto calibrated = calib::calibrateStereo(pairs, calib::BoardDetector(board));
             if (!calibrated) {
-                out->error = "stereo calibration from the samples: " + calibrated.error();
+                out->error = tr("Stereo calibration from the samples: %1")
+                                 .arg(QString::fromStdString(calibrated.error()))
+                                 .toStdString();
                 return out;
             }
             out->stereo = calibrated.value();
@@ -402,7 +404,7 @@ void HandEyeCalibrationDialog::solve() {
         out->samples = samples.size();
         return out;
     }));
-    setStatus(tr("Solving with %1 samples…").arg(views_.size()));
+    setStatus(tr("Solving (samples: %n)…", nullptr, int(views_.size())));
     updateButtons();
 }
 
@@ -422,7 +424,7 @@ void HandEyeCalibrationDialog::onSolved() {
     table_->setResult(*result_);
     showChosen();
     updateButtons();
-    setStatus(tr("Solved from %1 samples").arg(resultSamples_));
+    setStatus(tr("Solved (samples: %n)", nullptr, int(resultSamples_)));
     emit solved();
 }
 
@@ -460,7 +462,7 @@ void HandEyeCalibrationDialog::showPlan() {
 }
 
 Status HandEyeCalibrationDialog::saveTo(const QString& yamlPath) {
-    if (!result_) return Status::failure("nothing solved yet");
+    if (!result_) return Status::failure(tr("Nothing solved yet").toStdString());
     Status s = calib::writeHandEyeCalibration(*result_, resultSamples_, yamlPath.toStdString());
     if (s) setStatus(tr("Saved %1").arg(yamlPath));
     return s;

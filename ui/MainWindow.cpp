@@ -8,6 +8,7 @@
 #include "ui/DriverDialog.h"
 #include "ui/HandEyeCalibrationDialog.h"
 #include "ui/ImageView.h"
+#include "ui/LanguageMenu.h"
 #include "ui/LoopStatusBar.h"
 #include "ui/ObservationView.h"
 #include "ui/PickAnchor.h"
@@ -99,12 +100,14 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     buildMenus();
     QMenu* view = menuBar()->actions().at(1)->menu();
     QAction* showCloud = view->addAction(tr("Point cloud"));
-    showCloud->setShortcut(QKeySequence(tr("Ctrl+L")));
+    showCloud->setShortcut(QKeySequence(QStringLiteral("Ctrl+L"), QKeySequence::PortableText));
     connect(showCloud, &QAction::triggered, this, [this] { sideTabs_->setCurrentWidget(cloud_); });
     QAction* showTuning = view->addAction(tr("Tuning panel"));
-    showTuning->setShortcut(QKeySequence(tr("Ctrl+T")));
+    showTuning->setShortcut(QKeySequence(QStringLiteral("Ctrl+T"), QKeySequence::PortableText));
     connect(showTuning, &QAction::triggered, this,
             [this] { sideTabs_->setCurrentWidget(tuning_); });
+    view->addSeparator();
+    languageMenu_ = new LanguageMenu(view, store_, this);
     // Back to the cloud tab: show the newest cloud at once, not on the next frame.
     connect(sideTabs_, &QTabWidget::currentChanged, this, [this] {
         if (lastSnapshot_ && cloudStale_ && cloud_->isVisible()) updateViews(*lastSnapshot_);
@@ -188,25 +191,27 @@ void MainWindow::buildOverlayToolBar() {
         bool OverlayLayers::*flag;
     } layers[] = {
         {"band-pass", tr("Band-pass mask"),
-         tr("Show the pixels inside the height band around the target"), tr("Ctrl+1"),
+         tr("Show the pixels inside the height band around the target"), QStringLiteral("Ctrl+1"),
          &OverlayLayers::bandPassMask},
         {"candidates", tr("Candidates"),
          tr("Show every candidate blob with its id, score and why the chosen "
             "one won"),
-         tr("Ctrl+2"), &OverlayLayers::blobs},
+         QStringLiteral("Ctrl+2"), &OverlayLayers::blobs},
         {"prediction", tr("Prediction"),
-         tr("Show where the target is predicted while it is not seen"), tr("Ctrl+3"),
+         tr("Show where the target is predicted while it is not seen"), QStringLiteral("Ctrl+3"),
          &OverlayLayers::predicted},
         {"axes", tr("Axes"), tr("Show the measured major (orange) and minor (blue) axes"),
-         tr("Ctrl+4"), &OverlayLayers::axes},
+         QStringLiteral("Ctrl+4"), &OverlayLayers::axes},
     };
     const OverlayLayers initial = image_->layers();
     for (const auto& l : layers) {
         QAction* a = bar->addAction(toolIcon(l.icon), l.text);
         a->setCheckable(true);
         a->setChecked(initial.*(l.flag));
-        a->setShortcut(QKeySequence(l.shortcut));
-        a->setToolTip(QStringLiteral("%1 (%2)").arg(l.tip, l.shortcut));
+        // Shortcuts are not translated; how they are written is (Ctrl is Strg in German).
+        const QKeySequence keys(l.shortcut, QKeySequence::PortableText);
+        a->setShortcut(keys);
+        a->setToolTip(QStringLiteral("%1 (%2)").arg(l.tip, keys.toString(QKeySequence::NativeText)));
         const auto flag = l.flag;
         connect(a, &QAction::toggled, this, [this, flag](bool on) {
             OverlayLayers current = image_->layers();
@@ -216,11 +221,11 @@ void MainWindow::buildOverlayToolBar() {
     }
     bar->addSeparator();
     QAction* fit = bar->addAction(toolIcon("fit-image"), tr("Fit image"));
-    fit->setShortcut(QKeySequence(tr("Ctrl+0")));
+    fit->setShortcut(QKeySequence(QStringLiteral("Ctrl+0"), QKeySequence::PortableText));
     fit->setToolTip(tr("Show the whole image again (Ctrl+0)"));
     connect(fit, &QAction::triggered, image_, &ImageView::resetView);
     QAction* resetCloud = bar->addAction(toolIcon("reset-cloud"), tr("Reset cloud view"));
-    resetCloud->setShortcut(QKeySequence(tr("Ctrl+R")));
+    resetCloud->setShortcut(QKeySequence(QStringLiteral("Ctrl+R"), QKeySequence::PortableText));
     resetCloud->setToolTip(
         tr("Frame the current cloud again, seen from behind the camera (Ctrl+R)"));
     connect(resetCloud, &QAction::triggered, cloud_, &CloudView::resetView);
@@ -239,12 +244,12 @@ void MainWindow::buildMenus() {
     connect(cellMenu_, &CellMenu::message, this, [this](const QString& m) { showHint(m); });
     cell->addSeparator();
     QAction* connectTo = cell->addAction(tr("&Connect to…"));
-    connectTo->setShortcut(QKeySequence(tr("Ctrl+K")));
+    connectTo->setShortcut(QKeySequence(QStringLiteral("Ctrl+K"), QKeySequence::PortableText));
     connectTo->setToolTip(tr("Choose the camera and robot drivers (simulated cell or real)"));
     connect(connectTo, &QAction::triggered, this, &MainWindow::chooseDriver);
     QAction* record = cell->addAction(tr("&Record…"));
     record->setObjectName("RecordAction");
-    record->setShortcut(QKeySequence(tr("Ctrl+Shift+R")));
+    record->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+R"), QKeySequence::PortableText));
     record->setToolTip(tr("Record the live camera into a new folder under the one you choose"));
     connect(record, &QAction::triggered, record_, &RecordControls::chooseFolderAndStart);
     cell->addSeparator();

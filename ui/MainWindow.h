@@ -30,6 +30,7 @@ class QTabWidget;
 namespace vgr::ui {
 
 class CellMenu;
+class LanguageMenu;
 class CloudView;
 class HandEyeCalibrationDialog;
 class StereoCalibrationDialog;
@@ -69,6 +70,8 @@ class MainWindow : public QMainWindow {
     ModeBar* modeBar() const { return modeBar_; }
     // Cell → Open, Open recent, Save, Save as: the app answers its requests.
     CellMenu* cellMenu() const { return cellMenu_; }
+    // View → Language: the choice for the next start.
+    LanguageMenu* languageMenu() const { return languageMenu_; }
     LoopStatusBar* loopStatus() const { return status_; }
     RecordControls* recordControls() const { return record_; }
     PlaybackBar* playbackBar() const { return playback_; }
@@ -122,6 +125,7 @@ class MainWindow : public QMainWindow {
     CloudView* cloud_ = nullptr;
     ModeBar* modeBar_ = nullptr;
     CellMenu* cellMenu_ = nullptr;
+    LanguageMenu* languageMenu_ = nullptr;
     TuningPanel* tuning_ = nullptr;
     QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
     LoopStatusBar* status_ = nullptr;

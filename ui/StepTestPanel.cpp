@@ -208,7 +208,7 @@ std::shared_ptr<const StepRun> StepTestPanel::selectedRun() const {
 
 Status StepTestPanel::exportCsv(const QString& path) const {
     const auto run = selectedRun();
-    if (!run) return Status::failure("no step run to export yet");
+    if (!run) return Status::failure(tr("No step run to export yet").toStdString());
     return writeStepRunCsv(*run, path);
 }
 

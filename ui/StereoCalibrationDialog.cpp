@@ -203,7 +203,7 @@ void StereoCalibrationDialog::onExamined() {
         case calib::StereoSampleSet::Verdict::Kept:
             ++samplesTaken_;
             thumbnails_->addSample(thumbnail, tr("sample %1").arg(samplesTaken_));
-            setStatus(tr("Sample kept: %1 in all").arg(samples_.samples().size()));
+            setStatus(tr("Sample kept (in all: %n)", nullptr, int(samples_.samples().size())));
             showSampleState();
             emit sampleKept(static_cast<int>(samples_.samples().size()));
             break;
@@ -220,7 +220,7 @@ void StereoCalibrationDialog::removeSample(int index) {
     if (calibrating_) return;
     samples_.remove(static_cast<std::size_t>(index));
     thumbnails_->removeSample(index);
-    setStatus(tr("Sample removed: %1 left").arg(samples_.samples().size()));
+    setStatus(tr("Sample removed (left: %n)", nullptr, int(samples_.samples().size())));
     showSampleState();
 }
 
@@ -230,8 +230,8 @@ void StereoCalibrationDialog::showSampleState() {
     const bool busy = calibrating_ || loading_;
     calibrate_->setEnabled(ready && !busy);
     calibrate_->setToolTip(
-        ready ? tr("Calibrate from the %1 samples").arg(samples_.samples().size())
-              : tr("Available when every bar is full, or from %1 samples").arg(kEnoughSamples));
+        ready ? tr("Calibrate from the samples (%n)", nullptr, int(samples_.samples().size()))
+              : tr("Available when every bar is full, or from %n samples", nullptr, int(kEnoughSamples)));
     save_->setEnabled(calibration_ != nullptr && !busy);
     remove_->setEnabled(!busy);
     load_->setEnabled(!busy);
@@ -259,7 +259,7 @@ void StereoCalibrationDialog::startCalibration() {
     calibrating_ = true;
     progressBar_->setValue(0);
     progressBar_->show();
-    setStatus(tr("Calibrating from %1 samples…").arg(samples_.samples().size()));
+    setStatus(tr("Calibrating (samples: %n)…", nullptr, int(samples_.samples().size())));
     showSampleState();
 }
 
@@ -288,7 +288,7 @@ void StereoCalibrationDialog::showCalibration() {
     const calib::StereoCalibration& c = *calibration_;
     QString text =
         tr("RMS %1 px; epipolar RMS after rectification %2 px; left fx %3 fy %4 px, right fx "
-           "%5 fy %6 px; baseline %7 mm; %8 views used")
+           "%5 fy %6 px; baseline %7 mm; views used: %8")
             .arg(c.rms, 0, 'f', 3)
             .arg(c.epipolarRmsPx, 0, 'f', 3)
             .arg(c.K1.at<double>(0, 0), 0, 'f', 1)
@@ -347,15 +347,14 @@ void StereoCalibrationDialog::chooseFixedIntrinsics(bool on) {
 }
 
 Status StereoCalibrationDialog::saveTo(const QString& directory) {
-    if (!calibration_) return Status::failure("nothing calibrated yet");
+    if (!calibration_) return Status::failure(tr("Nothing calibrated yet").toStdString());
     if (!QDir().mkpath(directory))
-        return Status::failure(directory.toStdString() + ": cannot create the folder");
+        return Status::failure(tr("%1: cannot create the folder").arg(directory).toStdString());
     const std::string yaml = QDir(directory).filePath("stereo.yaml").toStdString();
     if (Status s = calib::writeStereoCalibration(*calibration_, yaml); !s) return s;
     if (Status s = samples_.saveImages(directory.toStdString()); !s) return s;
-    setStatus(tr("Saved %1 and %2 image pairs")
-                  .arg(QString::fromStdString(yaml))
-                  .arg(samples_.samples().size()));
+    setStatus(tr("Saved %1 and the image pairs (%n)", nullptr, int(samples_.samples().size()))
+                  .arg(QString::fromStdString(yaml)));
     emit saved(QString::fromStdString(yaml));
     return Status::success();
 }
@@ -396,7 +395,7 @@ void StereoCalibrationDialog::onLoaded() {
         ++samplesTaken_;
         thumbnails_->addSample(frameImageToQImage(s.left), QString::fromStdString(s.sample.name));
     }
-    QString text = tr("Loaded %1 samples").arg(samples_.samples().size());
+    QString text = tr("Loaded samples: %n", nullptr, int(samples_.samples().size()));
     for (const auto& why : loaded->outcome.value())
         text += QStringLiteral("; ") + QString::fromStdString(why);
     setStatus(text);

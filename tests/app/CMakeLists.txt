@@ -87,3 +87,8 @@ set_target_properties(test_app_atomic_files PROPERTIES AUTOMOC ON)
 target_link_libraries(test_app_atomic_files PRIVATE vgr::app Qt6::Test)
 add_test(NAME test_app_atomic_files COMMAND test_app_atomic_files)
 set_tests_properties(test_app_atomic_files PROPERTIES LABELS unit TIMEOUT 60)
+
+# The window in English, German and Simplified Chinese at its default size: the translation in
+# use, no text cut or said twice, a screenshot per language; View → Language is remembered.
+vgr_add_app_test(test_app_languages test_app_languages.cpp)
+set_tests_properties(test_app_languages PROPERTIES TIMEOUT 150)

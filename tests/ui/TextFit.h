@@ -1,13 +1,17 @@
 #pragma once
 // Finds widget texts that do not fit their widget: a label whose one line is wider than its
-// contents (or whose wrapped lines are taller), a button narrower than its text needs, and the
-// status bar's message running under its permanent fields. Each is described as
-// "ClassName 'objectName': 'text' needs W px, has H px".
+// contents (or whose wrapped lines are taller), a button narrower than its text needs, a group
+// box title wider than its box, a tab bar tab squeezed below its text (elided) or out of the
+// bar, and the status bar's message running under its permanent fields. Each is described as
+// "ClassName 'objectName': 'text' needs W px, has H px". repeatedTexts() finds a label that says
+// its first part twice ("Idle — idle: select a target").
 
 #include <QAbstractButton>
+#include <QGroupBox>
 #include <QLabel>
 #include <QStatusBar>
 #include <QStringList>
+#include <QTabBar>
 #include <QTextDocument>
 #include <QWidget>
 
@@ -51,6 +55,27 @@ inline QStringList overflowingTexts(const QWidget* root) {
         const int needs = b->minimumSizeHint().width();
         if (needs > b->width()) found << describeOverflow(b, b->text(), needs, b->width());
     }
+    for (const QGroupBox* g : root->findChildren<QGroupBox*>()) {
+        if (!g->isVisibleTo(root) || g->title().isEmpty()) continue;
+        QString title = g->title();
+        title.remove(QLatin1Char('&'));
+        // The title sits inside the frame, indented, after the check box of a checkable box.
+        const int needs = g->fontMetrics().horizontalAdvance(title) + 16 + (g->isCheckable() ? 20 : 0);
+        if (needs > g->width()) found << describeOverflow(g, title, needs, g->width());
+    }
+    for (const QTabBar* bar : root->findChildren<QTabBar*>()) {
+        if (!bar->isVisibleTo(root)) continue;
+        for (int i = 0; i < bar->count(); ++i) {
+            if (!bar->isTabVisible(i) || bar->tabText(i).isEmpty()) continue;
+            const QRect tab = bar->tabRect(i);
+            const int needs = bar->fontMetrics().horizontalAdvance(bar->tabText(i)) + 12;
+            // Narrower than its text: the style elides it. Beyond the bar: only scroll buttons
+            // would reach it.
+            if (needs > tab.width() || tab.right() > bar->width())
+                found << describeOverflow(bar, bar->tabText(i), needs,
+                                          std::min(tab.width(), bar->width() - tab.left()));
+        }
+    }
     for (const QStatusBar* bar : root->findChildren<QStatusBar*>()) {
         const QString message = bar->currentMessage();
         if (message.isEmpty() || !bar->isVisibleTo(root)) continue;
@@ -60,6 +85,23 @@ inline QStringList overflowingTexts(const QWidget* root) {
         const int has = right - 8;  // the message's left margin and the gap before the fields
         const int needs = bar->fontMetrics().horizontalAdvance(message);
         if (needs > has) found << describeOverflow(bar, message, needs, has);
+    }
+    return found;
+}
+
+// Labels whose first part (before " — ") is said again in what follows it.
+inline QStringList repeatedTexts(const QWidget* root) {
+    QStringList found;
+    for (const QLabel* l : root->findChildren<QLabel*>()) {
+        if (!l->isVisibleTo(root)) continue;
+        const QString text = l->text();
+        const int dash = text.indexOf(QStringLiteral(" — "));
+        if (dash <= 0) continue;
+        const QString head = text.left(dash).trimmed();
+        if (text.mid(dash + 3).contains(head, Qt::CaseInsensitive))
+            found << QStringLiteral("%1 '%2': '%3' says '%4' twice")
+                         .arg(QString::fromLatin1(l->metaObject()->className()), l->objectName(),
+                              text, head);
     }
     return found;
 }

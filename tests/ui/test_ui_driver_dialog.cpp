@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QDialogButtonBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
@@ -87,6 +88,32 @@ class DriverDialogTest : public QObject {
         // A remembered URI that the list does not offer comes back in the text field.
         DriverDialog remembered(kUris, "egm:192.168.125.1:6510");
         QCOMPARE(remembered.selectedUri(), QString("egm:192.168.125.1:6510"));
+    }
+
+    void recordingBrowsesForAFolderAndFillsThePlaybackUri() {
+        QTemporaryDir recording;
+        DriverDialog dialog(kUris, "sim:paper-tracking");
+        QStringList starts;
+        QString answer = recording.path();
+        dialog.setDirectoryChooser([&](QWidget* parent, const QString& title, const QString& start) {
+            if (parent != &dialog || title.isEmpty()) return QString();
+            starts << start;
+            return answer;
+        });
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        auto* browse = dialog.findChild<QPushButton*>("BrowseRecording");
+        QVERIFY(browse != nullptr);
+        QVERIFY(browse->isVisible());
+        QTest::mouseClick(browse, Qt::LeftButton);
+        QCOMPARE(dialog.selectedUri(), "playback:" + recording.path());
+        QCOMPARE(dialog.findChild<QLineEdit*>()->text(), "playback:" + recording.path());
+        // Again: it starts at the chosen folder; a cancelled choice keeps the URI.
+        answer.clear();
+        QTest::mouseClick(browse, Qt::LeftButton);
+        QCOMPARE(starts, QStringList({QString(), recording.path()}));
+        QCOMPARE(dialog.selectedUri(), "playback:" + recording.path());
+        QVERIFY(dialog.findChild<QLabel*>() != nullptr);
     }
 
     void urisAreDescribedForPeople() {
