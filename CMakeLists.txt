@@ -1,6 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 # C is enabled because VTK's config looks for MPI::MPI_C.
-project(vgr-operator VERSION 0.1.0 LANGUAGES C CXX)
+# HOMEPAGE_URL is the one place of the project's address: the AppStream metainfo, its screenshot
+# and the package's Homepage field default to it (VGR_HOMEPAGE_URL, packaging/cmake/VgrPackage).
+project(vgr-operator VERSION 0.1.0 HOMEPAGE_URL "https://vgr-operator.org" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

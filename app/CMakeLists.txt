@@ -57,7 +57,11 @@ install(TARGETS vgr-operator RUNTIME DESTINATION bin)
 set(VGR_TS_FILES
   ${PROJECT_SOURCE_DIR}/translations/vgr-operator_de.ts
   ${PROJECT_SOURCE_DIR}/translations/vgr-operator_zh_CN.ts)
-set(VGR_TS_SOURCES ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/app)
+# lupdate gets files (Qt 6.4's qt_add_translations does not take folders), found again when one
+# is added; it resolves "ui/X.h" through the project root, so contexts are vgr::ui::X.
+file(GLOB VGR_TS_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/ui/*.h ${PROJECT_SOURCE_DIR}/ui/*.cpp
+  ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp)
 set(VGR_LUPDATE_OPTIONS -no-obsolete -locations absolute)
 set_property(GLOBAL PROPERTY VGR_TS_FILES ${VGR_TS_FILES})
 set_property(GLOBAL PROPERTY VGR_TS_SOURCES ${VGR_TS_SOURCES})

@@ -98,10 +98,10 @@ int runGui(const AppOptions& options) {
         std::fprintf(stderr, "vgr-operator: %s\n", opened.error().c_str());
         if (scripted || !options.cellPath.empty()) return kExitBadInput;
         // The error itself comes from core/drivers, in English (a diagnostic text).
-        QMessageBox::critical(nullptr, QStringLiteral("vgr-operator"),
-                              QCoreApplication::translate("GuiMain",
-                                                          "%1\n\nOpening the simulated cell instead.")
-                                  .arg(QString::fromStdString(opened.error())));
+        QMessageBox::critical(
+            nullptr, QStringLiteral("vgr-operator"),
+            QCoreApplication::translate("GuiMain", "%1\n\nOpening the simulated cell instead.")
+                .arg(QString::fromStdString(opened.error())));
         opened = CellSession::open(std::string("sim:") + kDefaultScenario, options);
         if (!opened) return kExitBadInput;
     }

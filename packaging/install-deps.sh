@@ -22,6 +22,8 @@ packages=(
   xvfb xauth xdotool
   # The Debian package: cpack's dpkg-shlibdeps, and the checks of its desktop entry and metainfo.
   dpkg-dev appstream desktop-file-utils
+  # The window in Simplified Chinese (test_app_languages): a CJK font; Qt's own translations.
+  fonts-wqy-microhei qt6-translations-l10n
 )
 for arg in "$@"; do
   case "$arg" in

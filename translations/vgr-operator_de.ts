@@ -2,175 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
-    <name>AutotunePanel</name>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="21"/>
-        <source>The axis to identify with a relay experiment</source>
-        <translation>Die Achse, die mit einem Relaisversuch identifiziert wird</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="22"/>
-        <source>Auto-tune</source>
-        <translation>Auto-Tuning</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="24"/>
-        <source>Run a relay experiment on this axis (the robot oscillates a little around the current target) and propose gains</source>
-        <translation>Auf dieser Achse einen Relaisversuch fahren (der Roboter schwingt leicht um das aktuelle Zielobjekt) und Reglerparameter vorschlagen</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="29"/>
-        <source>Progress of the relay experiment</source>
-        <translation>Fortschritt des Relaisversuchs</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="30"/>
-        <source>No auto-tune run yet</source>
-        <translation>Noch kein Auto-Tuning gelaufen</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="33"/>
-        <source>Ultimate gain Ku and period Tu found by the relay, and the gains proposed from them; the dotted curve in the chart is their predicted step response</source>
-        <translation>Kritische Verstärkung Ku und Periode Tu aus dem Relaisversuch und die daraus vorgeschlagenen Parameter; die gepunktete Kurve im Diagramm ist ihre vorhergesagte Sprungantwort</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="36"/>
-        <source>Apply</source>
-        <translation>Übernehmen</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="38"/>
-        <source>Put the proposed gains into the table and the running loop</source>
-        <translation>Die vorgeschlagenen Parameter in die Tabelle und den laufenden Regelkreis übernehmen</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="63"/>
-        <source>Relay experiment on %1 running…</source>
-        <translation>Relaisversuch auf %1 läuft…</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="67"/>
-        <source>Auto-tune of %1 failed: %2</source>
-        <translation>Auto-Tuning von %1 fehlgeschlagen: %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="73"/>
-        <source>%1: Ku = %2, Tu = %3 s  →  proposed Kp %4, Ki %5, Kd %6</source>
-        <translation>%1: Ku = %2, Tu = %3 s  →  Vorschlag Kp %4, Ki %5, Kd %6</translation>
-    </message>
-</context>
-<context>
-    <name>CalibrationBoardEditor</name>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="25"/>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="30"/>
-        <source> mm</source>
-        <translation> mm</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="26"/>
-        <source>ChArUco, markers</source>
-        <translation>ChArUco, Marker</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="27"/>
-        <source>A ChArUco board (DICT_5X5_100), counted by its squares</source>
-        <translation>Ein ChArUco-Board (DICT_5X5_100), gezählt nach seinen Feldern</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="31"/>
-        <source>Board</source>
-        <translation>Board</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="35"/>
-        <source>squares of</source>
-        <translation>Felder à</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="41"/>
-        <source>A chessboard is counted by its inner corners (e.g. 9×6), a ChArUco board by its squares</source>
-        <translation>Ein Schachbrett wird nach seinen inneren Ecken gezählt (z. B. 9×6), ein ChArUco-Board nach seinen Feldern</translation>
-    </message>
-</context>
-<context>
-    <name>CellMenu</name>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="29"/>
-        <source>&amp;Open cell…</source>
-        <translation>Zelle ö&amp;ffnen…</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="32"/>
-        <source>Open a cell file: its drivers, mount, limits, gains and perception</source>
-        <translation>Eine Zellendatei öffnen: Treiber, Montage, Grenzwerte, Reglerparameter und Bildverarbeitung</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="34"/>
-        <source>Open &amp;recent</source>
-        <translation>&amp;Zuletzt geöffnet</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="36"/>
-        <source>&amp;Save cell</source>
-        <translation>Zelle &amp;speichern</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="39"/>
-        <source>Save the cell with the gains and settings in use into its file</source>
-        <translation>Die Zelle mit den aktuellen Reglerparametern und Einstellungen in ihre Datei speichern</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="46"/>
-        <source>Save cell &amp;as…</source>
-        <translation>Zelle speichern &amp;unter…</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="66"/>
-        <source>Cell not saved: %1</source>
-        <translation>Zelle nicht gespeichert: %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="67"/>
-        <location filename="../ui/CellMenu.cpp" line="86"/>
-        <source>Save cell</source>
-        <translation>Zelle speichern</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="72"/>
-        <source>Cell saved to %1</source>
-        <translation>Zelle gespeichert in %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="76"/>
-        <source>Open cell</source>
-        <translation>Zelle öffnen</translation>
-    </message>
-</context>
-<context>
-    <name>CloudView</name>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="19"/>
-        <source>Point cloud, coloured by depth; target points in magenta, its plane and normal in yellow, the contour path in green. Left drag: rotate; right drag or wheel: zoom; middle drag or Shift + left drag: pan.</source>
-        <translation>Punktwolke, nach Tiefe eingefärbt; Punkte des Zielobjekts magenta, seine Ebene und Normale gelb, der Konturpfad grün. Linke Maustaste ziehen: drehen; rechte Maustaste ziehen oder Mausrad: zoomen; mittlere Maustaste oder Umschalt + linke Maustaste ziehen: verschieben.</translation>
-    </message>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="27"/>
-        <source>Reset view</source>
-        <translation>Ansicht zurücksetzen</translation>
-    </message>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="28"/>
-        <source>Look at the whole cloud again from behind the camera</source>
-        <translation>Die ganze Wolke wieder von hinter der Kamera betrachten</translation>
-    </message>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="89"/>
-        <source>No point cloud yet</source>
-        <translation>Noch keine Punktwolke</translation>
-    </message>
-</context>
-<context>
     <name>CommandLine</name>
     <message>
         <location filename="../app/CommandLineOptions.cpp" line="14"/>
@@ -381,7 +212,255 @@ Ohne Optionen öffnet es das Bedienfenster auf der simulierten Zelle.</translati
     </message>
 </context>
 <context>
-    <name>CoverageBars</name>
+    <name>GuiMain</name>
+    <message>
+        <location filename="../app/GuiMain.cpp" line="103"/>
+        <source>%1
+
+Opening the simulated cell instead.</source>
+        <translation>%1
+
+Stattdessen wird die simulierte Zelle geöffnet.</translation>
+    </message>
+</context>
+<context>
+    <name>LanguageMenu</name>
+    <message>
+        <location filename="../ui/LanguageMenu.cpp" line="16"/>
+        <source>The new language is used when vgr-operator starts again.</source>
+        <translation>Die neue Sprache gilt beim nächsten Start von vgr-operator.</translation>
+    </message>
+</context>
+<context>
+    <name>ObservationView</name>
+    <message>
+        <location filename="../ui/ObservationView.cpp" line="73"/>
+        <source>position predicted: target hidden</source>
+        <translation>Position vorhergesagt: Zielobjekt verdeckt</translation>
+    </message>
+    <message>
+        <location filename="../ui/ObservationView.cpp" line="80"/>
+        <source>%1 predicted</source>
+        <translation>%1 vorhergesagt</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="14"/>
+        <source>Cell files (*.json)</source>
+        <translation>Zellendateien (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>SelectionFeedback</name>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="15"/>
+        <source>Selecting the target at (%1, %2)…</source>
+        <translation>Wähle das Zielobjekt bei (%1, %2)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="31"/>
+        <source>No answer to the click at %1: no new camera frame came</source>
+        <translation>Keine Antwort auf den Klick bei %1: kein neues Kamerabild gekommen</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="35"/>
+        <source>Target selected at %1: tracking</source>
+        <translation>Zielobjekt bei %1 gewählt: Verfolgung</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="39"/>
+        <source>Target selected at %1: press Start to track</source>
+        <translation>Zielobjekt bei %1 gewählt: Start drücken zum Verfolgen</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="46"/>
+        <source>Target selected at %1, but the robot is not tracking: %2</source>
+        <translation>Zielobjekt bei %1 gewählt, aber der Roboter verfolgt nicht: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="57"/>
+        <source>Nothing selected at %1</source>
+        <translation>Nichts gewählt bei %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="58"/>
+        <source>Nothing selected at %1: %2</source>
+        <translation>Nichts gewählt bei %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::AutotunePanel</name>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="21"/>
+        <source>The axis to identify with a relay experiment</source>
+        <translation>Die Achse, die mit einem Relaisversuch identifiziert wird</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="22"/>
+        <source>Auto-tune</source>
+        <translation>Auto-Tuning</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="24"/>
+        <source>Run a relay experiment on this axis (the robot oscillates a little around the current target) and propose gains</source>
+        <translation>Auf dieser Achse einen Relaisversuch fahren (der Roboter schwingt leicht um das aktuelle Zielobjekt) und Reglerparameter vorschlagen</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="29"/>
+        <source>Progress of the relay experiment</source>
+        <translation>Fortschritt des Relaisversuchs</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="30"/>
+        <source>No auto-tune run yet</source>
+        <translation>Noch kein Auto-Tuning gelaufen</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="33"/>
+        <source>Ultimate gain Ku and period Tu found by the relay, and the gains proposed from them; the dotted curve in the chart is their predicted step response</source>
+        <translation>Kritische Verstärkung Ku und Periode Tu aus dem Relaisversuch und die daraus vorgeschlagenen Parameter; die gepunktete Kurve im Diagramm ist ihre vorhergesagte Sprungantwort</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="36"/>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="38"/>
+        <source>Put the proposed gains into the table and the running loop</source>
+        <translation>Die vorgeschlagenen Parameter in die Tabelle und den laufenden Regelkreis übernehmen</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="63"/>
+        <source>Relay experiment on %1 running…</source>
+        <translation>Relaisversuch auf %1 läuft…</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="67"/>
+        <source>Auto-tune of %1 failed: %2</source>
+        <translation>Auto-Tuning von %1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="73"/>
+        <source>%1: Ku = %2, Tu = %3 s  →  proposed Kp %4, Ki %5, Kd %6</source>
+        <translation>%1: Ku = %2, Tu = %3 s  →  Vorschlag Kp %4, Ki %5, Kd %6</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CalibrationBoardEditor</name>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="25"/>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="30"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="26"/>
+        <source>ChArUco, markers</source>
+        <translation>ChArUco, Marker</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="27"/>
+        <source>A ChArUco board (DICT_5X5_100), counted by its squares</source>
+        <translation>Ein ChArUco-Board (DICT_5X5_100), gezählt nach seinen Feldern</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="31"/>
+        <source>Board</source>
+        <translation>Board</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="35"/>
+        <source>squares of</source>
+        <translation>Felder à</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="41"/>
+        <source>A chessboard is counted by its inner corners (e.g. 9×6), a ChArUco board by its squares</source>
+        <translation>Ein Schachbrett wird nach seinen inneren Ecken gezählt (z. B. 9×6), ein ChArUco-Board nach seinen Feldern</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CellMenu</name>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="29"/>
+        <source>&amp;Open cell…</source>
+        <translation>Zelle ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="32"/>
+        <source>Open a cell file: its drivers, mount, limits, gains and perception</source>
+        <translation>Eine Zellendatei öffnen: Treiber, Montage, Grenzwerte, Reglerparameter und Bildverarbeitung</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="34"/>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="36"/>
+        <source>&amp;Save cell</source>
+        <translation>Zelle &amp;speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="39"/>
+        <source>Save the cell with the gains and settings in use into its file</source>
+        <translation>Die Zelle mit den aktuellen Reglerparametern und Einstellungen in ihre Datei speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="46"/>
+        <source>Save cell &amp;as…</source>
+        <translation>Zelle speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="66"/>
+        <source>Cell not saved: %1</source>
+        <translation>Zelle nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="67"/>
+        <location filename="../ui/CellMenu.cpp" line="86"/>
+        <source>Save cell</source>
+        <translation>Zelle speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="72"/>
+        <source>Cell saved to %1</source>
+        <translation>Zelle gespeichert in %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="76"/>
+        <source>Open cell</source>
+        <translation>Zelle öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CloudView</name>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="19"/>
+        <source>Point cloud, coloured by depth; target points in magenta, its plane and normal in yellow, the contour path in green. Left drag: rotate; right drag or wheel: zoom; middle drag or Shift + left drag: pan.</source>
+        <translation>Punktwolke, nach Tiefe eingefärbt; Punkte des Zielobjekts magenta, seine Ebene und Normale gelb, der Konturpfad grün. Linke Maustaste ziehen: drehen; rechte Maustaste ziehen oder Mausrad: zoomen; mittlere Maustaste oder Umschalt + linke Maustaste ziehen: verschieben.</translation>
+    </message>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="27"/>
+        <source>Reset view</source>
+        <translation>Ansicht zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="28"/>
+        <source>Look at the whole cloud again from behind the camera</source>
+        <translation>Die ganze Wolke wieder von hinter der Kamera betrachten</translation>
+    </message>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="89"/>
+        <source>No point cloud yet</source>
+        <translation>Noch keine Punktwolke</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CoverageBars</name>
     <message>
         <location filename="../ui/CoverageBars.cpp" line="15"/>
         <source>X</source>
@@ -424,7 +503,7 @@ Ohne Optionen öffnet es das Bedienfenster auf der simulierten Zelle.</translati
     </message>
 </context>
 <context>
-    <name>DriverDialog</name>
+    <name>vgr::ui::DriverDialog</name>
     <message>
         <location filename="../ui/DriverDialog.cpp" line="22"/>
         <source>Cell file %1</source>
@@ -496,11 +575,6 @@ Ohne Optionen öffnet es das Bedienfenster auf der simulierten Zelle.</translati
         <translation>Eine Zellen-JSON-Datei wählen (resources/cells/README.md)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="117"/>
-        <source>Recording folder</source>
-        <translation>Ordner der Aufzeichnung</translation>
-    </message>
-    <message>
         <location filename="../ui/DriverDialog.cpp" line="59"/>
         <source>Scene file…</source>
         <translation>Szenendatei…</translation>
@@ -550,9 +624,14 @@ Ohne Optionen öffnet es das Bedienfenster auf der simulierten Zelle.</translati
         <source>Scenes (*.json)</source>
         <translation>Szenen (*.json)</translation>
     </message>
+    <message>
+        <location filename="../ui/DriverDialog.cpp" line="118"/>
+        <source>Recording folder</source>
+        <translation>Ordner der Aufzeichnung</translation>
+    </message>
 </context>
 <context>
-    <name>GainTable</name>
+    <name>vgr::ui::GainTable</name>
     <message>
         <location filename="../ui/GainTable.cpp" line="37"/>
         <source>Kp</source>
@@ -630,19 +709,7 @@ Ohne Optionen öffnet es das Bedienfenster auf der simulierten Zelle.</translati
     </message>
 </context>
 <context>
-    <name>GuiMain</name>
-    <message>
-        <location filename="../app/GuiMain.cpp" line="102"/>
-        <source>%1
-
-Opening the simulated cell instead.</source>
-        <translation>%1
-
-Stattdessen wird die simulierte Zelle geöffnet.</translation>
-    </message>
-</context>
-<context>
-    <name>HandEyeCalibrationDialog</name>
+    <name>vgr::ui::HandEyeCalibrationDialog</name>
     <message>
         <location filename="../ui/HandEyeCalibrationDialog.cpp" line="40"/>
         <source>Hand-eye calibration</source>
@@ -897,7 +964,7 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
     </message>
 </context>
 <context>
-    <name>HandEyeSolutionTable</name>
+    <name>vgr::ui::HandEyeSolutionTable</name>
     <message>
         <location filename="../ui/HandEyeSolutionTable.cpp" line="24"/>
         <source>Method</source>
@@ -935,7 +1002,7 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
     </message>
 </context>
 <context>
-    <name>ImageView</name>
+    <name>vgr::ui::ImageView</name>
     <message>
         <location filename="../ui/ImageView.cpp" line="34"/>
         <source>Left image. Click to pick. Wheel: zoom about the cursor; right or middle drag: pan; right double-click: fit the whole image.</source>
@@ -968,30 +1035,25 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
     </message>
 </context>
 <context>
-    <name>LanguageMenu</name>
+    <name>vgr::ui::LanguageMenu</name>
     <message>
-        <location filename="../ui/LanguageMenu.cpp" line="14"/>
-        <source>The new language is used when vgr-operator starts again.</source>
-        <translation>Die neue Sprache gilt beim nächsten Start von vgr-operator.</translation>
-    </message>
-    <message>
-        <location filename="../ui/LanguageMenu.cpp" line="20"/>
+        <location filename="../ui/LanguageMenu.cpp" line="21"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../ui/LanguageMenu.cpp" line="24"/>
+        <location filename="../ui/LanguageMenu.cpp" line="25"/>
         <source>&amp;System default</source>
         <translation>&amp;Systemstandard</translation>
     </message>
     <message>
-        <location filename="../ui/LanguageMenu.cpp" line="57"/>
+        <location filename="../ui/LanguageMenu.cpp" line="58"/>
         <source>Language</source>
         <translation>Sprache</translation>
     </message>
 </context>
 <context>
-    <name>LoopStatusBar</name>
+    <name>vgr::ui::LoopStatusBar</name>
     <message>
         <location filename="../ui/LoopStatusBar.cpp" line="16"/>
         <source>disconnected</source>
@@ -1168,7 +1230,7 @@ Ignorierte Datagramme (fehlerhaft oder von einer anderen Adresse): %1.</translat
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>vgr::ui::MainWindow</name>
     <message>
         <location filename="../ui/MainWindow.cpp" line="52"/>
         <source>VGR Operator</source>
@@ -1243,16 +1305,6 @@ Ignorierte Datagramme (fehlerhaft oder von einer anderen Adresse): %1.</translat
         <translation>Die Pixel im Höhenband um das Zielobjekt zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="230"/>
-        <source>Frame the current cloud again, seen from behind the camera (Ctrl+R)</source>
-        <translation>Die aktuelle Wolke wieder einpassen, von hinter der Kamera gesehen (Strg+R)</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="233"/>
-        <source>Recording</source>
-        <translation>Aufzeichnung</translation>
-    </message>
-    <message>
         <location filename="../ui/MainWindow.cpp" line="196"/>
         <source>Candidates</source>
         <translation>Kandidaten</translation>
@@ -1283,92 +1335,102 @@ Ignorierte Datagramme (fehlerhaft oder von einer anderen Adresse): %1.</translat
         <translation>Die gemessene Haupt- (orange) und Nebenachse (blau) zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="223"/>
+        <location filename="../ui/MainWindow.cpp" line="224"/>
         <source>Fit image</source>
         <translation>Bild einpassen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="225"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>Show the whole image again (Ctrl+0)</source>
         <translation>Wieder das ganze Bild zeigen (Strg+0)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="227"/>
+        <location filename="../ui/MainWindow.cpp" line="228"/>
         <source>Reset cloud view</source>
         <translation>Wolkenansicht zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="240"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <source>Frame the current cloud again, seen from behind the camera (Ctrl+R)</source>
+        <translation>Die aktuelle Wolke wieder einpassen, von hinter der Kamera gesehen (Strg+R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="234"/>
+        <source>Recording</source>
+        <translation>Aufzeichnung</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="241"/>
         <source>&amp;Cell</source>
         <translation>&amp;Zelle</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="246"/>
+        <location filename="../ui/MainWindow.cpp" line="247"/>
         <source>&amp;Connect to…</source>
         <translation>&amp;Verbinden mit…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <location filename="../ui/MainWindow.cpp" line="249"/>
         <source>Choose the camera and robot drivers (simulated cell or real)</source>
         <translation>Kamera- und Robotertreiber wählen (simulierte Zelle oder echte)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="250"/>
+        <location filename="../ui/MainWindow.cpp" line="251"/>
         <source>&amp;Record…</source>
         <translation>&amp;Aufzeichnen…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="253"/>
+        <location filename="../ui/MainWindow.cpp" line="254"/>
         <source>Record the live camera into a new folder under the one you choose</source>
         <translation>Die Live-Kamera in einen neuen Ordner unter dem gewählten aufzeichnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="257"/>
         <source>Calibrate &amp;stereo…</source>
         <translation>Ste&amp;reo kalibrieren…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <location filename="../ui/MainWindow.cpp" line="259"/>
         <source>Guided stereo calibration over the live camera</source>
         <translation>Geführte Stereokalibrierung mit der Live-Kamera</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="260"/>
+        <location filename="../ui/MainWindow.cpp" line="261"/>
         <source>Calibrate &amp;hand-eye…</source>
         <translation>&amp;Hand-Auge kalibrieren…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="262"/>
+        <location filename="../ui/MainWindow.cpp" line="263"/>
         <source>Camera-to-flange calibration: the robot visits poses about the board</source>
         <translation>Kalibrierung Kamera zu Flansch: der Roboter fährt Posen um das Board an</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="268"/>
+        <location filename="../ui/MainWindow.cpp" line="269"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="269"/>
+        <location filename="../ui/MainWindow.cpp" line="270"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="271"/>
         <source>&amp;Keys and mouse</source>
         <translation>&amp;Tasten und Maus</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="273"/>
+        <location filename="../ui/MainWindow.cpp" line="274"/>
         <source>Keys and mouse</source>
         <translation>Tasten und Maus</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="274"/>
+        <location filename="../ui/MainWindow.cpp" line="275"/>
         <source>Esc or Space: STOP (anywhere, always)
 Image: left click picks; wheel zooms; right or middle drag pans; right double-click or Ctrl+0 fits
 Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag pans; Ctrl+R or Reset view frames the current cloud again
@@ -1383,58 +1445,58 @@ Strg+L: Punktwolke; Strg+T: Reglereinstellung; Strg+K: mit einer anderen Zelle v
 Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparametern speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="389"/>
-        <source>robot held %1 % of the time</source>
-        <translation>Roboter %1 % der Zeit gehalten</translation>
-    </message>
-    <message>
-        <location filename="../ui/MainWindow.cpp" line="343"/>
+        <location filename="../ui/MainWindow.cpp" line="344"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="449"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <source>robot held %1 % of the time</source>
+        <translation>Roboter %1 % der Zeit gehalten</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="450"/>
         <source>Step mode: clicks do nothing; use Track or Contour to pick</source>
         <translation>Sprungmodus: Klicks bewirken nichts; zum Auswählen Verfolgen oder Kontur nehmen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="507"/>
         <source>Start set; click the end point</source>
         <translation>Start gesetzt; den Endpunkt anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="512"/>
+        <location filename="../ui/MainWindow.cpp" line="513"/>
         <source>Path set; press Start to run it, or click to move the nearer point</source>
         <translation>Pfad gesetzt; Start drücken, um ihn abzufahren, oder klicken, um den näheren Punkt zu verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="519"/>
         <source>Start point moved</source>
         <translation>Startpunkt verschoben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="519"/>
         <source>End point moved</source>
         <translation>Endpunkt verschoben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="529"/>
+        <location filename="../ui/MainWindow.cpp" line="530"/>
         <source>Click the target in the image first</source>
         <translation>Zuerst das Zielobjekt im Bild anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="536"/>
+        <location filename="../ui/MainWindow.cpp" line="537"/>
         <source>Pick the start and the end point first</source>
         <translation>Zuerst Start- und Endpunkt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="551"/>
+        <location filename="../ui/MainWindow.cpp" line="552"/>
         <source>STOP sent</source>
         <translation>STOPP gesendet</translation>
     </message>
 </context>
 <context>
-    <name>ModeBar</name>
+    <name>vgr::ui::ModeBar</name>
     <message>
         <location filename="../ui/ModeBar.cpp" line="15"/>
         <source>Idle</source>
@@ -1572,13 +1634,6 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         <translation>Start</translation>
     </message>
     <message>
-        <location filename="../ui/ModeBar.cpp" line="218"/>
-        <source>What the cell is doing now, and why when it is not:
-%1</source>
-        <translation>Was die Zelle gerade tut, und warum, wenn nicht:
-%1</translation>
-    </message>
-    <message>
         <location filename="../ui/ModeBar.cpp" line="156"/>
         <source>STOP</source>
         <translation>STOPP</translation>
@@ -1603,22 +1658,16 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         <source>Run the step test set up in the tuning panel</source>
         <translation>Den in der Reglereinstellung eingerichteten Sprungtest fahren</translation>
     </message>
-</context>
-<context>
-    <name>ObservationView</name>
     <message>
-        <location filename="../ui/ObservationView.cpp" line="73"/>
-        <source>position predicted: target hidden</source>
-        <translation>Position vorhergesagt: Zielobjekt verdeckt</translation>
-    </message>
-    <message>
-        <location filename="../ui/ObservationView.cpp" line="80"/>
-        <source>%1 predicted</source>
-        <translation>%1 vorhergesagt</translation>
+        <location filename="../ui/ModeBar.cpp" line="218"/>
+        <source>What the cell is doing now, and why when it is not:
+%1</source>
+        <translation>Was die Zelle gerade tut, und warum, wenn nicht:
+%1</translation>
     </message>
 </context>
 <context>
-    <name>PlaybackBar</name>
+    <name>vgr::ui::PlaybackBar</name>
     <message>
         <location filename="../ui/PlaybackBar.cpp" line="28"/>
         <source>One frame back (pauses)</source>
@@ -1673,15 +1722,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="14"/>
-        <source>Cell files (*.json)</source>
-        <translation>Zellendateien (*.json)</translation>
-    </message>
-</context>
-<context>
-    <name>RecordControls</name>
+    <name>vgr::ui::RecordControls</name>
     <message>
         <location filename="../ui/RecordControls.cpp" line="33"/>
         <source>Record</source>
@@ -1759,7 +1800,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
     </message>
 </context>
 <context>
-    <name>SampleThumbnails</name>
+    <name>vgr::ui::SampleThumbnails</name>
     <message>
         <location filename="../ui/SampleThumbnails.cpp" line="16"/>
         <source>The kept samples; select one and press Delete to remove it</source>
@@ -1767,45 +1808,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
     </message>
 </context>
 <context>
-    <name>SelectionFeedback</name>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="15"/>
-        <source>Selecting the target at (%1, %2)…</source>
-        <translation>Wähle das Zielobjekt bei (%1, %2)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="31"/>
-        <source>No answer to the click at %1: no new camera frame came</source>
-        <translation>Keine Antwort auf den Klick bei %1: kein neues Kamerabild gekommen</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="35"/>
-        <source>Target selected at %1: tracking</source>
-        <translation>Zielobjekt bei %1 gewählt: Verfolgung</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="39"/>
-        <source>Target selected at %1: press Start to track</source>
-        <translation>Zielobjekt bei %1 gewählt: Start drücken zum Verfolgen</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="46"/>
-        <source>Target selected at %1, but the robot is not tracking: %2</source>
-        <translation>Zielobjekt bei %1 gewählt, aber der Roboter verfolgt nicht: %2</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="57"/>
-        <source>Nothing selected at %1</source>
-        <translation>Nichts gewählt bei %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="58"/>
-        <source>Nothing selected at %1: %2</source>
-        <translation>Nichts gewählt bei %1: %2</translation>
-    </message>
-</context>
-<context>
-    <name>StepChart</name>
+    <name>vgr::ui::StepChart</name>
     <message>
         <location filename="../ui/StepChart.cpp" line="35"/>
         <source>time since step (s)</source>
@@ -1838,7 +1841,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
     </message>
 </context>
 <context>
-    <name>StepTestPanel</name>
+    <name>vgr::ui::StepTestPanel</name>
     <message>
         <location filename="../ui/StepTestPanel.cpp" line="50"/>
         <source>The axis that gets the step; the other five are held</source>
@@ -2020,7 +2023,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
     </message>
 </context>
 <context>
-    <name>StereoCalibrationDialog</name>
+    <name>vgr::ui::StereoCalibrationDialog</name>
     <message>
         <location filename="../ui/StereoCalibrationDialog.cpp" line="48"/>
         <source>Stereo calibration</source>
@@ -2154,7 +2157,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="262"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="263"/>
         <source>Calibrating (samples: %n)…</source>
         <translation>
             <numerusform>Kalibriere mit %n Probe…</numerusform>
@@ -2162,79 +2165,79 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="271"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="272"/>
         <source>Calibration failed: %1</source>
         <translation>Kalibrierung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="276"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="277"/>
         <source>Calibrated; hold the board in view to check it live</source>
         <translation>Kalibriert; das Board im Bild halten, um live zu prüfen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="284"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="285"/>
         <source>Not calibrated yet</source>
         <translation>Noch nicht kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="290"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="291"/>
         <source>RMS %1 px; epipolar RMS after rectification %2 px; left fx %3 fy %4 px, right fx %5 fy %6 px; baseline %7 mm; views used: %8</source>
         <translation>RMS %1 px; epipolarer RMS nach der Rektifizierung %2 px; links fx %3 fy %4 px, rechts fx %5 fy %6 px; Basis %7 mm; verwendete Ansichten: %8</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="300"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="301"/>
         <source> (intrinsics kept)</source>
         <translation> (intrinsische Parameter behalten)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="302"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="303"/>
         <source>
 rejected %1: %2</source>
         <translation>
 abgelehnt %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="310"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="311"/>
         <source>Live: the board is not in view of both cameras</source>
         <translation>Live: das Board ist nicht im Blick beider Kameras</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="313"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="314"/>
         <source>Live: epipolar error %1 px RMS, %2 px max</source>
         <translation>Live: epipolarer Fehler %1 px RMS, %2 px max.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="317"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="318"/>
         <source>; square %1 mm (board: %2 mm)</source>
         <translation>; Feld %1 mm (Board: %2 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="329"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="330"/>
         <source>Keeping K1, D1, K2, D2 of %1</source>
         <translation>Behalte K1, D1, K2, D2 von %1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="338"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="339"/>
         <source>Keep the intrinsics of</source>
         <translation>Die intrinsischen Parameter behalten von</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="339"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="340"/>
         <source>Calibration (*.yaml *.yml)</source>
         <translation>Kalibrierung (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="350"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="351"/>
         <source>Nothing calibrated yet</source>
         <translation>Noch nichts kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="352"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="353"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: Ordner kann nicht angelegt werden</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="356"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="357"/>
         <source>Saved %1 and the image pairs (%n)</source>
         <translation>
             <numerusform>%1 und %n Bildpaar gespeichert</numerusform>
@@ -2242,22 +2245,22 @@ abgelehnt %1: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="363"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="364"/>
         <source>Save the calibration into</source>
         <translation>Die Kalibrierung speichern in</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="379"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="380"/>
         <source>Loading the samples of %1…</source>
         <translation>Lade die Proben von %1…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="387"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="388"/>
         <source>Cannot load: %1</source>
         <translation>Laden nicht möglich: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="398"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="399"/>
         <source>Loaded samples: %n</source>
         <translation>
             <numerusform>%n Probe geladen</numerusform>
@@ -2265,13 +2268,13 @@ abgelehnt %1: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="408"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="409"/>
         <source>Load the samples of</source>
         <translation>Die Proben laden von</translation>
     </message>
 </context>
 <context>
-    <name>TuningPanel</name>
+    <name>vgr::ui::TuningPanel</name>
     <message>
         <location filename="../ui/TuningPanel.cpp" line="30"/>
         <source>Gains of the six loops</source>

@@ -2,175 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
-    <name>AutotunePanel</name>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="21"/>
-        <source>The axis to identify with a relay experiment</source>
-        <translation>用继电器实验辨识的轴</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="22"/>
-        <source>Auto-tune</source>
-        <translation>自整定</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="24"/>
-        <source>Run a relay experiment on this axis (the robot oscillates a little around the current target) and propose gains</source>
-        <translation>在此轴上运行继电器实验（机器人在当前目标附近小幅振荡）并给出建议增益</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="29"/>
-        <source>Progress of the relay experiment</source>
-        <translation>继电器实验进度</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="30"/>
-        <source>No auto-tune run yet</source>
-        <translation>尚未运行自整定</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="33"/>
-        <source>Ultimate gain Ku and period Tu found by the relay, and the gains proposed from them; the dotted curve in the chart is their predicted step response</source>
-        <translation>继电器实验得到的临界增益 Ku 和周期 Tu，以及由此给出的建议增益；图中点线为其预测的阶跃响应</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="36"/>
-        <source>Apply</source>
-        <translation>应用</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="38"/>
-        <source>Put the proposed gains into the table and the running loop</source>
-        <translation>将建议增益写入表格和正在运行的控制回路</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="63"/>
-        <source>Relay experiment on %1 running…</source>
-        <translation>%1 的继电器实验进行中…</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="67"/>
-        <source>Auto-tune of %1 failed: %2</source>
-        <translation>%1 的自整定失败：%2</translation>
-    </message>
-    <message>
-        <location filename="../ui/AutotunePanel.cpp" line="73"/>
-        <source>%1: Ku = %2, Tu = %3 s  →  proposed Kp %4, Ki %5, Kd %6</source>
-        <translation>%1：Ku = %2，Tu = %3 s  →  建议 Kp %4，Ki %5，Kd %6</translation>
-    </message>
-</context>
-<context>
-    <name>CalibrationBoardEditor</name>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="25"/>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="30"/>
-        <source> mm</source>
-        <translation> mm</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="26"/>
-        <source>ChArUco, markers</source>
-        <translation>ChArUco，标记</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="27"/>
-        <source>A ChArUco board (DICT_5X5_100), counted by its squares</source>
-        <translation>ChArUco 标定板（DICT_5X5_100），按方格计数</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="31"/>
-        <source>Board</source>
-        <translation>标定板</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="35"/>
-        <source>squares of</source>
-        <translation>方格边长</translation>
-    </message>
-    <message>
-        <location filename="../ui/CalibrationBoardEditor.cpp" line="41"/>
-        <source>A chessboard is counted by its inner corners (e.g. 9×6), a ChArUco board by its squares</source>
-        <translation>棋盘格按内角点计数（如 9×6），ChArUco 标定板按方格计数</translation>
-    </message>
-</context>
-<context>
-    <name>CellMenu</name>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="29"/>
-        <source>&amp;Open cell…</source>
-        <translation>打开单元(&amp;O)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="32"/>
-        <source>Open a cell file: its drivers, mount, limits, gains and perception</source>
-        <translation>打开单元文件：驱动、安装位姿、限值、增益和感知设置</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="34"/>
-        <source>Open &amp;recent</source>
-        <translation>最近打开(&amp;R)</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="36"/>
-        <source>&amp;Save cell</source>
-        <translation>保存单元(&amp;S)</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="39"/>
-        <source>Save the cell with the gains and settings in use into its file</source>
-        <translation>将当前使用的增益和设置保存到单元文件</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="46"/>
-        <source>Save cell &amp;as…</source>
-        <translation>单元另存为(&amp;A)…</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="66"/>
-        <source>Cell not saved: %1</source>
-        <translation>单元未保存：%1</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="67"/>
-        <location filename="../ui/CellMenu.cpp" line="86"/>
-        <source>Save cell</source>
-        <translation>保存单元</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="72"/>
-        <source>Cell saved to %1</source>
-        <translation>单元已保存到 %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="76"/>
-        <source>Open cell</source>
-        <translation>打开单元</translation>
-    </message>
-</context>
-<context>
-    <name>CloudView</name>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="19"/>
-        <source>Point cloud, coloured by depth; target points in magenta, its plane and normal in yellow, the contour path in green. Left drag: rotate; right drag or wheel: zoom; middle drag or Shift + left drag: pan.</source>
-        <translation>点云按深度着色；目标点为品红色，其平面和法线为黄色，轮廓路径为绿色。左键拖动：旋转；右键拖动或滚轮：缩放；中键拖动或 Shift + 左键拖动：平移。</translation>
-    </message>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="27"/>
-        <source>Reset view</source>
-        <translation>重置视图</translation>
-    </message>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="28"/>
-        <source>Look at the whole cloud again from behind the camera</source>
-        <translation>从相机后方重新查看整个点云</translation>
-    </message>
-    <message>
-        <location filename="../ui/CloudView.cpp" line="89"/>
-        <source>No point cloud yet</source>
-        <translation>尚无点云</translation>
-    </message>
-</context>
-<context>
     <name>CommandLine</name>
     <message>
         <location filename="../app/CommandLineOptions.cpp" line="14"/>
@@ -381,7 +212,255 @@ Without options it opens the operator window on the simulated cell.</source>
     </message>
 </context>
 <context>
-    <name>CoverageBars</name>
+    <name>GuiMain</name>
+    <message>
+        <location filename="../app/GuiMain.cpp" line="103"/>
+        <source>%1
+
+Opening the simulated cell instead.</source>
+        <translation>%1
+
+改为打开仿真单元。</translation>
+    </message>
+</context>
+<context>
+    <name>LanguageMenu</name>
+    <message>
+        <location filename="../ui/LanguageMenu.cpp" line="16"/>
+        <source>The new language is used when vgr-operator starts again.</source>
+        <translation>新语言将在下次启动 vgr-operator 时生效。</translation>
+    </message>
+</context>
+<context>
+    <name>ObservationView</name>
+    <message>
+        <location filename="../ui/ObservationView.cpp" line="73"/>
+        <source>position predicted: target hidden</source>
+        <translation>位置为预测值：目标被遮挡</translation>
+    </message>
+    <message>
+        <location filename="../ui/ObservationView.cpp" line="80"/>
+        <source>%1 predicted</source>
+        <translation>%1 为预测值</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="14"/>
+        <source>Cell files (*.json)</source>
+        <translation>单元文件 (*.json)</translation>
+    </message>
+</context>
+<context>
+    <name>SelectionFeedback</name>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="15"/>
+        <source>Selecting the target at (%1, %2)…</source>
+        <translation>正在选择 (%1, %2) 处的目标…</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="31"/>
+        <source>No answer to the click at %1: no new camera frame came</source>
+        <translation>点击 %1 无响应：没有新的相机帧</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="35"/>
+        <source>Target selected at %1: tracking</source>
+        <translation>已选择 %1 处的目标：跟踪中</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="39"/>
+        <source>Target selected at %1: press Start to track</source>
+        <translation>已选择 %1 处的目标：按“开始”进行跟踪</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="46"/>
+        <source>Target selected at %1, but the robot is not tracking: %2</source>
+        <translation>已选择 %1 处的目标，但机器人未在跟踪：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="57"/>
+        <source>Nothing selected at %1</source>
+        <translation>%1 处未选中任何目标</translation>
+    </message>
+    <message>
+        <location filename="../ui/SelectionFeedback.cpp" line="58"/>
+        <source>Nothing selected at %1: %2</source>
+        <translation>%1 处未选中任何目标：%2</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::AutotunePanel</name>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="21"/>
+        <source>The axis to identify with a relay experiment</source>
+        <translation>用继电器实验辨识的轴</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="22"/>
+        <source>Auto-tune</source>
+        <translation>自整定</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="24"/>
+        <source>Run a relay experiment on this axis (the robot oscillates a little around the current target) and propose gains</source>
+        <translation>在此轴上运行继电器实验（机器人在当前目标附近小幅振荡）并给出建议增益</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="29"/>
+        <source>Progress of the relay experiment</source>
+        <translation>继电器实验进度</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="30"/>
+        <source>No auto-tune run yet</source>
+        <translation>尚未运行自整定</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="33"/>
+        <source>Ultimate gain Ku and period Tu found by the relay, and the gains proposed from them; the dotted curve in the chart is their predicted step response</source>
+        <translation>继电器实验得到的临界增益 Ku 和周期 Tu，以及由此给出的建议增益；图中点线为其预测的阶跃响应</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="36"/>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="38"/>
+        <source>Put the proposed gains into the table and the running loop</source>
+        <translation>将建议增益写入表格和正在运行的控制回路</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="63"/>
+        <source>Relay experiment on %1 running…</source>
+        <translation>%1 的继电器实验进行中…</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="67"/>
+        <source>Auto-tune of %1 failed: %2</source>
+        <translation>%1 的自整定失败：%2</translation>
+    </message>
+    <message>
+        <location filename="../ui/AutotunePanel.cpp" line="73"/>
+        <source>%1: Ku = %2, Tu = %3 s  →  proposed Kp %4, Ki %5, Kd %6</source>
+        <translation>%1：Ku = %2，Tu = %3 s  →  建议 Kp %4，Ki %5，Kd %6</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CalibrationBoardEditor</name>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="25"/>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="30"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="26"/>
+        <source>ChArUco, markers</source>
+        <translation>ChArUco，标记</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="27"/>
+        <source>A ChArUco board (DICT_5X5_100), counted by its squares</source>
+        <translation>ChArUco 标定板（DICT_5X5_100），按方格计数</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="31"/>
+        <source>Board</source>
+        <translation>标定板</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="35"/>
+        <source>squares of</source>
+        <translation>方格边长</translation>
+    </message>
+    <message>
+        <location filename="../ui/CalibrationBoardEditor.cpp" line="41"/>
+        <source>A chessboard is counted by its inner corners (e.g. 9×6), a ChArUco board by its squares</source>
+        <translation>棋盘格按内角点计数（如 9×6），ChArUco 标定板按方格计数</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CellMenu</name>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="29"/>
+        <source>&amp;Open cell…</source>
+        <translation>打开单元(&amp;O)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="32"/>
+        <source>Open a cell file: its drivers, mount, limits, gains and perception</source>
+        <translation>打开单元文件：驱动、安装位姿、限值、增益和感知设置</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="34"/>
+        <source>Open &amp;recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="36"/>
+        <source>&amp;Save cell</source>
+        <translation>保存单元(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="39"/>
+        <source>Save the cell with the gains and settings in use into its file</source>
+        <translation>将当前使用的增益和设置保存到单元文件</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="46"/>
+        <source>Save cell &amp;as…</source>
+        <translation>单元另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="66"/>
+        <source>Cell not saved: %1</source>
+        <translation>单元未保存：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="67"/>
+        <location filename="../ui/CellMenu.cpp" line="86"/>
+        <source>Save cell</source>
+        <translation>保存单元</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="72"/>
+        <source>Cell saved to %1</source>
+        <translation>单元已保存到 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/CellMenu.cpp" line="76"/>
+        <source>Open cell</source>
+        <translation>打开单元</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CloudView</name>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="19"/>
+        <source>Point cloud, coloured by depth; target points in magenta, its plane and normal in yellow, the contour path in green. Left drag: rotate; right drag or wheel: zoom; middle drag or Shift + left drag: pan.</source>
+        <translation>点云按深度着色；目标点为品红色，其平面和法线为黄色，轮廓路径为绿色。左键拖动：旋转；右键拖动或滚轮：缩放；中键拖动或 Shift + 左键拖动：平移。</translation>
+    </message>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="27"/>
+        <source>Reset view</source>
+        <translation>重置视图</translation>
+    </message>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="28"/>
+        <source>Look at the whole cloud again from behind the camera</source>
+        <translation>从相机后方重新查看整个点云</translation>
+    </message>
+    <message>
+        <location filename="../ui/CloudView.cpp" line="89"/>
+        <source>No point cloud yet</source>
+        <translation>尚无点云</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::CoverageBars</name>
     <message>
         <location filename="../ui/CoverageBars.cpp" line="15"/>
         <source>X</source>
@@ -424,7 +503,7 @@ Without options it opens the operator window on the simulated cell.</source>
     </message>
 </context>
 <context>
-    <name>DriverDialog</name>
+    <name>vgr::ui::DriverDialog</name>
     <message>
         <location filename="../ui/DriverDialog.cpp" line="22"/>
         <source>Cell file %1</source>
@@ -546,13 +625,13 @@ Without options it opens the operator window on the simulated cell.</source>
         <translation>场景 (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="117"/>
+        <location filename="../ui/DriverDialog.cpp" line="118"/>
         <source>Recording folder</source>
         <translation>录制文件夹</translation>
     </message>
 </context>
 <context>
-    <name>GainTable</name>
+    <name>vgr::ui::GainTable</name>
     <message>
         <location filename="../ui/GainTable.cpp" line="37"/>
         <source>Kp</source>
@@ -630,19 +709,7 @@ Without options it opens the operator window on the simulated cell.</source>
     </message>
 </context>
 <context>
-    <name>GuiMain</name>
-    <message>
-        <location filename="../app/GuiMain.cpp" line="102"/>
-        <source>%1
-
-Opening the simulated cell instead.</source>
-        <translation>%1
-
-改为打开仿真单元。</translation>
-    </message>
-</context>
-<context>
-    <name>HandEyeCalibrationDialog</name>
+    <name>vgr::ui::HandEyeCalibrationDialog</name>
     <message>
         <location filename="../ui/HandEyeCalibrationDialog.cpp" line="40"/>
         <source>Hand-eye calibration</source>
@@ -892,7 +959,7 @@ Opening the simulated cell instead.</source>
     </message>
 </context>
 <context>
-    <name>HandEyeSolutionTable</name>
+    <name>vgr::ui::HandEyeSolutionTable</name>
     <message>
         <location filename="../ui/HandEyeSolutionTable.cpp" line="24"/>
         <source>Method</source>
@@ -930,7 +997,7 @@ Opening the simulated cell instead.</source>
     </message>
 </context>
 <context>
-    <name>ImageView</name>
+    <name>vgr::ui::ImageView</name>
     <message>
         <location filename="../ui/ImageView.cpp" line="34"/>
         <source>Left image. Click to pick. Wheel: zoom about the cursor; right or middle drag: pan; right double-click: fit the whole image.</source>
@@ -963,30 +1030,25 @@ Opening the simulated cell instead.</source>
     </message>
 </context>
 <context>
-    <name>LanguageMenu</name>
+    <name>vgr::ui::LanguageMenu</name>
     <message>
-        <location filename="../ui/LanguageMenu.cpp" line="14"/>
-        <source>The new language is used when vgr-operator starts again.</source>
-        <translation>新语言将在下次启动 vgr-operator 时生效。</translation>
-    </message>
-    <message>
-        <location filename="../ui/LanguageMenu.cpp" line="20"/>
+        <location filename="../ui/LanguageMenu.cpp" line="21"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../ui/LanguageMenu.cpp" line="24"/>
+        <location filename="../ui/LanguageMenu.cpp" line="25"/>
         <source>&amp;System default</source>
         <translation>系统默认(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../ui/LanguageMenu.cpp" line="57"/>
+        <location filename="../ui/LanguageMenu.cpp" line="58"/>
         <source>Language</source>
         <translation>语言</translation>
     </message>
 </context>
 <context>
-    <name>LoopStatusBar</name>
+    <name>vgr::ui::LoopStatusBar</name>
     <message>
         <location filename="../ui/LoopStatusBar.cpp" line="16"/>
         <source>disconnected</source>
@@ -1163,7 +1225,7 @@ Datagrams ignored (malformed or from another address): %1.</source>
     </message>
 </context>
 <context>
-    <name>MainWindow</name>
+    <name>vgr::ui::MainWindow</name>
     <message>
         <location filename="../ui/MainWindow.cpp" line="52"/>
         <source>VGR Operator</source>
@@ -1268,102 +1330,102 @@ Datagrams ignored (malformed or from another address): %1.</source>
         <translation>显示测得的长轴（橙色）和短轴（蓝色）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="223"/>
+        <location filename="../ui/MainWindow.cpp" line="224"/>
         <source>Fit image</source>
         <translation>适应图像</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="225"/>
+        <location filename="../ui/MainWindow.cpp" line="226"/>
         <source>Show the whole image again (Ctrl+0)</source>
         <translation>重新显示整幅图像（Ctrl+0）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="227"/>
+        <location filename="../ui/MainWindow.cpp" line="228"/>
         <source>Reset cloud view</source>
         <translation>重置点云视图</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="230"/>
+        <location filename="../ui/MainWindow.cpp" line="231"/>
         <source>Frame the current cloud again, seen from behind the camera (Ctrl+R)</source>
         <translation>从相机后方重新框定当前点云（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="233"/>
+        <location filename="../ui/MainWindow.cpp" line="234"/>
         <source>Recording</source>
         <translation>录制</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="240"/>
+        <location filename="../ui/MainWindow.cpp" line="241"/>
         <source>&amp;Cell</source>
         <translation>单元(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="246"/>
+        <location filename="../ui/MainWindow.cpp" line="247"/>
         <source>&amp;Connect to…</source>
         <translation>连接到(&amp;C)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="248"/>
+        <location filename="../ui/MainWindow.cpp" line="249"/>
         <source>Choose the camera and robot drivers (simulated cell or real)</source>
         <translation>选择相机和机器人驱动（仿真单元或真实设备）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="250"/>
+        <location filename="../ui/MainWindow.cpp" line="251"/>
         <source>&amp;Record…</source>
         <translation>录制(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="253"/>
+        <location filename="../ui/MainWindow.cpp" line="254"/>
         <source>Record the live camera into a new folder under the one you choose</source>
         <translation>将实时相机图像录制到所选文件夹下的新文件夹中</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="256"/>
+        <location filename="../ui/MainWindow.cpp" line="257"/>
         <source>Calibrate &amp;stereo…</source>
         <translation>双目标定(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="258"/>
+        <location filename="../ui/MainWindow.cpp" line="259"/>
         <source>Guided stereo calibration over the live camera</source>
         <translation>使用实时相机的引导式双目标定</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="260"/>
+        <location filename="../ui/MainWindow.cpp" line="261"/>
         <source>Calibrate &amp;hand-eye…</source>
         <translation>手眼标定(&amp;H)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="262"/>
+        <location filename="../ui/MainWindow.cpp" line="263"/>
         <source>Camera-to-flange calibration: the robot visits poses about the board</source>
         <translation>相机到法兰的标定：机器人围绕标定板依次到达各位姿</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="268"/>
+        <location filename="../ui/MainWindow.cpp" line="269"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="269"/>
+        <location filename="../ui/MainWindow.cpp" line="270"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="271"/>
         <source>&amp;Keys and mouse</source>
         <translation>按键与鼠标(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="273"/>
+        <location filename="../ui/MainWindow.cpp" line="274"/>
         <source>Keys and mouse</source>
         <translation>按键与鼠标</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="274"/>
+        <location filename="../ui/MainWindow.cpp" line="275"/>
         <source>Esc or Space: STOP (anywhere, always)
 Image: left click picks; wheel zooms; right or middle drag pans; right double-click or Ctrl+0 fits
 Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag pans; Ctrl+R or Reset view frames the current cloud again
@@ -1378,58 +1440,58 @@ Ctrl+L：点云；Ctrl+T：调参面板；Ctrl+K：连接到其他单元
 Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="343"/>
+        <location filename="../ui/MainWindow.cpp" line="344"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="389"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
         <source>robot held %1 % of the time</source>
         <translation>机器人有 %1 % 的时间被保持</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="449"/>
+        <location filename="../ui/MainWindow.cpp" line="450"/>
         <source>Step mode: clicks do nothing; use Track or Contour to pick</source>
         <translation>阶跃模式：点击无效；请用“跟踪”或“轮廓”进行选取</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="506"/>
+        <location filename="../ui/MainWindow.cpp" line="507"/>
         <source>Start set; click the end point</source>
         <translation>起点已设置；请点击终点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="512"/>
+        <location filename="../ui/MainWindow.cpp" line="513"/>
         <source>Path set; press Start to run it, or click to move the nearer point</source>
         <translation>路径已设置；按“开始”运行，或点击以移动较近的点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="519"/>
         <source>Start point moved</source>
         <translation>起点已移动</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="518"/>
+        <location filename="../ui/MainWindow.cpp" line="519"/>
         <source>End point moved</source>
         <translation>终点已移动</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="529"/>
+        <location filename="../ui/MainWindow.cpp" line="530"/>
         <source>Click the target in the image first</source>
         <translation>请先在图像中点击目标</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="536"/>
+        <location filename="../ui/MainWindow.cpp" line="537"/>
         <source>Pick the start and the end point first</source>
         <translation>请先选取起点和终点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="551"/>
+        <location filename="../ui/MainWindow.cpp" line="552"/>
         <source>STOP sent</source>
         <translation>已发送停止</translation>
     </message>
 </context>
 <context>
-    <name>ModeBar</name>
+    <name>vgr::ui::ModeBar</name>
     <message>
         <location filename="../ui/ModeBar.cpp" line="15"/>
         <source>Idle</source>
@@ -1600,20 +1662,7 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
 </context>
 <context>
-    <name>ObservationView</name>
-    <message>
-        <location filename="../ui/ObservationView.cpp" line="73"/>
-        <source>position predicted: target hidden</source>
-        <translation>位置为预测值：目标被遮挡</translation>
-    </message>
-    <message>
-        <location filename="../ui/ObservationView.cpp" line="80"/>
-        <source>%1 predicted</source>
-        <translation>%1 为预测值</translation>
-    </message>
-</context>
-<context>
-    <name>PlaybackBar</name>
+    <name>vgr::ui::PlaybackBar</name>
     <message>
         <location filename="../ui/PlaybackBar.cpp" line="28"/>
         <source>One frame back (pauses)</source>
@@ -1668,15 +1717,7 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
 </context>
 <context>
-    <name>QObject</name>
-    <message>
-        <location filename="../ui/CellMenu.cpp" line="14"/>
-        <source>Cell files (*.json)</source>
-        <translation>单元文件 (*.json)</translation>
-    </message>
-</context>
-<context>
-    <name>RecordControls</name>
+    <name>vgr::ui::RecordControls</name>
     <message>
         <location filename="../ui/RecordControls.cpp" line="33"/>
         <source>Record</source>
@@ -1751,7 +1792,7 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
 </context>
 <context>
-    <name>SampleThumbnails</name>
+    <name>vgr::ui::SampleThumbnails</name>
     <message>
         <location filename="../ui/SampleThumbnails.cpp" line="16"/>
         <source>The kept samples; select one and press Delete to remove it</source>
@@ -1759,45 +1800,7 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
 </context>
 <context>
-    <name>SelectionFeedback</name>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="15"/>
-        <source>Selecting the target at (%1, %2)…</source>
-        <translation>正在选择 (%1, %2) 处的目标…</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="31"/>
-        <source>No answer to the click at %1: no new camera frame came</source>
-        <translation>点击 %1 无响应：没有新的相机帧</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="35"/>
-        <source>Target selected at %1: tracking</source>
-        <translation>已选择 %1 处的目标：跟踪中</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="39"/>
-        <source>Target selected at %1: press Start to track</source>
-        <translation>已选择 %1 处的目标：按“开始”进行跟踪</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="46"/>
-        <source>Target selected at %1, but the robot is not tracking: %2</source>
-        <translation>已选择 %1 处的目标，但机器人未在跟踪：%2</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="57"/>
-        <source>Nothing selected at %1</source>
-        <translation>%1 处未选中任何目标</translation>
-    </message>
-    <message>
-        <location filename="../ui/SelectionFeedback.cpp" line="58"/>
-        <source>Nothing selected at %1: %2</source>
-        <translation>%1 处未选中任何目标：%2</translation>
-    </message>
-</context>
-<context>
-    <name>StepChart</name>
+    <name>vgr::ui::StepChart</name>
     <message>
         <location filename="../ui/StepChart.cpp" line="35"/>
         <source>time since step (s)</source>
@@ -1830,7 +1833,7 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
 </context>
 <context>
-    <name>StepTestPanel</name>
+    <name>vgr::ui::StepTestPanel</name>
     <message>
         <location filename="../ui/StepTestPanel.cpp" line="50"/>
         <source>The axis that gets the step; the other five are held</source>
@@ -2012,7 +2015,7 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
 </context>
 <context>
-    <name>StereoCalibrationDialog</name>
+    <name>vgr::ui::StereoCalibrationDialog</name>
     <message>
         <location filename="../ui/StereoCalibrationDialog.cpp" line="48"/>
         <source>Stereo calibration</source>
@@ -2142,121 +2145,121 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="262"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="263"/>
         <source>Calibrating (samples: %n)…</source>
         <translation>
             <numerusform>正在标定（样本 %n 个）…</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="271"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="272"/>
         <source>Calibration failed: %1</source>
         <translation>标定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="276"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="277"/>
         <source>Calibrated; hold the board in view to check it live</source>
         <translation>已标定；将标定板保持在视野中可实时检查</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="284"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="285"/>
         <source>Not calibrated yet</source>
         <translation>尚未标定</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="290"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="291"/>
         <source>RMS %1 px; epipolar RMS after rectification %2 px; left fx %3 fy %4 px, right fx %5 fy %6 px; baseline %7 mm; views used: %8</source>
         <translation>RMS %1 px；校正后极线 RMS %2 px；左 fx %3 fy %4 px，右 fx %5 fy %6 px；基线 %7 mm；使用视图：%8</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="300"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="301"/>
         <source> (intrinsics kept)</source>
         <translation>（保留内参）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="302"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="303"/>
         <source>
 rejected %1: %2</source>
         <translation>
 已拒绝 %1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="310"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="311"/>
         <source>Live: the board is not in view of both cameras</source>
         <translation>实时：标定板不在两台相机的视野中</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="313"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="314"/>
         <source>Live: epipolar error %1 px RMS, %2 px max</source>
         <translation>实时：极线误差 RMS %1 px，最大 %2 px</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="317"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="318"/>
         <source>; square %1 mm (board: %2 mm)</source>
         <translation>；方格 %1 mm（标定板：%2 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="329"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="330"/>
         <source>Keeping K1, D1, K2, D2 of %1</source>
         <translation>保留 %1 中的 K1、D1、K2、D2</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="338"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="339"/>
         <source>Keep the intrinsics of</source>
         <translation>保留以下文件的内参</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="339"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="340"/>
         <source>Calibration (*.yaml *.yml)</source>
         <translation>标定文件 (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="350"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="351"/>
         <source>Nothing calibrated yet</source>
         <translation>尚未标定任何结果</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="352"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="353"/>
         <source>%1: cannot create the folder</source>
         <translation>%1：无法创建文件夹</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="356"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="357"/>
         <source>Saved %1 and the image pairs (%n)</source>
         <translation>
             <numerusform>已保存 %1 和图像对（%n 对）</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="363"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="364"/>
         <source>Save the calibration into</source>
         <translation>将标定保存到</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="379"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="380"/>
         <source>Loading the samples of %1…</source>
         <translation>正在加载 %1 中的样本…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="387"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="388"/>
         <source>Cannot load: %1</source>
         <translation>无法加载：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="398"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="399"/>
         <source>Loaded samples: %n</source>
         <translation>
             <numerusform>已加载样本：%n 个</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="408"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="409"/>
         <source>Load the samples of</source>
         <translation>加载以下文件夹中的样本</translation>
     </message>
 </context>
 <context>
-    <name>TuningPanel</name>
+    <name>vgr::ui::TuningPanel</name>
     <message>
         <location filename="../ui/TuningPanel.cpp" line="30"/>
         <source>Gains of the six loops</source>

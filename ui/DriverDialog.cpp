@@ -113,7 +113,8 @@ void DriverDialog::browseSceneFile() {
 // the one typed or chosen last if it is a playback.
 void DriverDialog::browseRecording() {
     const QString uri = selectedUri();
-    const QString start = uri.startsWith(QLatin1String("playback:")) ? uri.section(':', 1) : QString();
+    const QString start =
+        uri.startsWith(QLatin1String("playback:")) ? uri.section(':', 1) : QString();
     const QString dir = chooseDirectory_(this, tr("Recording folder"), start);
     if (!dir.isEmpty()) custom_->setText(QStringLiteral("playback:") + dir);
 }

@@ -286,7 +286,7 @@ void HandEyeCalibrationDialog::onDetected() {
             plan_ = std::make_shared<const calib::HandEyePosePlan>(std::move(plan).value());
             showPlan();
             setStatus(tr("Poses proposed: %n, about the board %1 mm away; Run poses", nullptr,
-                             int(plan_->acceptedCount()))
+                         int(plan_->acceptedCount()))
                           .arg(d->boardCentre->norm(), 0, 'f', 0));
             updateButtons();
             emit posesProposed();

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QCoreApplication>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
@@ -11,8 +12,8 @@
 namespace vgr::ui {
 
 namespace {
-constexpr const char* kRestart = QT_TRANSLATE_NOOP(
-    "LanguageMenu", "The new language is used when vgr-operator starts again.");
+constexpr const char* kRestart =
+    QT_TRANSLATE_NOOP("LanguageMenu", "The new language is used when vgr-operator starts again.");
 }  // namespace
 
 LanguageMenu::LanguageMenu(QMenu* parentMenu, QSettings& store, QWidget* window)
@@ -43,7 +44,7 @@ LanguageMenu::LanguageMenu(QMenu* parentMenu, QSettings& store, QWidget* window)
 }
 
 QString LanguageMenu::restartMessage(const QString& code) {
-    const QString here = tr(kRestart);
+    const QString here = QCoreApplication::translate("LanguageMenu", kRestart);
     const QString there = translatedInto(code, "LanguageMenu", kRestart);
     return there.isEmpty() || there == here ? here : here + QStringLiteral("\n\n") + there;
 }

@@ -211,7 +211,8 @@ void MainWindow::buildOverlayToolBar() {
         // Shortcuts are not translated; how they are written is (Ctrl is Strg in German).
         const QKeySequence keys(l.shortcut, QKeySequence::PortableText);
         a->setShortcut(keys);
-        a->setToolTip(QStringLiteral("%1 (%2)").arg(l.tip, keys.toString(QKeySequence::NativeText)));
+        a->setToolTip(
+            QStringLiteral("%1 (%2)").arg(l.tip, keys.toString(QKeySequence::NativeText)));
         const auto flag = l.flag;
         connect(a, &QAction::toggled, this, [this, flag](bool on) {
             OverlayLayers current = image_->layers();

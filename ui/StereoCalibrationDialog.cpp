@@ -231,7 +231,8 @@ void StereoCalibrationDialog::showSampleState() {
     calibrate_->setEnabled(ready && !busy);
     calibrate_->setToolTip(
         ready ? tr("Calibrate from the samples (%n)", nullptr, int(samples_.samples().size()))
-              : tr("Available when every bar is full, or from %n samples", nullptr, int(kEnoughSamples)));
+              : tr("Available when every bar is full, or from %n samples", nullptr,
+                   int(kEnoughSamples)));
     save_->setEnabled(calibration_ != nullptr && !busy);
     remove_->setEnabled(!busy);
     load_->setEnabled(!busy);

@@ -3,9 +3,16 @@
 # executable's own --help-man, written at build time, so it lists exactly what --help does.
 include(GNUInstallDirs)
 
-set(VGR_APP_ID "org.vgr.operator" CACHE STRING "Application id (desktop entry, AppStream, icon)")
-set(VGR_HOMEPAGE_URL "https://vgr-operator.org" CACHE STRING
-    "Project home page, for the AppStream metainfo and its screenshot")
+# A plant that ships its own build can set these at configure time (cmake -DVGR_HOMEPAGE_URL=…).
+set(VGR_APP_ID "org.vgr.operator" CACHE STRING
+    "Application id, reverse DNS (desktop entry, AppStream id, icon name)")
+set(VGR_HOMEPAGE_URL "${PROJECT_HOMEPAGE_URL}" CACHE STRING
+    "Project home page: AppStream <url type=homepage> and the package's Homepage field")
+set(VGR_SCREENSHOT_URL "${VGR_HOMEPAGE_URL}/docs/screenshot.png" CACHE STRING
+    "The AppStream screenshot (docs/screenshot.png as the home page serves it)")
+if(NOT VGR_HOMEPAGE_URL MATCHES "^https?://[^/]+\\.[^/]+" OR VGR_HOMEPAGE_URL MATCHES "example\\.(com|org|net)")
+  message(FATAL_ERROR "VGR_HOMEPAGE_URL '${VGR_HOMEPAGE_URL}' is not a real http(s) address")
+endif()
 
 set(vgr_linux ${PROJECT_SOURCE_DIR}/packaging/linux)
 configure_file(${vgr_linux}/vgr-operator.desktop.in ${PROJECT_BINARY_DIR}/${VGR_APP_ID}.desktop @ONLY)
@@ -53,5 +60,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Loaded with dlopen, which dpkg-shlibdeps cannot see: Qt's X11 platform plugin, its SVG icon
 # engine (the tool bar icons) and Mesa's GL drivers, which the cloud view renders with.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libqt6svg6, libgl1-mesa-dri")
+# The window in Simplified Chinese needs a CJK font (else empty boxes); Qt's own translations
+# give the standard dialog buttons in German and Chinese. Both are wanted, not required.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-noto-cjk | fonts-wqy-microhei, qt6-translations-l10n")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

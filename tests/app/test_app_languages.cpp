@@ -49,7 +49,8 @@ class LanguagesTest : public QObject {
 
     void everyLanguageFitsAtTheDefaultSize_data() {
         QTest::addColumn<QString>("code");
-        for (const ui::Language& l : ui::builtinLanguages()) QTest::newRow(qPrintable(l.code)) << l.code;
+        for (const ui::Language& l : ui::builtinLanguages())
+            QTest::newRow(qPrintable(l.code)) << l.code;
     }
 
     void everyLanguageFitsAtTheDefaultSize() {

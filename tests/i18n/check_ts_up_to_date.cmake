@@ -1,10 +1,10 @@
-# cmake -DLUPDATE=… -DLRELEASE=… -DTS_FILES=a.ts|b.ts -DSOURCES=dir|dir -DOPTIONS=opt|opt
-#       -DWORK_DIR=… -P check_ts_up_to_date.cmake
+# cmake -DLUPDATE=… -DLRELEASE=… -DTS_FILES=a.ts|b.ts -DSOURCES=file|file -DOPTIONS=opt|opt
+#       -DINCLUDE=project-root -DWORK_DIR=… -P check_ts_up_to_date.cmake
 # (Problems are collected in one string, not a list: the XML holds semicolons.)
 # Runs lupdate over a scratch copy of each .ts file and compares it with the committed one,
 # locations left out (a line moved is no new message); then checks that every message is
 # finished and not empty, and that lrelease compiles all of them.
-foreach(var LUPDATE LRELEASE TS_FILES SOURCES OPTIONS WORK_DIR)
+foreach(var LUPDATE LRELEASE TS_FILES SOURCES OPTIONS INCLUDE WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "check_ts_up_to_date.cmake: ${var} not given")
   endif()
@@ -26,7 +26,7 @@ foreach(ts IN LISTS TS_FILES)
   get_filename_component(name "${ts}" NAME)
   set(copy "${WORK_DIR}/${name}")
   file(COPY_FILE "${ts}" "${copy}")
-  execute_process(COMMAND "${LUPDATE}" ${OPTIONS} ${SOURCES} -ts "${copy}"
+  execute_process(COMMAND "${LUPDATE}" ${OPTIONS} -I "${INCLUDE}" ${SOURCES} -ts "${copy}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "lupdate failed on ${name} (${rc}):\n${out}\n${err}")

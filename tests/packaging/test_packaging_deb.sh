@@ -1,7 +1,8 @@
 #!/bin/sh
 # The Debian package: cpack -G DEB from this build, unpacked with dpkg -x into a scratch root.
 # It must hold the executables, the desktop entry, the AppStream metainfo (valid), the hicolor
-# SVG icon, the man page and the translations; depend on runtime packages only (from
+# SVG icon, the man page and the translations (German and Simplified Chinese); recommend a CJK
+# font; carry the project's homepage, no placeholder; depend on runtime packages only (from
 # dpkg-shlibdeps, no -dev); and its vgr-operator must print the project's version and a --help
 # that lists every option of the man page (both come from one option table).
 # Usage: test_packaging_deb.sh BUILD_DIR VERSION APP_ID
@@ -36,11 +37,22 @@ for f in \
   "usr/share/metainfo/$app_id.metainfo.xml" \
   "usr/share/icons/hicolor/scalable/apps/$app_id.svg" \
   usr/share/man/man1/vgr-operator.1.gz \
-  usr/share/vgr-operator/translations/vgr-operator_de.qm; do
+  usr/share/vgr-operator/translations/vgr-operator_de.qm \
+  usr/share/vgr-operator/translations/vgr-operator_zh_CN.qm; do
   [ -s "$root/$f" ] || fail "the package lacks $f"
 done
 if find "$root" -name '*.a' -o -name 'test_*' | grep .; then fail "the package holds test files"; fi
 
+recommends="$(dpkg-deb -f "$deb" Recommends)"
+echo "Recommends: $recommends"
+echo "$recommends" | grep -q 'fonts-noto-cjk\|fonts-wqy' || fail "Recommends lacks a CJK font for the Chinese window"
+metainfo="$root/usr/share/metainfo/$app_id.metainfo.xml"
+if grep -Ein 'example\.(com|org|net)|TODO|FIXME|@[A-Z_]+@' "$metainfo"; then
+  fail "the metainfo holds a placeholder"
+fi
+homepage="$(dpkg-deb -f "$deb" Homepage)"
+grep -q "<url type=\"homepage\">$homepage</url>" "$metainfo" ||
+  fail "the metainfo's homepage is not the package's ($homepage)"
 appstreamcli validate --no-net "$root/usr/share/metainfo/$app_id.metainfo.xml" ||
   fail "appstreamcli validate refuses the metainfo"
 desktop-file-validate "$root/usr/share/applications/$app_id.desktop" ||

@@ -60,7 +60,8 @@ inline QStringList overflowingTexts(const QWidget* root) {
         QString title = g->title();
         title.remove(QLatin1Char('&'));
         // The title sits inside the frame, indented, after the check box of a checkable box.
-        const int needs = g->fontMetrics().horizontalAdvance(title) + 16 + (g->isCheckable() ? 20 : 0);
+        const int needs =
+            g->fontMetrics().horizontalAdvance(title) + 16 + (g->isCheckable() ? 20 : 0);
         if (needs > g->width()) found << describeOverflow(g, title, needs, g->width());
     }
     for (const QTabBar* bar : root->findChildren<QTabBar*>()) {

@@ -95,11 +95,12 @@ class DriverDialogTest : public QObject {
         DriverDialog dialog(kUris, "sim:paper-tracking");
         QStringList starts;
         QString answer = recording.path();
-        dialog.setDirectoryChooser([&](QWidget* parent, const QString& title, const QString& start) {
-            if (parent != &dialog || title.isEmpty()) return QString();
-            starts << start;
-            return answer;
-        });
+        dialog.setDirectoryChooser(
+            [&](QWidget* parent, const QString& title, const QString& start) {
+                if (parent != &dialog || title.isEmpty()) return QString();
+                starts << start;
+                return answer;
+            });
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
         auto* browse = dialog.findChild<QPushButton*>("BrowseRecording");
