@@ -555,77 +555,77 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         <translation>Treiber, die dieser Build anbietet. Die simulierte Zelle braucht keine Hardware</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="52"/>
+        <location filename="../ui/DriverDialog.cpp" line="53"/>
         <source>or type a driver URI, e.g. sim:/path/scene.json</source>
         <translation>oder eine Treiber-URI eingeben, z. B. sim:/pfad/szene.json</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="54"/>
+        <location filename="../ui/DriverDialog.cpp" line="55"/>
         <source>cell:NAME_OR_FILE, sim:NAME_OR_FILE, playback:DIR. Overrides the list when not empty</source>
         <translation>cell:NAME_OR_FILE, sim:NAME_OR_FILE, playback:DIR. Hat Vorrang vor der Liste, wenn nicht leer</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="57"/>
+        <location filename="../ui/DriverDialog.cpp" line="58"/>
         <source>Cell file…</source>
         <translation>Zellendatei…</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="58"/>
+        <location filename="../ui/DriverDialog.cpp" line="59"/>
         <source>Pick a cell JSON file (resources/cells/README.md)</source>
         <translation>Eine Zellen-JSON-Datei wählen (resources/cells/README.md)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="59"/>
+        <location filename="../ui/DriverDialog.cpp" line="60"/>
         <source>Scene file…</source>
         <translation>Szenendatei…</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="60"/>
+        <location filename="../ui/DriverDialog.cpp" line="61"/>
         <source>Pick a scene JSON file for the simulated cell</source>
         <translation>Eine Szenen-JSON-Datei für die simulierte Zelle wählen</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="61"/>
+        <location filename="../ui/DriverDialog.cpp" line="62"/>
         <source>Recording…</source>
         <translation>Aufzeichnung…</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="64"/>
+        <location filename="../ui/DriverDialog.cpp" line="65"/>
         <source>Pick a recording&apos;s folder (made with Record or --record) to play it back</source>
         <translation>Den Ordner einer Aufzeichnung wählen (mit Aufzeichnen oder --record erstellt), um sie wiederzugeben</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="76"/>
+        <location filename="../ui/DriverDialog.cpp" line="78"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="79"/>
+        <location filename="../ui/DriverDialog.cpp" line="81"/>
         <source>Will connect to: %1</source>
         <translation>Verbindet mit: %1</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="87"/>
+        <location filename="../ui/DriverDialog.cpp" line="89"/>
         <source>Cell file</source>
         <translation>Zellendatei</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="87"/>
+        <location filename="../ui/DriverDialog.cpp" line="89"/>
         <source>Cells (*.json)</source>
         <translation>Zellen (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="108"/>
+        <location filename="../ui/DriverDialog.cpp" line="110"/>
         <source>Scene file</source>
         <translation>Szenendatei</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="108"/>
+        <location filename="../ui/DriverDialog.cpp" line="110"/>
         <source>Scenes (*.json)</source>
         <translation>Szenen (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="118"/>
+        <location filename="../ui/DriverDialog.cpp" line="120"/>
         <source>Recording folder</source>
         <translation>Ordner der Aufzeichnung</translation>
     </message>

@@ -555,77 +555,77 @@ Opening the simulated cell instead.</source>
         <translation>此版本提供的驱动。仿真单元无需硬件</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="52"/>
+        <location filename="../ui/DriverDialog.cpp" line="53"/>
         <source>or type a driver URI, e.g. sim:/path/scene.json</source>
         <translation>或输入驱动 URI，如 sim:/path/scene.json</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="54"/>
+        <location filename="../ui/DriverDialog.cpp" line="55"/>
         <source>cell:NAME_OR_FILE, sim:NAME_OR_FILE, playback:DIR. Overrides the list when not empty</source>
         <translation>cell:NAME_OR_FILE、sim:NAME_OR_FILE、playback:DIR。不为空时优先于列表</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="57"/>
+        <location filename="../ui/DriverDialog.cpp" line="58"/>
         <source>Cell file…</source>
         <translation>单元文件…</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="58"/>
+        <location filename="../ui/DriverDialog.cpp" line="59"/>
         <source>Pick a cell JSON file (resources/cells/README.md)</source>
         <translation>选择单元 JSON 文件（resources/cells/README.md）</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="59"/>
+        <location filename="../ui/DriverDialog.cpp" line="60"/>
         <source>Scene file…</source>
         <translation>场景文件…</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="60"/>
+        <location filename="../ui/DriverDialog.cpp" line="61"/>
         <source>Pick a scene JSON file for the simulated cell</source>
         <translation>为仿真单元选择场景 JSON 文件</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="61"/>
+        <location filename="../ui/DriverDialog.cpp" line="62"/>
         <source>Recording…</source>
         <translation>录制…</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="64"/>
+        <location filename="../ui/DriverDialog.cpp" line="65"/>
         <source>Pick a recording&apos;s folder (made with Record or --record) to play it back</source>
         <translation>选择录制的文件夹（由“录制”或 --record 生成）进行回放</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="76"/>
+        <location filename="../ui/DriverDialog.cpp" line="78"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="79"/>
+        <location filename="../ui/DriverDialog.cpp" line="81"/>
         <source>Will connect to: %1</source>
         <translation>将连接到：%1</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="87"/>
+        <location filename="../ui/DriverDialog.cpp" line="89"/>
         <source>Cell file</source>
         <translation>单元文件</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="87"/>
+        <location filename="../ui/DriverDialog.cpp" line="89"/>
         <source>Cells (*.json)</source>
         <translation>单元 (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="108"/>
+        <location filename="../ui/DriverDialog.cpp" line="110"/>
         <source>Scene file</source>
         <translation>场景文件</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="108"/>
+        <location filename="../ui/DriverDialog.cpp" line="110"/>
         <source>Scenes (*.json)</source>
         <translation>场景 (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/DriverDialog.cpp" line="118"/>
+        <location filename="../ui/DriverDialog.cpp" line="120"/>
         <source>Recording folder</source>
         <translation>录制文件夹</translation>
     </message>

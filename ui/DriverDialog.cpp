@@ -47,7 +47,8 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     if (!list_->currentItem() && list_->count() > 0) list_->setCurrentRow(0);
     layout->addWidget(list_, 1);
 
-    auto* customRow = new QHBoxLayout;
+    // The typed URI on a line of its own (its hint is long), the pickers on the next, right.
+    auto* browseRow = new QHBoxLayout;
     custom_ = new QLineEdit(this);
     custom_->setPlaceholderText(tr("or type a driver URI, e.g. sim:/path/scene.json"));
     custom_->setToolTip(
@@ -62,11 +63,12 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
     browseRecording->setObjectName("BrowseRecording");
     browseRecording->setToolTip(
         tr("Pick a recording's folder (made with Record or --record) to play it back"));
-    customRow->addWidget(custom_, 1);
-    customRow->addWidget(browseCell);
-    customRow->addWidget(browse);
-    customRow->addWidget(browseRecording);
-    layout->addLayout(customRow);
+    browseRow->addStretch(1);
+    browseRow->addWidget(browseCell);
+    browseRow->addWidget(browse);
+    browseRow->addWidget(browseRecording);
+    layout->addWidget(custom_);
+    layout->addLayout(browseRow);
 
     description_ = new QLabel(this);
     description_->setWordWrap(true);
@@ -93,7 +95,7 @@ DriverDialog::DriverDialog(const QStringList& uris, const QString& current, QWid
         return QFileDialog::getExistingDirectory(parent, title, start);
     };
     describe();
-    resize(620, 360);
+    resize(560, 380);
 }
 
 QString DriverDialog::selectedUri() const {

@@ -1,8 +1,10 @@
 // The window in each language it ships, at its default size, over the real-time simulated cell:
 // the translation is the one loaded (not the English sources), no text is cut or said twice
-// (idle, after a failed pick's long hint, on the tuning tab), and a screenshot per language is
-// saved for a person to look at. Chinese needs a CJK font: without one the glyphs would be empty
-// boxes that "fit", so the test fails and names the package instead.
+// (idle, after a failed pick's long hint, on the tuning tab, in the Connect and calibration
+// dialogs), and a screenshot per language is saved for a person to look at. Chinese needs a CJK
+// font: without one the glyphs would be empty boxes that "fit", so the test fails and names the
+// package instead.
+#include "ui/DriverDialog.h"
 #include "ui/ImageView.h"
 #include "ui/LanguageMenu.h"
 #include "ui/Languages.h"
@@ -11,6 +13,8 @@
 #include "ui/TuningPanel.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QDialog>
 #include <QFontDatabase>
 #include <QMenu>
 #include <QMessageBox>
@@ -91,6 +95,34 @@ class LanguagesTest : public QObject {
         app.window().grab().save(tuning);
         qInfo("%s: %s", qPrintable(code), qPrintable(tuning));
         QVERIFY2(found.isEmpty(), qPrintable(found.join('\n')));
+
+        // The dialogs of the Cell menu, at the size they open at.
+        ui::DriverDialog connect(
+            {QStringLiteral("cell:paper-tracking"), QStringLiteral("sim:contour-car")},
+            QStringLiteral("cell:paper-tracking"), &app.window());
+        connect.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&connect));
+        found = test::overflowingTexts(&connect);
+        connect.grab().save(
+            test::screenshotPath(QStringLiteral("app_language_%1_connect.png").arg(code)));
+        QVERIFY2(found.isEmpty(), qPrintable(found.join('\n')));
+        connect.close();
+        for (const char* action : {"CalibrateStereoAction", "CalibrateHandEyeAction"}) {
+            auto* open = app.window().findChild<QAction*>(QLatin1String(action));
+            QVERIFY(open != nullptr);
+            open->trigger();
+            app.pump(0.5);
+            QWidget* dialog = QApplication::activeWindow();
+            for (QWidget* w : QApplication::topLevelWidgets())
+                if (w->isVisible() && w != &app.window() && qobject_cast<QDialog*>(w)) dialog = w;
+            QVERIFY(dialog != nullptr && dialog != &app.window());
+            found = test::overflowingTexts(dialog);
+            dialog->grab().save(test::screenshotPath(
+                QStringLiteral("app_language_%1_%2.png").arg(code, QLatin1String(action))));
+            QVERIFY2(found.isEmpty(), qPrintable(found.join('\n')));
+            dialog->close();
+            app.pump(0.1);
+        }
     }
 
     void theChoiceIsRememberedAndSaidForTheNextStart() {

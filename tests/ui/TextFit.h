@@ -2,15 +2,19 @@
 // Finds widget texts that do not fit their widget: a label whose one line is wider than its
 // contents (or whose wrapped lines are taller), a button narrower than its text needs, a group
 // box title wider than its box, a tab bar tab squeezed below its text (elided) or out of the
-// bar, and the status bar's message running under its permanent fields. Each is described as
+// bar, an empty line edit's placeholder wider than the field, and the status bar's message
+// running under its permanent fields. Each is described as
 // "ClassName 'objectName': 'text' needs W px, has H px". repeatedTexts() finds a label that says
 // its first part twice ("Idle — idle: select a target").
 
 #include <QAbstractButton>
 #include <QGroupBox>
 #include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QStringList>
+#include <QStyle>
 #include <QTabBar>
 #include <QTextDocument>
 #include <QWidget>
@@ -24,6 +28,21 @@ inline QString describeOverflow(const QWidget* w, const QString& text, int needs
         .arg(QString::fromLatin1(w->metaObject()->className()), w->objectName(), text)
         .arg(needs)
         .arg(has);
+}
+
+// The width a button's text needs. A push button's size hint has a floor of 80 px, which a
+// short text ("x+") made narrower on purpose does not need: its text, icon and margins.
+inline int buttonNeeds(const QAbstractButton* b) {
+    const auto* push = qobject_cast<const QPushButton*>(b);
+    if (!push) return b->minimumSizeHint().width();
+    QString text = b->text();
+    text.remove(QLatin1Char('&'));
+    int needs = b->fontMetrics().horizontalAdvance(text);
+    if (!b->icon().isNull()) needs += b->iconSize().width() + 4;
+    const QStyle* style = b->style();
+    needs += 2 * style->pixelMetric(QStyle::PM_ButtonMargin, nullptr, b) +
+             2 * style->pixelMetric(QStyle::PM_DefaultFrameWidth, nullptr, b);
+    return std::min(needs, b->minimumSizeHint().width());
 }
 
 inline QStringList overflowingTexts(const QWidget* root) {
@@ -52,8 +71,16 @@ inline QStringList overflowingTexts(const QWidget* root) {
         if (!b->isVisibleTo(root) || b->text().isEmpty()) continue;
         // A tool bar's extension menu holds what does not fit: its buttons are not cut.
         if (b->width() == 0) continue;
-        const int needs = b->minimumSizeHint().width();
+        const int needs = buttonNeeds(b);
         if (needs > b->width()) found << describeOverflow(b, b->text(), needs, b->width());
+    }
+    for (const QLineEdit* e : root->findChildren<QLineEdit*>()) {
+        // An empty field's hint ("or type a driver URI, e.g. …") is read as a label is.
+        if (!e->isVisibleTo(root) || !e->text().isEmpty() || e->placeholderText().isEmpty())
+            continue;
+        const int has = e->contentsRect().width() - 8;  // the frame's and the text's margins
+        const int needs = e->fontMetrics().horizontalAdvance(e->placeholderText());
+        if (needs > has) found << describeOverflow(e, e->placeholderText(), needs, has);
     }
     for (const QGroupBox* g : root->findChildren<QGroupBox*>()) {
         if (!g->isVisibleTo(root) || g->title().isEmpty()) continue;
