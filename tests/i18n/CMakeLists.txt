@@ -16,3 +16,8 @@ add_test(NAME test_i18n_ts_up_to_date
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/ts-check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_ts_up_to_date.cmake)
 set_tests_properties(test_i18n_ts_up_to_date PROPERTIES LABELS unit TIMEOUT 120)
+
+# The language chosen by the system's locale, --language and the remembered choice (--help).
+add_test(NAME test_i18n_language_choice
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_i18n_language_choice.sh $<TARGET_FILE:vgr-operator>)
+set_tests_properties(test_i18n_language_choice PROPERTIES LABELS unit TIMEOUT 60)
