@@ -131,7 +131,11 @@ std::string manPage(const std::string& version) {
     for (const ExitCodeMeaning& e : kExitCodeMeanings)
         m += ".TP\n.B " + std::to_string(e.code) + "\n" + roff(e.meaning) + "\n";
     m += ".SH FILES\n.TP\n.I ~/.config/vgr/vgr\\-operator.conf\n"
-         "The window's remembered settings: the cell, the recent cell files, the layout.\n";
+         "The window's remembered settings: the cell, the recent cell files, the layout, the "
+         "language.\n";
+    m += ".TP\n.I /usr/share/vgr\\-operator/translations\n"
+         "The window's translations (vgr\\-operator_LANG.qm), read before the built\\-in ones: "
+         "an updated one can be put here.\n";
     m += ".SH EXAMPLES\n.nf\n"
          "vgr\\-operator \\-\\-cell paper\\-tracking\n"
          "vgr\\-operator \\-\\-headless \\-\\-scenario paper\\-tracking \\-\\-duration 60 "
