@@ -1659,7 +1659,42 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         <translation>Den in der Reglereinstellung eingerichteten Sprungtest fahren</translation>
     </message>
     <message>
-        <location filename="../ui/ModeBar.cpp" line="218"/>
+        <location filename="../ui/ModeBar.cpp" line="202"/>
+        <source>select a target</source>
+        <translation>Zielobjekt wählen</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="203"/>
+        <source>recording</source>
+        <translation>zeichnet auf</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="204"/>
+        <source>relay running</source>
+        <translation>Relaisversuch läuft</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="205"/>
+        <source>contour: settling over the end point</source>
+        <translation>Kontur: Einschwingen über dem Endpunkt</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="206"/>
+        <source>contour finished: reached the end point</source>
+        <translation>Kontur fertig: Endpunkt erreicht</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="207"/>
+        <source>step test finished</source>
+        <translation>Sprungtest fertig</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="208"/>
+        <source>calibration moves done: back at the start pose</source>
+        <translation>Kalibrierfahrten fertig: zurück in der Startpose</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="240"/>
         <source>What the cell is doing now, and why when it is not:
 %1</source>
         <translation>Was die Zelle gerade tut, und warum, wenn nicht:

@@ -1654,7 +1654,42 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
         <translation>运行在调参面板中设置的阶跃测试</translation>
     </message>
     <message>
-        <location filename="../ui/ModeBar.cpp" line="218"/>
+        <location filename="../ui/ModeBar.cpp" line="202"/>
+        <source>select a target</source>
+        <translation>请选择目标</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="203"/>
+        <source>recording</source>
+        <translation>记录中</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="204"/>
+        <source>relay running</source>
+        <translation>继电器实验进行中</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="205"/>
+        <source>contour: settling over the end point</source>
+        <translation>轮廓：在终点上方稳定</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="206"/>
+        <source>contour finished: reached the end point</source>
+        <translation>轮廓完成：已到达终点</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="207"/>
+        <source>step test finished</source>
+        <translation>阶跃测试完成</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="208"/>
+        <source>calibration moves done: back at the start pose</source>
+        <translation>标定运动完成：已回到起始位姿</translation>
+    </message>
+    <message>
+        <location filename="../ui/ModeBar.cpp" line="240"/>
         <source>What the cell is doing now, and why when it is not:
 %1</source>
         <translation>单元当前在做什么，以及未按预期时的原因：

@@ -192,6 +192,28 @@ void ModeBar::updateForMode() {
     }
 }
 
+namespace {
+
+// The control stage's fixed details (core/runtime/ControlStage), the ones an operator reads
+// most, in the window's language. Details made of a reason (why a target was lost or not
+// selected, a fault) are diagnostics from the core and stay English.
+QString translatedRuntimeDetail(const QString& detail) {
+    static const char* const kFixed[] = {
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "select a target"),
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "recording"),
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "relay running"),
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "contour: settling over the end point"),
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "contour finished: reached the end point"),
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "step test finished"),
+        QT_TRANSLATE_NOOP("vgr::ui::ModeBar", "calibration moves done: back at the start pose"),
+    };
+    for (const char* fixed : kFixed)
+        if (detail == QLatin1String(fixed)) return ModeBar::tr(fixed);
+    return detail;
+}
+
+}  // namespace
+
 // The runtime's details often begin with the mode in its own words ("idle: select a target",
 // "target lost: …"); after the mode's label that would say it twice.
 QString detailWithoutMode(OperatorMode mode, const QString& detail) {
@@ -200,9 +222,9 @@ QString detailWithoutMode(OperatorMode mode, const QString& detail) {
         const QString rest = detail.mid(said.size());
         if (rest.isEmpty()) return {};
         if (rest.startsWith(QLatin1Char(':')) || rest.startsWith(QLatin1Char(' ')))
-            return rest.mid(1).trimmed();
+            return translatedRuntimeDetail(rest.mid(1).trimmed());
     }
-    return detail;
+    return translatedRuntimeDetail(detail);
 }
 
 void ModeBar::setState(OperatorMode mode, const QString& detail, const QString& note) {
