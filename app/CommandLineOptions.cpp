@@ -44,6 +44,7 @@ constexpr OptionSpec kOptions[] = {
     {"select", "X,Y", QT_TRANSLATE_NOOP("CommandLine", "Click the image at pixel X,Y (the window; headless, the first frame of a playback)."), kWindow},
     {"screenshot", "FILE", QT_TRANSLATE_NOOP("CommandLine", "Save the window to FILE (PNG) when --quit-after ends the run."), kWindow},
     {"quit-after", "S", QT_TRANSLATE_NOOP("CommandLine", "Close the window after S seconds."), kWindow},
+    {"language", "CODE", QT_TRANSLATE_NOOP("CommandLine", "Language of the window and of this help: en, de or zh_CN (a translation in share/vgr-operator/translations counts too). Default: the choice in View > Language, else the system's."), kWindow},
     {"calibrate-stereo", "DIR", QT_TRANSLATE_NOOP("CommandLine", "Calibrate the stereo pair from the board images in DIR (left-NNNN.png and right-NNNN.png, or sub-folders left/ and right/), then exit. Needs --board, --square and --output."), kCalibration},
     {"calibrate-hand-eye", nullptr, QT_TRANSLATE_NOOP("CommandLine", "Calibrate the camera mount (flange -> left camera) on the simulated cell of --scenario: visit the generated poses, solve with all five methods, write the mount YAML that --camera-mount reads, then exit. Needs --board, --square and --output."), kCalibration},
     {"board", "COLSxROWS", QT_TRANSLATE_NOOP("CommandLine", "Calibration board: inner corners (chessboard) or squares (ChArUco), e.g. 9x6."), kCalibration},
@@ -130,7 +131,11 @@ std::string manPage(const std::string& version) {
     for (const ExitCodeMeaning& e : kExitCodeMeanings)
         m += ".TP\n.B " + std::to_string(e.code) + "\n" + roff(e.meaning) + "\n";
     m += ".SH FILES\n.TP\n.I ~/.config/vgr/vgr\\-operator.conf\n"
-         "The window's remembered settings: the cell, the recent cell files, the layout.\n";
+         "The window's remembered settings: the cell, the recent cell files, the layout, the "
+         "language.\n";
+    m += ".TP\n.I /usr/share/vgr\\-operator/translations\n"
+         "The window's translations (vgr\\-operator_LANG.qm), read before the built\\-in ones: "
+         "an updated one can be put here.\n";
     m += ".SH EXAMPLES\n.nf\n"
          "vgr\\-operator \\-\\-cell paper\\-tracking\n"
          "vgr\\-operator \\-\\-headless \\-\\-scenario paper\\-tracking \\-\\-duration 60 "
