@@ -711,138 +711,138 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
 <context>
     <name>vgr::ui::HandEyeCalibrationDialog</name>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="40"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="42"/>
         <source>Hand-eye calibration</source>
         <translation>Hand-Auge-Kalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="47"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="65"/>
         <source>Stereo calibration…</source>
         <translation>Stereokalibrierung…</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="48"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="66"/>
         <source>Measure the board with the left camera of this calibration</source>
         <translation>Das Board mit der linken Kamera dieser Kalibrierung vermessen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="53"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="75"/>
         <source>Poses</source>
         <translation>Posen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="56"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="78"/>
         <source>Propose poses</source>
         <translation>Posen vorschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="58"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="80"/>
         <source>Tilts about the board the camera sees now, checked against the workspace and speed limits</source>
         <translation>Neigungen um das Board, das die Kamera jetzt sieht, geprüft gegen Arbeitsraum- und Geschwindigkeitsgrenzen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="60"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="82"/>
         <source>Run poses</source>
         <translation>Posen anfahren</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="61"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="83"/>
         <source>Visit the poses and take a sample at each (STOP, Esc or Space stops)</source>
         <translation>Die Posen anfahren und an jeder eine Probe nehmen (STOPP, Esc oder Leertaste hält an)</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="62"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="84"/>
         <source>STOP</source>
         <translation>STOPP</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="72"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="94"/>
         <source>Jog by</source>
         <translation>Verfahren um</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="76"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="98"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="80"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="102"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="88"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="110"/>
         <source>Move the tool along or about its own axis</source>
         <translation>Das Werkzeug entlang oder um seine eigene Achse verfahren</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="93"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="115"/>
         <source>Take sample</source>
         <translation>Probe nehmen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="94"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="116"/>
         <source>Take the board as seen now, at the robot&apos;s pose (it must stand still)</source>
         <translation>Das Board so aufnehmen, wie es jetzt zu sehen ist, in der Pose des Roboters (er muss stillstehen)</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="108"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="129"/>
         <source>Solve</source>
         <translation>Lösen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="110"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="131"/>
         <source>Save mount…</source>
         <translation>Montage speichern…</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="111"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="132"/>
         <source>Write the chosen mount as the YAML --camera-mount reads</source>
         <translation>Die gewählte Montage als YAML schreiben, die --camera-mount liest</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="112"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="133"/>
         <source>Close</source>
         <translation>Schließen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="133"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="154"/>
         <source>STOP sent</source>
         <translation>STOPP gesendet</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="157"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="180"/>
         <source>Bring the board into view, then Propose poses</source>
         <translation>Das Board ins Bild bringen, dann Posen vorschlagen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="170"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="195"/>
         <source>Camera: the left camera of the stereo calibration (RMS %1 px)</source>
         <translation>Kamera: die linke Kamera der Stereokalibrierung (RMS %1 px)</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="172"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="197"/>
         <source>Camera: calibrated from the samples when solving (or load a stereo calibration)</source>
         <translation>Kamera: beim Lösen aus den Proben kalibriert (oder eine Stereokalibrierung laden)</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="184"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="209"/>
         <source>Stereo calibration</source>
         <translation>Stereokalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="185"/>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="474"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="210"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="510"/>
         <source>Calibration (*.yaml *.yml)</source>
         <translation>Kalibrierung (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="208"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="244"/>
         <source>Pose %1 of %2: %3</source>
         <translation>Pose %1 von %2: %3</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="213"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="249"/>
         <source>Poses done, samples: %n; Solve</source>
         <translation>
             <numerusform>Posen fertig, %n Probe; Lösen</numerusform>
@@ -850,28 +850,28 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="216"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="252"/>
         <source>Poses stopped at pose %1: %2</source>
         <translation>Posen bei Pose %1 angehalten: %2</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="236"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="272"/>
         <source>Solve with all five methods</source>
         <translation>Mit allen fünf Verfahren lösen</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="237"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="273"/>
         <source>Needs at least 5 samples</source>
         <translation>Braucht mindestens 5 Proben</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="273"/>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="283"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="309"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="319"/>
         <source>Cannot propose poses: %1</source>
         <translation>Keine Posen möglich: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="288"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="324"/>
         <source>Poses proposed: %n, about the board %1 mm away; Run poses</source>
         <translation>
             <numerusform>%n Pose vorgeschlagen, um das Board in %1 mm Abstand; Posen anfahren</numerusform>
@@ -879,12 +879,12 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="302"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="338"/>
         <source>No sample here: %1</source>
         <translation>Hier keine Probe: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="306"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="342"/>
         <source>Samples: %n</source>
         <translation>
             <numerusform>%n Probe</numerusform>
@@ -892,22 +892,22 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="327"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="363"/>
         <source>Moving to the first pose</source>
         <translation>Fährt zur ersten Pose</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="364"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="400"/>
         <source>The robot is moving: take the sample when it stands still</source>
         <translation>Der Roboter fährt: die Probe nehmen, wenn er stillsteht</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="385"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="421"/>
         <source>Stereo calibration from the samples: %1</source>
         <translation>Stereokalibrierung aus den Proben: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="407"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="443"/>
         <source>Solving (samples: %n)…</source>
         <translation>
             <numerusform>Löse mit %n Probe…</numerusform>
@@ -915,17 +915,17 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="415"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="451"/>
         <source>Cannot solve: %1</source>
         <translation>Lösen nicht möglich: %1</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="420"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="456"/>
         <source> (calibrated from these samples)</source>
         <translation> (aus diesen Proben kalibriert)</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="427"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="463"/>
         <source>Solved (samples: %n)</source>
         <translation>
             <numerusform>Gelöst mit %n Probe</numerusform>
@@ -933,34 +933,49 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="433"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="469"/>
         <source>Not solved yet</source>
         <translation>Noch nicht gelöst</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="439"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="475"/>
         <source>Chosen: %1. Camera in flange: %2, %3, %4 mm; roll %5°, pitch %6°, yaw %7°</source>
         <translation>Gewählt: %1. Kamera im Flansch: %2, %3, %4 mm; roll %5°, pitch %6°, yaw %7°</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="456"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="492"/>
         <source>%1: refused, %2</source>
         <translation>%1: abgelehnt, %2</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="465"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="501"/>
         <source>Nothing solved yet</source>
         <translation>Noch nichts gelöst</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="467"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="503"/>
         <source>Saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="472"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="508"/>
         <source>Save the camera mount</source>
         <translation>Kameramontage speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="520"/>
+        <source>Live: no board in view (%1)</source>
+        <translation>Live: kein Board im Bild (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="524"/>
+        <source>Live: board found, %1 corners; its axes: x red, y green, z blue</source>
+        <translation>Live: Board erkannt, %1 Ecken; Achsen: x rot, y grün, z blau</translation>
+    </message>
+    <message>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="526"/>
+        <source>Live: board found, %1 corners</source>
+        <translation>Live: Board erkannt, %1 Ecken</translation>
     </message>
 </context>
 <context>
@@ -1050,6 +1065,24 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         <location filename="../ui/LanguageMenu.cpp" line="58"/>
         <source>Language</source>
         <translation>Sprache</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::LiveBoardView</name>
+    <message>
+        <location filename="../ui/LiveBoardView.cpp" line="10"/>
+        <source>waiting for the camera…</source>
+        <translation>warte auf die Kamera…</translation>
+    </message>
+    <message>
+        <location filename="../ui/LiveBoardView.cpp" line="53"/>
+        <source>Board found: %1 corners</source>
+        <translation>Board erkannt: %1 Ecken</translation>
+    </message>
+    <message>
+        <location filename="../ui/LiveBoardView.cpp" line="54"/>
+        <source>No board: %1</source>
+        <translation>Kein Board: %1</translation>
     </message>
 </context>
 <context>
@@ -2060,102 +2093,97 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
 <context>
     <name>vgr::ui::StereoCalibrationDialog</name>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="48"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="43"/>
         <source>Stereo calibration</source>
         <translation>Stereokalibrierung</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="55"/>
-        <source>waiting for the camera…</source>
-        <translation>warte auf die Kamera…</translation>
-    </message>
-    <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="63"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="59"/>
         <source>Coverage</source>
         <translation>Abdeckung</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="81"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="77"/>
         <source>Remove sample</source>
         <translation>Probe entfernen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="82"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="78"/>
         <source>Remove the selected sample (Delete)</source>
         <translation>Die gewählte Probe entfernen (Entf)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="83"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="79"/>
         <source>Load samples…</source>
         <translation>Proben laden…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="85"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="81"/>
         <source>Calibrate again from a folder of image pairs (left-NNNN.png, right-NNNN.png), e.g. one saved here</source>
         <translation>Erneut aus einem Ordner mit Bildpaaren kalibrieren (left-NNNN.png, right-NNNN.png), z. B. einem hier gespeicherten</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="87"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="83"/>
         <source>Keep intrinsics of an earlier calibration</source>
         <translation>Intrinsische Parameter einer früheren Kalibrierung behalten</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="89"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="85"/>
         <source>Keep K1, D1, K2, D2 of a calibration file; solve the right camera&apos;s pose (R, T) only</source>
         <translation>K1, D1, K2, D2 einer Kalibrierdatei behalten; nur die Pose der rechten Kamera (R, T) bestimmen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="91"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="87"/>
         <source>Calibrate</source>
         <translation>Kalibrieren</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="93"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="89"/>
         <source>Save…</source>
         <translation>Speichern…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="94"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="90"/>
         <source>Write stereo.yaml and the samples&apos; images into a folder</source>
         <translation>stereo.yaml und die Bilder der Proben in einen Ordner schreiben</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="95"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="91"/>
         <source>Close</source>
         <translation>Schließen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="141"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="137"/>
         <source>Hold the board in view of both cameras, then move it: across the image, near and far, tilted</source>
         <translation>Das Board in den Blick beider Kameras halten, dann bewegen: quer durchs Bild, nah und fern, geneigt</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="176"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="172"/>
         <source>This camera delivers no right image: a stereo calibration needs both</source>
         <translation>Diese Kamera liefert kein rechtes Bild: eine Stereokalibrierung braucht beide</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="196"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="192"/>
         <source>Board seen in the left image only</source>
         <translation>Board nur im linken Bild gesehen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="197"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="193"/>
         <source>Board seen in the right image only</source>
         <translation>Board nur im rechten Bild gesehen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="198"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="194"/>
         <source>No board in view</source>
         <translation>Kein Board im Bild</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="205"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="201"/>
         <source>sample %1</source>
         <translation>Probe %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="206"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="202"/>
         <source>Sample kept (in all: %n)</source>
         <translation>
             <numerusform>Probe behalten (insgesamt %n)</numerusform>
@@ -2163,12 +2191,12 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="211"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="207"/>
         <source>Board seen, but too like a kept sample: move or tilt it</source>
         <translation>Board gesehen, aber zu ähnlich einer behaltenen Probe: verschieben oder neigen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="223"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="219"/>
         <source>Sample removed (left: %n)</source>
         <translation>
             <numerusform>Probe entfernt (%n übrig)</numerusform>
@@ -2176,7 +2204,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="233"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="229"/>
         <source>Calibrate from the samples (%n)</source>
         <translation>
             <numerusform>Aus der Probe kalibrieren (%n)</numerusform>
@@ -2184,7 +2212,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="234"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="230"/>
         <source>Available when every bar is full, or from %n samples</source>
         <translation>
             <numerusform>Verfügbar, wenn jeder Balken voll ist, oder ab %n Probe</numerusform>
@@ -2192,7 +2220,7 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="263"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="259"/>
         <source>Calibrating (samples: %n)…</source>
         <translation>
             <numerusform>Kalibriere mit %n Probe…</numerusform>
@@ -2200,79 +2228,79 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="272"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="268"/>
         <source>Calibration failed: %1</source>
         <translation>Kalibrierung fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="277"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="273"/>
         <source>Calibrated; hold the board in view to check it live</source>
         <translation>Kalibriert; das Board im Bild halten, um live zu prüfen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="285"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="281"/>
         <source>Not calibrated yet</source>
         <translation>Noch nicht kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="291"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="287"/>
         <source>RMS %1 px; epipolar RMS after rectification %2 px; left fx %3 fy %4 px, right fx %5 fy %6 px; baseline %7 mm; views used: %8</source>
         <translation>RMS %1 px; epipolarer RMS nach der Rektifizierung %2 px; links fx %3 fy %4 px, rechts fx %5 fy %6 px; Basis %7 mm; verwendete Ansichten: %8</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="301"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="297"/>
         <source> (intrinsics kept)</source>
         <translation> (intrinsische Parameter behalten)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="303"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="299"/>
         <source>
 rejected %1: %2</source>
         <translation>
 abgelehnt %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="311"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="307"/>
         <source>Live: the board is not in view of both cameras</source>
         <translation>Live: das Board ist nicht im Blick beider Kameras</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="314"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="310"/>
         <source>Live: epipolar error %1 px RMS, %2 px max</source>
         <translation>Live: epipolarer Fehler %1 px RMS, %2 px max.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="318"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="314"/>
         <source>; square %1 mm (board: %2 mm)</source>
         <translation>; Feld %1 mm (Board: %2 mm)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="330"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="326"/>
         <source>Keeping K1, D1, K2, D2 of %1</source>
         <translation>Behalte K1, D1, K2, D2 von %1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="339"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="335"/>
         <source>Keep the intrinsics of</source>
         <translation>Die intrinsischen Parameter behalten von</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="340"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="336"/>
         <source>Calibration (*.yaml *.yml)</source>
         <translation>Kalibrierung (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="351"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="347"/>
         <source>Nothing calibrated yet</source>
         <translation>Noch nichts kalibriert</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="353"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="349"/>
         <source>%1: cannot create the folder</source>
         <translation>%1: Ordner kann nicht angelegt werden</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="357"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="353"/>
         <source>Saved %1 and the image pairs (%n)</source>
         <translation>
             <numerusform>%1 und %n Bildpaar gespeichert</numerusform>
@@ -2280,22 +2308,22 @@ abgelehnt %1: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="364"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="360"/>
         <source>Save the calibration into</source>
         <translation>Die Kalibrierung speichern in</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="380"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="376"/>
         <source>Loading the samples of %1…</source>
         <translation>Lade die Proben von %1…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="388"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="384"/>
         <source>Cannot load: %1</source>
         <translation>Laden nicht möglich: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="399"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="395"/>
         <source>Loaded samples: %n</source>
         <translation>
             <numerusform>%n Probe geladen</numerusform>
@@ -2303,7 +2331,7 @@ abgelehnt %1: %2</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="409"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="405"/>
         <source>Load the samples of</source>
         <translation>Die Proben laden von</translation>
     </message>

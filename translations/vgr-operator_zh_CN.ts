@@ -711,251 +711,266 @@ Opening the simulated cell instead.</source>
 <context>
     <name>vgr::ui::HandEyeCalibrationDialog</name>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="40"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="42"/>
         <source>Hand-eye calibration</source>
         <translation>手眼标定</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="47"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="65"/>
         <source>Stereo calibration…</source>
         <translation>双目标定…</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="48"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="66"/>
         <source>Measure the board with the left camera of this calibration</source>
         <translation>用此标定的左相机测量标定板</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="53"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="75"/>
         <source>Poses</source>
         <translation>位姿</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="56"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="78"/>
         <source>Propose poses</source>
         <translation>生成位姿</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="58"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="80"/>
         <source>Tilts about the board the camera sees now, checked against the workspace and speed limits</source>
         <translation>围绕相机当前看到的标定板倾斜，已按工作空间和速度限值检查</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="60"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="82"/>
         <source>Run poses</source>
         <translation>运行位姿</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="61"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="83"/>
         <source>Visit the poses and take a sample at each (STOP, Esc or Space stops)</source>
         <translation>依次到达各位姿并在每个位姿采样（停止、Esc 或空格可停止）</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="62"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="84"/>
         <source>STOP</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="72"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="94"/>
         <source>Jog by</source>
         <translation>点动</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="76"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="98"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="80"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="102"/>
         <source> °</source>
         <translation> °</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="88"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="110"/>
         <source>Move the tool along or about its own axis</source>
         <translation>沿工具自身的轴平移或绕其旋转</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="93"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="115"/>
         <source>Take sample</source>
         <translation>采样</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="94"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="116"/>
         <source>Take the board as seen now, at the robot&apos;s pose (it must stand still)</source>
         <translation>以机器人当前位姿采集标定板图像（机器人须静止）</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="108"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="129"/>
         <source>Solve</source>
         <translation>求解</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="110"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="131"/>
         <source>Save mount…</source>
         <translation>保存安装位姿…</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="111"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="132"/>
         <source>Write the chosen mount as the YAML --camera-mount reads</source>
         <translation>将所选安装位姿写为 --camera-mount 读取的 YAML</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="112"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="133"/>
         <source>Close</source>
         <translation>关闭</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="133"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="154"/>
         <source>STOP sent</source>
         <translation>已发送停止</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="157"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="180"/>
         <source>Bring the board into view, then Propose poses</source>
         <translation>将标定板移入视野，然后生成位姿</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="170"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="195"/>
         <source>Camera: the left camera of the stereo calibration (RMS %1 px)</source>
         <translation>相机：双目标定的左相机（RMS %1 px）</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="172"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="197"/>
         <source>Camera: calibrated from the samples when solving (or load a stereo calibration)</source>
         <translation>相机：求解时由样本标定（或加载双目标定）</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="184"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="209"/>
         <source>Stereo calibration</source>
         <translation>双目标定</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="185"/>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="474"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="210"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="510"/>
         <source>Calibration (*.yaml *.yml)</source>
         <translation>标定文件 (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="208"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="244"/>
         <source>Pose %1 of %2: %3</source>
         <translation>位姿 %1 / %2：%3</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="213"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="249"/>
         <source>Poses done, samples: %n; Solve</source>
         <translation>
             <numerusform>位姿完成，样本 %n 个；请求解</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="216"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="252"/>
         <source>Poses stopped at pose %1: %2</source>
         <translation>在位姿 %1 处停止：%2</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="236"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="272"/>
         <source>Solve with all five methods</source>
         <translation>用全部五种方法求解</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="237"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="273"/>
         <source>Needs at least 5 samples</source>
         <translation>至少需要 5 个样本</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="273"/>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="283"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="309"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="319"/>
         <source>Cannot propose poses: %1</source>
         <translation>无法生成位姿：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="288"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="324"/>
         <source>Poses proposed: %n, about the board %1 mm away; Run poses</source>
         <translation>
             <numerusform>已生成 %n 个位姿，围绕 %1 mm 外的标定板；请运行位姿</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="302"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="338"/>
         <source>No sample here: %1</source>
         <translation>此处无样本：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="306"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="342"/>
         <source>Samples: %n</source>
         <translation>
             <numerusform>样本：%n</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="327"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="363"/>
         <source>Moving to the first pose</source>
         <translation>正在前往第一个位姿</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="364"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="400"/>
         <source>The robot is moving: take the sample when it stands still</source>
         <translation>机器人正在运动：静止后再采样</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="385"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="421"/>
         <source>Stereo calibration from the samples: %1</source>
         <translation>由样本进行双目标定：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="407"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="443"/>
         <source>Solving (samples: %n)…</source>
         <translation>
             <numerusform>正在求解（样本 %n 个）…</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="415"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="451"/>
         <source>Cannot solve: %1</source>
         <translation>无法求解：%1</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="420"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="456"/>
         <source> (calibrated from these samples)</source>
         <translation>（由这些样本标定）</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="427"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="463"/>
         <source>Solved (samples: %n)</source>
         <translation>
             <numerusform>已求解（样本 %n 个）</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="433"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="469"/>
         <source>Not solved yet</source>
         <translation>尚未求解</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="439"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="475"/>
         <source>Chosen: %1. Camera in flange: %2, %3, %4 mm; roll %5°, pitch %6°, yaw %7°</source>
         <translation>已选：%1。相机在法兰中：%2, %3, %4 mm；roll %5°，pitch %6°，yaw %7°</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="456"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="492"/>
         <source>%1: refused, %2</source>
         <translation>%1：被拒绝，%2</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="465"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="501"/>
         <source>Nothing solved yet</source>
         <translation>尚未求解任何结果</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="467"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="503"/>
         <source>Saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="472"/>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="508"/>
         <source>Save the camera mount</source>
         <translation>保存相机安装位姿</translation>
+    </message>
+    <message>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="520"/>
+        <source>Live: no board in view (%1)</source>
+        <translation>实时：视野中没有标定板（%1）</translation>
+    </message>
+    <message>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="524"/>
+        <source>Live: board found, %1 corners; its axes: x red, y green, z blue</source>
+        <translation>实时：已找到标定板，%1 个角点；坐标轴：x 红，y 绿，z 蓝</translation>
+    </message>
+    <message>
+        <location filename="../ui/HandEyeCalibrationDialog.cpp" line="526"/>
+        <source>Live: board found, %1 corners</source>
+        <translation>实时：已找到标定板，%1 个角点</translation>
     </message>
 </context>
 <context>
@@ -1045,6 +1060,24 @@ Opening the simulated cell instead.</source>
         <location filename="../ui/LanguageMenu.cpp" line="58"/>
         <source>Language</source>
         <translation>语言</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::LiveBoardView</name>
+    <message>
+        <location filename="../ui/LiveBoardView.cpp" line="10"/>
+        <source>waiting for the camera…</source>
+        <translation>正在等待相机…</translation>
+    </message>
+    <message>
+        <location filename="../ui/LiveBoardView.cpp" line="53"/>
+        <source>Board found: %1 corners</source>
+        <translation>已找到标定板：%1 个角点</translation>
+    </message>
+    <message>
+        <location filename="../ui/LiveBoardView.cpp" line="54"/>
+        <source>No board: %1</source>
+        <translation>没有标定板：%1</translation>
     </message>
 </context>
 <context>
@@ -2052,243 +2085,238 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
 <context>
     <name>vgr::ui::StereoCalibrationDialog</name>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="48"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="43"/>
         <source>Stereo calibration</source>
         <translation>双目标定</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="55"/>
-        <source>waiting for the camera…</source>
-        <translation>正在等待相机…</translation>
-    </message>
-    <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="63"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="59"/>
         <source>Coverage</source>
         <translation>覆盖度</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="81"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="77"/>
         <source>Remove sample</source>
         <translation>删除样本</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="82"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="78"/>
         <source>Remove the selected sample (Delete)</source>
         <translation>删除所选样本（Delete）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="83"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="79"/>
         <source>Load samples…</source>
         <translation>加载样本…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="85"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="81"/>
         <source>Calibrate again from a folder of image pairs (left-NNNN.png, right-NNNN.png), e.g. one saved here</source>
         <translation>从图像对文件夹（left-NNNN.png、right-NNNN.png）重新标定，如此处保存的文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="87"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="83"/>
         <source>Keep intrinsics of an earlier calibration</source>
         <translation>保留先前标定的内参</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="89"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="85"/>
         <source>Keep K1, D1, K2, D2 of a calibration file; solve the right camera&apos;s pose (R, T) only</source>
         <translation>保留标定文件中的 K1、D1、K2、D2；只求解右相机的位姿（R、T）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="91"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="87"/>
         <source>Calibrate</source>
         <translation>标定</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="93"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="89"/>
         <source>Save…</source>
         <translation>保存…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="94"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="90"/>
         <source>Write stereo.yaml and the samples&apos; images into a folder</source>
         <translation>将 stereo.yaml 和样本图像写入文件夹</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="95"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="91"/>
         <source>Close</source>
         <translation>关闭</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="141"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="137"/>
         <source>Hold the board in view of both cameras, then move it: across the image, near and far, tilted</source>
         <translation>将标定板置于两台相机的视野中，然后移动它：横穿图像、远近变化、倾斜</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="176"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="172"/>
         <source>This camera delivers no right image: a stereo calibration needs both</source>
         <translation>此相机不提供右图像：双目标定需要两幅图像</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="196"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="192"/>
         <source>Board seen in the left image only</source>
         <translation>仅在左图像中看到标定板</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="197"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="193"/>
         <source>Board seen in the right image only</source>
         <translation>仅在右图像中看到标定板</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="198"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="194"/>
         <source>No board in view</source>
         <translation>视野中没有标定板</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="205"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="201"/>
         <source>sample %1</source>
         <translation>样本 %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="206"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="202"/>
         <source>Sample kept (in all: %n)</source>
         <translation>
             <numerusform>已保留样本（共 %n 个）</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="211"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="207"/>
         <source>Board seen, but too like a kept sample: move or tilt it</source>
         <translation>看到了标定板，但与已保留的样本太相似：请移动或倾斜它</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="223"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="219"/>
         <source>Sample removed (left: %n)</source>
         <translation>
             <numerusform>已删除样本（剩余 %n 个）</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="233"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="229"/>
         <source>Calibrate from the samples (%n)</source>
         <translation>
             <numerusform>用样本标定（%n 个）</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="234"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="230"/>
         <source>Available when every bar is full, or from %n samples</source>
         <translation>
             <numerusform>当所有条都满，或样本达到 %n 个时可用</numerusform>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="263"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="259"/>
         <source>Calibrating (samples: %n)…</source>
         <translation>
             <numerusform>正在标定（样本 %n 个）…</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="272"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="268"/>
         <source>Calibration failed: %1</source>
         <translation>标定失败：%1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="277"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="273"/>
         <source>Calibrated; hold the board in view to check it live</source>
         <translation>已标定；将标定板保持在视野中可实时检查</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="285"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="281"/>
         <source>Not calibrated yet</source>
         <translation>尚未标定</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="291"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="287"/>
         <source>RMS %1 px; epipolar RMS after rectification %2 px; left fx %3 fy %4 px, right fx %5 fy %6 px; baseline %7 mm; views used: %8</source>
         <translation>RMS %1 px；校正后极线 RMS %2 px；左 fx %3 fy %4 px，右 fx %5 fy %6 px；基线 %7 mm；使用视图：%8</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="301"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="297"/>
         <source> (intrinsics kept)</source>
         <translation>（保留内参）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="303"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="299"/>
         <source>
 rejected %1: %2</source>
         <translation>
 已拒绝 %1：%2</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="311"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="307"/>
         <source>Live: the board is not in view of both cameras</source>
         <translation>实时：标定板不在两台相机的视野中</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="314"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="310"/>
         <source>Live: epipolar error %1 px RMS, %2 px max</source>
         <translation>实时：极线误差 RMS %1 px，最大 %2 px</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="318"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="314"/>
         <source>; square %1 mm (board: %2 mm)</source>
         <translation>；方格 %1 mm（标定板：%2 mm）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="330"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="326"/>
         <source>Keeping K1, D1, K2, D2 of %1</source>
         <translation>保留 %1 中的 K1、D1、K2、D2</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="339"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="335"/>
         <source>Keep the intrinsics of</source>
         <translation>保留以下文件的内参</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="340"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="336"/>
         <source>Calibration (*.yaml *.yml)</source>
         <translation>标定文件 (*.yaml *.yml)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="351"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="347"/>
         <source>Nothing calibrated yet</source>
         <translation>尚未标定任何结果</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="353"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="349"/>
         <source>%1: cannot create the folder</source>
         <translation>%1：无法创建文件夹</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="357"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="353"/>
         <source>Saved %1 and the image pairs (%n)</source>
         <translation>
             <numerusform>已保存 %1 和图像对（%n 对）</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="364"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="360"/>
         <source>Save the calibration into</source>
         <translation>将标定保存到</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="380"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="376"/>
         <source>Loading the samples of %1…</source>
         <translation>正在加载 %1 中的样本…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="388"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="384"/>
         <source>Cannot load: %1</source>
         <translation>无法加载：%1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="399"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="395"/>
         <source>Loaded samples: %n</source>
         <translation>
             <numerusform>已加载样本：%n 个</numerusform>
         </translation>
     </message>
     <message>
-        <location filename="../ui/StereoCalibrationDialog.cpp" line="409"/>
+        <location filename="../ui/StereoCalibrationDialog.cpp" line="405"/>
         <source>Load the samples of</source>
         <translation>加载以下文件夹中的样本</translation>
     </message>

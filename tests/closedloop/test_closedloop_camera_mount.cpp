@@ -230,7 +230,7 @@ class TestCameraMount : public QObject {
         const Run uncalibrated = runOperator(common);
         showContour("contour without the mount", uncalibrated);
 
-        // Measured (seeds 1-3): the picked points 3.0-3.1 mm off the truth, which is the
+        // Measured (seeds 1 and 2): the picked points 3.0-3.1 mm off the truth, which is the
         // calibration's own 1 mm and 0.2 degrees seen from the pick's 700 mm (the plain scene:
         // 0.05 mm); path deviation RMS 3.5 mm, end 3.8 mm from the end point (tolerance 5 mm),
         // standoff RMS 2.1 mm, tilt RMS 2.9 degrees: the plain scene's standoff and tilt
