@@ -5,9 +5,9 @@
 #include "app/RunRecording.h"
 #include "app/RunReport.h"
 #include "app/ScriptedOperator.h"
+#include "app/SimulatedStereoFocus.h"
 #include "app/TruthMeasurement.h"
 #include "core/runtime/CellLoop.h"
-#include "core/stereo/StereoFocusPrediction.h"
 #include "drivers/CameraMountedRobot.h"
 #include "drivers/DriverFactory.h"
 #include "drivers/sim/SimCell.h"
@@ -220,10 +220,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                 return fail(kExitBadInput, s.message());
             const bool wasStarted = scriptedOperator.started();
             const TrackingResult result = loop.processFrame(*frame);
-            // A matching simulated camera matches where the tracker expects its target next.
-            if (scene.camera.matchedDepth && result.observation)
-                cell.setStereoFocus(stereo::predictFocus(*result.observation, camera->intrinsics(),
-                                                         1.0 / scene.camera.fps));
+            focusSimulatedMatcher(cell, result.observation.get(), camera->intrinsics());
             newestCaptureS = frame->timestampS;
             auto go = scriptedOperator.afterFrame(result, loop);
             if (!go) return fail(kExitStopped, go.error());

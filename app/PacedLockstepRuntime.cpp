@@ -1,6 +1,6 @@
 #include "app/PacedLockstepRuntime.h"
 
-#include "core/stereo/StereoFocusPrediction.h"
+#include "app/SimulatedStereoFocus.h"
 
 #include <chrono>
 
@@ -31,8 +31,6 @@ void PacedLockstepRuntime::shutdown() {
 void PacedLockstepRuntime::run() {
     using Clock = std::chrono::steady_clock;
     const double tickS = 1.0 / settings().control.rateHz;
-    const bool matched = cell_->scene().camera.matchedDepth;
-    const double framePeriodS = 1.0 / cell_->scene().camera.fps;
     // Simulated time `t` is due at wallStart + t; when the machine falls behind, wallStart moves
     // on instead, so the cell never bursts to catch up.
     auto wallStart = Clock::now();
@@ -51,10 +49,7 @@ void PacedLockstepRuntime::run() {
         const RobotSample sample = sampleRobot();
         for (const auto& frame : delivered) {
             const TrackingResult result = processFrame(*frame);
-            // A matching simulated camera matches where the tracker expects its target next.
-            if (matched && result.observation)
-                cell_->setStereoFocus(
-                    stereo::predictFocus(*result.observation, intrinsics_, framePeriodS));
+            focusSimulatedMatcher(*cell_, result.observation.get(), intrinsics_);
         }
         controlTick(sample);
     }
