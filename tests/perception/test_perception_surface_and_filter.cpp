@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
 
@@ -30,6 +31,21 @@ SyntheticScene tiltedPlate(double pitchDeg, double rollDeg, double noiseMm = 0.0
     s.plates.push_back(p);
     s.depthNoiseMm = noiseMm;
     return s;
+}
+
+// Starts `f` on a target moving along `at` and shows it whole for `frames` frames at 30 frames/s,
+// with 0.5 mm of noise on each axis; returns the index of the next frame.
+int seenWhole(TargetMotionFilter& f, const std::function<Eigen::Vector3d(double)>& at,
+              std::mt19937& rng, int frames) {
+    std::normal_distribution<double> n(0.0, 0.5);
+    f.initialize(at(0.0), 0.0);
+    int i = 1;
+    for (; i <= frames; ++i) {
+        const double t = i / 30.0;
+        f.predict(t);
+        f.update(at(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
+    }
+    return i;
 }
 }  // namespace
 
@@ -273,14 +289,8 @@ class SurfaceAndFilterTest : public QObject {
             TargetMotionFilter f;
             f.configure(settings);
             std::mt19937 rng(4);
-            std::normal_distribution<double> n(0.0, 0.5);
-            f.initialize(at(0.0), 0.0);
-            int i = 1;
-            for (; i <= 75; ++i) {  // 2.5 s seen whole
-                const double t = i / 30.0;
-                f.predict(t);
-                f.update(at(t, steady) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
-            }
+            int i = seenWhole(  // 2.5 s
+                f, [&](double t) { return at(t, steady); }, rng, 75);
             for (; i <= 84; ++i) {  // partly hidden: the centroid slides toward the visible part
                 const double t = i / 30.0;
                 f.predict(t);
@@ -323,14 +333,7 @@ class SurfaceAndFilterTest : public QObject {
         TargetMotionFilter f;
         f.configure(settings);
         std::mt19937 rng(7);
-        std::normal_distribution<double> n(0.0, 0.5);
-        f.initialize(at(0.0), 0.0);
-        int i = 1;
-        for (; i <= 75; ++i) {  // 2.5 s seen whole
-            const double t = i / 30.0;
-            f.predict(t);
-            f.update(at(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)));
-        }
+        int i = seenWhole(f, at, rng, 75);  // 2.5 s
         f.predict(i / 30.0);
         f.forgetAcceleration();  // hidden: coasts along the turn
         QVERIFY(f.coastingOnArc());
