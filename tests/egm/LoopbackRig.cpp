@@ -37,6 +37,7 @@ LoopbackRig::LoopbackRig(const RigOptions& o) {
 
     commandThread_ = std::thread([this] {
         auto next = std::chrono::steady_clock::now();
+        bool previousAccepted = false;
         while (!quit_) {
             if (commanding_) {
                 RobotCommand c;
@@ -46,7 +47,14 @@ LoopbackRig::LoopbackRig(const RigOptions& o) {
                 c.velocityFeedForward.setZero();
                 c.velocityFeedForward[0] =
                     50.0 * w * std::cos(w * (c.timestampS - commandingSinceS_));
-                driver_->send(c);  // refused while disabled or without a link: that is tested
+                // Refused while disabled or without a link: that is tested.
+                const bool accepted = static_cast<bool>(driver_->send(c));
+                if (accepted && !previousAccepted) {
+                    const auto k = driver_->counters();
+                    std::lock_guard lock(firstAcceptedMutex_);
+                    firstAccepted_.push_back({c.timestampS, k.answered - k.guided});
+                }
+                previousAccepted = accepted;
             }
             next += std::chrono::milliseconds(10);
             std::this_thread::sleep_until(next);
@@ -59,6 +67,11 @@ LoopbackRig::~LoopbackRig() {
     commandThread_.join();
     controller_->stop();
     driver_->disconnect();
+}
+
+std::vector<LoopbackRig::FirstAccepted> LoopbackRig::firstAcceptedSends() const {
+    std::lock_guard lock(firstAcceptedMutex_);
+    return firstAccepted_;
 }
 
 Pose LoopbackRig::targetAt(double t) const {

@@ -9,7 +9,9 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 namespace vgr::egm::test {
 
@@ -40,6 +42,16 @@ class LoopbackRig {
     bool commanding() const { return commanding_; }
     double commandingSinceS() const { return commandingSinceS_; }
 
+    // Each time a command is accepted after the driver refused the previous one (a start after
+    // a lost link): when (driver clock, just before the send) and how many answers the driver
+    // had then sent without a command. Recovery is judged from these, not from the command
+    // thread's own lateness.
+    struct FirstAccepted {
+        double sentS;
+        std::uint64_t unguidedAnswers;
+    };
+    std::vector<FirstAccepted> firstAcceptedSends() const;
+
     // Waits (polling every ms, up to `timeoutS`) until `done` holds; the time it took, or -1.
     static double waitFor(const std::function<bool()>& done, double timeoutS);
 
@@ -50,6 +62,8 @@ class LoopbackRig {
     std::atomic<bool> commanding_{false};
     std::atomic<bool> quit_{false};
     std::atomic<double> commandingSinceS_{0.0};
+    mutable std::mutex firstAcceptedMutex_;
+    std::vector<FirstAccepted> firstAccepted_;
     std::thread commandThread_;
 };
 

@@ -1,8 +1,9 @@
 // The fault matrix: the driver against the virtual controller over loopback UDP with each fault
 // of the fault-injecting path. Per fault: no crash, every answer within the limits, exactly one
 // answer per message that arrived, no motion from a stale command, and for faults that break
-// the link its detection time and the recovery time (first message back -> guided again after
-// an immediate operator start). One ctest test per row (`test_egm_faults faultMatrix:ROW`).
+// the link its detection (against the newest message's age, on the driver's clock) and its
+// recovery (guided again with the first command after an immediate operator start). One ctest test
+// per row (`test_egm_faults faultMatrix:ROW`).
 
 #include <QtTest>
 
@@ -28,7 +29,8 @@ double percentile(std::vector<double> v, double p) {
 
 // Watches the driver every millisecond, as an operator would watch the window: sees the link
 // go and come back, starts again at once when it is back, and checks that the state never
-// shows a stranger's pose.
+// shows a stranger's pose. Its figures are on the driver's clock and counters, so that its own
+// lateness on a loaded machine is not taken for the driver's.
 class LinkWatcher {
   public:
     explicit LinkWatcher(LoopbackRig& rig) : rig_(rig), thread_([this] { run(); }) {}
@@ -36,42 +38,51 @@ class LinkWatcher {
         quit_ = true;
         thread_.join();
     }
-    std::vector<double> detectionMs, recoveryMs;
-    // For each figure, how late this watcher itself was: the time since its previous look at the
-    // state. On a loaded machine its 1 ms sleep stretches, and that is not the driver's delay.
-    std::vector<double> detectionPollGapMs, recoveryPollGapMs;
+    // Detection: the oldest newest-message a healthy state was read with (the read began that
+    // long after the message), and for each loss the youngest it was declared at (the read
+    // ended that long after the last message). A driver judging the 50 ms timeout exactly has
+    // the first below 50 ms and the second above it, at any load.
+    double oldestHealthyMs = 0.0;
+    std::vector<double> lossDeclaredAfterMs;
+    // Recovery: per return of the link, when the operator started again and, when guidance was
+    // first seen, the answers sent until then without a command, and the time.
+    struct Recovery {
+        double startedS;
+        double guidedSeenS = -1.0;
+        std::uint64_t unguidedAnswers = 0;
+    };
+    std::vector<Recovery> recoveries;
     double worstStateOffsetMm = 0.0;  // state vs the controller's own pose
 
   private:
     void run() {
         double lastArrival = -1.0;
         bool healthy = false;
-        double backAt = -1.0;
-        std::uint64_t guidedAtBack = 0;
-        double previousLook = steadyS();
+        bool awaitingGuidance = false;
+        std::uint64_t guidedAtStart = 0;
         while (!quit_) {
+            const double before = steadyS();
             const RobotState s = rig_.driver().state();
             const double now = steadyS();
-            const double gapMs = 1000.0 * (now - previousLook);
-            previousLook = now;
+            const auto k = rig_.driver().counters();
             if (s.linkHealthy) {
+                oldestHealthyMs = std::max(oldestHealthyMs, 1000.0 * (before - s.timestampS));
                 const Pose truth = rig_.controller().snapshot().pose;
                 worstStateOffsetMm = std::max(
                     worstStateOffsetMm, (s.toolInBase.translation() - truth.translation()).norm());
             }
-            if (healthy && !s.linkHealthy) {
-                detectionMs.push_back(1000.0 * (now - lastArrival));
-                detectionPollGapMs.push_back(gapMs);
-            }
+            if (healthy && !s.linkHealthy)
+                lossDeclaredAfterMs.push_back(1000.0 * (now - lastArrival));
             if (!healthy && s.linkHealthy && lastArrival >= 0.0) {
-                backAt = s.timestampS;  // the first message back
-                guidedAtBack = rig_.driver().counters().guided;
+                guidedAtStart = k.guided;
+                recoveries.push_back({steadyS()});
                 rig_.driver().setEnabled(true);  // the operator starts again at once
+                awaitingGuidance = true;
             }
-            if (backAt >= 0.0 && rig_.driver().counters().guided > guidedAtBack) {
-                recoveryMs.push_back(1000.0 * (now - backAt));
-                recoveryPollGapMs.push_back(gapMs);
-                backAt = -1.0;
+            if (awaitingGuidance && k.guided > guidedAtStart) {
+                recoveries.back().guidedSeenS = now;
+                recoveries.back().unguidedAnswers = k.answered - k.guided;
+                awaitingGuidance = false;
             }
             healthy = s.linkHealthy;
             if (s.linkHealthy) lastArrival = s.timestampS;
@@ -168,6 +179,7 @@ class EgmFaultTest : public QObject {
                 ++n;
             }
         }
+        const double stoppedS = steadyS();
         rig.stopCommanding();
         // No motion from a stale command: 0.3 s after the last one the arm stands.
         sleepS(0.3);
@@ -180,20 +192,34 @@ class EgmFaultTest : public QObject {
         const auto v = rig.controller().snapshot();
         const auto lat = rig.driver().replyLatenciesMs();
         const double rms = n > 0 ? std::sqrt(sum2 / n) : -1.0;
-        auto worst = [](const std::vector<double>& x) {
-            return x.empty() ? -1.0 : *std::max_element(x.begin(), x.end());
-        };
-        // The worst figure once the watcher's own lateness at each is taken off (1 ms expected).
-        auto worstLessOwnDelay = [](const std::vector<double>& x, const std::vector<double>& gap) {
-            double w = -1.0;
-            for (std::size_t i = 0; i < x.size(); ++i)
-                w = std::max(w, x[i] - std::max(0.0, gap[i] - 1.0));
-            return w;
-        };
+        const double detectionMs = watcher.lossDeclaredAfterMs.empty()
+                                       ? -1.0
+                                       : *std::min_element(watcher.lossDeclaredAfterMs.begin(),
+                                                           watcher.lossDeclaredAfterMs.end());
+        // Each recovery against the first command the driver accepted after its start: the
+        // answers sent between without a command, and the time from the start to guidance seen
+        // (the command thread's 10 ms period, its scheduling and one message period).
+        const auto accepted = rig.firstAcceptedSends();
+        std::uint64_t worstUnguidedAfterCommand = 0;
+        double recoveryMs = -1.0;
+        int recovered = 0;
+        int returns = 0;  // of the link while commands still came
+        for (const auto& r : watcher.recoveries) {
+            if (r.startedS > stoppedS - 0.05) continue;
+            ++returns;
+            if (r.guidedSeenS < 0.0) continue;
+            const auto first = std::find_if(accepted.begin(), accepted.end(),
+                                            [&](const auto& a) { return a.sentS >= r.startedS; });
+            if (first == accepted.end() || first->sentS > r.guidedSeenS) continue;
+            ++recovered;
+            worstUnguidedAfterCommand =
+                std::max(worstUnguidedAfterCommand, r.unguidedAnswers - first->unguidedAnswers);
+            recoveryMs = std::max(recoveryMs, 1000.0 * (r.guidedSeenS - r.startedS));
+        }
         qInfo(
             "| %-12s | sent %4llu | answered %4llu | dup %3llu late %3llu | bad %3llu | "
             "stranger %3llu | outside limits %llu | stale motion %.4f mm | losses %llu | "
-            "detect max %.1f ms | recover max %.1f ms | reply p50 %.3f p99 %.3f ms | "
+            "detect %.1f ms | recover max %.1f ms | reply p50 %.3f p99 %.3f ms | "
             "tracking rms %.2f mm | resyncs %llu |",
             QTest::currentDataTag(), static_cast<unsigned long long>(v.sent),
             static_cast<unsigned long long>(c.answered),
@@ -201,8 +227,8 @@ class EgmFaultTest : public QObject {
             static_cast<unsigned long long>(c.malformed + c.oversized),
             static_cast<unsigned long long>(c.strangers),
             static_cast<unsigned long long>(v.outsideLimits), staleMotionMm,
-            static_cast<unsigned long long>(c.linkLosses), worst(watcher.detectionMs),
-            worst(watcher.recoveryMs), percentile(lat, 0.5), percentile(lat, 0.99), rms,
+            static_cast<unsigned long long>(c.linkLosses), detectionMs, recoveryMs,
+            percentile(lat, 0.5), percentile(lat, 0.99), rms,
             static_cast<unsigned long long>(c.resyncs));
 
         QCOMPARE(v.outsideLimits, std::uint64_t{0});
@@ -220,16 +246,28 @@ class EgmFaultTest : public QObject {
                  qPrintable(QString("state %1 mm off the arm").arg(watcher.worstStateOffsetMm)));
         if (breaksLink) {
             QVERIFY(c.linkLosses >= 1);
-            QVERIFY(!watcher.detectionMs.empty());
-            // Less the watcher's own lateness (about 1 ms idle): the link is declared lost from
-            // the newest message's age, so as soon as the 50 ms have passed.
-            QVERIFY2(worstLessOwnDelay(watcher.detectionMs, watcher.detectionPollGapMs) <= 51.0,
-                     "link loss seen late");
-            // Guidance resumes with the first command after the start: the rig commands every
-            // 10 ms and the next message is at most 4 ms away (measured up to 14 ms).
-            QVERIFY2(!watcher.recoveryMs.empty() &&
-                         worstLessOwnDelay(watcher.recoveryMs, watcher.recoveryPollGapMs) < 20.0,
-                     "guidance did not resume within 20 ms of the link and a start");
+            QVERIFY(!watcher.lossDeclaredAfterMs.empty());
+            // The link is lost once the newest message is 50 ms old: never shown healthy past
+            // that, never declared lost before it (measured 49.7-49.9 and 50.1-51 ms idle).
+            QVERIFY2(watcher.oldestHealthyMs <= 50.0,
+                     qPrintable(QString("healthy %1 ms after the newest message")
+                                    .arg(watcher.oldestHealthyMs)));
+            QVERIFY2(
+                detectionMs > 50.0,
+                qPrintable(QString("link lost %1 ms after the newest message").arg(detectionMs)));
+            // Guidance resumes with the first command after the start: at most one answer (one
+            // in flight while the command was handed over) goes out without it.
+            QVERIFY2(recovered == returns && recovered >= 1,
+                     qPrintable(QString("%1 of %2 returns of the link guided again")
+                                    .arg(recovered)
+                                    .arg(returns)));
+            QVERIFY2(worstUnguidedAfterCommand <= 1,
+                     qPrintable(QString("%1 answers without the command after it was accepted")
+                                    .arg(worstUnguidedAfterCommand)));
+            qInfo(
+                "recovery: %d returns, at most %llu answers unguided after the first command, "
+                "%.1f ms from the start to guidance seen",
+                recovered, static_cast<unsigned long long>(worstUnguidedAfterCommand), recoveryMs);
         } else {
             QCOMPARE(c.linkLosses, std::uint64_t{0});
         }
