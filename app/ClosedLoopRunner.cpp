@@ -262,11 +262,12 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                     f.perceptionMs = result.perceptionMs;
                     f.pastSettle = !stepMode && now - startedAtS >= cfg.settleS;
                     f.followingPrediction = control.followingPrediction();
+                    f.centreXMm = control.trackingCentreXMm();
                     report.addFrame(f);
                 }
                 if (stepMode && stepT0 >= 0.0) {
                     if (const auto offset = targetOffsetOnAxis(*truth, targetName, step.axis,
-                                                               cfg.control.standoffMm))
+                                                               control.defaultSetpoints()))
                         stepTruth.push_back({frame->timestampS - stepT0, step.amplitude, *offset});
                 }
             }

@@ -110,7 +110,8 @@ void RunReport::addFrame(const TrackedFrame& f) {
     if (!f.pastSettle || target == nullptr) return;
     const Pose inCamera = truth.cameraInBase.inverse() * target->poseInBase;
     const Eigen::Vector3d t = inCamera.translation();
-    lateral_.push_back(std::hypot(t.x(), t.y()));
+    lateral_.push_back(std::hypot(t.x() - f.centreXMm, t.y()));
+    centreXMm_.push_back(f.centreXMm);
     standoff_.push_back(t.z() - in_.standoffMm);
     // Yaw: the target's long axis against the image x axis, modulo the outline's symmetry: a
     // rectangle looks the same turned by 180 degrees, a square by 90.
@@ -184,6 +185,7 @@ std::string RunReport::toJson() const {
     r["sim_duration_s"] = simDurationS_;
     r["frames"] = frames_;
     r["standoff_setpoint_mm"] = in_.standoffMm;
+    putIf(r, "centre_setpoint_x_mm", summary(centreXMm_));
     r["errors_from_s_after_start"] = in_.settleS;
     if (in_.tracksTarget) {
         json target{{"frames_since_start", framesSinceStart_},

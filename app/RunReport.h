@@ -38,6 +38,7 @@ struct TrackedFrame {
     std::optional<double> perceptionMs;  // absent when perception did not run on it
     bool pastSettle = false;             // errors are summarized from here on
     bool followingPrediction = false;    // control followed the track's prediction
+    double centreXMm = 0.0;  // where across the optical axis control holds the target (x, mm)
 };
 
 // One camera frame once a contour has started: the truth under the optical axis.
@@ -105,7 +106,7 @@ class RunReport {
     int identitySwitches_ = 0;
     int wrongObjectFrames_ = 0;
     bool onWrongObject_ = false;
-    std::vector<double> lateral_, standoff_, yawDeg_, tiltDeg_, perceptionMs_;
+    std::vector<double> lateral_, standoff_, yawDeg_, tiltDeg_, perceptionMs_, centreXMm_;
     double yawSymmetryDeg_ = 180.0;  // the tracked outline's, for the yaw error
     std::vector<double> contourStandoff_, contourTiltDeg_, contourSpeed_, pathDeviation_;
     bool contour_ = false;

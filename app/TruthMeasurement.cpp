@@ -20,13 +20,13 @@ std::optional<TruePath> truePathOf(const sim::SimCell& cell, const sim::CellTrut
 }
 
 std::optional<double> targetOffsetOnAxis(const sim::CellTruth& truth, const std::string& targetName,
-                                         Axis axis, double standoffMm) {
+                                         Axis axis, const Vector6d& heldAt) {
     const sim::ObjectTruth* t = truth.find(targetName);
     if (t == nullptr) return std::nullopt;
     const Pose inCamera = truth.cameraInBase.inverse() * t->poseInBase;
     if (!isLinear(axis)) return rpyFromRotation(inCamera.linear())[static_cast<int>(axis) - 3];
     const double offset = inCamera.translation()[static_cast<int>(axis)];
-    return axis == Axis::Z ? offset - standoffMm : offset;
+    return offset - heldAt[static_cast<int>(axis)];
 }
 
 }  // namespace vgr::app

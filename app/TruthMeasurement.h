@@ -4,6 +4,7 @@
 // report (RunReport) is built from these, never from what the camera measured.
 
 #include "core/control/Axis.h"
+#include "core/geometry/Pose.h"
 #include "core/runtime/TrackingStage.h"
 #include "drivers/sim/SimCell.h"
 
@@ -30,9 +31,10 @@ struct TruePath {
 std::optional<TruePath> truePathOf(const sim::SimCell& cell, const sim::CellTruth& truth,
                                    const ContourPoints& picked);
 
-// The target's offset on `axis` in the camera frame (mm; radians for the angles), the standoff
-// taken off z: what a step on that axis moves.
+// The target's offset on `axis` in the camera frame (mm; radians for the angles) from where the
+// loops hold it at rest (`heldAt`, ControlStage::defaultSetpoints): what a step on that axis
+// moves.
 std::optional<double> targetOffsetOnAxis(const sim::CellTruth& truth, const std::string& targetName,
-                                         Axis axis, double standoffMm);
+                                         Axis axis, const Vector6d& heldAt);
 
 }  // namespace vgr::app

@@ -34,6 +34,8 @@ struct ImageOverlay {
     QLineF majorAxis;                  // measured axes through the centroid; null = none
     QLineF minorAxis;
     std::optional<QPointF> selectedPixel;  // the operator's pick (5×5 height sample)
+    // Where the loops hold a target (the crosshair); the image centre when not known.
+    std::optional<QPointF> holdPoint;
     std::optional<QPointF> contourStart;
     std::optional<QPointF> contourEnd;
     QString chosenReason;

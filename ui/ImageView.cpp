@@ -203,7 +203,8 @@ void ImageView::drawOverlay(QPainter& painter) const {
 }
 
 void ImageView::drawCrosshair(QPainter& painter) const {
-    const QPointF c = imageToWidget(QPointF(image_.width() / 2.0, image_.height() / 2.0));
+    const QPointF c = imageToWidget(
+        overlay_.holdPoint.value_or(QPointF(image_.width() / 2.0, image_.height() / 2.0)));
     const double arm = std::max(14.0, 0.06 * image_.width() * scale());
     const double gap = 5.0;
     painter.setPen(QPen(kCrosshairRed, 2));

@@ -368,6 +368,7 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
 
     ImageOverlay overlay;
     if (s.observation) addObservationToOverlay(*s.observation, s.intrinsics, overlay);
+    if (s.holdPointPx) overlay.holdPoint = QPointF(s.holdPointPx->x, s.holdPointPx->y);
     if (selectedPixel_ && modeBar_->pickMode() == PickMode::Track)
         overlay.selectedPixel = QPointF(*selectedPixel_);
     std::optional<ContourPoints> contour;

@@ -54,6 +54,7 @@ void TargetMotionFilter::initialize(const Eigen::Vector3d& positionMm, double ti
     historySize_ = historyNext_ = 0;
     arc_ = Arc{};
     timeS_ = timeS;
+    lastUpdateGated_ = false;
     initialized_ = true;
 }
 
@@ -217,9 +218,25 @@ bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Vector3d&
     return update(z, sigmaMm, configured ? View::Clean : View::Partial);
 }
 
-bool TargetMotionFilter::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& r, View view) {
-    if (!z.allFinite() || !r.allFinite()) return false;
-    const Eigen::Matrix3d s = p_.topLeftCorner<3, 3>() + r;
+bool TargetMotionFilter::update(const Eigen::Vector3d& z,
+                                const Eigen::Matrix3d& measurementCovariance, View view) {
+    if (!z.allFinite() || !measurementCovariance.allFinite()) return false;
+    Eigen::Matrix3d r = measurementCovariance;
+    Eigen::Matrix3d s = p_.topLeftCorner<3, 3>() + r;
+    // A measurement far outside what the prediction allows (a partial view whose cut was taken
+    // for a true edge, a blob that is the target merged with a neighbour) moves the estimate no
+    // further than one on the gate would: its covariance is inflated until it sits on the gate
+    // (a Huber-like robust update). Taken whole, one such view 47 mm off gave the velocity
+    // 4000 mm/s, and the prediction ran off. A target that really moved so is followed within
+    // a few frames, as the prediction's own uncertainty grows with each one not taken whole.
+    const Eigen::Vector3d innovation = z - x_.head<3>();
+    const double d2 = innovation.dot(s.ldlt().solve(innovation));
+    const double gate2 = settings_.outlierGateSigma * settings_.outlierGateSigma;
+    lastUpdateGated_ = std::isfinite(d2) && d2 > gate2;
+    if (lastUpdateGated_) {
+        r += (d2 / gate2 - 1.0) * s;
+        s = p_.topLeftCorner<3, 3>() + r;
+    }
     const Eigen::Matrix<double, 9, 3> k = p_.leftCols<3>() * s.inverse();
     const State x = x_ + k * (z - x_.head<3>());
     Covariance ikh = Covariance::Identity();

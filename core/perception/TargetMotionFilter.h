@@ -53,6 +53,9 @@ class TargetMotionFilter {
         double steadyTurnTolerance = 0.3;
         // An arc starts from a clean view at most this old.
         double maxArcGapS = 0.6;
+        // A measurement further than this from the prediction (in sigmas of their combined
+        // uncertainty) is taken as one on the gate would be (update()).
+        double outlierGateSigma = 5.0;
     };
     void configure(const Settings& settings);
     // A fixed acceleration level (no curvature term).
@@ -97,6 +100,10 @@ class TargetMotionFilter {
     Eigen::Vector3d measurementSigma() const {
         return Eigen::Vector3d::Constant(settings_.measurementNoiseMm);
     }
+
+    // Whether the last update's measurement lay beyond the outlier gate (and was taken only as
+    // far as the gate): the tracker then reports the filter's x, y, not the measurement's.
+    bool lastUpdateGated() const { return lastUpdateGated_; }
 
     Eigen::Vector3d position() const { return x_.head<3>(); }
     Eigen::Vector3d velocity() const { return x_.segment<3>(3); }
@@ -146,6 +153,7 @@ class TargetMotionFilter {
     int historyNext_ = 0;
     Arc arc_;
     double timeS_ = 0.0;
+    bool lastUpdateGated_ = false;
     bool initialized_ = false;
 };
 

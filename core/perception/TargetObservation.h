@@ -95,6 +95,9 @@ struct TargetObservation {
     Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();       // camera frame, from the filter
     Eigen::Vector3d accelerationMmS2 = Eigen::Vector3d::Zero();  // camera frame, from the filter
     double heightMm = 0.0;  // camera z of the target: the band-pass centre for the next frame
+    // The target's outline lengths along its major and minor axes (mm), learnt from whole
+    // views; zero until it was seen whole.
+    Eigen::Vector2d sizeMm = Eigen::Vector2d::Zero();
     double secondsSinceMeasured = 0.0;
     // Occluded: the track is confident enough that control may follow its prediction for a
     // short while (SafetyLimits::predictionFollowMaxS): a steady motion model and a clean view

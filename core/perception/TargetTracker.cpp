@@ -207,7 +207,22 @@ void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
     obs.quality.trusted = {};
 }
 
+void TargetTracker::distrustOutlier(TargetObservation& obs) const {
+    // The filter took the measurement only as far as its gate: the blob is not where the target
+    // can be (merged with a neighbour, or a cut taken for an edge). Control then follows the
+    // filter's x, y, not the blob's, and the reason says so.
+    const double offMm = (obs.pose.translation().head<2>() - filter_.position().head<2>()).norm();
+    obs.pose.translation().head<2>() = filter_.position().head<2>();
+    obs.quality.trusted[static_cast<int>(PoseAxis::X)] = false;
+    obs.quality.trusted[static_cast<int>(PoseAxis::Y)] = false;
+    obs.quality.positionSigmaMm = filter_.positionSigmaMm();
+    char text[96];
+    std::snprintf(text, sizeof text, "; its centre %.0f mm from the track: not taken", offMm);
+    obs.reason += text;
+}
+
 TargetObservation TargetTracker::finish(TargetObservation obs) const {
+    obs.sizeMm = sizeMm_;
     const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() &&
                         obs.accelerationMmS2.allFinite() && std::isfinite(obs.rollRad) &&
                         std::isfinite(obs.pitchRad) && std::isfinite(obs.yawRad) &&
@@ -282,6 +297,10 @@ bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate&
         return false;
     }
     if (!filter_.update(est->centreMm, est->covarianceMm2)) return false;
+    if (filter_.lastUpdateGated()) {
+        distrustOutlier(obs);
+        return true;
+    }
     TargetQuality& q = obs.quality;
     q.positionFromEdges = true;
     q.trueEdges =
@@ -477,6 +496,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             filter_.update(
                 obs.pose.translation(), Eigen::Vector3d(sigmaXy, sigmaXy, sigma),
                 clean ? TargetMotionFilter::View::Clean : TargetMotionFilter::View::Partial);
+            if (xyMeasured && filter_.lastUpdateGated()) distrustOutlier(obs);
             if (!xyMeasured) obs.pose.translation().head<2>() = filter_.position().head<2>();
             obs.quality.positionSigmaMm = xyMeasured ? sigmaXy : filter_.positionSigmaMm();
         }
@@ -484,7 +504,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         obs.accelerationMmS2 = filter_.acceleration();
         obs.status = TargetStatus::Locked;
         const double maxRatio = 1.0 / config_.sizeGateRatio;
-        if (a.areaRatio >= 0.9 && a.areaRatio <= maxRatio) {
+        if (a.areaRatio >= 0.9 && a.areaRatio <= maxRatio && !filter_.lastUpdateGated()) {
             // Follow slow changes of the visible size (tilt, a new reference after a partial view).
             const double z = obs.pose.translation().z();
             const double areaAtReference = candidates_[a.chosen].blob.areaPx *

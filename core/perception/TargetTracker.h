@@ -70,6 +70,7 @@ class TargetTracker {
     SurfaceMeasurement lastMeasurement_;
     void fillPredicted(TargetObservation& obs, double timeS) const;
     double continuousYaw(double axisRad) const;
+    void distrustOutlier(TargetObservation& obs) const;
     TargetObservation finish(TargetObservation obs) const;
     PartialViewInput partialViewInput(const Frame& frame, const BlobCandidate& chosen,
                                       const TargetObservation& obs) const;

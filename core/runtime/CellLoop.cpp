@@ -13,6 +13,12 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
+// Control places a tracked target where both cameras see it (ControlSettings::camera).
+RuntimeSettings withCamera(RuntimeSettings settings, const Intrinsics& intrinsics) {
+    settings.control.camera = intrinsics;
+    return settings;
+}
+
 }  // namespace
 
 CellLoop::CellLoop(Mailbox<Frame>& frames, Intrinsics intrinsics, RobotPort robot,
@@ -20,7 +26,7 @@ CellLoop::CellLoop(Mailbox<Frame>& frames, Intrinsics intrinsics, RobotPort robo
     : frames_(frames),
       intrinsics_(intrinsics),
       robot_(std::move(robot)),
-      settings_(std::move(settings)),
+      settings_(withCamera(std::move(settings), intrinsics)),
       tracking_(settings_.perception, cameraPoses_),
       control_(settings_.gains, settings_.limits, settings_.control, cameraPoses_),
       gainsCopy_(settings_.gains),
@@ -235,6 +241,13 @@ void CellLoop::publishSnapshot(double nowS, const RobotState& robot,
     snap->statusText = control_.statusText();
     snap->frame = frames_.latest();
     snap->intrinsics = intrinsics_;
+    {
+        const Vector6d held = control_.defaultSetpoints();
+        snap->heldAtMm = held.head<3>();
+        if (held[2] > 0.0)
+            snap->holdPointPx = cv::Point2d(intrinsics_.cx + intrinsics_.fx * held[0] / held[2],
+                                            intrinsics_.cy + intrinsics_.fy * held[1] / held[2]);
+    }
     snap->observation = observation;
     snap->robot = robot;
     if (robot_.linkStatus) snap->link = robot_.linkStatus();

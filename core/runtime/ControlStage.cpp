@@ -20,6 +20,13 @@ double ageOf(double nowS, double stampS) {
 
 }  // namespace
 
+double trackingCentreXMm(const Intrinsics& camera, double standoffMm, double radiusMm) {
+    if (!(standoffMm > 0.0) || !(camera.fx > 0.0) || !(radiusMm > 0.0)) return 0.0;
+    // The target's left edge, cx + f (x - r) / z, at or right of the band's edge, f B / z.
+    const double needed = camera.baselineMm + radiusMm - camera.cx * standoffMm / camera.fx;
+    return std::clamp(needed, 0.0, 0.5 * camera.baselineMm);
+}
+
 ControlStage::ControlStage(const GainProfile& gains, const SafetyLimits& limits,
                            const ControlSettings& settings, const PoseHistory& cameraPoses)
     : settings_(settings),
@@ -34,6 +41,7 @@ Vector6d ControlStage::defaultSetpoints() const {
     Vector6d s = Vector6d::Zero();
     const bool contour =
         mode_ == OperatorMode::ContourApproach || mode_ == OperatorMode::ContourRunning;
+    s[0] = contour ? 0.0 : trackingCentreXMm_;
     s[2] = contour ? settings_.contourStandoffMm : settings_.standoffMm;
     return s;
 }
@@ -344,6 +352,15 @@ ControlOutput ControlStage::tick(double nowS, const RobotState& robot,
     if (mode_ == OperatorMode::Calibrating) return tickCalibration(nowS, robot);
 
     const bool haveObs = observation != nullptr;
+    if (haveObs && settings_.camera && observation->sizeMm.minCoeff() > 0.0) {
+        // The target's size is known once it was seen whole: place it where both cameras see it.
+        const double x = vgr::trackingCentreXMm(*settings_.camera, settings_.standoffMm,
+                                                0.5 * observation->sizeMm.norm());
+        if (std::abs(x - trackingCentreXMm_) > 0.5) {
+            trackingCentreXMm_ = x;
+            if (mode_ == OperatorMode::Tracking) servo_.setSetpoints(defaultSetpoints());
+        }
+    }
     const bool newObs = haveObs && observation->frameSequence != lastObservationSeq_;
     if (haveObs) lastObservationSeq_ = observation->frameSequence;
     const bool measured =

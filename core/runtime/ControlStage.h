@@ -25,6 +25,9 @@ namespace vgr {
 struct ControlSettings {
     double rateHz = 100.0;
     double standoffMm = 600.0;  // set distance from the lens to the target surface
+    // The camera, when known (the cell loop sets it): a tracked target is then held where both
+    // cameras see it whole (trackingCentreXMm below). Without it, on the optical axis.
+    std::optional<Intrinsics> camera;
     // Contour following orbits the surface at its set distance, so a slope swings the tool by
     // the distance times the slope's angle: from 600 mm the car's windscreen (48 degrees) swings
     // it back and forth by 450 mm, into the arm's speed limit, and the image centre then sweeps
@@ -43,6 +46,15 @@ struct ControlSettings {
     double contourSettleS = 0.3;
     ServoOptions servo;
 };
+
+// Where tracking holds a target across the left camera's optical axis (x, mm), at distance
+// `standoffMm`, for a target whose outline fits in a circle of `radiusMm`. Depth exists only
+// where both cameras see: the left image's columns u < f B / z have no partner in the right one.
+// A plate that fills half the image at 400 mm (90 mm baseline), held on the optical axis,
+// reaches into that band and is measured only in part. So the target stays on the optical axis
+// while it fits beside the band, and otherwise moves right just enough, at most to the stereo
+// head's centre line (half the baseline: the middle of the overlap at any distance).
+double trackingCentreXMm(const Intrinsics& camera, double standoffMm, double radiusMm);
 
 struct ControlOutput {
     std::optional<RobotCommand> command;
@@ -84,6 +96,11 @@ class ControlStage {
     // target (SafetyLimits::predictionFollowMaxS), not on a measurement.
     bool followingPrediction() const { return following_; }
     const ControlSettings& settings() const { return settings_; }
+    // Where the loops hold the target in the current mode, at rest: x, y, standoff (mm), and
+    // the angles (zero). Idle shows tracking's.
+    Vector6d defaultSetpoints() const;
+    // Where tracking holds the target across the optical axis now (trackingCentreXMm()).
+    double trackingCentreXMm() const { return trackingCentreXMm_; }
     // Builds the step-test and auto-tune snapshots (allocates): call after the command has been
     // sent, at the GUI's rate, never inside tick().
     void refreshSnapshots(double nowS);
@@ -120,10 +137,10 @@ class ControlStage {
     void recordStep(double nowS, const TargetObservation& obs, bool newObservation);
     void advanceAutotune(double nowS, double dt);
     void advanceContour(double nowS, const TargetObservation& obs, ServoInput& in);
-    Vector6d defaultSetpoints() const;
     double dtSince(double nowS);
 
     ControlSettings settings_;
+    double trackingCentreXMm_ = 0.0;
     HoldSummary holds_;
     const PoseHistory& cameraPoses_;
     PoseServo servo_;

@@ -100,6 +100,10 @@ struct SessionSnapshot {
     std::string statusText;  // reason when lost or faulted; else a short description
     std::shared_ptr<const Frame> frame;
     Intrinsics intrinsics;
+    // Where the loops hold a target in the left image (ControlStage::defaultSetpoints): the
+    // crosshair.
+    std::optional<cv::Point2d> holdPointPx;
+    Eigen::Vector3d heldAtMm = Eigen::Vector3d::Zero();  // the same in the camera frame
     std::shared_ptr<const TargetObservation> observation;
     RobotState robot;
     RobotLinkStatus link;  // empty protocol: the driver reports no link

@@ -113,4 +113,14 @@ Eigen::Vector3d CellWindowFixture::cameraInBase() const {
     return c.truthAt(c.now()).cameraInBase.translation();
 }
 
+Eigen::Vector3d CellWindowFixture::inCameraFrame(const Eigen::Vector3d& pointInBase) const {
+    const sim::SimCell& c = *cell_->simCell();
+    return c.truthAt(c.now()).cameraInBase.inverse() * pointInBase;
+}
+
+double CellWindowFixture::trackingCentreXMm() const {
+    const auto s = cell_->session().snapshot();
+    return s ? s->heldAtMm.x() : 0.0;
+}
+
 }  // namespace vgr::test

@@ -61,6 +61,10 @@ class CellWindowFixture {
     Eigen::Vector3d objectInBase(const std::string& name) const;
     // The true left-camera position (base frame) now.
     Eigen::Vector3d cameraInBase() const;
+    // A base-frame point in the left camera's frame, now (mm).
+    Eigen::Vector3d inCameraFrame(const Eigen::Vector3d& pointInBase) const;
+    // Where tracking holds its target across the optical axis now (x, mm; the snapshot's).
+    double trackingCentreXMm() const;
 
   private:
     QTemporaryDir settingsDir_;

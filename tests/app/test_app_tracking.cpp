@@ -18,10 +18,11 @@ using namespace vgr;
 
 namespace {
 
-// Horizontal distance (base x, y) from the camera to the target: what tracking drives to zero.
+// The target's distance across the optical axis from where tracking holds it (the stereo
+// centre line): what tracking drives to zero.
 double lateralOffsetMm(test::CellWindowFixture& app) {
-    const Eigen::Vector3d d = app.trackTargetInBase() - app.cameraInBase();
-    return std::hypot(d.x(), d.y());
+    const Eigen::Vector3d t = app.inCameraFrame(app.trackTargetInBase());
+    return std::hypot(t.x() - app.trackingCentreXMm(), t.y());
 }
 
 double speedMmS(const SessionSnapshot& s) { return s.robot.toolVelocity.head<3>().norm(); }
