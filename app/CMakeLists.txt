@@ -35,7 +35,7 @@ add_library(vgr_app STATIC
   TruthMeasurement.h TruthMeasurement.cpp
   CellSession.h CellSession.cpp
   PacedLockstepRuntime.h PacedLockstepRuntime.cpp
-  SimulatedStereoFocus.h
+  StereoMatcherFocus.h
   GuiMain.h GuiMain.cpp)
 add_library(vgr::app ALIAS vgr_app)
 vgr_set_warnings(vgr_app)

@@ -1,5 +1,6 @@
 #include "app/CellSession.h"
 
+#include "app/StereoMatcherFocus.h"
 #include "drivers/CameraMountedRobot.h"
 #include "drivers/playback/PlaybackCamera.h"
 #include "drivers/sim/SimCell.h"
@@ -95,6 +96,13 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
         return R::failure("robot: " + s.message());
     if (Status s = d.robot->setEnabled(true); !s && robotRequired)
         return R::failure("robot: " + s.message());
+    // A simulated matching camera takes the cell file's matcher too (its scene's otherwise), so
+    // that the block the Stereo tab saves is the one the cell runs on when opened again.
+    if (StereoMatching* matching = d.camera->stereoMatching();
+        matching && cellFile.stereoMatcher && simulator) {
+        if (Status s = matching->setMatcherSettings(*cellFile.stereoMatcher); !s)
+            return R::failure(s.message());
+    }
     if (Status s = d.camera->start(); !s) return R::failure("camera: " + s.message());
 
     std::shared_ptr<Robot> robot = d.robot;
@@ -115,6 +123,13 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
         cell->realtime_ = std::make_unique<RealtimeRuntime>(d.camera->frames(),
                                                             d.camera->intrinsics(), port, settings);
         cell->loop_ = cell->realtime_.get();
+        if (d.camera->stereoMatching()) {
+            std::shared_ptr<Camera> camera = d.camera;
+            const Intrinsics intrinsics = camera->intrinsics();
+            cell->realtime_->setAfterFrameHook([camera, intrinsics](const TrackingResult& r) {
+                focusStereoMatcher(*camera, r.observation.get(), intrinsics);
+            });
+        }
         cell->realtime_->start();
     }
     return cell;
@@ -137,6 +152,8 @@ CellFile CellSession::currentCell() const {
     cell.motionLimits = config_.limits;
     cell.watchdog = config_.limits;
     cell.perception = config_.perception;
+    if (StereoMatching* matching = drivers_.camera->stereoMatching())
+        cell.stereoMatcher = matching->matcherSettings();
     if (!cell.robotLatencyS && !cell.robotUri.empty())
         cell.robotLatencyS = config_.control.robotLatencyS;
     return cell;

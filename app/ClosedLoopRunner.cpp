@@ -5,7 +5,7 @@
 #include "app/RunRecording.h"
 #include "app/RunReport.h"
 #include "app/ScriptedOperator.h"
-#include "app/SimulatedStereoFocus.h"
+#include "app/StereoMatcherFocus.h"
 #include "app/TruthMeasurement.h"
 #include "core/runtime/CellLoop.h"
 #include "drivers/CameraMountedRobot.h"
@@ -220,7 +220,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                 return fail(kExitBadInput, s.message());
             const bool wasStarted = scriptedOperator.started();
             const TrackingResult result = loop.processFrame(*frame);
-            focusSimulatedMatcher(cell, result.observation.get(), camera->intrinsics());
+            focusStereoMatcher(*camera, result.observation.get(), camera->intrinsics());
             newestCaptureS = frame->timestampS;
             auto go = scriptedOperator.afterFrame(result, loop);
             if (!go) return fail(kExitStopped, go.error());

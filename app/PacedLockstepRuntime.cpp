@@ -1,6 +1,6 @@
 #include "app/PacedLockstepRuntime.h"
 
-#include "app/SimulatedStereoFocus.h"
+#include "app/StereoMatcherFocus.h"
 
 #include <chrono>
 
@@ -49,7 +49,7 @@ void PacedLockstepRuntime::run() {
         const RobotSample sample = sampleRobot();
         for (const auto& frame : delivered) {
             const TrackingResult result = processFrame(*frame);
-            focusSimulatedMatcher(*cell_, result.observation.get(), intrinsics_);
+            focusStereoMatcher(*cell_->camera(), result.observation.get(), intrinsics_);
         }
         controlTick(sample);
     }

@@ -7,7 +7,7 @@ target_link_libraries(vgr_drivers
   PRIVATE nlohmann_json::nlohmann_json opencv_imgcodecs)
 
 target_sources(vgr_drivers PRIVATE
-  Camera.h
+  Camera.h StereoMatching.h
   Robot.h
   RobotLimits.h RobotLimits.cpp
   CameraMountedRobot.h CameraMountedRobot.cpp

@@ -5,6 +5,7 @@
 #include "core/camera/Frame.h"
 #include "core/common/Status.h"
 #include "core/runtime/Mailbox.h"
+#include "drivers/StereoMatching.h"
 
 #include <functional>
 #include <string>
@@ -26,6 +27,9 @@ class Camera {
     virtual std::string describe() const = 0;
     // Called from the driver's thread, once per incident, with a message for the operator.
     virtual void setErrorHandler(ErrorHandler handler) = 0;
+    // The camera's stereo matcher (drivers/StereoMatching.h); nullptr when its depth comes
+    // from elsewhere (the ray-cast simulator, a recording).
+    virtual StereoMatching* stereoMatching() { return nullptr; }
 };
 
 }  // namespace vgr

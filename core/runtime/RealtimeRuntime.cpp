@@ -66,6 +66,7 @@ void RealtimeRuntime::trackerLoop() {
         m.lastFrameSequence = frame->sequence;
         ++m.framesProcessed;
         const TrackingResult result = processFrame(*frame);
+        if (afterFrame_) afterFrame_(result);
         if (result.perceptionMs) m.perceptionMs.record(*result.perceptionMs);
         newestProcessedCaptureS_ = frame->timestampS;
     }

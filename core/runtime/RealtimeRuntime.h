@@ -43,6 +43,12 @@ class RealtimeRuntime final : public CellLoop {
                     RuntimeSettings settings);
     ~RealtimeRuntime() override;
 
+    // Called on the tracker thread after each frame's perception (a stereo camera's focus comes
+    // from here); set before start().
+    void setAfterFrameHook(std::function<void(const TrackingResult&)> hook) {
+        afterFrame_ = std::move(hook);
+    }
+
     void start();
     // Stops the robot, then joins both threads (each wakes at least every 50 ms).
     void shutdown();
@@ -60,6 +66,7 @@ class RealtimeRuntime final : public CellLoop {
     void controlLoop();
 
     Mailbox<Frame>& frames_;
+    std::function<void(const TrackingResult&)> afterFrame_;
     std::function<double()> clock_;  // the robot port's, for the latencies
     std::atomic<bool> quit_{false};
     std::thread trackerThread_;

@@ -10,3 +10,5 @@ target_sources(vgr_core PRIVATE
   DisparityEvaluation.h DisparityEvaluation.cpp)
 target_sources(vgr_core PRIVATE
   StereoFocusPrediction.h StereoFocusPrediction.cpp)
+target_sources(vgr_core PRIVATE
+  StereoMatcherControls.h StereoMatcherControls.cpp)

@@ -46,6 +46,7 @@ struct StereoResult {
     cv::Mat cloud;        // CV_32FC3, mm, rectified left camera frame; (0,0,0) where unmatched
     StereoTiming timing;
     cv::Rect matchedRegion;  // the focus region matched at full quality (empty: none)
+    int fullFrameScale = 1;  // the full frame was matched at 1 / this of the resolution
 };
 
 // Points of a disparity map through Q (`offset`: the map's top-left pixel in the full image),
@@ -61,6 +62,9 @@ class StereoPipeline {
 
     const StereoRectification& rectification() const { return rectification_; }
     const StereoMatcherSettings& settings() const { return matcher_.settings(); }
+    // Other settings from the next pair on (the matcher is made again); checked first, the
+    // message names the field at fault and the settings in use stay.
+    Status setMatcherSettings(const StereoMatcherSettings& settings);
     // The rectified left camera, as the driver reports it.
     const Intrinsics& intrinsics() const { return rectification_.rectifiedIntrinsics(); }
 

@@ -42,13 +42,16 @@ SimCellCore::SimCellCore(Scene scene, std::uint64_t seed)
         auto pipeline = stereo::StereoPipeline::create(
             stereo::StereoRectification::alreadyRectified(intrinsics_), scene_.camera.matcher);
         // The parser checked the settings; a failure here is a programming error.
-        if (pipeline) matcher_ = std::move(pipeline).value();
+        if (pipeline) {
+            matcher_ = std::move(pipeline).value();
+            matcherControls_ =
+                std::make_unique<stereo::StereoMatcherControls>(matcher_->settings());
+        }
     }
 }
 
 void SimCellCore::setStereoFocus(std::optional<stereo::StereoFocus> focus) {
-    std::lock_guard lock(focusMutex_);
-    focus_ = std::move(focus);
+    if (matcherControls_) matcherControls_->setFocus(focus);
 }
 
 // ---- clock ----------------------------------------------------------------------------------
@@ -107,16 +110,8 @@ std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index,
     if (matcher_) {
         // The cloud a real stereo camera would give: matched on the rendered pair (checked
         // to be the pipeline's size when the scene was read).
-        std::optional<stereo::StereoFocus> focus;
-        {
-            std::lock_guard lock(focusMutex_);
-            focus = focus_;
-        }
-        if (focus)
-            matcher_->processFocused(frame->left, frame->right, *focus, {}, matched_);
-        else
-            matcher_->process(frame->left, frame->right, matched_);
-        frame->cloud = matched_.cloud.clone();
+        (void)matcherControls_->runStereoStep(*matcher_, frame->left, frame->right, matched_,
+                                              *frame);
     }
 
     CellTruth truth;

@@ -9,6 +9,7 @@
 // the lockstep caller, or the camera thread while real time runs (advanceTo is refused then).
 
 #include "core/robot/RobotTypes.h"
+#include "core/stereo/StereoMatcherControls.h"
 #include "core/stereo/StereoPipeline.h"
 #include "drivers/Camera.h"
 #include "drivers/sim/ObjectMotion.h"
@@ -52,6 +53,9 @@ class SimCellCore {
     std::optional<CellTruth> truthOfFrame(std::uint64_t sequence) const;
     void setObjectOverride(const std::string& name, std::optional<Pose> poseInBase);
     void setStereoFocus(std::optional<stereo::StereoFocus> focus);
+    // With "depth": "matched": the matcher's focus and settings (drivers/StereoMatching.h);
+    // nullptr for a ray-cast camera.
+    stereo::StereoMatcherControls* matcherControls() { return matcherControls_.get(); }
     void followExternalTool(std::function<Pose(double)> source);
     std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& pointInBase) const;
     std::optional<Eigen::Vector3d> surfacePointAtPixel(const CellTruth& truth,
@@ -99,9 +103,8 @@ class SimCellCore {
     // With "depth": "matched": the stereo camera's pipeline, run on the rendered pair; used by
     // whichever thread renders (as the renderer is).
     std::unique_ptr<stereo::StereoPipeline> matcher_;
+    std::unique_ptr<stereo::StereoMatcherControls> matcherControls_;  // with matcher_
     stereo::StereoResult matched_;
-    std::mutex focusMutex_;
-    std::optional<stereo::StereoFocus> focus_;
 
     mutable std::mutex robotMutex_;
     RobotDynamics dynamics_;

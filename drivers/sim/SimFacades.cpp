@@ -30,6 +30,30 @@ void SimCamera::setErrorHandler(ErrorHandler handler) {
     core_->setCameraErrorHandler(std::move(handler));
 }
 
+StereoMatching* SimCamera::stereoMatching() { return core_->matcherControls() ? this : nullptr; }
+
+void SimCamera::setStereoFocus(std::optional<stereo::StereoFocus> focus) {
+    core_->setStereoFocus(focus);
+}
+
+Status SimCamera::setMatcherSettings(const stereo::StereoMatcherSettings& settings) {
+    if (!core_->matcherControls())
+        return Status::failure("this simulated camera ray-casts its depth: it has no matcher");
+    return core_->matcherControls()->requestSettings(settings);
+}
+
+stereo::StereoMatcherSettings SimCamera::matcherSettings() const {
+    const auto* controls = core_->matcherControls();
+    return controls ? controls->settings() : core_->scene().camera.matcher;
+}
+
+std::shared_ptr<const stereo::StereoView> SimCamera::newestStereoView() const {
+    const auto* controls = core_->matcherControls();
+    return controls ? controls->newestView() : nullptr;
+}
+
+double SimCamera::frameIntervalS() const { return 1.0 / core_->scene().camera.fps; }
+
 SimRobot::SimRobot(std::shared_ptr<SimCellCore> core) : core_(std::move(core)) {}
 
 Status SimRobot::connect() { return core_->robotConnect(); }

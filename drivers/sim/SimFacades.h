@@ -12,7 +12,7 @@ namespace vgr::sim {
 class SimCell;
 class SimCellCore;
 
-class SimCamera final : public Camera {
+class SimCamera final : public Camera, public StereoMatching {
   public:
     explicit SimCamera(std::shared_ptr<SimCellCore> core);
     // Lockstep: enables frame publishing; real time: the cell's camera thread starts rendering.
@@ -23,6 +23,14 @@ class SimCamera final : public Camera {
     FrameMailbox& frames() override;
     std::string describe() const override;
     void setErrorHandler(ErrorHandler handler) override;
+    // Only with "depth": "matched"; a ray-cast camera has no matcher.
+    StereoMatching* stereoMatching() override;
+
+    void setStereoFocus(std::optional<stereo::StereoFocus> focus) override;
+    Status setMatcherSettings(const stereo::StereoMatcherSettings& settings) override;
+    stereo::StereoMatcherSettings matcherSettings() const override;
+    double frameIntervalS() const override;
+    std::shared_ptr<const stereo::StereoView> newestStereoView() const override;
 
     // The cell this camera belongs to, when it was made by SimCell::create.
     void setOwner(std::weak_ptr<SimCell> owner) { owner_ = std::move(owner); }

@@ -1,6 +1,7 @@
 #include "drivers/stereo/StereoCamera.h"
 
 #include "core/calibration/StereoCalibrationFile.h"
+#include "core/stereo/StereoMatcherControls.h"
 #include "core/stereo/StereoPipeline.h"
 #include "drivers/stereo/StereoCapture.h"
 
@@ -23,9 +24,10 @@ std::chrono::steady_clock::duration seconds(double s) {
 struct StereoCamera::Shared {
     StereoCameraSettings settings;
     std::function<double()> clock;
-    std::unique_ptr<StereoPipeline> pipeline;  // the worker's once started
-    std::unique_ptr<StereoCapture> capture;    // the worker's once started
-    Intrinsics intrinsics;                     // fixed before the worker starts
+    std::unique_ptr<StereoPipeline> pipeline;         // the worker's once started
+    std::unique_ptr<StereoCapture> capture;           // the worker's once started
+    Intrinsics intrinsics;                            // fixed before the worker starts
+    std::unique_ptr<StereoMatcherControls> controls;  // made with the pipeline
     FrameMailbox frames;
 
     std::atomic<bool> stopRequested{false};
@@ -88,6 +90,7 @@ Result<std::shared_ptr<StereoCamera>> StereoCamera::create(const StereoCameraSet
             "(rectified=FOCAL_PX,CX,CY,BASELINE_MM)");
     }
     shared->intrinsics = shared->pipeline->intrinsics();
+    shared->controls = std::make_unique<StereoMatcherControls>(shared->pipeline->settings());
     return std::shared_ptr<StereoCamera>(new StereoCamera(std::move(shared)));
 }
 
@@ -143,6 +146,27 @@ std::string StereoCamera::describe() const {
 void StereoCamera::setErrorHandler(ErrorHandler handler) {
     std::lock_guard lock(shared_->handlerMutex);
     shared_->handler = std::move(handler);
+}
+
+void StereoCamera::setStereoFocus(std::optional<StereoFocus> focus) {
+    shared_->controls->setFocus(focus);
+}
+
+Status StereoCamera::setMatcherSettings(const StereoMatcherSettings& settings) {
+    return shared_->controls->requestSettings(settings);
+}
+
+StereoMatcherSettings StereoCamera::matcherSettings() const {
+    return shared_->controls->settings();
+}
+
+double StereoCamera::frameIntervalS() const {
+    const double fps = shared_->settings.fps;
+    return fps > 0.0 ? 1.0 / fps : 1.0 / 30.0;
+}
+
+std::shared_ptr<const StereoView> StereoCamera::newestStereoView() const {
+    return shared_->controls->newestView();
 }
 
 StereoCameraHealth StereoCamera::health() const {
@@ -220,13 +244,13 @@ void StereoCamera::Shared::run() {
             continue;
         }
         lastPair = Clock::now();
-        pipeline->process(left, right, result);  // the pair was checked above
         Frame frame;
         frame.sequence = ++sequence;
         frame.timestampS = captureS;
+        // The pair was checked above.
+        (void)controls->runStereoStep(*pipeline, left, right, result, frame);
         frame.left = result.left.data == left.data ? left : result.left.clone();
         frame.right = result.right.data == right.data ? right : result.right.clone();
-        frame.cloud = result.cloud.clone();
         frames.publish(std::make_shared<const Frame>(std::move(frame)));
         if (incidentOpen) {
             report("frames again");

@@ -10,6 +10,11 @@
 // again every reopenIntervalS; when it delivers again, the handler hears that too.
 // stop() waits for the worker at most kStopWaitS; a worker stuck inside the capture (a hung
 // device) is left to finish on its own with everything it uses.
+//
+// Focused matching (StereoMatching): the tracker's predicted region and disparity band are
+// matched at full quality every frame, the full frame at half resolution for re-acquisition
+// and the operator's view; without a focus the full frame at full quality. Focus and matcher
+// settings are messages the worker picks up before its next pair.
 
 #include "drivers/Camera.h"
 #include "drivers/stereo/StereoCameraSettings.h"
@@ -31,7 +36,7 @@ struct StereoCameraHealth {
     std::string lastProblem;
 };
 
-class StereoCamera final : public Camera {
+class StereoCamera final : public Camera, public StereoMatching {
   public:
     static constexpr double kStopWaitS = 2.0;
 
@@ -49,6 +54,13 @@ class StereoCamera final : public Camera {
     FrameMailbox& frames() override;
     std::string describe() const override;
     void setErrorHandler(ErrorHandler handler) override;
+    StereoMatching* stereoMatching() override { return this; }
+
+    void setStereoFocus(std::optional<StereoFocus> focus) override;
+    Status setMatcherSettings(const StereoMatcherSettings& settings) override;
+    StereoMatcherSettings matcherSettings() const override;
+    double frameIntervalS() const override;
+    std::shared_ptr<const StereoView> newestStereoView() const override;
 
     StereoCameraHealth health() const;
 

@@ -18,3 +18,8 @@ vgr_stereo_test(test_stereo_rectification unit opencv_imgproc)
 vgr_stereo_test(test_stereo_camera_driver integration vgr::drivers opencv_imgcodecs)
 set_tests_properties(test_stereo_camera_driver PROPERTIES LABELS "integration;threads"
   ENVIRONMENT "OPENCV_LOG_LEVEL=ERROR")
+# The stereo camera's focused matching on recorded 640x480 pairs: as good at the target as the
+# full frame, and faster.
+vgr_stereo_test(test_stereo_camera_focus integration vgr::drivers opencv_imgcodecs)
+set_tests_properties(test_stereo_camera_focus PROPERTIES LABELS "integration;threads"
+  ENVIRONMENT "OPENCV_LOG_LEVEL=ERROR" TIMEOUT 180)
