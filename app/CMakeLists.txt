@@ -36,6 +36,7 @@ add_library(vgr_app STATIC
   CellSession.h CellSession.cpp
   PacedLockstepRuntime.h PacedLockstepRuntime.cpp
   StereoMatcherFocus.h
+  StereoTabBinding.h StereoTabBinding.cpp
   GuiMain.h GuiMain.cpp)
 add_library(vgr::app ALIAS vgr_app)
 vgr_set_warnings(vgr_app)
@@ -43,7 +44,7 @@ set_target_properties(vgr_app PROPERTIES AUTOMOC ON)
 target_compile_definitions(vgr_app PUBLIC VGR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vgr_app
   PUBLIC vgr::ui vgr::drivers vgr::core Qt6::Widgets
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json Qt6::Concurrent)
 
 add_executable(vgr-operator main.cpp)
 vgr_set_warnings(vgr-operator)

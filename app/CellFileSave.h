@@ -5,11 +5,19 @@
 
 #include "app/CellFile.h"
 #include "core/common/Status.h"
+#include "core/stereo/StereoMatcherSettings.h"
 
 #include <string>
 
 namespace vgr::app {
 
 Status saveCellFile(const CellFile& cell, const std::string& path);
+
+// Replaces (or adds) the cell file's "stereo_matcher" block and leaves the rest of the file as
+// it is, keys in their order (the Stereo tab's Save). The file must read as a cell file before
+// and after; otherwise it is left alone and the message says why. Does file I/O: never on the
+// GUI thread.
+Status saveStereoMatcherIntoCellFile(const std::string& path,
+                                     const stereo::StereoMatcherSettings& settings);
 
 }  // namespace vgr::app

@@ -29,6 +29,7 @@ void CellWindowController::closeCell() {
     window_.setRecorder(nullptr);
     window_.setPlayback(nullptr);
     window_.setSession(nullptr);
+    stereoTab_.reset();
     if (recorder_) recorder_->stopRecording();
     recorder_.reset();
     cell_.reset();
@@ -67,13 +68,10 @@ void CellWindowController::showCell() {
     window_.setRecorder(recorder_.get());
     window_.setPlayback(cell_->playback());
     window_.setHandTargetMover(cell_->handTargetMover());
-    const std::string& uri = cell_->uri();
+    stereoTab_ = std::make_unique<StereoTabBinding>(window_, *cell_);
     // A cell read from a file is saved back into it; built-in cells and bare drivers are not.
-    const bool fromFile =
-        uri.rfind("cell:", 0) == 0 && cell_->cellFile().source.rfind("built-in:", 0) != 0;
-    window_.cellMenu()->setCurrentFile(fromFile ? QString::fromStdString(uri.substr(5))
-                                                : QString());
-    window_.setWindowTitle(QString("vgr-operator — %1").arg(QString::fromStdString(uri)));
+    window_.cellMenu()->setCurrentFile(cellFilePathOf(*cell_));
+    window_.setWindowTitle(QString("vgr-operator — %1").arg(QString::fromStdString(cell_->uri())));
 }
 
 }  // namespace vgr::app

@@ -6,6 +6,7 @@
 
 #include "app/CellRecorder.h"
 #include "app/CellSession.h"
+#include "app/StereoTabBinding.h"
 #include "ui/MainWindow.h"
 
 #include <QObject>
@@ -35,7 +36,8 @@ class CellWindowController : public QObject {
 
     ui::MainWindow& window_;
     std::unique_ptr<CellSession> cell_;
-    std::unique_ptr<CellRecorder> recorder_;  // of cell_'s camera; destroyed before it
+    std::unique_ptr<CellRecorder> recorder_;       // of cell_'s camera; destroyed before it
+    std::unique_ptr<StereoTabBinding> stereoTab_;  // on cell_'s camera; destroyed before it
     AppOptions options_;
     std::function<void(const QString&)> warn_;
 };

@@ -291,6 +291,14 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
     </message>
 </context>
 <context>
+    <name>vgr::app::StereoTabBinding</name>
+    <message>
+        <location filename="../app/StereoTabBinding.cpp" line="57"/>
+        <source>This cell was read from no cell file: Cell → Save writes it whole, with these parameters.</source>
+        <translation>Diese Zelle stammt aus keiner Zelldatei: Zelle → Speichern schreibt sie ganz, mit diesen Parametern.</translation>
+    </message>
+</context>
+<context>
     <name>vgr::ui::AutotunePanel</name>
     <message>
         <location filename="../ui/AutotunePanel.cpp" line="21"/>
@@ -1265,205 +1273,220 @@ Ignorierte Datagramme (fehlerhaft oder von einer anderen Adresse): %1.</translat
 <context>
     <name>vgr::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="52"/>
+        <location filename="../ui/MainWindow.cpp" line="53"/>
         <source>VGR Operator</source>
         <translation>VGR-Bedienung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="72"/>
-        <location filename="../ui/MainWindow.cpp" line="102"/>
+        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="107"/>
         <source>Point cloud</source>
         <translation>Punktwolke</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="74"/>
         <source>Tuning</source>
         <translation>Reglereinstellung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="74"/>
+        <location filename="../ui/MainWindow.cpp" line="75"/>
         <source>The measured cloud, the target and the contour path</source>
         <translation>Die gemessene Wolke, das Zielobjekt und der Konturpfad</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="75"/>
+        <location filename="../ui/MainWindow.cpp" line="76"/>
         <source>Gains, relay auto-tune and step tests (Ctrl+T)</source>
         <translation>Reglerparameter, Relais-Auto-Tuning und Sprungtests (Strg+T)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="105"/>
+        <location filename="../ui/MainWindow.cpp" line="78"/>
+        <source>Stereo</source>
+        <translation>Stereo</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="80"/>
+        <source>The stereo matcher: disparity, right image, timing and parameters (Ctrl+D)</source>
+        <translation>Der Stereo-Matcher: Disparität, rechtes Bild, Zeiten und Parameter (Strg+D)</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="110"/>
         <source>Tuning panel</source>
         <translation>Reglereinstellung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="128"/>
-        <location filename="../ui/MainWindow.cpp" line="132"/>
+        <location filename="../ui/MainWindow.cpp" line="114"/>
+        <source>Stereo matcher</source>
+        <translation>Stereo-Matcher</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="139"/>
+        <location filename="../ui/MainWindow.cpp" line="143"/>
         <source>Click the contour start point</source>
         <translation>Den Startpunkt der Kontur anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="133"/>
+        <location filename="../ui/MainWindow.cpp" line="144"/>
         <source>Click to move the nearer point, or press Start</source>
         <translation>Klicken, um den näheren Punkt zu verschieben, oder Start drücken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
         <source>Click the target to track</source>
         <translation>Das zu verfolgende Zielobjekt anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="138"/>
+        <location filename="../ui/MainWindow.cpp" line="149"/>
         <source>Set up the step test in the tuning panel, then press Start</source>
         <translation>Den Sprungtest in der Reglereinstellung einrichten, dann Start drücken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <location filename="../ui/MainWindow.cpp" line="156"/>
         <source>Drag on the image to move the plate; untoggle to pick again</source>
         <translation>Im Bild ziehen, um die Platte zu verschieben; zum Auswählen wieder ausschalten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="192"/>
         <source>Overlays</source>
         <translation>Einblendungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>Band-pass mask</source>
         <translation>Bandpass-Maske</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="205"/>
         <source>Show the pixels inside the height band around the target</source>
         <translation>Die Pixel im Höhenband um das Zielobjekt zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="207"/>
         <source>Candidates</source>
         <translation>Kandidaten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="197"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>Show every candidate blob with its id, score and why the chosen one won</source>
         <translation>Jeden Kandidaten-Blob mit Nummer und Bewertung zeigen und warum der gewählte gewonnen hat</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="200"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Prediction</source>
         <translation>Vorhersage</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Show where the target is predicted while it is not seen</source>
         <translation>Zeigen, wo das Zielobjekt vorhergesagt wird, solange es nicht zu sehen ist</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Axes</source>
         <translation>Achsen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Show the measured major (orange) and minor (blue) axes</source>
         <translation>Die gemessene Haupt- (orange) und Nebenachse (blau) zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="224"/>
+        <location filename="../ui/MainWindow.cpp" line="235"/>
         <source>Fit image</source>
         <translation>Bild einpassen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/MainWindow.cpp" line="237"/>
         <source>Show the whole image again (Ctrl+0)</source>
         <translation>Wieder das ganze Bild zeigen (Strg+0)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="228"/>
+        <location filename="../ui/MainWindow.cpp" line="239"/>
         <source>Reset cloud view</source>
         <translation>Wolkenansicht zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/MainWindow.cpp" line="242"/>
         <source>Frame the current cloud again, seen from behind the camera (Ctrl+R)</source>
         <translation>Die aktuelle Wolke wieder einpassen, von hinter der Kamera gesehen (Strg+R)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="234"/>
+        <location filename="../ui/MainWindow.cpp" line="245"/>
         <source>Recording</source>
         <translation>Aufzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="241"/>
+        <location filename="../ui/MainWindow.cpp" line="252"/>
         <source>&amp;Cell</source>
         <translation>&amp;Zelle</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <location filename="../ui/MainWindow.cpp" line="258"/>
         <source>&amp;Connect to…</source>
         <translation>&amp;Verbinden mit…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="260"/>
         <source>Choose the camera and robot drivers (simulated cell or real)</source>
         <translation>Kamera- und Robotertreiber wählen (simulierte Zelle oder echte)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="251"/>
+        <location filename="../ui/MainWindow.cpp" line="262"/>
         <source>&amp;Record…</source>
         <translation>&amp;Aufzeichnen…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="254"/>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>Record the live camera into a new folder under the one you choose</source>
         <translation>Die Live-Kamera in einen neuen Ordner unter dem gewählten aufzeichnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <location filename="../ui/MainWindow.cpp" line="268"/>
         <source>Calibrate &amp;stereo…</source>
         <translation>Ste&amp;reo kalibrieren…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="259"/>
+        <location filename="../ui/MainWindow.cpp" line="270"/>
         <source>Guided stereo calibration over the live camera</source>
         <translation>Geführte Stereokalibrierung mit der Live-Kamera</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="261"/>
+        <location filename="../ui/MainWindow.cpp" line="272"/>
         <source>Calibrate &amp;hand-eye…</source>
         <translation>&amp;Hand-Auge kalibrieren…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="263"/>
+        <location filename="../ui/MainWindow.cpp" line="274"/>
         <source>Camera-to-flange calibration: the robot visits poses about the board</source>
         <translation>Kalibrierung Kamera zu Flansch: der Roboter fährt Posen um das Board an</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <location filename="../ui/MainWindow.cpp" line="277"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="269"/>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="281"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="271"/>
+        <location filename="../ui/MainWindow.cpp" line="282"/>
         <source>&amp;Keys and mouse</source>
         <translation>&amp;Tasten und Maus</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="274"/>
+        <location filename="../ui/MainWindow.cpp" line="285"/>
         <source>Keys and mouse</source>
         <translation>Tasten und Maus</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="275"/>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
         <source>Esc or Space: STOP (anywhere, always)
 Image: left click picks; wheel zooms; right or middle drag pans; right double-click or Ctrl+0 fits
 Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag pans; Ctrl+R or Reset view frames the current cloud again
@@ -1478,52 +1501,52 @@ Strg+L: Punktwolke; Strg+T: Reglereinstellung; Strg+K: mit einer anderen Zelle v
 Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparametern speichern</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="344"/>
+        <location filename="../ui/MainWindow.cpp" line="355"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="401"/>
         <source>robot held %1 % of the time</source>
         <translation>Roboter %1 % der Zeit gehalten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="450"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>Step mode: clicks do nothing; use Track or Contour to pick</source>
         <translation>Sprungmodus: Klicks bewirken nichts; zum Auswählen Verfolgen oder Kontur nehmen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="507"/>
+        <location filename="../ui/MainWindow.cpp" line="520"/>
         <source>Start set; click the end point</source>
         <translation>Start gesetzt; den Endpunkt anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="513"/>
+        <location filename="../ui/MainWindow.cpp" line="526"/>
         <source>Path set; press Start to run it, or click to move the nearer point</source>
         <translation>Pfad gesetzt; Start drücken, um ihn abzufahren, oder klicken, um den näheren Punkt zu verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="519"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>Start point moved</source>
         <translation>Startpunkt verschoben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="519"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>End point moved</source>
         <translation>Endpunkt verschoben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="530"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>Click the target in the image first</source>
         <translation>Zuerst das Zielobjekt im Bild anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="537"/>
+        <location filename="../ui/MainWindow.cpp" line="550"/>
         <source>Pick the start and the end point first</source>
         <translation>Zuerst Start- und Endpunkt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="552"/>
+        <location filename="../ui/MainWindow.cpp" line="565"/>
         <source>STOP sent</source>
         <translation>STOPP gesendet</translation>
     </message>
@@ -2334,6 +2357,267 @@ abgelehnt %1: %2</translation>
         <location filename="../ui/StereoCalibrationDialog.cpp" line="405"/>
         <source>Load the samples of</source>
         <translation>Die Proben laden von</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::StereoMatcherForm</name>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="15"/>
+        <source>SGBM (5 directions)</source>
+        <translation>SGBM (5 Richtungen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="16"/>
+        <source>SGBM HH (8 directions, full)</source>
+        <translation>SGBM HH (8 Richtungen, vollständig)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="17"/>
+        <source>SGBM 3-way (3 directions)</source>
+        <translation>SGBM 3-Wege (3 Richtungen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="18"/>
+        <source>Block matching (BM)</source>
+        <translation>Blockvergleich (BM)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="20"/>
+        <source>Which OpenCV matcher runs. SGBM smooths the disparity along 5 directions; HH along 8, better on slanted surfaces but several times slower and with much more memory; 3-way along 3, the fastest SGBM, a little noisier. BM compares blocks only: the fastest, with holes wherever the texture is weak.</source>
+        <translation>Welcher OpenCV-Matcher läuft. SGBM glättet die Disparität entlang 5 Richtungen; HH entlang 8, besser auf schrägen Flächen, aber mehrfach langsamer und mit viel mehr Speicher; 3-Wege entlang 3, das schnellste SGBM, etwas verrauschter. BM vergleicht nur Blöcke: am schnellsten, mit Löchern, wo die Textur schwach ist.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="24"/>
+        <source>Algorithm</source>
+        <translation>Algorithmus</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="27"/>
+        <source>Disparities</source>
+        <translation>Disparitäten</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="28"/>
+        <source>How many disparities are searched from the minimum, a multiple of 16. More reaches nearer surfaces (the nearest depth is f·B / (min + this)), but the match takes proportionally longer and the leftmost columns of that width cannot be matched.</source>
+        <translation>Wie viele Disparitäten ab dem Minimum gesucht werden, ein Vielfaches von 16. Mehr erreicht nähere Flächen (die nächste Tiefe ist f·B / (Minimum + dieser Wert)), aber der Vergleich dauert entsprechend länger, und die linken Spalten dieser Breite können nicht zugeordnet werden.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="32"/>
+        <source>Minimum disparity</source>
+        <translation>Minimale Disparität</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="33"/>
+        <source>The smallest disparity searched, in pixels: the farthest depth seen is f·B / this. Raising it drops the far background and shifts the searched range nearer.</source>
+        <translation>Die kleinste gesuchte Disparität in Pixeln: die fernste sichtbare Tiefe ist f·B / dieser Wert. Ein höherer Wert lässt den fernen Hintergrund weg und verschiebt den Suchbereich nach vorn.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="36"/>
+        <source>Block size</source>
+        <translation>Blockgröße</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="37"/>
+        <source>The side of the matched block, odd (SGBM 3 to 7, BM 5 to 21). Larger blocks match weak texture and give fewer holes, but blur edges and thin objects and take longer.</source>
+        <translation>Die Seitenlänge des verglichenen Blocks, ungerade (SGBM 3 bis 7, BM 5 bis 21). Größere Blöcke finden auch schwache Textur und lassen weniger Löcher, verwischen aber Kanten und dünne Objekte und dauern länger.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="40"/>
+        <source>P1 (small steps)</source>
+        <translation>P1 (kleine Sprünge)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="41"/>
+        <source>SGBM&apos;s penalty on a 1-pixel change of disparity between neighbours; 0 takes 8·blockSize². Larger values smooth slanted and curved surfaces more.</source>
+        <translation>Die SGBM-Strafe für eine Disparitätsänderung um 1 Pixel zwischen Nachbarn; 0 nimmt 8·Blockgröße². Größere Werte glätten schräge und gekrümmte Flächen stärker.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="43"/>
+        <source>P2 (large steps)</source>
+        <translation>P2 (große Sprünge)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="44"/>
+        <source>SGBM&apos;s penalty on larger jumps between neighbours, above P1; 0 takes 32·blockSize². Larger values give flatter, smoother surfaces but round off real depth edges.</source>
+        <translation>Die SGBM-Strafe für größere Sprünge zwischen Nachbarn, über P1; 0 nimmt 32·Blockgröße². Größere Werte ergeben flachere, glattere Flächen, runden aber echte Tiefenkanten ab.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="47"/>
+        <source>Uniqueness %</source>
+        <translation>Eindeutigkeit %</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="48"/>
+        <source>By how many percent the best match must beat the second best (5 to 15). Higher rejects more ambiguous pixels: fewer wrong matches, more holes.</source>
+        <translation>Um wie viel Prozent die beste Zuordnung die zweitbeste übertreffen muss (5 bis 15). Höher verwirft mehr mehrdeutige Pixel: weniger falsche Zuordnungen, mehr Löcher.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="50"/>
+        <source>Texture threshold</source>
+        <translation>Texturschwelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="51"/>
+        <source>BM only: the least texture a block needs to be matched. Higher leaves plain surfaces unmatched instead of guessed; SGBM ignores it.</source>
+        <translation>Nur BM: die geringste Textur, die ein Block zum Zuordnen braucht. Höher lässt glatte Flächen unzugeordnet statt geraten; SGBM ignoriert den Wert.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="53"/>
+        <source>Speckle window</source>
+        <translation>Speckle-Fenster</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="54"/>
+        <source>The largest patch of disparity, in pixels, removed as a speckle when it differs from its surroundings; 0 keeps every speckle. Larger removes more isolated blobs, and small real objects with them.</source>
+        <translation>Die größte Disparitätsfläche in Pixeln, die als Speckle entfernt wird, wenn sie sich von ihrer Umgebung unterscheidet; 0 behält jeden Speckle. Größer entfernt mehr vereinzelte Flecken, und kleine echte Objekte mit ihnen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="57"/>
+        <source>Speckle range</source>
+        <translation>Speckle-Bereich</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="58"/>
+        <source>How much the disparity may vary inside one connected patch, in pixels (1 or 2). Larger joins more into one patch, so fewer speckles are removed.</source>
+        <translation>Wie stark die Disparität innerhalb einer zusammenhängenden Fläche schwanken darf, in Pixeln (1 oder 2). Größer fasst mehr zu einer Fläche zusammen, sodass weniger Speckles entfernt werden.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="60"/>
+        <source>Left-right check</source>
+        <translation>Links-rechts-Prüfung</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="61"/>
+        <source>The largest difference, in pixels, between the left-to-right and the right-to-left match; -1 turns the check off. Smaller rejects more occluded and wrong pixels, leaving more holes.</source>
+        <translation>Die größte Differenz in Pixeln zwischen der Zuordnung von links nach rechts und von rechts nach links; -1 schaltet die Prüfung ab. Kleiner verwirft mehr verdeckte und falsche Pixel und lässt mehr Löcher.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="64"/>
+        <source>Prefilter cap</source>
+        <translation>Vorfilter-Grenze</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="65"/>
+        <source>Where the prefiltered image (its x-derivative) is clipped, 1 to 63. Smaller makes the match less sensitive to lighting differences between the cameras and to strong edges, at the cost of detail.</source>
+        <translation>Wo das vorgefilterte Bild (seine x-Ableitung) abgeschnitten wird, 1 bis 63. Kleiner macht den Vergleich unempfindlicher gegen Helligkeitsunterschiede zwischen den Kameras und gegen starke Kanten, auf Kosten von Details.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="152"/>
+        <source>%1: %2 (not applied)</source>
+        <translation>%1: %2 (nicht übernommen)</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::StereoTab</name>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="30"/>
+        <source>SGBM HH</source>
+        <translation>SGBM HH</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="32"/>
+        <source>SGBM 3-way</source>
+        <translation>SGBM 3-Wege</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="34"/>
+        <source>BM</source>
+        <translation>BM</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="36"/>
+        <source>SGBM</source>
+        <translation>SGBM</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="68"/>
+        <source>Disparity</source>
+        <translation>Disparität</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="70"/>
+        <source>The matched disparity of the left image: red near, blue far, black unmatched. The white frame is the region matched at full quality around the target.</source>
+        <translation>Die zugeordnete Disparität des linken Bildes: rot nah, blau fern, schwarz nicht zugeordnet. Der weiße Rahmen ist der Bereich um das Ziel, der in voller Qualität zugeordnet wird.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="74"/>
+        <location filename="../ui/StereoTab.cpp" line="151"/>
+        <source>Right image</source>
+        <translation>Rechtes Bild</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="93"/>
+        <source>Colour scale: disparity in pixels over the searched range (depth = focal length × baseline / disparity)</source>
+        <translation>Farbskala: Disparität in Pixeln über den Suchbereich (Tiefe = Brennweite × Basis / Disparität)</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="123"/>
+        <source>Save to cell file</source>
+        <translation>In Zelldatei speichern</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="126"/>
+        <source>Writes these parameters into the cell file&apos;s stereo_matcher block (the rest of the file stays as it is); the cell opens with them next time.</source>
+        <translation>Schreibt diese Parameter in den Block stereo_matcher der Zelldatei (der Rest der Datei bleibt, wie er ist); die Zelle öffnet beim nächsten Mal mit ihnen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="146"/>
+        <source>This camera has no stereo matcher: its depth does not come from matching the left and right images (a ray-cast simulated camera, or a recording), so there is no disparity to show and no parameter to set. A stereo: camera, or a simulated scene with &quot;depth&quot;: &quot;matched&quot;, has them.</source>
+        <translation>Diese Kamera hat keinen Stereo-Matcher: ihre Tiefe stammt nicht aus dem Vergleich des linken und rechten Bildes (eine simulierte Kamera mit Raycasting oder eine Aufzeichnung), also gibt es keine Disparität zu zeigen und keinen Parameter einzustellen. Eine stereo:-Kamera oder eine simulierte Szene mit &quot;depth&quot;: &quot;matched&quot; hat sie.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="173"/>
+        <source>Waiting for the first matched frame…</source>
+        <translation>Warte auf das erste zugeordnete Bild…</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="230"/>
+        <source>%1 % at the target</source>
+        <translation>%1 % am Ziel</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="231"/>
+        <source>no target measured</source>
+        <translation>kein Ziel gemessen</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="234"/>
+        <source>full frame at 1/%1 resolution %2 times a second, the target&apos;s region at full quality</source>
+        <translation>Vollbild in 1/%1 Auflösung %2-mal pro Sekunde, der Bereich des Ziels in voller Qualität</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="238"/>
+        <source>full frame at full quality %1 times a second</source>
+        <translation>Vollbild in voller Qualität %1-mal pro Sekunde</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="241"/>
+        <source>Matched: %1 % of the image, %2.
+Stereo step: %3 ms (remap %4, match %5, reproject %6).
+Matcher: %7, %8 disparities from %9, block %10; %11.</source>
+        <translation>Zugeordnet: %1 % des Bildes, %2.
+Stereoschritt: %3 ms (Entzerrung %4, Zuordnung %5, Rückprojektion %6).
+Matcher: %7, %8 Disparitäten ab %9, Block %10; %11.</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="258"/>
+        <source>This cell was read from no cell file: choose where to save it…</source>
+        <translation>Diese Zelle stammt aus keiner Zelldatei: wählen Sie, wo sie gespeichert wird…</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="260"/>
+        <source>Saving…</source>
+        <translation>Speichere…</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="266"/>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="270"/>
+        <source>Saved into %1</source>
+        <translation>Gespeichert in %1</translation>
     </message>
 </context>
 <context>

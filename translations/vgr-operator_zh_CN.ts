@@ -291,6 +291,14 @@ Opening the simulated cell instead.</source>
     </message>
 </context>
 <context>
+    <name>vgr::app::StereoTabBinding</name>
+    <message>
+        <location filename="../app/StereoTabBinding.cpp" line="57"/>
+        <source>This cell was read from no cell file: Cell → Save writes it whole, with these parameters.</source>
+        <translation>此单元并非读自单元文件：单元 → 保存会将其完整写出，并带上这些参数。</translation>
+    </message>
+</context>
+<context>
     <name>vgr::ui::AutotunePanel</name>
     <message>
         <location filename="../ui/AutotunePanel.cpp" line="21"/>
@@ -1260,205 +1268,220 @@ Datagrams ignored (malformed or from another address): %1.</source>
 <context>
     <name>vgr::ui::MainWindow</name>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="52"/>
+        <location filename="../ui/MainWindow.cpp" line="53"/>
         <source>VGR Operator</source>
         <translation>VGR 操作台</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="72"/>
-        <location filename="../ui/MainWindow.cpp" line="102"/>
+        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="107"/>
         <source>Point cloud</source>
         <translation>点云</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="73"/>
+        <location filename="../ui/MainWindow.cpp" line="74"/>
         <source>Tuning</source>
         <translation>调参</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="74"/>
+        <location filename="../ui/MainWindow.cpp" line="75"/>
         <source>The measured cloud, the target and the contour path</source>
         <translation>测得的点云、目标和轮廓路径</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="75"/>
+        <location filename="../ui/MainWindow.cpp" line="76"/>
         <source>Gains, relay auto-tune and step tests (Ctrl+T)</source>
         <translation>增益、继电器自整定和阶跃测试（Ctrl+T）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="105"/>
+        <location filename="../ui/MainWindow.cpp" line="78"/>
+        <source>Stereo</source>
+        <translation>立体</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="80"/>
+        <source>The stereo matcher: disparity, right image, timing and parameters (Ctrl+D)</source>
+        <translation>立体匹配器：视差、右图像、耗时和参数（Ctrl+D）</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="110"/>
         <source>Tuning panel</source>
         <translation>调参面板</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="128"/>
-        <location filename="../ui/MainWindow.cpp" line="132"/>
+        <location filename="../ui/MainWindow.cpp" line="114"/>
+        <source>Stereo matcher</source>
+        <translation>立体匹配器</translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="139"/>
+        <location filename="../ui/MainWindow.cpp" line="143"/>
         <source>Click the contour start point</source>
         <translation>点击轮廓起点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="133"/>
+        <location filename="../ui/MainWindow.cpp" line="144"/>
         <source>Click to move the nearer point, or press Start</source>
         <translation>点击以移动较近的点，或按“开始”</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="135"/>
-        <location filename="../ui/MainWindow.cpp" line="175"/>
+        <location filename="../ui/MainWindow.cpp" line="146"/>
+        <location filename="../ui/MainWindow.cpp" line="186"/>
         <source>Click the target to track</source>
         <translation>点击要跟踪的目标</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="138"/>
+        <location filename="../ui/MainWindow.cpp" line="149"/>
         <source>Set up the step test in the tuning panel, then press Start</source>
         <translation>在调参面板中设置阶跃测试，然后按“开始”</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="145"/>
+        <location filename="../ui/MainWindow.cpp" line="156"/>
         <source>Drag on the image to move the plate; untoggle to pick again</source>
         <translation>在图像上拖动以移动板；取消切换后可再次选取</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="181"/>
+        <location filename="../ui/MainWindow.cpp" line="192"/>
         <source>Overlays</source>
         <translation>叠加层</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="193"/>
+        <location filename="../ui/MainWindow.cpp" line="204"/>
         <source>Band-pass mask</source>
         <translation>带通掩膜</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="194"/>
+        <location filename="../ui/MainWindow.cpp" line="205"/>
         <source>Show the pixels inside the height band around the target</source>
         <translation>显示目标周围高度带内的像素</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="196"/>
+        <location filename="../ui/MainWindow.cpp" line="207"/>
         <source>Candidates</source>
         <translation>候选</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="197"/>
+        <location filename="../ui/MainWindow.cpp" line="208"/>
         <source>Show every candidate blob with its id, score and why the chosen one won</source>
         <translation>显示每个候选区域及其编号、得分，以及所选区域胜出的原因</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="200"/>
+        <location filename="../ui/MainWindow.cpp" line="211"/>
         <source>Prediction</source>
         <translation>预测</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="201"/>
+        <location filename="../ui/MainWindow.cpp" line="212"/>
         <source>Show where the target is predicted while it is not seen</source>
         <translation>显示目标不可见时的预测位置</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Axes</source>
         <translation>轴线</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="203"/>
+        <location filename="../ui/MainWindow.cpp" line="214"/>
         <source>Show the measured major (orange) and minor (blue) axes</source>
         <translation>显示测得的长轴（橙色）和短轴（蓝色）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="224"/>
+        <location filename="../ui/MainWindow.cpp" line="235"/>
         <source>Fit image</source>
         <translation>适应图像</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="226"/>
+        <location filename="../ui/MainWindow.cpp" line="237"/>
         <source>Show the whole image again (Ctrl+0)</source>
         <translation>重新显示整幅图像（Ctrl+0）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="228"/>
+        <location filename="../ui/MainWindow.cpp" line="239"/>
         <source>Reset cloud view</source>
         <translation>重置点云视图</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="231"/>
+        <location filename="../ui/MainWindow.cpp" line="242"/>
         <source>Frame the current cloud again, seen from behind the camera (Ctrl+R)</source>
         <translation>从相机后方重新框定当前点云（Ctrl+R）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="234"/>
+        <location filename="../ui/MainWindow.cpp" line="245"/>
         <source>Recording</source>
         <translation>录制</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="241"/>
+        <location filename="../ui/MainWindow.cpp" line="252"/>
         <source>&amp;Cell</source>
         <translation>单元(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="247"/>
+        <location filename="../ui/MainWindow.cpp" line="258"/>
         <source>&amp;Connect to…</source>
         <translation>连接到(&amp;C)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="249"/>
+        <location filename="../ui/MainWindow.cpp" line="260"/>
         <source>Choose the camera and robot drivers (simulated cell or real)</source>
         <translation>选择相机和机器人驱动（仿真单元或真实设备）</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="251"/>
+        <location filename="../ui/MainWindow.cpp" line="262"/>
         <source>&amp;Record…</source>
         <translation>录制(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="254"/>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>Record the live camera into a new folder under the one you choose</source>
         <translation>将实时相机图像录制到所选文件夹下的新文件夹中</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="257"/>
+        <location filename="../ui/MainWindow.cpp" line="268"/>
         <source>Calibrate &amp;stereo…</source>
         <translation>双目标定(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="259"/>
+        <location filename="../ui/MainWindow.cpp" line="270"/>
         <source>Guided stereo calibration over the live camera</source>
         <translation>使用实时相机的引导式双目标定</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="261"/>
+        <location filename="../ui/MainWindow.cpp" line="272"/>
         <source>Calibrate &amp;hand-eye…</source>
         <translation>手眼标定(&amp;H)…</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="263"/>
+        <location filename="../ui/MainWindow.cpp" line="274"/>
         <source>Camera-to-flange calibration: the robot visits poses about the board</source>
         <translation>相机到法兰的标定：机器人围绕标定板依次到达各位姿</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <location filename="../ui/MainWindow.cpp" line="277"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="269"/>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="281"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="271"/>
+        <location filename="../ui/MainWindow.cpp" line="282"/>
         <source>&amp;Keys and mouse</source>
         <translation>按键与鼠标(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="274"/>
+        <location filename="../ui/MainWindow.cpp" line="285"/>
         <source>Keys and mouse</source>
         <translation>按键与鼠标</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="275"/>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
         <source>Esc or Space: STOP (anywhere, always)
 Image: left click picks; wheel zooms; right or middle drag pans; right double-click or Ctrl+0 fits
 Cloud: left drag rotates; right drag or wheel zooms; middle or Shift+left drag pans; Ctrl+R or Reset view frames the current cloud again
@@ -1473,52 +1496,52 @@ Ctrl+L：点云；Ctrl+T：调参面板；Ctrl+K：连接到其他单元
 Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="344"/>
+        <location filename="../ui/MainWindow.cpp" line="355"/>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="401"/>
         <source>robot held %1 % of the time</source>
         <translation>机器人有 %1 % 的时间被保持</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="450"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>Step mode: clicks do nothing; use Track or Contour to pick</source>
         <translation>阶跃模式：点击无效；请用“跟踪”或“轮廓”进行选取</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="507"/>
+        <location filename="../ui/MainWindow.cpp" line="520"/>
         <source>Start set; click the end point</source>
         <translation>起点已设置；请点击终点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="513"/>
+        <location filename="../ui/MainWindow.cpp" line="526"/>
         <source>Path set; press Start to run it, or click to move the nearer point</source>
         <translation>路径已设置；按“开始”运行，或点击以移动较近的点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="519"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>Start point moved</source>
         <translation>起点已移动</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="519"/>
+        <location filename="../ui/MainWindow.cpp" line="532"/>
         <source>End point moved</source>
         <translation>终点已移动</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="530"/>
+        <location filename="../ui/MainWindow.cpp" line="543"/>
         <source>Click the target in the image first</source>
         <translation>请先在图像中点击目标</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="537"/>
+        <location filename="../ui/MainWindow.cpp" line="550"/>
         <source>Pick the start and the end point first</source>
         <translation>请先选取起点和终点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="552"/>
+        <location filename="../ui/MainWindow.cpp" line="565"/>
         <source>STOP sent</source>
         <translation>已发送停止</translation>
     </message>
@@ -2319,6 +2342,267 @@ rejected %1: %2</source>
         <location filename="../ui/StereoCalibrationDialog.cpp" line="405"/>
         <source>Load the samples of</source>
         <translation>加载以下文件夹中的样本</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::StereoMatcherForm</name>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="15"/>
+        <source>SGBM (5 directions)</source>
+        <translation>SGBM（5 个方向）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="16"/>
+        <source>SGBM HH (8 directions, full)</source>
+        <translation>SGBM HH（8 个方向，完整）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="17"/>
+        <source>SGBM 3-way (3 directions)</source>
+        <translation>SGBM 三路（3 个方向）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="18"/>
+        <source>Block matching (BM)</source>
+        <translation>块匹配（BM）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="20"/>
+        <source>Which OpenCV matcher runs. SGBM smooths the disparity along 5 directions; HH along 8, better on slanted surfaces but several times slower and with much more memory; 3-way along 3, the fastest SGBM, a little noisier. BM compares blocks only: the fastest, with holes wherever the texture is weak.</source>
+        <translation>运行哪种 OpenCV 匹配器。SGBM 沿 5 个方向平滑视差；HH 沿 8 个方向，斜面上更好，但慢数倍且占用更多内存；三路沿 3 个方向，是最快的 SGBM，噪声略多。BM 只比较图像块：最快，但纹理弱处会出现空洞。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="24"/>
+        <source>Algorithm</source>
+        <translation>算法</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="27"/>
+        <source>Disparities</source>
+        <translation>视差数</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="28"/>
+        <source>How many disparities are searched from the minimum, a multiple of 16. More reaches nearer surfaces (the nearest depth is f·B / (min + this)), but the match takes proportionally longer and the leftmost columns of that width cannot be matched.</source>
+        <translation>从最小值起搜索的视差数，须为 16 的倍数。越大可看到越近的表面（最近深度为 f·B / (最小值 + 此值)），但匹配耗时成比例增加，且最左侧同样宽度的列无法匹配。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="32"/>
+        <source>Minimum disparity</source>
+        <translation>最小视差</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="33"/>
+        <source>The smallest disparity searched, in pixels: the farthest depth seen is f·B / this. Raising it drops the far background and shifts the searched range nearer.</source>
+        <translation>搜索的最小视差（像素）：可见的最远深度为 f·B / 此值。调高会舍去远处背景，并把搜索范围移向近处。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="36"/>
+        <source>Block size</source>
+        <translation>块大小</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="37"/>
+        <source>The side of the matched block, odd (SGBM 3 to 7, BM 5 to 21). Larger blocks match weak texture and give fewer holes, but blur edges and thin objects and take longer.</source>
+        <translation>匹配块的边长，须为奇数（SGBM 3 到 7，BM 5 到 21）。块越大越能匹配弱纹理、空洞越少，但会模糊边缘和细小物体，且更耗时。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="40"/>
+        <source>P1 (small steps)</source>
+        <translation>P1（小跳变）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="41"/>
+        <source>SGBM&apos;s penalty on a 1-pixel change of disparity between neighbours; 0 takes 8·blockSize². Larger values smooth slanted and curved surfaces more.</source>
+        <translation>SGBM 对相邻像素视差变化 1 像素的惩罚；0 表示取 8·块大小²。值越大，斜面和曲面越平滑。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="43"/>
+        <source>P2 (large steps)</source>
+        <translation>P2（大跳变）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="44"/>
+        <source>SGBM&apos;s penalty on larger jumps between neighbours, above P1; 0 takes 32·blockSize². Larger values give flatter, smoother surfaces but round off real depth edges.</source>
+        <translation>SGBM 对相邻像素较大跳变的惩罚，须大于 P1；0 表示取 32·块大小²。值越大表面越平整光滑，但会磨圆真实的深度边缘。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="47"/>
+        <source>Uniqueness %</source>
+        <translation>唯一性 %</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="48"/>
+        <source>By how many percent the best match must beat the second best (5 to 15). Higher rejects more ambiguous pixels: fewer wrong matches, more holes.</source>
+        <translation>最佳匹配须比次佳匹配好多少百分比（5 到 15）。越高，剔除的歧义像素越多：错误匹配更少，空洞更多。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="50"/>
+        <source>Texture threshold</source>
+        <translation>纹理阈值</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="51"/>
+        <source>BM only: the least texture a block needs to be matched. Higher leaves plain surfaces unmatched instead of guessed; SGBM ignores it.</source>
+        <translation>仅 BM：图像块被匹配所需的最小纹理量。越高，平坦表面越会保持未匹配而不是被猜测；SGBM 忽略此项。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="53"/>
+        <source>Speckle window</source>
+        <translation>斑点窗口</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="54"/>
+        <source>The largest patch of disparity, in pixels, removed as a speckle when it differs from its surroundings; 0 keeps every speckle. Larger removes more isolated blobs, and small real objects with them.</source>
+        <translation>与周围不同时作为斑点去除的最大视差区域（像素）；0 保留所有斑点。越大去除的孤立斑块越多，小的真实物体也会随之被去除。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="57"/>
+        <source>Speckle range</source>
+        <translation>斑点范围</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="58"/>
+        <source>How much the disparity may vary inside one connected patch, in pixels (1 or 2). Larger joins more into one patch, so fewer speckles are removed.</source>
+        <translation>一个连通区域内视差允许变化的幅度（像素，1 或 2）。越大，连成一片的越多，被去除的斑点就越少。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="60"/>
+        <source>Left-right check</source>
+        <translation>左右一致性检查</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="61"/>
+        <source>The largest difference, in pixels, between the left-to-right and the right-to-left match; -1 turns the check off. Smaller rejects more occluded and wrong pixels, leaving more holes.</source>
+        <translation>左到右与右到左匹配之间允许的最大差异（像素）；-1 关闭此检查。越小，剔除的遮挡像素和错误像素越多，空洞也越多。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="64"/>
+        <source>Prefilter cap</source>
+        <translation>预滤波截断</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="65"/>
+        <source>Where the prefiltered image (its x-derivative) is clipped, 1 to 63. Smaller makes the match less sensitive to lighting differences between the cameras and to strong edges, at the cost of detail.</source>
+        <translation>预滤波图像（其 x 方向导数）的截断值，1 到 63。越小，匹配对两台相机间的光照差异和强边缘越不敏感，但会损失细节。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoMatcherForm.cpp" line="152"/>
+        <source>%1: %2 (not applied)</source>
+        <translation>%1：%2（未应用）</translation>
+    </message>
+</context>
+<context>
+    <name>vgr::ui::StereoTab</name>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="30"/>
+        <source>SGBM HH</source>
+        <translation>SGBM HH</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="32"/>
+        <source>SGBM 3-way</source>
+        <translation>SGBM 三路</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="34"/>
+        <source>BM</source>
+        <translation>BM</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="36"/>
+        <source>SGBM</source>
+        <translation>SGBM</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="68"/>
+        <source>Disparity</source>
+        <translation>视差</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="70"/>
+        <source>The matched disparity of the left image: red near, blue far, black unmatched. The white frame is the region matched at full quality around the target.</source>
+        <translation>左图像的匹配视差：红色近，蓝色远，黑色未匹配。白框是目标周围以全质量匹配的区域。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="74"/>
+        <location filename="../ui/StereoTab.cpp" line="151"/>
+        <source>Right image</source>
+        <translation>右图像</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="93"/>
+        <source>Colour scale: disparity in pixels over the searched range (depth = focal length × baseline / disparity)</source>
+        <translation>色标：搜索范围内的视差（像素）（深度 = 焦距 × 基线 / 视差）</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="123"/>
+        <source>Save to cell file</source>
+        <translation>保存到单元文件</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="126"/>
+        <source>Writes these parameters into the cell file&apos;s stereo_matcher block (the rest of the file stays as it is); the cell opens with them next time.</source>
+        <translation>将这些参数写入单元文件的 stereo_matcher 块（文件其余部分保持不变）；下次打开该单元时即使用它们。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="146"/>
+        <source>This camera has no stereo matcher: its depth does not come from matching the left and right images (a ray-cast simulated camera, or a recording), so there is no disparity to show and no parameter to set. A stereo: camera, or a simulated scene with &quot;depth&quot;: &quot;matched&quot;, has them.</source>
+        <translation>此相机没有立体匹配器：它的深度并非来自左右图像的匹配（光线投射的仿真相机或录制数据），因此没有可显示的视差，也没有可设置的参数。stereo: 相机或带 &quot;depth&quot;: &quot;matched&quot; 的仿真场景才有。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="173"/>
+        <source>Waiting for the first matched frame…</source>
+        <translation>正在等待第一帧匹配结果…</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="230"/>
+        <source>%1 % at the target</source>
+        <translation>目标处 %1 %</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="231"/>
+        <source>no target measured</source>
+        <translation>未测到目标</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="234"/>
+        <source>full frame at 1/%1 resolution %2 times a second, the target&apos;s region at full quality</source>
+        <translation>全帧以 1/%1 分辨率每秒 %2 次，目标区域为全质量</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="238"/>
+        <source>full frame at full quality %1 times a second</source>
+        <translation>全帧以全质量每秒 %1 次</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="241"/>
+        <source>Matched: %1 % of the image, %2.
+Stereo step: %3 ms (remap %4, match %5, reproject %6).
+Matcher: %7, %8 disparities from %9, block %10; %11.</source>
+        <translation>已匹配：图像的 %1 %，%2。
+立体步骤：%3 ms（重映射 %4，匹配 %5，重投影 %6）。
+匹配器：%7，从 %9 起 %8 个视差，块 %10；%11。</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="258"/>
+        <source>This cell was read from no cell file: choose where to save it…</source>
+        <translation>此单元并非读自单元文件：请选择保存位置…</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="260"/>
+        <source>Saving…</source>
+        <translation>正在保存…</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="266"/>
+        <source>Not saved: %1</source>
+        <translation>未保存：%1</translation>
+    </message>
+    <message>
+        <location filename="../ui/StereoTab.cpp" line="270"/>
+        <source>Saved into %1</source>
+        <translation>已保存到 %1</translation>
     </message>
 </context>
 <context>

@@ -49,6 +49,10 @@ target_sources(vgr_ui PRIVATE
   StereoCalibrationDialog.h StereoCalibrationDialog.cpp
   HandEyeSolutionTable.h HandEyeSolutionTable.cpp
   HandEyeCalibrationDialog.h HandEyeCalibrationDialog.cpp
+  DisparityImage.h DisparityImage.cpp
+  FittedImage.h FittedImage.cpp
+  StereoMatcherForm.h StereoMatcherForm.cpp
+  StereoTab.h StereoTab.cpp
   MainWindow.h MainWindow.cpp)
 # The tool bar and transport icons (SVG), as :/icons/NAME.svg; Qt's SVG icon engine plugin
 # (libqt6svg6, loaded at run time) draws them.

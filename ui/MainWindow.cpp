@@ -16,6 +16,7 @@
 #include "ui/RecordControls.h"
 #include "ui/StepTestPanel.h"
 #include "ui/StereoCalibrationDialog.h"
+#include "ui/StereoTab.h"
 #include "ui/StopKeyFilter.h"
 #include "ui/TuningPanel.h"
 
@@ -73,6 +74,10 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     sideTabs_->addTab(tuning_, tr("Tuning"));
     sideTabs_->setTabToolTip(0, tr("The measured cloud, the target and the contour path"));
     sideTabs_->setTabToolTip(1, tr("Gains, relay auto-tune and step tests (Ctrl+T)"));
+    stereo_ = new StereoTab(sideTabs_);
+    sideTabs_->addTab(stereo_, tr("Stereo"));
+    sideTabs_->setTabToolTip(
+        2, tr("The stereo matcher: disparity, right image, timing and parameters (Ctrl+D)"));
     splitter->addWidget(image_);
     splitter->addWidget(sideTabs_);
     splitter->setStretchFactor(0, 3);
@@ -106,11 +111,17 @@ MainWindow::MainWindow(OperatorSession& session, QSettings& store, QStringList d
     showTuning->setShortcut(QKeySequence(QStringLiteral("Ctrl+T"), QKeySequence::PortableText));
     connect(showTuning, &QAction::triggered, this,
             [this] { sideTabs_->setCurrentWidget(tuning_); });
+    QAction* showStereo = view->addAction(tr("Stereo matcher"));
+    showStereo->setShortcut(QKeySequence(QStringLiteral("Ctrl+D"), QKeySequence::PortableText));
+    connect(showStereo, &QAction::triggered, this,
+            [this] { sideTabs_->setCurrentWidget(stereo_); });
     view->addSeparator();
     languageMenu_ = new LanguageMenu(view, store_, this);
-    // Back to the cloud tab: show the newest cloud at once, not on the next frame.
+    // Back to the cloud tab: show the newest cloud at once, not on the next frame (the stereo
+    // tab, too, draws only while shown).
     connect(sideTabs_, &QTabWidget::currentChanged, this, [this] {
         if (lastSnapshot_ && cloudStale_ && cloud_->isVisible()) updateViews(*lastSnapshot_);
+        if (lastSnapshot_ && stereo_->isVisible()) stereo_->showSnapshot(*lastSnapshot_);
     });
 
     // STOP: the button, Esc and Space (application-wide, dialogs included).
@@ -408,6 +419,8 @@ void MainWindow::updateViews(const SessionSnapshot& s) {
         image_->setBanner({}, modeColor(s.mode));
     status_->showSnapshot(s);
     tuning_->showSnapshot(s);
+    // Colouring the disparity is a pass over the image: only while the tab is in front.
+    if (stereo_->isVisible()) stereo_->showSnapshot(s);
     if (const auto answer = selection_.answer(s, clock_.elapsed())) showHint(*answer);
 
     // The cloud is rebuilt (a pass over every point, then a VTK render) only while its tab

@@ -34,6 +34,7 @@ class LanguageMenu;
 class CloudView;
 class HandEyeCalibrationDialog;
 class StereoCalibrationDialog;
+class StereoTab;
 class ImageView;
 class LoopStatusBar;
 class PlaybackBar;
@@ -67,6 +68,9 @@ class MainWindow : public QMainWindow {
     ImageView* imageView() const { return image_; }
     CloudView* cloudView() const { return cloud_; }
     TuningPanel* tuningPanel() const { return tuning_; }
+    // The camera's stereo matcher: its disparity, figures and parameters (the app connects it
+    // to the open cell's camera).
+    StereoTab* stereoTab() const { return stereo_; }
     ModeBar* modeBar() const { return modeBar_; }
     // Cell → Open, Open recent, Save, Save as: the app answers its requests.
     CellMenu* cellMenu() const { return cellMenu_; }
@@ -127,7 +131,8 @@ class MainWindow : public QMainWindow {
     CellMenu* cellMenu_ = nullptr;
     LanguageMenu* languageMenu_ = nullptr;
     TuningPanel* tuning_ = nullptr;
-    QTabWidget* sideTabs_ = nullptr;  // the cloud and the tuning panel
+    StereoTab* stereo_ = nullptr;
+    QTabWidget* sideTabs_ = nullptr;  // the cloud, the tuning panel and the stereo tab
     LoopStatusBar* status_ = nullptr;
     RecordControls* record_ = nullptr;
     PlaybackBar* playback_ = nullptr;

@@ -1,5 +1,7 @@
 #include "core/stereo/StereoMatcherControls.h"
 
+#include <chrono>
+
 namespace vgr::stereo {
 
 void StereoMatcherControls::setFocus(std::optional<StereoFocus> focus) {
@@ -50,6 +52,9 @@ Status StereoMatcherControls::runStereoStep(StereoPipeline& pipeline, const cv::
     view->matcher = pipeline.settings();
     view->fullFrameScale = result.fullFrameScale;
     view->focusRegion = result.matchedRegion;
+    view->stepsRun = ++stepsRun_;
+    view->steadyS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
     std::lock_guard lock(mutex_);
     view_ = std::move(view);
     return Status::success();

@@ -20,6 +20,10 @@ namespace vgr::stereo {
 struct StereoView {
     std::uint64_t frameSequence = 0;  // the Frame it belongs to
     double timestampS = 0.0;
+    // The stereo steps this matcher has run, and when this one ended (steady clock, seconds):
+    // the rate at which it matches, whatever the frames' own clock (a simulated one).
+    std::uint64_t stepsRun = 0;
+    double steadyS = 0.0;
     cv::Mat disparity;  // CV_32F, pixels, 0 where unmatched (its own buffer)
     StereoTiming timing;
     StereoMatcherSettings matcher;  // the settings this frame was matched with
@@ -54,6 +58,7 @@ class StereoMatcherControls {
     StereoMatcherSettings requested_;
     bool settingsPending_ = false;
     std::shared_ptr<const StereoView> view_;
+    std::uint64_t stepsRun_ = 0;  // the matching thread's
 };
 
 }  // namespace vgr::stereo

@@ -92,3 +92,10 @@ set_tests_properties(test_app_atomic_files PROPERTIES LABELS unit TIMEOUT 60)
 # use, no text cut or said twice, a screenshot per language; View → Language is remembered.
 vgr_add_app_test(test_app_languages test_app_languages.cpp)
 set_tests_properties(test_app_languages PROPERTIES TIMEOUT 150)
+
+# The Stereo tab on the matched paper scene (disparity, figures, a parameter reaching the
+# matcher, Save into the cell file) and on a ray-cast scene (no matcher).
+vgr_add_app_test(test_app_stereo_tab test_app_stereo_tab.cpp)
+target_compile_definitions(test_app_stereo_tab PRIVATE
+  VGR_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
+set_tests_properties(test_app_stereo_tab PROPERTIES TIMEOUT 180)

@@ -35,6 +35,7 @@ CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth, Cl
     recorder_ = std::make_unique<app::CellRecorder>(*cell_);
     window_->setRecorder(recorder_.get());
     window_->setPlayback(cell_->playback());
+    stereoTab_ = std::make_unique<app::StereoTabBinding>(*window_, *cell_);
     window_->resize(1500, 920);
     window_->show();
     if (!QTest::qWaitForWindowExposed(window_.get())) error_ = "the window was never exposed";
@@ -44,6 +45,7 @@ CellWindowFixture::~CellWindowFixture() {
     // As the app does: the window lets go of the session before the cell stops and joins.
     if (window_) window_->setRecorder(nullptr);
     if (window_) window_->setSession(nullptr);
+    stereoTab_.reset();
     window_.reset();
     recorder_.reset();
     cell_.reset();

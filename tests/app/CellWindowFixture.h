@@ -5,6 +5,7 @@
 
 #include "app/CellRecorder.h"
 #include "app/CellSession.h"
+#include "app/StereoTabBinding.h"
 #include "drivers/sim/SimCell.h"
 #include "ui/MainWindow.h"
 
@@ -68,6 +69,7 @@ class CellWindowFixture {
     std::unique_ptr<app::CellSession> cell_;
     std::unique_ptr<app::CellRecorder> recorder_;
     std::unique_ptr<ui::MainWindow> window_;
+    std::unique_ptr<app::StereoTabBinding> stereoTab_;  // the Stereo tab on the cell's camera
     std::string error_;
     Clock clock_ = Clock::RealTime;
     QElapsedTimer wall_;
