@@ -17,7 +17,7 @@ target_sources(vgr_drivers PRIVATE
   PrintedPattern.h PrintedPattern.cpp
   CarBody.h CarBody.cpp
   WorkerThread.h WorkerThread.cpp
-  StereoRenderer.h StereoRenderer.cpp
+  StereoRenderer.h StereoRenderer.cpp RayEntry.h RayEntry.cpp
   RobotDynamics.h RobotDynamics.cpp
   SimCellCore.h SimCellCore.cpp
   SimFacades.h SimFacades.cpp

@@ -15,7 +15,9 @@
 
 namespace vgr::sim {
 
-enum class ObjectShape { Plate, Car };
+// A plate is a box, a disc a flat cylinder (size x = y = its diameter), a car a smooth height
+// field over its footprint.
+enum class ObjectShape { Plate, Car, Disc };
 // printed = textured, stereo finds depth; plain = none; chessboard = a calibration board printed
 // on the plate's top face (SceneObject::board).
 enum class Surface { Printed, Plain, Chessboard };
@@ -56,8 +58,8 @@ struct SceneObject {
     ObjectShape shape = ObjectShape::Plate;
     Surface surface = Surface::Printed;
     Eigen::Vector3d sizeMm{110.0, 110.0, 2.0};  // length x, width y, thickness/height z
-    Pose pose = Pose::Identity();  // at t = 0, base frame; the plate's top face centre (a car's
-                                   // footprint centre)
+    Pose pose = Pose::Identity();  // at t = 0, base frame; the plate's (disc's) top face centre
+                                   // (a car's footprint centre)
     double mountHeightMm = 0.0;    // height of the support under it (stand, Perspex, turntable)
     Motion motion;
     int patternSeed = 1;          // identical seeds give identical-looking objects

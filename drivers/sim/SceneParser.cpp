@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -257,7 +258,8 @@ void readObject(const json& node, const std::string& path, Scene& scene, JsonPro
     SceneObject o;
     o.name = r.string("name", "", true);
     if (r.has("name") && o.name.empty()) errors.add(path + ".name", "out of range: empty name");
-    o.shape = r.choice("shape", {"plate", "car"}, 0) == 1 ? ObjectShape::Car : ObjectShape::Plate;
+    constexpr std::array kShapes{ObjectShape::Plate, ObjectShape::Car, ObjectShape::Disc};
+    o.shape = kShapes[static_cast<std::size_t>(r.choice("shape", {"plate", "car", "disc"}, 0))];
     const int surface = r.choice("surface", {"printed", "plain", "chessboard"}, 0);
     o.surface =
         surface == 1 ? Surface::Plain : (surface == 2 ? Surface::Chessboard : Surface::Printed);
@@ -279,6 +281,10 @@ void readObject(const json& node, const std::string& path, Scene& scene, JsonPro
                                             ? Eigen::Vector3d(400.0, 180.0, 120.0)
                                             : Eigen::Vector3d(110.0, 110.0, 2.0);
     o.sizeMm = r.vector3("size_mm", defaultSize, {0.0, 5000.0, true, false});
+    // A disc's outline is its diameter both ways: a length and a different width would be an
+    // ellipse, which the renderer does not draw.
+    if (o.shape == ObjectShape::Disc && o.sizeMm.x() != o.sizeMm.y())
+        errors.add(path + ".size_mm", "out of range: a disc is [diameter, diameter, thickness]");
     if (o.surface == Surface::Chessboard) {
         // The print (inner corners plus one square each side) must fit on the top face.
         const double needX = (o.board.cols + 1) * o.board.squareMm;
@@ -297,9 +303,9 @@ void readObject(const json& node, const std::string& path, Scene& scene, JsonPro
     const double roll = r.number("roll_deg", 0.0, NumberRange::closed(-80.0, 80.0)) * kDeg;
     const double pitch = r.number("pitch_deg", 0.0, NumberRange::closed(-80.0, 80.0)) * kDeg;
 
-    // A plate's pose is its top face centre; a car's is the centre of its footprint.
+    // A plate's (disc's) pose is its top face centre; a car's is the centre of its footprint.
     const double baseZ = scene.tableHeightMm + o.mountHeightMm;
-    const double restZ = o.shape == ObjectShape::Plate ? baseZ + o.sizeMm.z() : baseZ;
+    const double restZ = o.shape == ObjectShape::Car ? baseZ : baseZ + o.sizeMm.z();
     bool positionFromMotion = false;
     readMotion(r, path, o, restZ, positionFromMotion);
 

@@ -29,6 +29,7 @@ struct ObjectTruth {
     Pose poseInBase = Pose::Identity();  // top face centre, x along the object's length
     Eigen::Vector3d sizeMm = Eigen::Vector3d::Zero();
     Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();
+    ObjectShape shape = ObjectShape::Plate;  // a disc's outline has no axis to yaw against
 };
 
 struct CellTruth {

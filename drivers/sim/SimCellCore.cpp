@@ -131,7 +131,7 @@ std::shared_ptr<const Frame> SimCellCore::captureFrame(std::uint64_t index,
     }
     for (std::size_t i = 0; i < states.size(); ++i) {
         truth.objects.push_back({scene_.objects[i].name, states[i].pose, scene_.objects[i].sizeMm,
-                                 states[i].velocityMmS});
+                                 states[i].velocityMmS, scene_.objects[i].shape});
     }
     {
         std::lock_guard lock(framesMutex_);
@@ -332,7 +332,7 @@ CellTruth SimCellCore::truthAt(double timeS) const {
     const std::vector<ObjectState> states = objectStatesAt(timeS);
     for (std::size_t i = 0; i < states.size(); ++i) {
         truth.objects.push_back({scene_.objects[i].name, states[i].pose, scene_.objects[i].sizeMm,
-                                 states[i].velocityMmS});
+                                 states[i].velocityMmS, scene_.objects[i].shape});
     }
     std::lock_guard lock(robotMutex_);
     const double stepTime = static_cast<double>(robotSteps_) * kRobotStepS;

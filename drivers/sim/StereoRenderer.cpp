@@ -1,5 +1,7 @@
 #include "drivers/sim/StereoRenderer.h"
 
+#include "drivers/sim/RayEntry.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -13,32 +15,6 @@ namespace vgr::sim {
 
 namespace {
 
-constexpr double kNearMm = 1.0;
-
-// Slab test of a ray against an axis-aligned box: true when the ray enters it through a face
-// between kNearMm and `before`, with the entry distance and the axis of the face it enters.
-bool enterBox(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
-              const Eigen::Vector3d& hi, double before, double& tNear, int& face) {
-    tNear = kNearMm;
-    double tFar = before;
-    face = -1;
-    for (int k = 0; k < 3; ++k) {
-        if (std::abs(d[k]) < 1e-12) {
-            if (origin[k] < lo[k] || origin[k] > hi[k]) return false;
-            continue;
-        }
-        const double inv = 1.0 / d[k];
-        double ta = (lo[k] - origin[k]) * inv, tb = (hi[k] - origin[k]) * inv;
-        if (ta > tb) std::swap(ta, tb);
-        if (ta > tNear) {
-            tNear = ta;
-            face = k;
-        }
-        tFar = std::min(tFar, tb);
-        if (tNear > tFar) return false;
-    }
-    return face >= 0 && tNear < before;
-}
 constexpr double kFloorBelowTableMm = 750.0;
 constexpr float kTableAlbedo = 0.45f;
 constexpr float kFloorAlbedo = 0.22f;
@@ -253,12 +229,12 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase, const
     const Eigen::Vector3d origin = viewInObject.translation();
     const Eigen::Matrix3d& objectToBase = objectInBase.linear();
 
-    // Local bounding box: a plate hangs below its top face, a car stands on its footprint.
+    // Local bounding box: a plate or a disc hangs below its top face, a car stands on its
+    // footprint.
     const Eigen::Vector3d size = object.sizeMm;
-    const Eigen::Vector3d lo(-0.5 * size.x(), -0.5 * size.y(),
-                             object.shape == ObjectShape::Plate ? -size.z() : 0.0);
-    const Eigen::Vector3d hi(0.5 * size.x(), 0.5 * size.y(),
-                             object.shape == ObjectShape::Plate ? 0.0 : size.z() * 1.01 + 0.1);
+    const bool car = object.shape == ObjectShape::Car;
+    const Eigen::Vector3d lo(-0.5 * size.x(), -0.5 * size.y(), car ? 0.0 : -size.z());
+    const Eigen::Vector3d hi(0.5 * size.x(), 0.5 * size.y(), car ? size.z() * 1.01 + 0.1 : 0.0);
 
     // Screen-space bounding box of the eight corners; conservative if any is behind the camera.
     int u0 = 0, u1 = depth.cols - 1, v0 = 0, v1 = depth.rows - 1;
@@ -306,11 +282,9 @@ void StereoRenderer::castObject(std::size_t index, const Pose& viewInBase, const
                     continue;
                 }
                 double tNear = 0.0;
-                int face = -1;
-                if (!enterBox(origin, d, lo, hi, current, tNear, face)) continue;
-                Eigen::Vector3d n = Eigen::Vector3d::Zero();
-                n[face] = d[face] > 0.0 ? -1.0 : 1.0;
-                const bool top = face == 2 && n.z() > 0.0;
+                Eigen::Vector3d n;
+                if (!enterFlatObject(object, origin, d, current, tNear, n)) continue;
+                const bool top = n.z() > 0.5;
                 float albedo = kEdgeAlbedo;
                 bool isTextured = false;
                 if (top) {
@@ -415,14 +389,9 @@ std::optional<StereoRenderer::SurfaceHit> StereoRenderer::castRay(
             normalInBase = objectPoses[i].linear() * looks_[i]->car->normal(p.x(), p.y());
             continue;
         }
-        const Eigen::Vector3d lo(-0.5 * object.sizeMm.x(), -0.5 * object.sizeMm.y(),
-                                 -object.sizeMm.z());
-        const Eigen::Vector3d hi(0.5 * object.sizeMm.x(), 0.5 * object.sizeMm.y(), 0.0);
         double tNear = 0.0;
-        int face = -1;
-        if (!enterBox(origin, d, lo, hi, best, tNear, face)) continue;
-        Eigen::Vector3d n = Eigen::Vector3d::Zero();
-        n[face] = d[face] > 0.0 ? -1.0 : 1.0;
+        Eigen::Vector3d n;
+        if (!enterFlatObject(object, origin, d, best, tNear, n)) continue;
         best = tNear;
         normalInBase = objectPoses[i].linear() * n;
     }

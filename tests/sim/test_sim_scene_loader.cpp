@@ -55,6 +55,36 @@ class SceneLoaderTest : public QObject {
         QCOMPARE(r->defaults.trackTarget, std::string("a"));
     }
 
+    // A disc is a flat cylinder: its pose is its top face, like a plate's; its size is its
+    // diameter twice and its thickness, and an ellipse is refused.
+    void discShape() {
+        const auto r = parseScene(
+            sceneText(
+                R"("fps": 30)", R"({"kind": "static"})",
+                R"(, {"name": "disc", "shape": "disc", "size_mm": [120, 120, 4], "mount_height_mm": 10, "position_mm": [0, 0]})"),
+            "disc.json");
+        QVERIFY2(r.ok(), r.error().c_str());
+        const SceneObject& d = r->objects[4];
+        QCOMPARE(d.shape, ObjectShape::Disc);
+        QCOMPARE(d.pose.translation().z(), 14.0);
+        const auto ellipse = parseScene(
+            sceneText(
+                R"("fps": 30)", R"({"kind": "static"})",
+                R"(, {"name": "disc", "shape": "disc", "size_mm": [120, 100, 4], "position_mm": [0, 0]})"),
+            "bad.json");
+        QVERIFY(!ellipse.ok());
+        QVERIFY2(ellipse.error().find("bad.json: objects[4].size_mm: out of range: a disc is "
+                                      "[diameter, diameter, thickness]") != std::string::npos,
+                 ellipse.error().c_str());
+        const auto unknown =
+            parseScene(sceneText(R"("fps": 30)", R"({"kind": "static"})",
+                                 R"(, {"name": "cone", "shape": "cone", "position_mm": [0, 0]})"),
+                       "bad.json");
+        QVERIFY(!unknown.ok());
+        QVERIFY2(unknown.error().find("expected one of: plate, car, disc") != std::string::npos,
+                 unknown.error().c_str());
+    }
+
     void badFiles_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected");

@@ -270,6 +270,49 @@ class StereoRendererTest : public QObject {
         QVERIFY(std::abs(shift - 90000.0 / c.z()) < 3.0);
     }
 
+    // A disc covers a circle: its measured points fill pi/4 of its bounding square (the corners
+    // a plate of the same size would fill show the table, which gives no depth), centred where
+    // its pose projects, and castRay meets its top face inside the circle only.
+    void discCoversACircle() {
+        Scene s = plateScene(20.0);
+        s.objects[0].shape = ObjectShape::Disc;
+        s.objects[0].sizeMm = {150.0, 150.0, 4.0};
+        s.objects[0].pose = poseFromXyzRpy(0.0, 0.0, 24.0, 0.0, 0.0, 0.3);
+        s.camera.disparityNoisePx = 0.0;
+        StereoRenderer r(s);
+        const Pose cam = downLookingCamera(0.0, 0.0, 624.0);
+        Frame f;
+        r.render(cam, {s.objects[0].pose}, 5, false, f);
+        double su = 0, sv = 0;
+        int n = 0;
+        for (int v = 0; v < f.cloud.rows; ++v)
+            for (int u = 0; u < f.cloud.cols; ++u) {
+                if (f.cloud.at<cv::Vec3f>(v, u)[2] == 0.0f) continue;
+                su += u;
+                sv += v;
+                ++n;
+            }
+        // 150 mm at 600 mm and f = 1000 px is 250 px across.
+        const double squarePx = 250.0 * 250.0;
+        qInfo("disc: %d points, %.3f of its bounding square (a circle: %.3f)", n, n / squarePx,
+              kPi / 4);
+        // The stereo window erodes the rim by a few pixels: about 2 % of the area.
+        QVERIFY(std::abs(n / squarePx - kPi / 4) < 0.04);
+        QVERIFY(std::abs(su / n - 319.5) < 1.0);
+        QVERIFY(std::abs(sv / n - 239.5) < 1.0);
+        const auto rayTo = [&](double xMm, double yMm) {
+            return r.castRay(cam, {s.objects[0].pose},
+                             Eigen::Vector3d(xMm / 600.0, yMm / 600.0, 1.0));
+        };
+        const auto inside = rayTo(60.0, 0.0);
+        QVERIFY(inside && std::abs(inside->depthMm - 600.0) < 1e-6);
+        QVERIFY(inside->normalInCamera.z() < -0.999);
+        // 68 mm along both image axes is 96 mm from the centre: past the 75 mm rim, inside the
+        // square's corner; the ray goes on to the table.
+        const auto corner = rayTo(68.0, 68.0);
+        QVERIFY(corner && corner->depthMm > 620.0);
+    }
+
     // The car's rays start at a coarse per-tile bound; an unbounded single-ray cast from the
     // camera must find the same surface on (nearly) every pixel, seen tilted and close.
     void carBoundLosesNoSurface() {
