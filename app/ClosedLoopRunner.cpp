@@ -262,6 +262,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                     f.perceptionMs = result.perceptionMs;
                     f.pastSettle = !stepMode && now - startedAtS >= cfg.settleS;
                     f.followingPrediction = control.followingPrediction();
+                    f.trueVisibleFraction = trueVisibleFraction(cell, *truth, targetName);
                     report.addFrame(f);
                 }
                 if (stepMode && stepT0 >= 0.0) {

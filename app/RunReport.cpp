@@ -13,10 +13,19 @@ namespace vgr::app {
 namespace {
 
 // The turn that leaves an object's outline unchanged: 90 degrees for a square (sides within 2 %),
-// 180 for any other rectangle.
-double yawSymmetryRad(const sim::ObjectTruth& object) {
+// 180 for any other rectangle; none for a disc, whose outline has no axis (no yaw error then).
+std::optional<double> yawSymmetryRad(const sim::ObjectTruth& object) {
+    if (object.shape == sim::ObjectShape::Disc) return std::nullopt;
     const double a = object.sizeMm.x(), b = object.sizeMm.y();
     return std::abs(a - b) <= 0.02 * std::max(a, b) ? std::numbers::pi / 2 : std::numbers::pi;
+}
+
+// Whether a point (object frame) lies over an object's top face, `marginMm` beyond its outline.
+bool overTopFace(const sim::ObjectTruth& o, const Eigen::Vector3d& local, double marginMm) {
+    if (o.shape == sim::ObjectShape::Disc)
+        return local.head<2>().norm() <= o.sizeMm.x() / 2 + marginMm;
+    return std::abs(local.x()) <= o.sizeMm.x() / 2 + marginMm &&
+           std::abs(local.y()) <= o.sizeMm.y() / 2 + marginMm;
 }
 
 using nlohmann::json;
@@ -67,8 +76,7 @@ const sim::ObjectTruth* objectUnder(const sim::CellTruth& truth, const Eigen::Ve
     for (const auto& o : truth.objects) {
         const Eigen::Vector3d local = o.poseInBase.inverse() * p;
         constexpr double kMarginMm = 10.0;
-        if (std::abs(local.x()) <= o.sizeMm.x() / 2 + kMarginMm &&
-            std::abs(local.y()) <= o.sizeMm.y() / 2 + kMarginMm && std::abs(local.z()) < 25.0 &&
+        if (overTopFace(o, local, kMarginMm) && std::abs(local.z()) < 25.0 &&
             std::abs(local.z()) < bestHeight) {
             best = &o;
             bestHeight = std::abs(local.z());
@@ -106,6 +114,24 @@ void RunReport::addFrame(const TrackedFrame& f) {
         if (under != nullptr) onWrongObject_ = wrong;
     }
 
+    lastFrameS_ = truth.timeS;
+    if (f.trueVisibleFraction) {
+        trueVisibleFraction_.push_back(*f.trueVisibleFraction);
+        const bool hiddenNow = *f.trueVisibleFraction <= 0.0;
+        if (hiddenNow) ++fullyHiddenFrames_;
+        if (hiddenNow && !hidden_) {
+            ++fullHides_;
+            if (backInViewS_) ++notReacquired_;  // hidden again before it was found again
+            backInViewS_.reset();
+        }
+        if (!hiddenNow && hidden_) backInViewS_ = truth.timeS;
+        hidden_ = hiddenNow;
+    }
+    if (backInViewS_ && positionMeasured) {
+        reacquisitionS_.push_back(truth.timeS - *backInViewS_);
+        backInViewS_.reset();
+    }
+
     const sim::ObjectTruth* target = truth.find(f.targetName);
     if (!f.pastSettle || target == nullptr) return;
     const Pose inCamera = truth.cameraInBase.inverse() * target->poseInBase;
@@ -115,12 +141,13 @@ void RunReport::addFrame(const TrackedFrame& f) {
     // Yaw: the target's long axis against the image x axis, modulo the outline's symmetry: a
     // rectangle looks the same turned by 180 degrees, a square by 90.
     const Eigen::Vector3d ax = inCamera.linear().col(0);
-    const double period = yawSymmetryRad(*target);
-    yawSymmetryDeg_ = period * kDeg;
-    double yaw = std::atan2(ax.y(), ax.x());
-    while (yaw > period / 2) yaw -= period;
-    while (yaw < -period / 2) yaw += period;
-    yawDeg_.push_back(yaw * kDeg);
+    if (const auto period = yawSymmetryRad(*target)) {
+        yawSymmetryDeg_ = *period * kDeg;
+        double yaw = std::atan2(ax.y(), ax.x());
+        while (yaw > *period / 2) yaw -= *period;
+        while (yaw < -*period / 2) yaw += *period;
+        yawDeg_.push_back(yaw * kDeg);
+    }
     // Tilt: the camera's optical axis against the target's inward normal.
     const double c = std::clamp(-inCamera.linear().col(2).z(), -1.0, 1.0);
     tiltDeg_.push_back(std::acos(c) * kDeg);
@@ -197,6 +224,28 @@ std::string RunReport::toJson() const {
         // The share of frames since tracking started whose position was measured.
         if (framesSinceStart_ > 0)
             target["locked_fraction"] = static_cast<double>(measuredFrames_) / framesSinceStart_;
+        // How much of the target the camera could see, by the truth: a run whose target was
+        // hidden in full is judged on re-acquisition, not on its errors.
+        if (!trueVisibleFraction_.empty()) {
+            target["true_visibility"] = {
+                {"min_fraction",
+                 *std::min_element(trueVisibleFraction_.begin(), trueVisibleFraction_.end())},
+                {"frames_fully_hidden", fullyHiddenFrames_},
+                {"frames_partly_hidden",
+                 std::count_if(trueVisibleFraction_.begin(), trueVisibleFraction_.end(),
+                               [](double v) { return v < 1.0; })},
+                {"samples", trueVisibleFraction_.size()},
+                {"full_hides", fullHides_}};
+            json& v = target["true_visibility"];
+            // A hide that ended less than a second before the run did is left open: too late
+            // to call it lost.
+            constexpr double kOpenS = 1.0;
+            const bool lateOpen = backInViewS_ && lastFrameS_ - *backInViewS_ < kOpenS;
+            v["not_reacquired"] = notReacquired_ + (backInViewS_ && !lateOpen ? 1 : 0);
+            v["hidden_at_end"] = hidden_;
+            v["open_at_end"] = lateOpen;
+            putIf(v, "reacquisition_s", summary(reacquisitionS_));
+        }
         r["target"] = target;
     }
     json error = json::object();

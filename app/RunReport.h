@@ -38,6 +38,8 @@ struct TrackedFrame {
     std::optional<double> perceptionMs;  // absent when perception did not run on it
     bool pastSettle = false;             // errors are summarized from here on
     bool followingPrediction = false;    // control followed the track's prediction
+    // The share of the target's top face the camera saw, by the truth (trueVisibleFraction).
+    std::optional<double> trueVisibleFraction;
 };
 
 // One camera frame once a contour has started: the truth under the optical axis.
@@ -106,6 +108,16 @@ class RunReport {
     int wrongObjectFrames_ = 0;
     bool onWrongObject_ = false;
     std::vector<double> lateral_, standoff_, yawDeg_, tiltDeg_, perceptionMs_;
+    std::vector<double> trueVisibleFraction_;
+    int fullyHiddenFrames_ = 0;  // by the truth: none of the target's top face in view
+    // Full hides (by the truth) and their re-acquisition: the time from the target coming back
+    // into view to its first measured frame.
+    int fullHides_ = 0;
+    bool hidden_ = false;
+    std::optional<double> backInViewS_;  // a hide ended here and is not yet re-acquired
+    std::vector<double> reacquisitionS_;
+    int notReacquired_ = 0;  // back in view and never measured again (closed at the next hide)
+    double lastFrameS_ = 0.0;
     double yawSymmetryDeg_ = 180.0;  // the tracked outline's, for the yaw error
     std::vector<double> contourStandoff_, contourTiltDeg_, contourSpeed_, pathDeviation_;
     bool contour_ = false;

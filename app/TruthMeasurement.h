@@ -30,6 +30,13 @@ struct TruePath {
 std::optional<TruePath> truePathOf(const sim::SimCell& cell, const sim::CellTruth& truth,
                                    const ContourPoints& picked);
 
+// The share of the target's top face the left camera sees in a frame, by the truth: a grid of
+// points over the face (inside the circle for a disc), each seen when it lies in the image and
+// the first surface along its pixel's ray is that point. 0 when the target is hidden in full
+// (by another object, or out of the image); absent when the scene has no such object.
+std::optional<double> trueVisibleFraction(const sim::SimCell& cell, const sim::CellTruth& truth,
+                                          const std::string& targetName);
+
 // The target's offset on `axis` in the camera frame (mm; radians for the angles), the standoff
 // taken off z: what a step on that axis moves.
 std::optional<double> targetOffsetOnAxis(const sim::CellTruth& truth, const std::string& targetName,
