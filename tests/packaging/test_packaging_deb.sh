@@ -33,6 +33,7 @@ dpkg -x "$deb" "$root"
 for f in \
   usr/bin/vgr-operator \
   usr/bin/vgr-egm-sim \
+  usr/bin/vgr-campaign \
   "usr/share/applications/$app_id.desktop" \
   "usr/share/metainfo/$app_id.metainfo.xml" \
   "usr/share/icons/hicolor/scalable/apps/$app_id.svg" \

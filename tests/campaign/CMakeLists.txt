@@ -1,0 +1,24 @@
+# The randomized scene campaign (tools/campaign): the generator's scenes are valid, and a fixed
+# set of scenes runs headless and passes or fails as expected-failures.txt says.
+add_executable(test_campaign_scene_generator test_campaign_scene_generator.cpp)
+target_link_libraries(test_campaign_scene_generator PRIVATE vgr_campaign Qt6::Test)
+set_target_properties(test_campaign_scene_generator PROPERTIES AUTOMOC ON)
+vgr_set_warnings(test_campaign_scene_generator)
+add_test(NAME test_campaign_scene_generator COMMAND test_campaign_scene_generator)
+set_tests_properties(test_campaign_scene_generator PROPERTIES LABELS unit TIMEOUT 120)
+
+# The fixed set: 40 scenes of seed 2026, two runs at a time. A scene listed in
+# expected-failures.txt must fail on its listed criterion, every other scene must pass: a listed
+# scene that starts passing fails the test, so the list stays what fails today.
+set(VGR_CAMPAIGN_SCENES 40)
+set(VGR_CAMPAIGN_SEED 2026)
+set(VGR_CAMPAIGN_DURATION_S 6)
+add_test(NAME test_campaign_fixed_set
+  COMMAND vgr-campaign --scenes ${VGR_CAMPAIGN_SCENES} --seed ${VGR_CAMPAIGN_SEED}
+    --duration ${VGR_CAMPAIGN_DURATION_S} --jobs 2
+    --out ${CMAKE_CURRENT_BINARY_DIR}/fixed-set
+    --report ${CMAKE_CURRENT_BINARY_DIR}/fixed-set/campaign.json
+    --expected-failures ${CMAKE_CURRENT_SOURCE_DIR}/expected-failures.txt)
+# Two runs at a time use both cores: ctest must not run another test beside it.
+set_tests_properties(test_campaign_fixed_set PROPERTIES LABELS "campaign;integration"
+  TIMEOUT 600 RUN_SERIAL TRUE)
