@@ -47,7 +47,7 @@ class CampaignSceneGeneratorTest : public QObject {
             const CampaignScene s = generateScene(7, i);
             const auto parsed = sim::parseScene(s.scene.dump(), s.id);
             QVERIFY2(parsed.ok(), parsed.ok() ? "" : parsed.error().c_str());
-            const sim::Scene& scene = *parsed;
+            const sim::Scene& scene = parsed.value();
             classes.insert(s.sceneClass);
             const Eigen::Vector3d tool = scene.robot.initialToolInBase.translation();
             QVERIFY2((tool.array() >= scene.robot.workspaceMinMm.array()).all() &&

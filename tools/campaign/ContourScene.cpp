@@ -50,8 +50,8 @@ nlohmann::json robotLookingDown(const Eigen::Vector3d& toolMm) {
     return json{
         {"initial_tool",
          {{"position_mm", {toolMm.x(), toolMm.y(), toolMm.z()}}, {"rpy_deg", {180, 0, -90}}}},
-        {"workspace_min_mm", {-800, -800, 100}},
-        {"workspace_max_mm", {800, 800, 1400}}};
+        {"workspace_min_mm", {kWorkspaceMinMm.x(), kWorkspaceMinMm.y(), kWorkspaceMinMm.z()}},
+        {"workspace_max_mm", {kWorkspaceMaxMm.x(), kWorkspaceMaxMm.y(), kWorkspaceMaxMm.z()}}};
 }
 
 void buildContourScene(CampaignRandom& rng, const CameraDraw& camera,

@@ -38,8 +38,8 @@ struct CampaignScene {
 struct GeneratorSettings {
     double trackDurationS = 8.0;  // simulated seconds of a tracking scene
     // A contour scene runs long enough to travel its path at the contour speed and settle.
-    double contourSpeedMmS = 30.0;
-    double contourExtraS = 6.0;
+    double contourSpeedMmS = 50.0;  // the control stage's default
+    double contourExtraS = 10.0;    // the run ends when the contour does
 };
 
 CampaignScene generateScene(std::uint64_t campaignSeed, int index,

@@ -35,8 +35,13 @@ void buildTrackingScene(CampaignRandom& rng, const CameraDraw& camera,
 void buildContourScene(CampaignRandom& rng, const CameraDraw& camera,
                        const GeneratorSettings& settings, CampaignScene& out);
 
-// The robot block: the tool at `toolMm` looking straight down (image up = base +x), the default
-// workspace and limits.
+// The box the tool stays in: over the whole table (its centre at x = 600), as an arm of about
+// 1.4 m reach mounted beside it would.
+inline const Eigen::Vector3d kWorkspaceMinMm{-100.0, -800.0, 100.0};
+inline const Eigen::Vector3d kWorkspaceMaxMm{1300.0, 800.0, 1400.0};
+
+// The robot block: the tool at `toolMm` looking straight down (image up = base +x), the
+// workspace above and the default limits.
 nlohmann::json robotLookingDown(const Eigen::Vector3d& toolMm);
 
 }  // namespace vgr::campaign

@@ -211,15 +211,41 @@ void buildTrackingScene(CampaignRandom& rng, const CameraDraw& camera,
     // Tilt up to 30 degrees about a drawn direction in the table plane; a third are flat.
     const double tiltDeg = rng.chance(1.0 / 3.0) ? 0.0 : rng.uniform(0.0, 30.0);
     const double tiltDirection = rng.angleRad();
+    // A tilted object stands on a support high enough that its low edge clears the table.
+    mountMm = std::max(mountMm, look.reachMm() * std::sin(tiltDeg * kDeg) + 2.0);
 
     json target = lookJson(look, "target");
     target["mount_height_mm"] = mountMm;
     target["yaw_deg"] = rng.uniform(-180.0, 180.0);
     target["roll_deg"] = tiltDeg * std::cos(tiltDirection);
     target["pitch_deg"] = tiltDeg * std::sin(tiltDirection);
-    const Eigen::Vector2d centre(rng.uniform(480.0, 720.0), rng.uniform(-180.0, 180.0));
-    drawMotion(rng, motion, centre, target);
-    const Sweep sweep = sweepOf(target, out.durationS);
+    // The robot must reach the tool's place over the whole motion: the target's sweep, and the
+    // tool's sideways offset of standoff * sin(tilt) over a tilted target, inside the workspace.
+    const double toolOffsetMm = out.standoffMm * std::sin(tiltDeg * kDeg) + 30.0;
+    Sweep sweep;
+    for (int attempt = 0;; ++attempt) {
+        const Eigen::Vector2d centre(rng.uniform(450.0, 750.0), rng.uniform(-200.0, 200.0));
+        drawMotion(rng, motion, centre, target);
+        sweep = sweepOf(target, out.durationS);
+        // A path through a few waypoints turns faster than its circle where it bends most:
+        // slowed so that it keeps the 60 deg/s.
+        constexpr double kMaxYawRateDegS = 60.0;
+        if (sweep.peakYawRateDegS > kMaxYawRateDegS && target["motion"].contains("speed_mm_s")) {
+            target["motion"]["speed_mm_s"] =
+                target["motion"]["speed_mm_s"].get<double>() * 0.98 * kMaxYawRateDegS /
+                sweep.peakYawRateDegS;
+            sweep = sweepOf(target, out.durationS);
+        }
+        bool reachable = true;
+        for (const auto& p : sweep.positions)
+            reachable = reachable && p.x() - toolOffsetMm >= kWorkspaceMinMm.x() &&
+                        p.x() + toolOffsetMm <= kWorkspaceMaxMm.x() &&
+                        p.y() - toolOffsetMm >= kWorkspaceMinMm.y() &&
+                        p.y() + toolOffsetMm <= kWorkspaceMaxMm.y();
+        if (reachable) break;
+        if (attempt == 100)
+            throw std::runtime_error("no reachable motion drawn for scene " + out.id);
+    }
     const Eigen::Vector3d start = sweep.positions.front();
 
     json objects = json::array({target});
