@@ -125,9 +125,10 @@ int main(int argc, char** argv) {
         job.argv = runArguments(operatorPath, o.scene, scenePath.string(), reportPath.string());
         job.stdoutPath = (out / "runs" / (o.scene.id + ".stdout")).string();
         job.stderrPath = (out / "runs" / (o.scene.id + ".stderr")).string();
-        // Lockstep runs slower than real time on a loaded machine: a generous bound that still
-        // stops a run that hangs.
-        job.timeoutS = 120.0 + 40.0 * o.scene.durationS;
+        // Lockstep runs slower than real time on a loaded machine (a contour over the car at
+        // 800x600 and 60 fps took 547 s of wall for 14 simulated seconds at a load of 13 on two
+        // cores): a bound that only stops a run that hangs.
+        job.timeoutS = 300.0 + 100.0 * o.scene.durationS;
         outcomes.push_back(std::move(o));
         jobs.push_back(std::move(job));
     }
