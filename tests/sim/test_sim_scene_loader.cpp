@@ -60,7 +60,8 @@ class SceneLoaderTest : public QObject {
     void discShape() {
         const auto r = parseScene(
             sceneText(
-                R"("fps": 30)", R"({"kind": "static"})",
+                R"("fps": 30)",
+                R"({"kind": "turntable", "center_mm": [0, 0], "radius_mm": 100, "period_s": 4})",
                 R"(, {"name": "disc", "shape": "disc", "size_mm": [120, 120, 4], "mount_height_mm": 10, "position_mm": [0, 0]})"),
             "disc.json");
         QVERIFY2(r.ok(), r.error().c_str());

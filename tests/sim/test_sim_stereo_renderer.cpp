@@ -270,9 +270,10 @@ class StereoRendererTest : public QObject {
         QVERIFY(std::abs(shift - 90000.0 / c.z()) < 3.0);
     }
 
-    // A disc covers a circle: its measured points fill pi/4 of its bounding square (the corners
-    // a plate of the same size would fill show the table, which gives no depth), centred where
-    // its pose projects, and castRay meets its top face inside the circle only.
+    // A disc covers a circle: its top face fills pi/4 of its bounding square in the true depth
+    // (the corners a plate of the same size would fill show the table 20 mm below), its measured
+    // points are centred where its pose projects, and castRay meets its top face inside the
+    // circle only.
     void discCoversACircle() {
         Scene s = plateScene(20.0);
         s.objects[0].shape = ObjectShape::Disc;
@@ -283,6 +284,10 @@ class StereoRendererTest : public QObject {
         const Pose cam = downLookingCamera(0.0, 0.0, 624.0);
         Frame f;
         r.render(cam, {s.objects[0].pose}, 5, false, f);
+        int top = 0;
+        for (int v = 0; v < r.trueDepth().rows; ++v)
+            for (int u = 0; u < r.trueDepth().cols; ++u)
+                top += std::abs(r.trueDepth().at<float>(v, u) - 600.0f) < 0.5f;
         double su = 0, sv = 0;
         int n = 0;
         for (int v = 0; v < f.cloud.rows; ++v)
@@ -294,10 +299,11 @@ class StereoRendererTest : public QObject {
             }
         // 150 mm at 600 mm and f = 1000 px is 250 px across.
         const double squarePx = 250.0 * 250.0;
-        qInfo("disc: %d points, %.3f of its bounding square (a circle: %.3f)", n, n / squarePx,
-              kPi / 4);
-        // The stereo window erodes the rim by a few pixels: about 2 % of the area.
-        QVERIFY(std::abs(n / squarePx - kPi / 4) < 0.04);
+        qInfo("disc: top face %d px, %.4f of its bounding square (a circle: %.4f); %d measured",
+              top, top / squarePx, kPi / 4, n);
+        QVERIFY(std::abs(top / squarePx - kPi / 4) < 0.002);  // 0.7853 measured
+        // The measured points: the rim eroded by the matching window, the centre unmoved.
+        QVERIFY(n > 0.93 * top && n <= top);  // 0.947 of it measured
         QVERIFY(std::abs(su / n - 319.5) < 1.0);
         QVERIFY(std::abs(sv / n - 239.5) < 1.0);
         const auto rayTo = [&](double xMm, double yMm) {

@@ -231,9 +231,8 @@ void buildTrackingScene(CampaignRandom& rng, const CameraDraw& camera,
         // slowed so that it keeps the 60 deg/s.
         constexpr double kMaxYawRateDegS = 60.0;
         if (sweep.peakYawRateDegS > kMaxYawRateDegS && target["motion"].contains("speed_mm_s")) {
-            target["motion"]["speed_mm_s"] =
-                target["motion"]["speed_mm_s"].get<double>() * 0.98 * kMaxYawRateDegS /
-                sweep.peakYawRateDegS;
+            target["motion"]["speed_mm_s"] = target["motion"]["speed_mm_s"].get<double>() * 0.98 *
+                                             kMaxYawRateDegS / sweep.peakYawRateDegS;
             sweep = sweepOf(target, out.durationS);
         }
         bool reachable = true;
