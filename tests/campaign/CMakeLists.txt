@@ -20,7 +20,7 @@ add_test(NAME test_campaign_fixed_set
     --report ${CMAKE_CURRENT_BINARY_DIR}/fixed-set/campaign.json
     --expected-failures ${CMAKE_CURRENT_SOURCE_DIR}/expected-failures.txt)
 # Two runs at a time use both cores: ctest must not run another test beside it. The limit is
-# for a hang: the set takes about 530 s of CPU (4 to 5 minutes on two free cores), and took 30
-# minutes of wall on two cores shared with two other builds (load 8 to 13).
+# for a hang: the set took 261 s of CPU (so about 2.5 minutes on two free cores) and 598 s of
+# wall on two cores shared with other builds and runs (load 8 to 13).
 set_tests_properties(test_campaign_fixed_set PROPERTIES LABELS "campaign;integration"
   TIMEOUT 2700 RUN_SERIAL TRUE)
