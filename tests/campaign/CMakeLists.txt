@@ -1,11 +1,13 @@
 # The randomized scene campaign (tools/campaign): the generator's scenes are valid, and a fixed
 # set of scenes runs headless and passes or fails as expected-failures.txt says.
-add_executable(test_campaign_scene_generator test_campaign_scene_generator.cpp)
-target_link_libraries(test_campaign_scene_generator PRIVATE vgr_campaign Qt6::Test)
-set_target_properties(test_campaign_scene_generator PROPERTIES AUTOMOC ON)
-vgr_set_warnings(test_campaign_scene_generator)
-add_test(NAME test_campaign_scene_generator COMMAND test_campaign_scene_generator)
-set_tests_properties(test_campaign_scene_generator PROPERTIES LABELS unit TIMEOUT 120)
+foreach(name campaign_scene_generator campaign_judge)
+  add_executable(test_${name} test_${name}.cpp)
+  target_link_libraries(test_${name} PRIVATE vgr_campaign Qt6::Test)
+  set_target_properties(test_${name} PROPERTIES AUTOMOC ON)
+  vgr_set_warnings(test_${name})
+  add_test(NAME test_${name} COMMAND test_${name})
+  set_tests_properties(test_${name} PROPERTIES LABELS unit TIMEOUT 120)
+endforeach()
 
 # The fixed set: 40 scenes of seed 2026, two runs at a time. A scene listed in
 # expected-failures.txt must fail on its listed criterion, every other scene must pass: a listed
