@@ -263,6 +263,7 @@ int runClosedLoop(const AppOptions& options, const sim::Scene& scene, const Cell
                     f.pastSettle = !stepMode && now - startedAtS >= cfg.settleS;
                     f.followingPrediction = control.followingPrediction();
                     f.centreXMm = control.trackingCentreXMm();
+                    f.trueVisibleFraction = trueVisibleFraction(cell, *truth, targetName);
                     report.addFrame(f);
                 }
                 if (stepMode && stepT0 >= 0.0) {
