@@ -37,10 +37,10 @@ LoopbackRig::LoopbackRig(const RigOptions& o) {
 
     commandThread_ = std::thread([this] {
         auto next = std::chrono::steady_clock::now();
-        bool previousAccepted = false;
         while (!quit_) {
             if (commanding_) {
                 RobotCommand c;
+                const double newestArrivalS = driver_->state().timestampS;
                 c.timestampS = steadyS();
                 c.targetToolInBase = targetAt(c.timestampS);
                 const double w = 2.0 * std::numbers::pi / 2.0;
@@ -48,13 +48,11 @@ LoopbackRig::LoopbackRig(const RigOptions& o) {
                 c.velocityFeedForward[0] =
                     50.0 * w * std::cos(w * (c.timestampS - commandingSinceS_));
                 // Refused while disabled or without a link: that is tested.
-                const bool accepted = static_cast<bool>(driver_->send(c));
-                if (accepted && !previousAccepted) {
+                if (driver_->send(c)) {
                     const auto k = driver_->counters();
-                    std::lock_guard lock(firstAcceptedMutex_);
-                    firstAccepted_.push_back({c.timestampS, k.answered - k.guided});
+                    std::lock_guard lock(acceptedMutex_);
+                    accepted_.push_back({c.timestampS, newestArrivalS, k.answered - k.guided});
                 }
-                previousAccepted = accepted;
             }
             next += std::chrono::milliseconds(10);
             std::this_thread::sleep_until(next);
@@ -69,9 +67,9 @@ LoopbackRig::~LoopbackRig() {
     driver_->disconnect();
 }
 
-std::vector<LoopbackRig::FirstAccepted> LoopbackRig::firstAcceptedSends() const {
-    std::lock_guard lock(firstAcceptedMutex_);
-    return firstAccepted_;
+std::vector<LoopbackRig::AcceptedSend> LoopbackRig::acceptedSends() const {
+    std::lock_guard lock(acceptedMutex_);
+    return accepted_;
 }
 
 Pose LoopbackRig::targetAt(double t) const {

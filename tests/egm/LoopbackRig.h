@@ -42,15 +42,16 @@ class LoopbackRig {
     bool commanding() const { return commanding_; }
     double commandingSinceS() const { return commandingSinceS_; }
 
-    // Each time a command is accepted after the driver refused the previous one (a start after
-    // a lost link): when (driver clock, just before the send) and how many answers the driver
-    // had then sent without a command. Recovery is judged from these, not from the command
-    // thread's own lateness.
-    struct FirstAccepted {
+    // Every command the driver accepted: its time stamp (driver clock), the arrival of the
+    // newest message the driver had taken before it was stamped, and how many answers the
+    // driver had then sent without a command. Recovery is judged from these, not from the
+    // command thread's own lateness.
+    struct AcceptedSend {
         double sentS;
+        double newestArrivalS;
         std::uint64_t unguidedAnswers;
     };
-    std::vector<FirstAccepted> firstAcceptedSends() const;
+    std::vector<AcceptedSend> acceptedSends() const;
 
     // Waits (polling every ms, up to `timeoutS`) until `done` holds; the time it took, or -1.
     static double waitFor(const std::function<bool()>& done, double timeoutS);
@@ -62,8 +63,8 @@ class LoopbackRig {
     std::atomic<bool> commanding_{false};
     std::atomic<bool> quit_{false};
     std::atomic<double> commandingSinceS_{0.0};
-    mutable std::mutex firstAcceptedMutex_;
-    std::vector<FirstAccepted> firstAccepted_;
+    mutable std::mutex acceptedMutex_;
+    std::vector<AcceptedSend> accepted_;
     std::thread commandThread_;
 };
 

@@ -196,10 +196,11 @@ class EgmFaultTest : public QObject {
                                        ? -1.0
                                        : *std::min_element(watcher.lossDeclaredAfterMs.begin(),
                                                            watcher.lossDeclaredAfterMs.end());
-        // Each recovery against the first command the driver accepted after its start: the
-        // answers sent between without a command, and the time from the start to guidance seen
-        // (the command thread's 10 ms period, its scheduling and one message period).
-        const auto accepted = rig.firstAcceptedSends();
+        // Each recovery against the first command accepted after a message of the new guidance
+        // was taken (a command stamped before guidance began is refused by design: it never
+        // moves the arm): the answers sent since without a command, and the time from the start
+        // to guidance seen (the command thread's 10 ms period, its scheduling, one message).
+        const auto accepted = rig.acceptedSends();
         std::uint64_t worstUnguidedAfterCommand = 0;
         double recoveryMs = -1.0;
         int recovered = 0;
@@ -208,8 +209,9 @@ class EgmFaultTest : public QObject {
             if (r.startedS > stoppedS - 0.05) continue;
             ++returns;
             if (r.guidedSeenS < 0.0) continue;
-            const auto first = std::find_if(accepted.begin(), accepted.end(),
-                                            [&](const auto& a) { return a.sentS >= r.startedS; });
+            const auto first = std::find_if(accepted.begin(), accepted.end(), [&](const auto& a) {
+                return a.newestArrivalS > r.startedS;
+            });
             if (first == accepted.end() || first->sentS > r.guidedSeenS) continue;
             ++recovered;
             worstUnguidedAfterCommand =
