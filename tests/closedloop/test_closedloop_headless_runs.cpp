@@ -113,6 +113,38 @@ class TestHeadlessRuns : public QObject {
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
         QVERIFY(at(r.report, "error.lateral_mm.rms") <= 10.0);
     }
+    // The defaults at the ends of the standoff range they support, 400 and 800 mm, 20 s each.
+    // At 400 mm the plate (120 x 100 mm) held on the optical axis reaches into the left image's
+    // band with no stereo partner (f B / z = 225 px): it is held 40 mm right of the axis
+    // instead, where both cameras see it whole. Measured: 400 mm locked 0.977, lateral RMS
+    // 1.61 mm, standoff RMS 4.41 mm (the approach from 772 mm), centre 40.1 mm; 800 mm locked
+    // 1.000, lateral 0.85 mm, standoff 0.29 mm, centre 0 (before: lost at 23.6 s at 400 mm,
+    // locked 0.34 over 20 s).
+    void defaultsHoldTheTargetAtTheEndsOfTheStandoffRange() {
+        struct End {
+            const char* standoff;
+            double minLocked, maxLateral, maxStandoff, minCentre, maxCentre;
+        };
+        for (const End e :
+             {End{"400", 0.96, 2.0, 5.0, 35.0, 45.0}, End{"800", 0.99, 1.1, 0.5, 0.0, 0.0}}) {
+            const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track",
+                                       "--duration", "20", "--standoff", e.standoff});
+            QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+            qInfo(
+                "standoff %s mm: locked %.3f, lateral rms %.2f mm, standoff rms %.2f mm, "
+                "centre %.1f mm",
+                e.standoff, at(r.report, "target.locked_fraction"),
+                at(r.report, "error.lateral_mm.rms"), at(r.report, "error.standoff_mm.rms"),
+                at(r.report, "centre_setpoint_x_mm.max"));
+            QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
+            QCOMPARE(at(r.report, "target.lost_events"), 0.0);
+            QVERIFY(at(r.report, "target.locked_fraction") >= e.minLocked);
+            QVERIFY(at(r.report, "error.lateral_mm.rms") <= e.maxLateral);
+            QVERIFY(at(r.report, "error.standoff_mm.rms") <= e.maxStandoff);
+            QVERIFY(at(r.report, "centre_setpoint_x_mm.max") >= e.minCentre);
+            QVERIFY(at(r.report, "centre_setpoint_x_mm.max") <= e.maxCentre);
+        }
+    }
     // A turntable plate as the target, hidden each turn by the identical plate on the bridge
     // above it, for the 60 s. What the product must do: follow it for the whole run
     // (never lost, every frame tracked), never take a twin for it on any frame, and keep the

@@ -67,6 +67,25 @@ struct Rig {
 class TestControlStage : public QObject {
     Q_OBJECT
   private slots:
+    // Where tracking holds a target across the optical axis: on it while the target fits beside
+    // the left image's band with no stereo partner, else right of it just enough, at most half
+    // the baseline. The paper's plate (120 x 100 mm, radius 78.1 mm), 640 x 480, f 1000, 90 mm.
+    void trackingHoldsTheTargetWhereBothCamerasSeeIt() {
+        const Intrinsics cam;
+        const double r = 0.5 * std::hypot(120.0, 100.0);
+        QCOMPARE(trackingCentreXMm(cam, 600.0, r), 0.0);  // needs -23.6 mm: on the axis
+        QVERIFY(std::abs(trackingCentreXMm(cam, 400.0, r) - (90.0 + r - 319.5 * 0.4)) < 1e-9);
+        QCOMPARE(trackingCentreXMm(cam, 250.0, r), 45.0);   // capped at the stereo centre line
+        QCOMPARE(trackingCentreXMm(cam, 400.0, 0.0), 0.0);  // size not known yet
+        // The same field of view at twice the resolution holds it at the same place.
+        Intrinsics fine = cam;
+        fine.width = 1280;
+        fine.height = 960;
+        fine.fx = fine.fy = 2000.0;
+        fine.cx = 639.0;
+        QVERIFY(std::abs(trackingCentreXMm(fine, 400.0, r) - trackingCentreXMm(cam, 400.0, r)) <
+                0.1);
+    }
     void idleSendsNothing() {
         Rig rig;
         for (int i = 0; i < 10; ++i) QVERIFY(!rig.tick(rig.observation(10, 0, 0.03)).command);
