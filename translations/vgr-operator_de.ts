@@ -1042,17 +1042,17 @@ Stattdessen wird die simulierte Zelle geöffnet.</translation>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/ImageView.cpp" line="227"/>
+        <location filename="../ui/ImageView.cpp" line="228"/>
         <source>#%1  %2</source>
         <translation>#%1  %2</translation>
     </message>
     <message>
-        <location filename="../ui/ImageView.cpp" line="245"/>
+        <location filename="../ui/ImageView.cpp" line="246"/>
         <source>End</source>
         <translation>Ende</translation>
     </message>
     <message>
-        <location filename="../ui/ImageView.cpp" line="250"/>
+        <location filename="../ui/ImageView.cpp" line="251"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -1506,47 +1506,47 @@ Strg+O: Zellendatei öffnen; Strg+S: die Zelle mit den aktuellen Reglerparameter
         <translation>nicht verbunden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="401"/>
+        <location filename="../ui/MainWindow.cpp" line="402"/>
         <source>robot held %1 % of the time</source>
         <translation>Roboter %1 % der Zeit gehalten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="464"/>
         <source>Step mode: clicks do nothing; use Track or Contour to pick</source>
         <translation>Sprungmodus: Klicks bewirken nichts; zum Auswählen Verfolgen oder Kontur nehmen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="520"/>
+        <location filename="../ui/MainWindow.cpp" line="521"/>
         <source>Start set; click the end point</source>
         <translation>Start gesetzt; den Endpunkt anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="526"/>
+        <location filename="../ui/MainWindow.cpp" line="527"/>
         <source>Path set; press Start to run it, or click to move the nearer point</source>
         <translation>Pfad gesetzt; Start drücken, um ihn abzufahren, oder klicken, um den näheren Punkt zu verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="533"/>
         <source>Start point moved</source>
         <translation>Startpunkt verschoben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="533"/>
         <source>End point moved</source>
         <translation>Endpunkt verschoben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="543"/>
+        <location filename="../ui/MainWindow.cpp" line="544"/>
         <source>Click the target in the image first</source>
         <translation>Zuerst das Zielobjekt im Bild anklicken</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="550"/>
+        <location filename="../ui/MainWindow.cpp" line="551"/>
         <source>Pick the start and the end point first</source>
         <translation>Zuerst Start- und Endpunkt wählen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="565"/>
+        <location filename="../ui/MainWindow.cpp" line="566"/>
         <source>STOP sent</source>
         <translation>STOPP gesendet</translation>
     </message>
@@ -2458,51 +2458,51 @@ abgelehnt %1: %2</translation>
     </message>
     <message>
         <location filename="../ui/StereoMatcherForm.cpp" line="51"/>
-        <source>BM only: the least texture a block needs to be matched. Higher leaves plain surfaces unmatched instead of guessed; SGBM ignores it.</source>
-        <translation>Nur BM: die geringste Textur, die ein Block zum Zuordnen braucht. Höher lässt glatte Flächen unzugeordnet statt geraten; SGBM ignoriert den Wert.</translation>
+        <source>The least texture a block needs to be matched: the sum of the horizontal gradient over the block (about 70 for a 5 px block of plain surface with 1 grey level of noise, several hundred on printed texture). Higher leaves plain surfaces unmatched instead of guessed, and holes in faint texture.</source>
+        <translation>Die geringste Textur, die ein Block zum Zuordnen braucht: die Summe des waagerechten Gradienten über den Block (etwa 70 für einen 5-px-Block einer glatten Fläche mit 1 Graustufe Rauschen, mehrere Hundert auf gedruckter Textur). Höher lässt glatte Flächen unzugeordnet statt geraten, und Löcher in schwacher Textur.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="53"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="55"/>
         <source>Speckle window</source>
         <translation>Speckle-Fenster</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="54"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="56"/>
         <source>The largest patch of disparity, in pixels, removed as a speckle when it differs from its surroundings; 0 keeps every speckle. Larger removes more isolated blobs, and small real objects with them.</source>
         <translation>Die größte Disparitätsfläche in Pixeln, die als Speckle entfernt wird, wenn sie sich von ihrer Umgebung unterscheidet; 0 behält jeden Speckle. Größer entfernt mehr vereinzelte Flecken, und kleine echte Objekte mit ihnen.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="57"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="59"/>
         <source>Speckle range</source>
         <translation>Speckle-Bereich</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="58"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="60"/>
         <source>How much the disparity may vary inside one connected patch, in pixels (1 or 2). Larger joins more into one patch, so fewer speckles are removed.</source>
         <translation>Wie stark die Disparität innerhalb einer zusammenhängenden Fläche schwanken darf, in Pixeln (1 oder 2). Größer fasst mehr zu einer Fläche zusammen, sodass weniger Speckles entfernt werden.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="60"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="62"/>
         <source>Left-right check</source>
         <translation>Links-rechts-Prüfung</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="61"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="63"/>
         <source>The largest difference, in pixels, between the left-to-right and the right-to-left match; -1 turns the check off. Smaller rejects more occluded and wrong pixels, leaving more holes.</source>
         <translation>Die größte Differenz in Pixeln zwischen der Zuordnung von links nach rechts und von rechts nach links; -1 schaltet die Prüfung ab. Kleiner verwirft mehr verdeckte und falsche Pixel und lässt mehr Löcher.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="64"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="66"/>
         <source>Prefilter cap</source>
         <translation>Vorfilter-Grenze</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="65"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="67"/>
         <source>Where the prefiltered image (its x-derivative) is clipped, 1 to 63. Smaller makes the match less sensitive to lighting differences between the cameras and to strong edges, at the cost of detail.</source>
         <translation>Wo das vorgefilterte Bild (seine x-Ableitung) abgeschnitten wird, 1 bis 63. Kleiner macht den Vergleich unempfindlicher gegen Helligkeitsunterschiede zwischen den Kameras und gegen starke Kanten, auf Kosten von Details.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="152"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="154"/>
         <source>%1: %2 (not applied)</source>
         <translation>%1: %2 (nicht übernommen)</translation>
     </message>
@@ -2510,88 +2510,88 @@ abgelehnt %1: %2</translation>
 <context>
     <name>vgr::ui::StereoTab</name>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="30"/>
+        <location filename="../ui/StereoTab.cpp" line="32"/>
         <source>SGBM HH</source>
         <translation>SGBM HH</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="32"/>
+        <location filename="../ui/StereoTab.cpp" line="34"/>
         <source>SGBM 3-way</source>
         <translation>SGBM 3-Wege</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="34"/>
+        <location filename="../ui/StereoTab.cpp" line="36"/>
         <source>BM</source>
         <translation>BM</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="36"/>
+        <location filename="../ui/StereoTab.cpp" line="38"/>
         <source>SGBM</source>
         <translation>SGBM</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="68"/>
+        <location filename="../ui/StereoTab.cpp" line="76"/>
         <source>Disparity</source>
         <translation>Disparität</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="70"/>
+        <location filename="../ui/StereoTab.cpp" line="78"/>
         <source>The matched disparity of the left image: red near, blue far, black unmatched. The white frame is the region matched at full quality around the target.</source>
         <translation>Die zugeordnete Disparität des linken Bildes: rot nah, blau fern, schwarz nicht zugeordnet. Der weiße Rahmen ist der Bereich um das Ziel, der in voller Qualität zugeordnet wird.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="74"/>
-        <location filename="../ui/StereoTab.cpp" line="151"/>
+        <location filename="../ui/StereoTab.cpp" line="82"/>
+        <location filename="../ui/StereoTab.cpp" line="159"/>
         <source>Right image</source>
         <translation>Rechtes Bild</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="93"/>
+        <location filename="../ui/StereoTab.cpp" line="101"/>
         <source>Colour scale: disparity in pixels over the searched range (depth = focal length × baseline / disparity)</source>
         <translation>Farbskala: Disparität in Pixeln über den Suchbereich (Tiefe = Brennweite × Basis / Disparität)</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="123"/>
+        <location filename="../ui/StereoTab.cpp" line="131"/>
         <source>Save to cell file</source>
         <translation>In Zelldatei speichern</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="126"/>
+        <location filename="../ui/StereoTab.cpp" line="134"/>
         <source>Writes these parameters into the cell file&apos;s stereo_matcher block (the rest of the file stays as it is); the cell opens with them next time.</source>
         <translation>Schreibt diese Parameter in den Block stereo_matcher der Zelldatei (der Rest der Datei bleibt, wie er ist); die Zelle öffnet beim nächsten Mal mit ihnen.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="146"/>
+        <location filename="../ui/StereoTab.cpp" line="154"/>
         <source>This camera has no stereo matcher: its depth does not come from matching the left and right images (a ray-cast simulated camera, or a recording), so there is no disparity to show and no parameter to set. A stereo: camera, or a simulated scene with &quot;depth&quot;: &quot;matched&quot;, has them.</source>
         <translation>Diese Kamera hat keinen Stereo-Matcher: ihre Tiefe stammt nicht aus dem Vergleich des linken und rechten Bildes (eine simulierte Kamera mit Raycasting oder eine Aufzeichnung), also gibt es keine Disparität zu zeigen und keinen Parameter einzustellen. Eine stereo:-Kamera oder eine simulierte Szene mit &quot;depth&quot;: &quot;matched&quot; hat sie.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="173"/>
+        <location filename="../ui/StereoTab.cpp" line="181"/>
         <source>Waiting for the first matched frame…</source>
         <translation>Warte auf das erste zugeordnete Bild…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="230"/>
+        <location filename="../ui/StereoTab.cpp" line="238"/>
         <source>%1 % at the target</source>
         <translation>%1 % am Ziel</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="231"/>
+        <location filename="../ui/StereoTab.cpp" line="239"/>
         <source>no target measured</source>
         <translation>kein Ziel gemessen</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="234"/>
+        <location filename="../ui/StereoTab.cpp" line="242"/>
         <source>full frame at 1/%1 resolution %2 times a second, the target&apos;s region at full quality</source>
         <translation>Vollbild in 1/%1 Auflösung %2-mal pro Sekunde, der Bereich des Ziels in voller Qualität</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="238"/>
+        <location filename="../ui/StereoTab.cpp" line="246"/>
         <source>full frame at full quality %1 times a second</source>
         <translation>Vollbild in voller Qualität %1-mal pro Sekunde</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="241"/>
+        <location filename="../ui/StereoTab.cpp" line="249"/>
         <source>Matched: %1 % of the image, %2.
 Stereo step: %3 ms (remap %4, match %5, reproject %6).
 Matcher: %7, %8 disparities from %9, block %10; %11.</source>
@@ -2600,22 +2600,22 @@ Stereoschritt: %3 ms (Entzerrung %4, Zuordnung %5, Rückprojektion %6).
 Matcher: %7, %8 Disparitäten ab %9, Block %10; %11.</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="258"/>
+        <location filename="../ui/StereoTab.cpp" line="266"/>
         <source>This cell was read from no cell file: choose where to save it…</source>
         <translation>Diese Zelle stammt aus keiner Zelldatei: wählen Sie, wo sie gespeichert wird…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="260"/>
+        <location filename="../ui/StereoTab.cpp" line="268"/>
         <source>Saving…</source>
         <translation>Speichere…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="266"/>
+        <location filename="../ui/StereoTab.cpp" line="274"/>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="270"/>
+        <location filename="../ui/StereoTab.cpp" line="278"/>
         <source>Saved into %1</source>
         <translation>Gespeichert in %1</translation>
     </message>

@@ -1037,17 +1037,17 @@ Opening the simulated cell instead.</source>
         <translation>%1 %</translation>
     </message>
     <message>
-        <location filename="../ui/ImageView.cpp" line="227"/>
+        <location filename="../ui/ImageView.cpp" line="228"/>
         <source>#%1  %2</source>
         <translation>#%1  %2</translation>
     </message>
     <message>
-        <location filename="../ui/ImageView.cpp" line="245"/>
+        <location filename="../ui/ImageView.cpp" line="246"/>
         <source>End</source>
         <translation>终点</translation>
     </message>
     <message>
-        <location filename="../ui/ImageView.cpp" line="250"/>
+        <location filename="../ui/ImageView.cpp" line="251"/>
         <source>Start</source>
         <translation>起点</translation>
     </message>
@@ -1501,47 +1501,47 @@ Ctrl+O：打开单元文件；Ctrl+S：以当前增益保存单元</translation>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="401"/>
+        <location filename="../ui/MainWindow.cpp" line="402"/>
         <source>robot held %1 % of the time</source>
         <translation>机器人有 %1 % 的时间被保持</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="464"/>
         <source>Step mode: clicks do nothing; use Track or Contour to pick</source>
         <translation>阶跃模式：点击无效；请用“跟踪”或“轮廓”进行选取</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="520"/>
+        <location filename="../ui/MainWindow.cpp" line="521"/>
         <source>Start set; click the end point</source>
         <translation>起点已设置；请点击终点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="526"/>
+        <location filename="../ui/MainWindow.cpp" line="527"/>
         <source>Path set; press Start to run it, or click to move the nearer point</source>
         <translation>路径已设置；按“开始”运行，或点击以移动较近的点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="533"/>
         <source>Start point moved</source>
         <translation>起点已移动</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="532"/>
+        <location filename="../ui/MainWindow.cpp" line="533"/>
         <source>End point moved</source>
         <translation>终点已移动</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="543"/>
+        <location filename="../ui/MainWindow.cpp" line="544"/>
         <source>Click the target in the image first</source>
         <translation>请先在图像中点击目标</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="550"/>
+        <location filename="../ui/MainWindow.cpp" line="551"/>
         <source>Pick the start and the end point first</source>
         <translation>请先选取起点和终点</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="565"/>
+        <location filename="../ui/MainWindow.cpp" line="566"/>
         <source>STOP sent</source>
         <translation>已发送停止</translation>
     </message>
@@ -2443,51 +2443,51 @@ rejected %1: %2</source>
     </message>
     <message>
         <location filename="../ui/StereoMatcherForm.cpp" line="51"/>
-        <source>BM only: the least texture a block needs to be matched. Higher leaves plain surfaces unmatched instead of guessed; SGBM ignores it.</source>
-        <translation>仅 BM：图像块被匹配所需的最小纹理量。越高，平坦表面越会保持未匹配而不是被猜测；SGBM 忽略此项。</translation>
+        <source>The least texture a block needs to be matched: the sum of the horizontal gradient over the block (about 70 for a 5 px block of plain surface with 1 grey level of noise, several hundred on printed texture). Higher leaves plain surfaces unmatched instead of guessed, and holes in faint texture.</source>
+        <translation>块被匹配所需的最小纹理：块内水平梯度之和（有 1 个灰度级噪声的平坦表面的 5 像素块约为 70，印刷纹理上为数百）。值越高，平坦表面越会留空而不是被猜测，弱纹理中也会出现空洞。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="53"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="55"/>
         <source>Speckle window</source>
         <translation>斑点窗口</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="54"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="56"/>
         <source>The largest patch of disparity, in pixels, removed as a speckle when it differs from its surroundings; 0 keeps every speckle. Larger removes more isolated blobs, and small real objects with them.</source>
         <translation>与周围不同时作为斑点去除的最大视差区域（像素）；0 保留所有斑点。越大去除的孤立斑块越多，小的真实物体也会随之被去除。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="57"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="59"/>
         <source>Speckle range</source>
         <translation>斑点范围</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="58"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="60"/>
         <source>How much the disparity may vary inside one connected patch, in pixels (1 or 2). Larger joins more into one patch, so fewer speckles are removed.</source>
         <translation>一个连通区域内视差允许变化的幅度（像素，1 或 2）。越大，连成一片的越多，被去除的斑点就越少。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="60"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="62"/>
         <source>Left-right check</source>
         <translation>左右一致性检查</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="61"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="63"/>
         <source>The largest difference, in pixels, between the left-to-right and the right-to-left match; -1 turns the check off. Smaller rejects more occluded and wrong pixels, leaving more holes.</source>
         <translation>左到右与右到左匹配之间允许的最大差异（像素）；-1 关闭此检查。越小，剔除的遮挡像素和错误像素越多，空洞也越多。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="64"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="66"/>
         <source>Prefilter cap</source>
         <translation>预滤波截断</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="65"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="67"/>
         <source>Where the prefiltered image (its x-derivative) is clipped, 1 to 63. Smaller makes the match less sensitive to lighting differences between the cameras and to strong edges, at the cost of detail.</source>
         <translation>预滤波图像（其 x 方向导数）的截断值，1 到 63。越小，匹配对两台相机间的光照差异和强边缘越不敏感，但会损失细节。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoMatcherForm.cpp" line="152"/>
+        <location filename="../ui/StereoMatcherForm.cpp" line="154"/>
         <source>%1: %2 (not applied)</source>
         <translation>%1：%2（未应用）</translation>
     </message>
@@ -2495,88 +2495,88 @@ rejected %1: %2</source>
 <context>
     <name>vgr::ui::StereoTab</name>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="30"/>
+        <location filename="../ui/StereoTab.cpp" line="32"/>
         <source>SGBM HH</source>
         <translation>SGBM HH</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="32"/>
+        <location filename="../ui/StereoTab.cpp" line="34"/>
         <source>SGBM 3-way</source>
         <translation>SGBM 三路</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="34"/>
+        <location filename="../ui/StereoTab.cpp" line="36"/>
         <source>BM</source>
         <translation>BM</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="36"/>
+        <location filename="../ui/StereoTab.cpp" line="38"/>
         <source>SGBM</source>
         <translation>SGBM</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="68"/>
+        <location filename="../ui/StereoTab.cpp" line="76"/>
         <source>Disparity</source>
         <translation>视差</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="70"/>
+        <location filename="../ui/StereoTab.cpp" line="78"/>
         <source>The matched disparity of the left image: red near, blue far, black unmatched. The white frame is the region matched at full quality around the target.</source>
         <translation>左图像的匹配视差：红色近，蓝色远，黑色未匹配。白框是目标周围以全质量匹配的区域。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="74"/>
-        <location filename="../ui/StereoTab.cpp" line="151"/>
+        <location filename="../ui/StereoTab.cpp" line="82"/>
+        <location filename="../ui/StereoTab.cpp" line="159"/>
         <source>Right image</source>
         <translation>右图像</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="93"/>
+        <location filename="../ui/StereoTab.cpp" line="101"/>
         <source>Colour scale: disparity in pixels over the searched range (depth = focal length × baseline / disparity)</source>
         <translation>色标：搜索范围内的视差（像素）（深度 = 焦距 × 基线 / 视差）</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="123"/>
+        <location filename="../ui/StereoTab.cpp" line="131"/>
         <source>Save to cell file</source>
         <translation>保存到单元文件</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="126"/>
+        <location filename="../ui/StereoTab.cpp" line="134"/>
         <source>Writes these parameters into the cell file&apos;s stereo_matcher block (the rest of the file stays as it is); the cell opens with them next time.</source>
         <translation>将这些参数写入单元文件的 stereo_matcher 块（文件其余部分保持不变）；下次打开该单元时即使用它们。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="146"/>
+        <location filename="../ui/StereoTab.cpp" line="154"/>
         <source>This camera has no stereo matcher: its depth does not come from matching the left and right images (a ray-cast simulated camera, or a recording), so there is no disparity to show and no parameter to set. A stereo: camera, or a simulated scene with &quot;depth&quot;: &quot;matched&quot;, has them.</source>
         <translation>此相机没有立体匹配器：它的深度并非来自左右图像的匹配（光线投射的仿真相机或录制数据），因此没有可显示的视差，也没有可设置的参数。stereo: 相机或带 &quot;depth&quot;: &quot;matched&quot; 的仿真场景才有。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="173"/>
+        <location filename="../ui/StereoTab.cpp" line="181"/>
         <source>Waiting for the first matched frame…</source>
         <translation>正在等待第一帧匹配结果…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="230"/>
+        <location filename="../ui/StereoTab.cpp" line="238"/>
         <source>%1 % at the target</source>
         <translation>目标处 %1 %</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="231"/>
+        <location filename="../ui/StereoTab.cpp" line="239"/>
         <source>no target measured</source>
         <translation>未测到目标</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="234"/>
+        <location filename="../ui/StereoTab.cpp" line="242"/>
         <source>full frame at 1/%1 resolution %2 times a second, the target&apos;s region at full quality</source>
         <translation>全帧以 1/%1 分辨率每秒 %2 次，目标区域为全质量</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="238"/>
+        <location filename="../ui/StereoTab.cpp" line="246"/>
         <source>full frame at full quality %1 times a second</source>
         <translation>全帧以全质量每秒 %1 次</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="241"/>
+        <location filename="../ui/StereoTab.cpp" line="249"/>
         <source>Matched: %1 % of the image, %2.
 Stereo step: %3 ms (remap %4, match %5, reproject %6).
 Matcher: %7, %8 disparities from %9, block %10; %11.</source>
@@ -2585,22 +2585,22 @@ Matcher: %7, %8 disparities from %9, block %10; %11.</source>
 匹配器：%7，从 %9 起 %8 个视差，块 %10；%11。</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="258"/>
+        <location filename="../ui/StereoTab.cpp" line="266"/>
         <source>This cell was read from no cell file: choose where to save it…</source>
         <translation>此单元并非读自单元文件：请选择保存位置…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="260"/>
+        <location filename="../ui/StereoTab.cpp" line="268"/>
         <source>Saving…</source>
         <translation>正在保存…</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="266"/>
+        <location filename="../ui/StereoTab.cpp" line="274"/>
         <source>Not saved: %1</source>
         <translation>未保存：%1</translation>
     </message>
     <message>
-        <location filename="../ui/StereoTab.cpp" line="270"/>
+        <location filename="../ui/StereoTab.cpp" line="278"/>
         <source>Saved into %1</source>
         <translation>已保存到 %1</translation>
     </message>

@@ -48,8 +48,10 @@ StereoMatcherForm::StereoMatcherForm(QWidget* parent) : QWidget(parent) {
               tr("By how many percent the best match must beat the second best (5 to 15). "
                  "Higher rejects more ambiguous pixels: fewer wrong matches, more holes."));
     addNumber("textureThreshold", tr("Texture threshold"), 0, 10000, 1,
-              tr("BM only: the least texture a block needs to be matched. Higher leaves plain "
-                 "surfaces unmatched instead of guessed; SGBM ignores it."));
+              tr("The least texture a block needs to be matched: the sum of the horizontal "
+                 "gradient over the block (about 70 for a 5 px block of plain surface with 1 "
+                 "grey level of noise, several hundred on printed texture). Higher leaves plain "
+                 "surfaces unmatched instead of guessed, and holes in faint texture."));
     addNumber("speckleWindowSize", tr("Speckle window"), 0, 10000, 10,
               tr("The largest patch of disparity, in pixels, removed as a speckle when it "
                  "differs from its surroundings; 0 keeps every speckle. Larger removes more "

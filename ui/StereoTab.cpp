@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace vgr::ui {
 
@@ -23,6 +24,7 @@ namespace {
 
 constexpr int kScaleWidthPx = 14;
 constexpr double kRateWindowS = 1.0;
+constexpr long long kOutlineFramesApart = 2;
 
 QString algorithmLabel(stereo::MatcherAlgorithm a) {
     switch (a) {
@@ -37,9 +39,15 @@ QString algorithmLabel(stereo::MatcherAlgorithm a) {
     }
 }
 
-// The target's outline in this frame: the chosen blob's box, when the tracker measured one.
-std::optional<cv::Rect> targetOutline(const TargetObservation* observation) {
+// The target's outline in the view's frame: none when the observation is of a frame more than
+// kOutlineFramesApart from the view's (the robot moves the target in the image between them;
+// a view behind a fresh selection would be judged by an outline it never saw).
+std::optional<cv::Rect> targetOutline(const TargetObservation* observation,
+                                      long long viewFrameSequence) {
     if (!observation || !observation->measured()) return std::nullopt;
+    const long long apart =
+        std::llabs(static_cast<long long>(observation->frameSequence) - viewFrameSequence);
+    if (apart > kOutlineFramesApart) return std::nullopt;
     for (const auto& c : observation->explanation.candidates)
         if (c.chosen && !c.bbox.empty()) return c.bbox;
     return std::nullopt;
@@ -196,7 +204,7 @@ void StereoTab::showSnapshot(const SessionSnapshot& snapshot) {
     scaleTop_->setText(QString::number(m.maxDisparity()));
     scaleBottom_->setText(QString::number(m.minDisparity));
     // The observation is of the snapshot's frame; the target's outline moves little in the
-    // frame or two the view may be ahead of it.
+    // frame or two the view may be ahead of or behind it.
     updateFigures(*view, snapshot.observation.get());
 }
 
@@ -216,7 +224,7 @@ void StereoTab::updateFigures(const stereo::StereoView& view,
                   spanS
             : 0.0;
     figures_.matchedShare = matchedShare(view.disparity);
-    const auto outline = targetOutline(observation);
+    const auto outline = targetOutline(observation, static_cast<long long>(view.frameSequence));
     figures_.matchedShareTarget =
         outline ? std::optional<double>(matchedShare(view.disparity, *outline)) : std::nullopt;
     const stereo::StereoTiming& time = view.timing;

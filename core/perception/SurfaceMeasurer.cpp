@@ -90,6 +90,15 @@ Result<SurfaceMeasurement> SurfaceMeasurer::onBlob(const cv::Mat& cloud, const c
         m.positionMm = window->meanMm;
         m.windowPoints = window->validPoints;
         m.windowGrowthPx = window->halfSizePx - config.windowSizePx / 2;
+        // The depth of a flat target from its plane, along the window's ray: the window's 25
+        // points share one disparity error (a matcher's pixel locking steps 4 mm at 600 mm on a
+        // fronto-parallel plate), the plane averages the blob's thousands. A curved surface
+        // (residual above the trusted one) keeps the window's depth.
+        if (plane && plane->residualMm <= config.planeFit.maxTrustedResidualMm) {
+            const double along = plane->normal.dot(m.positionMm);
+            if (std::abs(along) > 1e-6 * m.positionMm.norm())
+                m.positionMm *= plane->normal.dot(plane->centroidMm) / along;
+        }
     } else if (plane) {
         // The centroid of a ring or a crescent can lie off the blob: the fitted plane's centre of
         // the blob's points stands in for the window.

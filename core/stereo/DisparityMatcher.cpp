@@ -1,6 +1,7 @@
 #include "core/stereo/DisparityMatcher.h"
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 
@@ -60,6 +61,20 @@ void fixedPointToPixels(const cv::Mat& disparity16, int minDisparity, cv::Mat& d
     cv::compare(disparity16, cv::Scalar(lowest), valid, cv::CMP_GE);
     disparity16.convertTo(disparityPx, CV_32F, 1.0 / 16.0);
     disparityPx.setTo(0.0f, ~valid);
+}
+
+void dropUntexturedMatches(const cv::Mat& left, const StereoMatcherSettings& s,
+                           cv::Mat& disparityPx, cv::Mat& valid) {
+    if (s.algorithm == MatcherAlgorithm::Bm || s.textureThreshold <= 0) return;
+    cv::Mat sobel;
+    cv::Sobel(left, sobel, CV_16S, 1, 0, 3);
+    sobel = cv::min(cv::abs(sobel), s.preFilterCap);
+    cv::Mat texture;
+    cv::boxFilter(sobel, texture, CV_32S, cv::Size(s.blockSize, s.blockSize), cv::Point(-1, -1),
+                  false, cv::BORDER_REPLICATE);
+    const cv::Mat plain = texture < s.textureThreshold;
+    valid.setTo(0, plain);
+    disparityPx.setTo(0.0f, plain);
 }
 
 }  // namespace vgr::stereo

@@ -39,4 +39,13 @@ class DisparityMatcher {
 void fixedPointToPixels(const cv::Mat& disparity16, int minDisparity, cv::Mat& disparityPx,
                         cv::Mat& valid);
 
+// StereoBM's texture filter for the SGBM matchers, which have none: a pixel whose blockSize
+// window in the rectified left image sums less than `settings.textureThreshold` of horizontal
+// Sobel response (clipped to preFilterCap, as BM's prefilter does) is not a match. SGBM's paths
+// carry a match across a plain surface (an untextured table) from its textured neighbours;
+// such a match is a guess. Clears `valid` (and zeroes `disparityPx`) there. Nothing for BM
+// (OpenCV applies it) or a threshold of 0.
+void dropUntexturedMatches(const cv::Mat& left, const StereoMatcherSettings& settings,
+                           cv::Mat& disparityPx, cv::Mat& valid);
+
 }  // namespace vgr::stereo

@@ -29,7 +29,7 @@ struct StereoMatcherSettings {
     int p1 = 0;                   // SGBM smoothness on ±1 px steps; 0: 8·cn·blockSize²
     int p2 = 0;                   // SGBM smoothness on larger steps (> p1); 0: 32·cn·blockSize²
     int uniquenessRatio = 10;     // % by which the best cost must beat the second best (5..15)
-    int textureThreshold = 10;    // BM only: minimum texture sum in the block
+    int textureThreshold = 10;    // least texture sum in the block (SGBM: dropUntexturedMatches)
     int speckleWindowSize = 100;  // largest speckle region removed (px); 0 disables (50..200)
     int speckleRange = 2;         // disparity variation inside a speckle region (×16 inside)
     int disp12MaxDiff = 1;        // left-right check tolerance (px); -1 disables

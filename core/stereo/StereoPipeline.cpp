@@ -71,6 +71,7 @@ Status StereoPipeline::process(const cv::Mat& left, const cv::Mat& right, Stereo
     matchCoarse(out, 1, out);
     out.matchedRegion = cv::Rect();
     out.fullFrameScale = 1;
+    dropUntexturedMatches(out.left, settings(), out.disparity, out.valid);
     out.timing.matchMs = msSince(t0);
     t0 = Clock::now();
     reprojectToCloud(out.disparity, out.valid, rectification_.q(), cv::Point(0, 0), out.cloud);
@@ -159,6 +160,7 @@ Status StereoPipeline::processFocused(const cv::Mat& left, const cv::Mat& right,
     matchCoarse(out, focused.fullFrameScale, out);
     out.fullFrameScale = focused.fullFrameScale;
     out.matchedRegion = matchRegion(out, focus, focused.marginPx, focused.fullFrameScale, out);
+    dropUntexturedMatches(out.left, settings(), out.disparity, out.valid);
     out.timing.matchMs = msSince(t0);
     t0 = Clock::now();
     reprojectToCloud(out.disparity, out.valid, rectification_.q(), cv::Point(0, 0), out.cloud);

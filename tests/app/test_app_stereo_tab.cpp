@@ -82,18 +82,18 @@ class AppStereoTabTest : public QObject {
         const QImage disparity = tab.disparityView()->image();
         QCOMPARE(disparity.size(), QSize(640, 480));
         QVERIFY(!tab.rightView()->image().isNull());
-        // Measured 36-38 % of the image matched on the first frame (the leftmost 256 columns
-        // cannot be, and the plain table matches only in part), 47-52 % once focused.
+        // Measured 22-23 % of the image matched on the first frame: the plates. The leftmost
+        // 256 columns cannot be, and the texture threshold leaves the plain table unmatched.
         const double share = tab.figures().matchedShare;
         qInfo("matched share %.3f, stereo step %.1f ms, full frame %.1f/s at 1/%d", share,
               tab.figures().stereoStepMs, tab.figures().fullFrameRateHz,
               tab.figures().fullFrameScale);
-        QVERIFY2(share > 0.25 && share < 0.65, qPrintable(tab.figuresText()));
+        QVERIFY2(share > 0.15 && share < 0.45, qPrintable(tab.figuresText()));
         int coloured = 0;
         for (int y = 0; y < disparity.height(); y += 4)
             for (int x = 0; x < disparity.width(); x += 4)
                 if (disparity.pixel(x, y) != qRgb(0, 0, 0)) ++coloured;
-        QVERIFY2(coloured > 0.15 * (160 * 120), "the disparity image has no coloured pixels");
+        QVERIFY2(coloured > 0.12 * (160 * 120), "the disparity image has no coloured pixels");
         QVERIFY(tab.figures().stereoStepMs > 0.0);
         QVERIFY2(tab.figuresText().contains("SGBM, 160 disparities from 96, block 5"),
                  qPrintable(tab.figuresText()));
@@ -117,10 +117,18 @@ class AppStereoTabTest : public QObject {
         }
         QVERIFY2(px, "no plate with a disparity in the matched part of the image");
         app.session().selectTarget({px->x(), px->y()});
+        // The figure of a focused view whose frame is that of the target's outline (a view
+        // behind the selection is unfocused and is not judged by it).
         QVERIFY2(waitForTab(
-                     app, [&] { return tab.figures().matchedShareTarget.has_value(); }, 20.0),
+                     app,
+                     [&] {
+                         return tab.figures().matchedShareTarget.has_value() &&
+                                tab.figures().fullFrameScale == 2;
+                     },
+                     20.0),
                  qPrintable(QString::fromStdString(app.session().snapshot()->statusText)));
-        // Measured 0.93-0.94: the plate carries a printed texture.
+        // Measured 0.85-0.86, also under two busy loops: the plate carries a printed texture;
+        // the texture threshold drops the blocks inside its plainest cells.
         const double atTarget = *tab.figures().matchedShareTarget;
         qInfo("matched at the target %.3f: %s", atTarget, qPrintable(tab.figuresText()));
         QVERIFY2(atTarget > 0.8, qPrintable(tab.figuresText()));

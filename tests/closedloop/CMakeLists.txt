@@ -16,6 +16,7 @@ endfunction()
 
 vgr_add_closedloop_test(test_closedloop_headless_runs)
 vgr_add_closedloop_test(test_closedloop_run_report)
+vgr_add_closedloop_test(test_closedloop_matched_depth)
 
 add_executable(test_closedloop_camera_mount test_closedloop_camera_mount.cpp)
 vgr_set_warnings(test_closedloop_camera_mount)
