@@ -6,12 +6,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 
 namespace vgr::stereo {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The automatic coarse scale (FocusedStereoSettings::fullFrameScale 0).
+constexpr int kCoarseMinColumns = 160;
+constexpr int kCoarseMaxScale = 4;
 
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -29,13 +35,33 @@ std::string describeImage(const cv::Mat& m) {
 
 void reprojectToCloud(const cv::Mat& disparityPx, const cv::Mat& valid, const cv::Mat& q,
                       cv::Point offset, cv::Mat& cloud) {
-    // Q applied to the pixel (u + ox, v + oy): the offset folds into Q's translation columns.
-    cv::Mat shift = cv::Mat::eye(4, 4, CV_64F);
-    shift.at<double>(0, 3) = offset.x;
-    shift.at<double>(1, 3) = offset.y;
-    const cv::Mat qShifted = q * shift;
-    cv::reprojectImageTo3D(disparityPx, cloud, qShifted, false, CV_32F);
-    cloud.setTo(cv::Scalar::all(0.0), ~valid);
+    // [X Y Z W] = Q [u + ox, v + oy, d, 1], in float and only where matched: the same as
+    // cv::reprojectImageTo3D, which transforms every pixel and took 7-8 ms of a 640x480 step.
+    CV_Assert(disparityPx.type() == CV_32F && valid.type() == CV_8U && q.size() == cv::Size(4, 4));
+    cv::Matx44d qd;
+    q.convertTo(cv::Mat(4, 4, CV_64F, qd.val), CV_64F);
+    const cv::Matx44f Q = qd;
+    cloud.create(disparityPx.size(), CV_32FC3);
+    for (int v = 0; v < disparityPx.rows; ++v) {
+        const float* d = disparityPx.ptr<float>(v);
+        const std::uint8_t* ok = valid.ptr<std::uint8_t>(v);
+        cv::Vec3f* out = cloud.ptr<cv::Vec3f>(v);
+        const float y = static_cast<float>(v + offset.y);
+        // The row's part of Q [u, v, d, 1]: Q's columns 1 and 3.
+        const cv::Vec4f row(Q(0, 1) * y + Q(0, 3), Q(1, 1) * y + Q(1, 3), Q(2, 1) * y + Q(2, 3),
+                            Q(3, 1) * y + Q(3, 3));
+        for (int u = 0; u < disparityPx.cols; ++u) {
+            out[u] = cv::Vec3f(0.0f, 0.0f, 0.0f);
+            if (!ok[u]) continue;
+            const float x = static_cast<float>(u + offset.x);
+            const float w = Q(3, 0) * x + Q(3, 2) * d[u] + row[3];
+            if (!(std::abs(w) > 1e-12f)) continue;
+            const float inv = 1.0f / w;
+            out[u] = cv::Vec3f((Q(0, 0) * x + Q(0, 2) * d[u] + row[0]) * inv,
+                               (Q(1, 0) * x + Q(1, 2) * d[u] + row[1]) * inv,
+                               (Q(2, 0) * x + Q(2, 2) * d[u] + row[2]) * inv);
+        }
+    }
 }
 
 Result<std::unique_ptr<StereoPipeline>> StereoPipeline::create(
@@ -108,15 +134,24 @@ cv::Rect StereoPipeline::matchRegion(const StereoResult& rectified, const Stereo
     const int minD = std::max(focus.minDisparity - 1, 0);
     const int numD = std::max(16, (focus.maxDisparity + 2 - minD + 15) / 16 * 16);
     // The matcher leaves the leftmost minD + numD columns of what it is given unmatched: the
-    // crop starts that far left of the region (and a margin of context around it).
-    const int left = std::max(0, region.x - (minD + numD) - marginPx);
+    // crop starts that far left of the region (and a margin of context around it). Where the
+    // image allows, the right crop starts minD columns left of the left one instead: the band
+    // is then searched from 0 and the crop needs only numD columns of lead, not minD + numD
+    // (at minD 96 and a 32 px band, a crop a third narrower).
+    const int leadFromZero = region.x - numD - marginPx;
+    const int rightShift = leadFromZero >= minD ? minD : 0;
+    const int searchFrom = minD - rightShift;
+    const int left = std::max(0, region.x - (searchFrom + numD) - marginPx);
     const int top = std::max(0, region.y - marginPx);
     const int right = std::min(image.width, region.br().x + marginPx);
     const int bottom = std::min(image.height, region.br().y + marginPx);
     const cv::Rect crop(left, top, right - left, bottom - top);
-    matcher_.computeFixedPoint(rectified.left(crop), rectified.right(crop), disparity16_, minD,
-                               numD);
-    fixedPointToPixels(disparity16_, minD, regionDisparity_, regionValid_);
+    const cv::Rect rightCrop(left - rightShift, top, crop.width, crop.height);
+    matcher_.computeFixedPoint(rectified.left(crop), rectified.right(rightCrop), disparity16_,
+                               searchFrom, numD);
+    fixedPointToPixels(disparity16_, searchFrom, regionDisparity_, regionValid_);
+    if (rightShift > 0)  // back to the full image's disparity, where matched
+        cv::add(regionDisparity_, cv::Scalar(rightShift), regionDisparity_, regionValid_);
     // A surface outside the band still gets the best match inside it, which then lies on the
     // band's edge: such matches are dropped (the band is searched with a pixel to spare).
     regionValid_.setTo(0, regionDisparity_ < static_cast<float>(minD) + 1.0f);
@@ -129,18 +164,33 @@ cv::Rect StereoPipeline::matchRegion(const StereoResult& rectified, const Stereo
     cv::Mat outsideBand = ((coarseD < static_cast<float>(focus.minDisparity) - slack) |
                            (coarseD > static_cast<float>(focus.maxDisparity) + slack)) &
                           coarseValid;
-    // The coarse match blurs depth edges by about one of its pixels: near the target's outline
-    // it sees the background over target pixels, which the full-quality match has right. The
-    // veto is kept that far from where the coarse match saw the band (on test_stereo_camera_
-    // focus's pairs 0.9 % of the target's pixels bad with it, 3.0 % without, 1.7 % in the full
-    // frame's match; kept farther, the target's match grows into the background around it).
-    const int radius = coarseScale;
+    // The coarse match blurs depth edges: near the target's outline it sees the background over
+    // target pixels, which the full-quality match has right. The veto is kept back from where
+    // the coarse match saw the band by about that blur; kept farther, the target's match grows
+    // into a textured background around it. Measured: at 1/2, one coarse pixel (the
+    // synthetic pair of test_stereo_matching 0 % bad in the region; test_stereo_camera_focus's
+    // pairs 0.9 % of the target's pixels bad, 1.7 % in the full frame's match, 3.0 % with no
+    // margin). At 1/4 the blur spans 2.5 coarse pixels (its 5 px block spans 20 px): 10 px
+    // gives 1.0 % on test_stereo_camera_focus (8 px: 1.7 %, 4 px: 4.7 %).
+    const int radius = coarseScale <= 2 ? coarseScale : 2 * coarseScale + 2;
     if (coarseScale > 1)
         cv::erode(
             outsideBand, outsideBand,
             cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * radius + 1, 2 * radius + 1)));
     regionValid_(inside).setTo(0, outsideBand);
-    // Where the band found nothing (the background behind the target), the coarse match stays.
+    // The coarse match also blurs the target's edge over the background beside it, up to one of
+    // its pixels wide. There, where the full-quality search of the band found nothing, the
+    // coarse value in the band goes (it had moved the target's outline, and its centre, by up to
+    // 4 px at 1/4). A hole inside the target, farther from the coarse edge, keeps it.
+    const cv::Mat coarseInBand = (coarseD >= static_cast<float>(focus.minDisparity) - slack) &
+                                 (coarseD <= static_cast<float>(focus.maxDisparity) + slack) &
+                                 coarseValid;
+    cv::Mat nearCoarseEdge;
+    cv::dilate(~coarseInBand, nearCoarseEdge,
+               cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * radius + 1, 2 * radius + 1)));
+    const cv::Mat blurredEdge = coarseInBand & nearCoarseEdge & ~regionValid_(inside);
+    out.valid(region).setTo(0, blurredEdge);
+    out.disparity(region).setTo(0.0f, blurredEdge);
     regionDisparity_(inside).copyTo(out.disparity(region), regionValid_(inside));
     out.valid(region) |= regionValid_(inside);
     return region;
@@ -150,16 +200,19 @@ Status StereoPipeline::processFocused(const cv::Mat& left, const cv::Mat& right,
                                       const StereoFocus& focus,
                                       const FocusedStereoSettings& focused, StereoResult& out) {
     if (Status s = checkPair(left, right); !s) return s;
-    if (focused.fullFrameScale < 1 || focused.fullFrameScale > 8)
-        return Status::failure("fullFrameScale: must be in [1, 8] (got " +
+    if (focused.fullFrameScale < 0 || focused.fullFrameScale > 8)
+        return Status::failure("fullFrameScale: must be in [0, 8] (got " +
                                std::to_string(focused.fullFrameScale) + ")");
+    const int scale = focused.fullFrameScale > 0
+                          ? focused.fullFrameScale
+                          : std::clamp(left.cols / kCoarseMinColumns, 1, kCoarseMaxScale);
     auto t0 = Clock::now();
     rectification_.rectify(left, right, out.left, out.right);
     out.timing.remapMs = msSince(t0);
     t0 = Clock::now();
-    matchCoarse(out, focused.fullFrameScale, out);
-    out.fullFrameScale = focused.fullFrameScale;
-    out.matchedRegion = matchRegion(out, focus, focused.marginPx, focused.fullFrameScale, out);
+    matchCoarse(out, scale, out);
+    out.fullFrameScale = scale;
+    out.matchedRegion = matchRegion(out, focus, focused.marginPx, scale, out);
     dropUntexturedMatches(out.left, settings(), out.disparity, out.valid);
     out.timing.matchMs = msSince(t0);
     t0 = Clock::now();

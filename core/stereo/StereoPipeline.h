@@ -33,8 +33,11 @@ struct StereoFocus {
 
 struct FocusedStereoSettings {
     // The full frame is matched at 1 / fullFrameScale of the resolution (and of the disparity
-    // range); 1 matches it at full resolution.
-    int fullFrameScale = 2;
+    // range); 1 matches it at full resolution. 0: the coarsest of 1/1 to 1/4 that keeps 160
+    // columns (1/4 at 640x480: about 3 ms with 128 disparities, 11 ms at 1/2, and every plate
+    // still found for re-acquisition and the twins' gating; 1/2 at 320x240). The target's
+    // region is matched at full quality either way.
+    int fullFrameScale = 0;
     // Context around the region, px: SGBM's paths need some to agree with a full-frame match.
     int marginPx = 16;
 };

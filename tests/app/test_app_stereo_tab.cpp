@@ -123,7 +123,7 @@ class AppStereoTabTest : public QObject {
                      app,
                      [&] {
                          return tab.figures().matchedShareTarget.has_value() &&
-                                tab.figures().fullFrameScale == 2;
+                                tab.figures().fullFrameScale == 4;
                      },
                      20.0),
                  qPrintable(QString::fromStdString(app.session().snapshot()->statusText)));
@@ -132,10 +132,10 @@ class AppStereoTabTest : public QObject {
         const double atTarget = *tab.figures().matchedShareTarget;
         qInfo("matched at the target %.3f: %s", atTarget, qPrintable(tab.figuresText()));
         QVERIFY2(atTarget > 0.8, qPrintable(tab.figuresText()));
-        // Focused on the target: the full frame at half resolution, at the rate the matcher
+        // Focused on the target: the full frame at 1/4 resolution, at the rate the matcher
         // runs on the steady clock (measured 1.9 per second with 390 ms steps while a build
         // loaded the machine; the camera gives 30).
-        QCOMPARE(tab.figures().fullFrameScale, 2);
+        QCOMPARE(tab.figures().fullFrameScale, 4);
         QVERIFY2(tab.figures().fullFrameRateHz > 0.5 && tab.figures().fullFrameRateHz <= 31.0,
                  qPrintable(tab.figuresText()));
 

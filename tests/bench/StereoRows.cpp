@@ -140,7 +140,8 @@ double percentile(std::vector<double> v, double q) {
     return v[std::min(rank, v.size() - 1)];
 }
 
-Row runRow(const std::string& name, const StereoMatcherSettings& settings, bool focused,
+// `fullFrameScale` 0: the full frame at full quality; otherwise focused, the frame at 1/scale.
+Row runRow(const std::string& name, const StereoMatcherSettings& settings, int fullFrameScale,
            const std::vector<TruthFrame>& frames, const Intrinsics& k) {
     Row row;
     row.name = name;
@@ -152,8 +153,9 @@ Row runRow(const std::string& name, const StereoMatcherSettings& settings, bool 
     long matched = 0, regionMatched = 0;
     StereoResult r;
     for (const TruthFrame& f : frames) {
-        if (focused)
-            pipeline->processFocused(f.left, f.right, f.focus, {}, r);
+        if (fullFrameScale > 0)
+            pipeline->processFocused(f.left, f.right, f.focus,
+                                     FocusedStereoSettings{.fullFrameScale = fullFrameScale}, r);
         else
             pipeline->process(f.left, f.right, r);
         ms.push_back(r.timing.totalMs());
@@ -208,16 +210,17 @@ nlohmann::json runStereoRows(const StereoBenchOptions& options, bool& ok) {
         s.blockSize = block;
         return s;
     };
-    rows.push_back(runRow("sgbm (full frame)", with(MatcherAlgorithm::Sgbm, 5), false, frames, k));
-    rows.push_back(runRow("hh (full frame)", with(MatcherAlgorithm::SgbmHH, 5), false, frames, k));
-    rows.push_back(
-        runRow("3way (full frame)", with(MatcherAlgorithm::Sgbm3Way, 5), false, frames, k));
-    rows.push_back(
-        runRow("bm, block 9 (full frame)", with(MatcherAlgorithm::Bm, 9), false, frames, k));
-    rows.push_back(runRow("sgbm focused: region + band, frame at 1/2",
-                          with(MatcherAlgorithm::Sgbm, 5), true, frames, k));
-    rows.push_back(runRow("3way focused: region + band, frame at 1/2",
-                          with(MatcherAlgorithm::Sgbm3Way, 5), true, frames, k));
+    rows.push_back(runRow("sgbm (full frame)", with(MatcherAlgorithm::Sgbm, 5), 0, frames, k));
+    rows.push_back(runRow("hh (full frame)", with(MatcherAlgorithm::SgbmHH, 5), 0, frames, k));
+    rows.push_back(runRow("3way (full frame)", with(MatcherAlgorithm::Sgbm3Way, 5), 0, frames, k));
+    rows.push_back(runRow("bm, block 9 (full frame)", with(MatcherAlgorithm::Bm, 9), 0, frames, k));
+    for (const int scale : {2, 4}) {
+        const std::string frame = ", frame at 1/" + std::to_string(scale);
+        rows.push_back(runRow("sgbm focused: region + band" + frame,
+                              with(MatcherAlgorithm::Sgbm, 5), scale, frames, k));
+        rows.push_back(runRow("3way focused: region + band" + frame,
+                              with(MatcherAlgorithm::Sgbm3Way, 5), scale, frames, k));
+    }
 
     std::printf(
         "\nstereo: simulated paper scene, 640x480, f 1000 px, baseline 90 mm, camera %.0f "

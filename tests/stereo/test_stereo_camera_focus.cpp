@@ -1,7 +1,7 @@
 // The stereo camera's focused matching, on a recorded sequence of rectified 640x480 pairs (a
 // textured target moving over a textured background, written as PNG files and played through
 // the stereo:files: source): with the tracker's prediction as its focus, the driver matches the
-// target's region and disparity band at full quality and the full frame at half resolution,
+// target's region and disparity band at full quality and the full frame at 1/4 resolution,
 // as the simulated matching camera does. Judged as vgr-bench --stereo judges: inside the
 // target's region (its outline + 12 px, the pixels whose truth is within 8 px of the target's
 // disparity, unmatched counted as bad), the bad-pixel rate (> 1 px) is no worse than the full
@@ -174,7 +174,8 @@ class StereoCameraFocusTest : public QObject {
             kFramesJudged, fullMedian, fullP95, full.regionBad, focusedMedian, focusedP95,
             focused.regionBad, badRatio, focusedMedian / fullMedian, focusedP95 / fullP95);
         QVERIFY2(badRatio <= 1.0, "the focused match must be no worse at the target");
-        QVERIFY2(focusedMedian < 0.7 * fullMedian, "the focused stereo step must be faster");
+        // Measured 0.12-0.16 with the frame at 1/4 (0.23-0.34 at 1/2).
+        QVERIFY2(focusedMedian < 0.35 * fullMedian, "the focused stereo step must be faster");
         QVERIFY2(focusedP95 < fullP95, "the focused stereo step's p95 must be lower");
     }
 };

@@ -7,6 +7,7 @@
 #include <QtTest>
 
 #include "tests/stereo/SyntheticPair.h"
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -185,6 +186,37 @@ class StereoMatchingTest : public QObject {
             for (int u = 0; u < 320; ++u)
                 if (!r.valid.at<std::uint8_t>(v, u))
                     QVERIFY(r.cloud.at<cv::Vec3f>(v, u) == cv::Vec3f(0, 0, 0));
+    }
+
+    // The reprojection is OpenCV's (cv::reprojectImageTo3D) on matched pixels, for a Q with
+    // every term stereoRectify can give (the right camera's own cx) and a map's offset.
+    void theReprojectionIsOpenCvsOnMatchedPixels() {
+        const cv::Mat q = (cv::Mat_<double>(4, 4) << 1, 0, 0, -331.2, 0, 1, 0, -228.7, 0, 0, 0,
+                           1012.5, 0, 0, 1.0 / 90.0, -(331.2 - 325.9) / 90.0);
+        cv::Mat disparity(60, 80, CV_32F), valid(60, 80, CV_8U);
+        cv::RNG rng(7);
+        rng.fill(disparity, cv::RNG::UNIFORM, 20.0, 160.0);
+        rng.fill(valid, cv::RNG::UNIFORM, 0, 2);
+        valid *= 255;
+        const cv::Point offset(200, 150);
+        cv::Mat cloud, expected;
+        reprojectToCloud(disparity, valid, q, offset, cloud);
+        cv::Mat shift = cv::Mat::eye(4, 4, CV_64F);
+        shift.at<double>(0, 3) = offset.x;
+        shift.at<double>(1, 3) = offset.y;
+        cv::reprojectImageTo3D(disparity, expected, q * shift, false, CV_32F);
+        double worst = 0.0;
+        for (int v = 0; v < disparity.rows; ++v)
+            for (int u = 0; u < disparity.cols; ++u) {
+                const cv::Vec3f p = cloud.at<cv::Vec3f>(v, u);
+                if (!valid.at<std::uint8_t>(v, u)) {
+                    QVERIFY(p == cv::Vec3f(0, 0, 0));
+                    continue;
+                }
+                const cv::Vec3f e = expected.at<cv::Vec3f>(v, u);
+                worst = std::max(worst, cv::norm(p - e) / cv::norm(e));
+            }
+        QVERIFY2(worst < 1e-5, qPrintable(QString::number(worst)));
     }
 
     // The focus region at full quality in its band, the rest at half resolution: inside the
