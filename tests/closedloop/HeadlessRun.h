@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QtGlobal>
 
 #include <cmath>
 
@@ -42,6 +43,16 @@ inline double at(const QJsonObject& o, const QString& path) {
     QJsonValue v = o;
     for (const QString& key : path.split('.')) v = v.toObject().value(key);
     return v.toDouble(std::nan(""));
+}
+
+// The tracking figures of a run, one line in the test's log.
+inline void logTrackFigures(const char* run, const QJsonObject& r) {
+    qInfo(
+        "%s: locked %.4f, lost %g, switches %g, lateral rms %.2f mm, standoff rms %.2f mm, yaw "
+        "rms %.2f deg",
+        run, at(r, "target.locked_fraction"), at(r, "target.lost_events"),
+        at(r, "target.identity_switches"), at(r, "error.lateral_mm.rms"),
+        at(r, "error.standoff_mm.rms"), at(r, "error.yaw_deg.rms"));
 }
 
 inline bool has(const QJsonObject& o, const QString& path) {

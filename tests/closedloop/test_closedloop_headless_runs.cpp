@@ -83,12 +83,7 @@ class TestHeadlessRuns : public QObject {
         const Run r =
             runOperator({"--scenario", "paper-tracking", "--mode", "track", "--duration", "60"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo(
-            "track 100 mm/s: locked %.3f, lost %g, switches %g, lateral rms %.2f mm, standoff rms "
-            "%.2f mm, yaw rms %.2f deg",
-            at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
-            at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"),
-            at(r.report, "error.standoff_mm.rms"), at(r.report, "error.yaw_deg.rms"));
+        vgr::test::logTrackFigures("track 100 mm/s", r.report);
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);

@@ -19,8 +19,9 @@ class TestMatchedDepth : public QObject {
     Q_OBJECT
   private slots:
     // The paper's scene at 100 mm/s for 60 s, with the ray-cast run's figures (0 switches,
-    // locked >= 0.99, lateral <= 3 mm, standoff <= 2 mm RMS). Measured, seeds 1-3: locked
-    // 0.998-1.000, lateral RMS 1.15-1.69 mm, standoff RMS 1.19-1.25 mm. Before the texture
+    // locked >= 0.99, lateral <= 3 mm, standoff <= 2 mm RMS). Measured with the frame at
+    // 1/4: seed 1 locked 0.997, lateral RMS 1.39 mm, standoff RMS 1.16 mm (seeds 1-3 at 1/2:
+    // lateral 1.15-1.69 mm, standoff 1.19-1.25 mm). Before the texture
     // threshold (the table's guessed depth joined the target's blob) it was lost within 2 s; before
     // the target's depth came from its plane, the 5 x 5 window's pixel-locked depth stepped 4 mm
     // and the standoff was 3.3 mm RMS.
@@ -29,17 +30,12 @@ class TestMatchedDepth : public QObject {
                                               "--mode", "track", "--duration", "60"},
                                              900000);
         QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        qInfo(
-            "matched track 100 mm/s: locked %.4f, lost %g, switches %g, lateral rms %.2f mm, "
-            "standoff rms %.2f mm, yaw rms %.2f deg",
-            at(r.report, "target.locked_fraction"), at(r.report, "target.lost_events"),
-            at(r.report, "target.identity_switches"), at(r.report, "error.lateral_mm.rms"),
-            at(r.report, "error.standoff_mm.rms"), at(r.report, "error.yaw_deg.rms"));
+        vgr::test::logTrackFigures("matched track 100 mm/s", r.report);
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.lost_events"), 0.0);
         QVERIFY(at(r.report, "target.locked_fraction") >= 0.99);
-        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 2.2);
-        QVERIFY(at(r.report, "error.standoff_mm.rms") <= 1.6);
+        QVERIFY(at(r.report, "error.lateral_mm.rms") <= 1.8);
+        QVERIFY(at(r.report, "error.standoff_mm.rms") <= 1.5);
     }
     // The car's contour through the matcher: the end reached, standoff <= 3 mm and tilt <= 3 deg
     // RMS. Measured, seeds 1-3: standoff RMS 1.77-1.90 mm, tilt RMS 2.75-2.94 deg (ray-cast:
