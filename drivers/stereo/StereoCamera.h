@@ -12,7 +12,7 @@
 // device) is left to finish on its own with everything it uses.
 //
 // Focused matching (StereoMatching): the tracker's predicted region and disparity band are
-// matched at full quality every frame, the full frame at half resolution for re-acquisition
+// matched at full quality every frame, the full frame at 1/4 resolution for re-acquisition
 // and the operator's view; without a focus the full frame at full quality. Focus and matcher
 // settings are messages the worker picks up before its next pair.
 
