@@ -20,11 +20,11 @@ class TestMatchedDepth : public QObject {
   private slots:
     // The paper's scene at 100 mm/s for 60 s, with the ray-cast run's figures (0 switches,
     // locked >= 0.99, lateral <= 3 mm, standoff <= 2 mm RMS). Measured with the frame at
-    // 1/4: seed 1 locked 0.997, lateral RMS 1.39 mm, standoff RMS 1.16 mm (seeds 1-3 at 1/2:
-    // lateral 1.15-1.69 mm, standoff 1.19-1.25 mm). Before the texture
-    // threshold (the table's guessed depth joined the target's blob) it was lost within 2 s; before
-    // the target's depth came from its plane, the 5 x 5 window's pixel-locked depth stepped 4 mm
-    // and the standoff was 3.3 mm RMS.
+    // 1/4, seeds 1-3: locked 0.997-1.000, lateral RMS 1.07-1.39 mm, standoff RMS 1.16-1.20 mm (at
+    // 1/2: lateral 1.15-1.69 mm, standoff 1.19-1.25 mm). Before the texture threshold (the table's
+    // guessed depth joined the target's blob) it was lost within 2 s; before the target's depth
+    // came from its plane, the 5 x 5 window's pixel-locked depth stepped 4 mm and the standoff
+    // was 3.3 mm RMS.
     void paperTrackingKeepsItsFiguresThroughTheMatcher() {
         const Run r = vgr::test::runHeadless({"--scenario", kMatchedScenes + "paper-tracking.json",
                                               "--mode", "track", "--duration", "60"},
