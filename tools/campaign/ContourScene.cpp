@@ -46,6 +46,14 @@ CameraDraw drawCamera(CampaignRandom& rng) {
     return c;
 }
 
+std::vector<SceneParameter> CameraDraw::parameters() const {
+    return {{"width_px", static_cast<double>(width)},
+            {"focal_px", focalPx},
+            {"fps", fps},
+            {"latency_ms", latencyS * 1000.0},
+            {"noise_px", disparityNoisePx}};
+}
+
 nlohmann::json robotLookingDown(const Eigen::Vector3d& toolMm) {
     return json{
         {"initial_tool",
@@ -141,12 +149,9 @@ void buildContourScene(CampaignRandom& rng, const CameraDraw& camera,
     out.parameters = {{"path_mm", (endMm - startMm).norm()},
                       {"direction_deg", direction / kDeg},
                       {"tilt_deg", tiltDeg},
-                      {"standoff_mm", out.standoffMm},
-                      {"width_px", static_cast<double>(camera.width)},
-                      {"focal_px", camera.focalPx},
-                      {"fps", camera.fps},
-                      {"latency_ms", camera.latencyS * 1000.0},
-                      {"noise_px", camera.disparityNoisePx}};
+                      {"standoff_mm", out.standoffMm}};
+    const auto cameraFigures = camera.parameters();
+    out.parameters.insert(out.parameters.end(), cameraFigures.begin(), cameraFigures.end());
 }
 
 }  // namespace vgr::campaign

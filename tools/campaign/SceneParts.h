@@ -18,6 +18,8 @@ struct CameraDraw {
     double latencyS = 0.010;
     double disparityNoisePx = 0.08;
     nlohmann::json toJson() const;
+    // The camera's key figures for the campaign's table, after a scene's own.
+    std::vector<SceneParameter> parameters() const;
     // Depth noise (1 sigma) at a distance: z^2 n / (f B).
     double depthNoiseMm(double distanceMm) const {
         return distanceMm * distanceMm * disparityNoisePx / (focalPx * baselineMm);

@@ -332,12 +332,9 @@ void buildTrackingScene(CampaignRandom& rng, const CameraDraw& camera,
                       {"twins", static_cast<double>(twins + 1)},
                       {"occluders", static_cast<double>(occluders)},
                       {"occluder_mm", largestOccluderMm},
-                      {"standoff_mm", out.standoffMm},
-                      {"width_px", static_cast<double>(camera.width)},
-                      {"focal_px", camera.focalPx},
-                      {"fps", camera.fps},
-                      {"latency_ms", camera.latencyS * 1000.0},
-                      {"noise_px", camera.disparityNoisePx}};
+                      {"standoff_mm", out.standoffMm}};
+    const auto cameraFigures = camera.parameters();
+    out.parameters.insert(out.parameters.end(), cameraFigures.begin(), cameraFigures.end());
 }
 
 }  // namespace vgr::campaign
