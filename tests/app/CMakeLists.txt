@@ -21,6 +21,10 @@ endfunction()
 
 vgr_add_app_test(test_app_cloud test_app_cloud.cpp)
 vgr_add_app_test(test_app_tracking test_app_tracking.cpp)
+# The full-hide policy in the window: the mode bar and the image say the robot follows a prediction.
+vgr_add_app_test(test_app_prediction_follow test_app_prediction_follow.cpp)
+target_compile_definitions(test_app_prediction_follow PRIVATE
+  VGR_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 # Record from the window: incremental, stops on STOP, on close and on a full disk.
 vgr_add_app_test(test_app_window_recording test_app_window_recording.cpp)
 # The transport bar of a playback cell: pause, step, slider, speed, a damaged frame, perception.

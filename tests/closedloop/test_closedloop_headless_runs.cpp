@@ -146,9 +146,10 @@ class TestHeadlessRuns : public QObject {
     // camera over it within a lateral bound. Through each full hide the track coasts along the
     // steady turn it learnt from whole views (the plane of the turn kept), and the robot follows
     // that prediction for its configured 0.5 s, then holds.
-    // Measured: 0 losses, 1749 of 1749 frames tracked, 79.9 % of them with a measured position
-    // (the plate is fully hidden for about 0.5 s of each 4 s turn and partly hidden around
-    // that), lateral RMS 11.2 mm (p95 18 mm; the hold at the end of each hide).
+    // Measured (seed 1): 0 losses, 1749 of 1749 frames tracked, 80.6 % of them with a measured
+    // position (the plate is fully hidden for about 0.5 s of each 4 s turn and partly hidden
+    // around that), 174 frames following the prediction, lateral RMS 6.4 mm (p95 10.1 mm; the
+    // hold at the end of each hide).
     void turntableTargetIsFollowedForTheWholeRun() {
         const Run r = runOperator({"--scenario", "paper-tracking", "--mode", "track", "--target",
                                    "turntable-a", "--duration", "60"});
@@ -168,8 +169,9 @@ class TestHeadlessRuns : public QObject {
         QCOMPARE(at(r.report, "target.tracked_frames"), at(r.report, "target.frames_since_start"));
         QCOMPARE(at(r.report, "target.identity_switches"), 0.0);
         QCOMPARE(at(r.report, "target.frames_on_wrong_object"), 0.0);
-        QVERIFY(measured >= 0.75);
-        QVERIFY(lateral <= 12.5);
+        QVERIFY(at(r.report, "target.following_prediction_frames") > 0);
+        QVERIFY(measured >= 0.78);
+        QVERIFY(lateral <= 7.5);
     }
     void badOptionsAreRefusedWithAMessage() {
         struct Case {
