@@ -3,6 +3,7 @@
 // full once a turn, and the robot follows the track's prediction for at most the configured
 // 0.5 s. While it does, the mode bar says so and the image view draws where the target is
 // predicted; afterwards the target is tracked again, never lost.
+#include "app/ScenarioSetup.h"
 #include "ui/ImageView.h"
 #include "ui/ModeBar.h"
 
@@ -12,8 +13,6 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
-
-#include "app/ScenarioSetup.h"
 
 #include "CellWindowFixture.h"
 #include "ScreenshotDir.h"
@@ -97,8 +96,7 @@ class AppPredictionFollowTest : public QObject {
 
         // The bridge plate passes over it once a turn (about every 4 s).
         const auto hidden = app.waitFor(following, 10.0);
-        QVERIFY2(hidden && following(*hidden),
-                 hidden ? hidden->statusText.c_str() : "no snapshot");
+        QVERIFY2(hidden && following(*hidden), hidden ? hidden->statusText.c_str() : "no snapshot");
         const double followFrom = app.now();
         app.window().refresh();
         const QString state = app.window().modeBar()->stateText();
@@ -110,8 +108,7 @@ class AppPredictionFollowTest : public QObject {
 
         // At most the configured 0.5 s on the prediction (one 30 fps frame and one snapshot
         // beside it), then held or measured again; and the plate is still the one tracked.
-        const auto after =
-            app.waitFor([](const SessionSnapshot& s) { return !following(s); }, 2.0);
+        const auto after = app.waitFor([](const SessionSnapshot& s) { return !following(s); }, 2.0);
         QVERIFY(after && !following(*after));
         const double followedS = app.now() - followFrom;
         qInfo("followed the prediction for %.2f s; then \"%s\"", followedS,

@@ -72,8 +72,9 @@ class AppTrackingTest : public QObject {
         const double moved = (app.cameraInBase() - cameraBefore).norm();
         const double plateMoved = (app.trackTargetInBase() - plateBefore).norm();
         const double offsetAfter = lateralOffsetMm(app);
-        // The camera over the plate 1.5 s after the click, from some 75 mm off: 2.6-3.2 mm in
-        // three runs at load 8 (on the simulated clock the load does not change the figure).
+        // The camera over the plate 1.5 s after the click, from some 25-75 mm off: 0.8-3.2 mm
+        // in runs at load 2 to 10 (the click lands at a simulated time that varies with the GUI
+        // thread, so the plate is met at a different point of its loop).
         // A loop without the plate's motion lags it by 100 mm/s times the delay, 10 mm and
         // more.
         const double offsetBound = 4.0;
