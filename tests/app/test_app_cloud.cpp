@@ -1,4 +1,5 @@
-// The cloud view on the real simulated cell: the cloud the camera measured is what is drawn
+// The cloud view on the simulated cell (on the simulated clock, so that load cannot stall the
+// frames it compares): the cloud the camera measured is what is drawn
 // (every valid point of the subsampling grid, none lost), and it covers the picture where its
 // points project.
 #include "ui/CloudRenderer.h"
@@ -29,7 +30,8 @@ class AppCloudTest : public QObject {
     Q_OBJECT
   private slots:
     void cloudViewShowsTheMeasuredCloud() {
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         const auto snap =
             app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0);

@@ -1,7 +1,8 @@
-// What a new operator reads, on the real window over the real-time simulated cell, with real
-// clicks: a click on the bare table is not reported as tracking, and the status bar and the
-// mode bar tell the same story; a click on the plate says tracking in both; at the window's
-// default size no text is cut and the mode is not said twice.
+// What a new operator reads, on the real window over the simulated cell, with real clicks: a
+// click on the bare table is not reported as tracking, and the status bar and the mode bar tell
+// the same story; a click on the plate says tracking in both; at the window's default size no
+// text is cut and the mode is not said twice. On the simulated clock: on the real-time one a
+// loaded machine made the camera stale and the watchdog's fault replaced the messages tested.
 #include "ui/ImageView.h"
 #include "ui/MainWindow.h"
 #include "ui/ModeBar.h"
@@ -50,7 +51,8 @@ class OperatorMessagesTest : public QObject {
     Q_OBJECT
   private slots:
     void clickOnTheBareTableIsNotReportedAsTracking() {
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
         app.pump(0.2);
@@ -75,7 +77,8 @@ class OperatorMessagesTest : public QObject {
     }
 
     void clickOnThePlateSaysTrackingInBothBars() {
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
         app.pump(0.2);
@@ -91,7 +94,8 @@ class OperatorMessagesTest : public QObject {
     }
 
     void noTextIsCutOrRepeatedAtTheDefaultSize() {
-        test::CellWindowFixture app("sim:paper-tracking");
+        test::CellWindowFixture app("sim:paper-tracking", true,
+                                    test::CellWindowFixture::Clock::Simulated);
         QVERIFY2(app.ok(), app.error().c_str());
         QCOMPARE(app.window().size(), QSize(1500, 920));  // the size the application opens at
         QVERIFY(app.waitFor([](const SessionSnapshot& s) { return s.frame != nullptr; }, 5.0));
