@@ -41,12 +41,6 @@ add_test(NAME test_app_loads_no_qt5
 set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
 vgr_add_app_test(test_app_step test_app_step.cpp)
 vgr_add_app_test(test_app_contour test_app_contour.cpp)
-# Long by nature, and longer on a loaded machine: the contour needs about 12 simulated seconds
-# (35 s of wall time at load 10, more than 90 s under ctest -j8 beside other builds; on the
-# simulated clock load slows it down instead of changing its figures), the languages test opens
-# the window and its dialogs in three languages (46 s at load 10). The timeout is for a hang.
-set_tests_properties(test_app_contour test_app_prediction_follow test_app_languages PROPERTIES
-  TIMEOUT 300)
 
 # --calibrate-stereo on opencv-doc's real chessboard pairs (packaging/install-deps.sh installs it).
 add_test(NAME test_app_calibrate_stereo
@@ -109,3 +103,10 @@ vgr_add_app_test(test_app_stereo_tab test_app_stereo_tab.cpp)
 target_compile_definitions(test_app_stereo_tab PRIVATE
   VGR_SCENES_DIR="${PROJECT_SOURCE_DIR}/resources/scenes")
 set_tests_properties(test_app_stereo_tab PROPERTIES TIMEOUT 180)
+
+# Long by nature, and longer on a loaded machine: the contour needs about 12 simulated seconds
+# (35 s of wall time at load 10, more than 90 s under ctest -j8 beside other builds; on the
+# simulated clock load slows it down instead of changing its figures), the languages test opens
+# the window and its dialogs in three languages (46 s at load 10). The timeout is for a hang.
+set_tests_properties(test_app_contour test_app_prediction_follow test_app_languages PROPERTIES
+  TIMEOUT 300)
