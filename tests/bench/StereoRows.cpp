@@ -6,11 +6,14 @@
 #include "drivers/sim/SimCell.h"
 #include "drivers/sim/StereoRenderer.h"
 
+#include "tests/bench/ContribStereoSteps.h"
 #include <opencv2/core.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -140,24 +143,19 @@ double percentile(std::vector<double> v, double q) {
     return v[std::min(rank, v.size() - 1)];
 }
 
-// `fullFrameScale` 0: the full frame at full quality; otherwise focused, the frame at 1/scale.
-Row runRow(const std::string& name, const StereoMatcherSettings& settings, int fullFrameScale,
-           const std::vector<TruthFrame>& frames, const Intrinsics& k) {
+// One frame's stereo step, the truth's focus at hand for the focused rows.
+using FrameStep = std::function<void(const TruthFrame& frame, StereoResult& out)>;
+
+Row runRow(const std::string& name, const FrameStep& step, const std::vector<TruthFrame>& frames) {
     Row row;
     row.name = name;
-    auto pipeline =
-        StereoPipeline::create(StereoRectification::alreadyRectified(k), settings).value();
     std::vector<double> ms;
     long judged = 0, regionJudged = 0;
     double bad1 = 0, bad2 = 0, err = 0, regionBad = 0;
     long matched = 0, regionMatched = 0;
     StereoResult r;
     for (const TruthFrame& f : frames) {
-        if (fullFrameScale > 0)
-            pipeline->processFocused(f.left, f.right, f.focus,
-                                     FocusedStereoSettings{.fullFrameScale = fullFrameScale}, r);
-        else
-            pipeline->process(f.left, f.right, r);
+        step(f, r);
         ms.push_back(r.timing.totalMs());
         const DisparityFigures all = evaluateDisparity(r.disparity, r.valid, f.disparity);
         const DisparityFigures in =
@@ -180,6 +178,32 @@ Row runRow(const std::string& name, const StereoMatcherSettings& settings, int f
     row.medianMs = percentile(ms, 0.5);
     row.p95Ms = percentile(ms, 0.95);
     return row;
+}
+
+// The product's pipeline. `fullFrameScale` 0: the full frame at full quality; otherwise
+// focused, the frame at 1/scale.
+Row runPipelineRow(const std::string& name, const StereoMatcherSettings& settings,
+                   int fullFrameScale, const std::vector<TruthFrame>& frames, const Intrinsics& k) {
+    std::shared_ptr<StereoPipeline> pipeline =
+        StereoPipeline::create(StereoRectification::alreadyRectified(k), settings).value();
+    return runRow(
+        name,
+        [pipeline, fullFrameScale](const TruthFrame& f, StereoResult& r) {
+            if (fullFrameScale > 0)
+                pipeline->processFocused(f.left, f.right, f.focus,
+                                         FocusedStereoSettings{.fullFrameScale = fullFrameScale},
+                                         r);
+            else
+                pipeline->process(f.left, f.right, r);
+        },
+        frames);
+}
+
+// A stereo step of ContribStereoSteps.h over the whole frame.
+Row runContribRow(const std::string& name, const StereoStep& step,
+                  const std::vector<TruthFrame>& frames) {
+    return runRow(
+        name, [&step](const TruthFrame& f, StereoResult& r) { step(f.left, f.right, r); }, frames);
 }
 
 }  // namespace
@@ -210,16 +234,37 @@ nlohmann::json runStereoRows(const StereoBenchOptions& options, bool& ok) {
         s.blockSize = block;
         return s;
     };
-    rows.push_back(runRow("sgbm (full frame)", with(MatcherAlgorithm::Sgbm, 5), 0, frames, k));
-    rows.push_back(runRow("hh (full frame)", with(MatcherAlgorithm::SgbmHH, 5), 0, frames, k));
-    rows.push_back(runRow("3way (full frame)", with(MatcherAlgorithm::Sgbm3Way, 5), 0, frames, k));
-    rows.push_back(runRow("bm, block 9 (full frame)", with(MatcherAlgorithm::Bm, 9), 0, frames, k));
+    rows.push_back(
+        runPipelineRow("sgbm (full frame)", with(MatcherAlgorithm::Sgbm, 5), 0, frames, k));
+    rows.push_back(
+        runPipelineRow("hh (full frame)", with(MatcherAlgorithm::SgbmHH, 5), 0, frames, k));
+    rows.push_back(
+        runPipelineRow("3way (full frame)", with(MatcherAlgorithm::Sgbm3Way, 5), 0, frames, k));
+    rows.push_back(
+        runPipelineRow("bm, block 9 (full frame)", with(MatcherAlgorithm::Bm, 9), 0, frames, k));
+    // opencv_contrib, judged for issue 15: SGBM with the WLS filter, and the census matchers.
+    const StereoRectification rectified = StereoRectification::alreadyRectified(k);
+    const StereoMatcherSettings sgbm5 = with(MatcherAlgorithm::Sgbm, 5);
+    rows.push_back(runContribRow("sgbm + wls (full frame)",
+                                 wlsFilteredSgbmStep(rectified, sgbm5, WlsOptions{}), frames));
+    for (const float confidence : {64.0f, 192.0f})
+        rows.push_back(runContribRow(
+            "sgbm + wls, confidence >= " + std::to_string(static_cast<int>(confidence)),
+            wlsFilteredSgbmStep(rectified, sgbm5, WlsOptions{.minConfidence = confidence}),
+            frames));
+    rows.push_back(runContribRow(
+        "3way + wls (full frame)",
+        wlsFilteredSgbmStep(rectified, with(MatcherAlgorithm::Sgbm3Way, 5), WlsOptions{}), frames));
+    rows.push_back(runContribRow("binary sgbm, census (full frame)",
+                                 binarySgbmStep(rectified, sgbm5), frames));
+    rows.push_back(runContribRow("binary bm, census 5, window 9 (full frame)",
+                                 binaryBmStep(rectified, sgbm5, 9), frames));
     for (const int scale : {2, 4}) {
         const std::string frame = ", frame at 1/" + std::to_string(scale);
-        rows.push_back(runRow("sgbm focused: region + band" + frame,
-                              with(MatcherAlgorithm::Sgbm, 5), scale, frames, k));
-        rows.push_back(runRow("3way focused: region + band" + frame,
-                              with(MatcherAlgorithm::Sgbm3Way, 5), scale, frames, k));
+        rows.push_back(runPipelineRow("sgbm focused: region + band" + frame,
+                                      with(MatcherAlgorithm::Sgbm, 5), scale, frames, k));
+        rows.push_back(runPipelineRow("3way focused: region + band" + frame,
+                                      with(MatcherAlgorithm::Sgbm3Way, 5), scale, frames, k));
     }
 
     std::printf(

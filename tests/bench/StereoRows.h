@@ -3,7 +3,9 @@
 // ground truth (bad pixels > 1 and > 2 px, unmatched counted as bad; mean error on the matched
 // pixels) and timed (the whole stereo step: remap, match, reproject), at 640x480 with 128
 // disparities, beside the focused match (the target's region and disparity band at full
-// quality, the full frame at half resolution), given as ratios to full-frame SGBM.
+// quality, the full frame at half resolution), given as ratios to full-frame SGBM; and beside
+// them the opencv_contrib steps judged for issue 15 (SGBM + the WLS filter, the census
+// matchers; ContribStereoSteps.h).
 
 #include <nlohmann/json.hpp>
 
