@@ -58,6 +58,7 @@ std::string frameTelemetryLine(const Frame& frame, const TargetObservation& obse
         line["visible_area_ratio"] = observation.quality.visibleAreaRatio;
         line["trusted"] = observation.quality.trusted;
         line["target_yaw_deg"] = observation.yawRad * kDeg;
+        line["outline"] = toString(observation.quality.outline);  // the yaw is modulo its symmetry
         line["target_velocity_mm_s"] = toJson(observation.velocityMmS);  // camera axes
         line["target_acceleration_mm_s2"] = toJson(observation.accelerationMmS2);
     }

@@ -12,5 +12,7 @@ target_sources(vgr_core PRIVATE
   TargetMotionFilter.h TargetMotionFilter.cpp
   TargetAssociator.h TargetAssociator.cpp
   PartialViewLocator.h PartialViewLocator.cpp
+  SquareOutline.h SquareOutline.cpp
   ImageReacquirer.h ImageReacquirer.cpp
-  TargetTracker.h TargetTracker.cpp TargetTrackerInImage.cpp)
+  TargetTracker.h TargetTracker.cpp TargetTrackerInImage.cpp
+  TargetTrackerYaw.cpp)

@@ -44,6 +44,10 @@ struct TrustThresholds {
     // edges (PartialViewLocator) or is held.
     double minVisibleForYaw = 0.95;
     double minElongationForYaw = 1.08;       // major/minor axis length; below: axis undefined
+    // An outline too round for an axis is a square when it fills at least this share of its
+    // minimum-area rectangle (SquareOutline: a square 0.95 to 0.99, a disc pi/4 = 0.785); its
+    // yaw is then measured modulo 90 degrees. Below it: a disc, no yaw.
+    double minRectangleFillForYaw = 0.88;
     double minVisibleForOrientation = 0.35;  // pitch, roll from the plane fit
     double minSpanMm = 15.0;                 // the fitted points must span this much both ways
 };

@@ -63,6 +63,7 @@ std::vector<Group> groupsOf(PerceptionConfig& c) {
          {{"minVisibleForPosition", &t.minVisibleForPosition, unit(false, false)},
           {"minVisibleForYaw", &t.minVisibleForYaw, unit(false, false)},
           {"minElongationForYaw", &t.minElongationForYaw, NumberRange::closed(1.0, 100.0)},
+          {"minRectangleFillForYaw", &t.minRectangleFillForYaw, unit(false, false)},
           {"minVisibleForOrientation", &t.minVisibleForOrientation, unit(false, false)},
           {"minSpanMm", &t.minSpanMm, nonNegative}}},
         {"partialView",

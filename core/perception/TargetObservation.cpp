@@ -18,4 +18,18 @@ const char* toString(TargetStatus status) {
     return "unknown";
 }
 
+const char* toString(OutlineSymmetry symmetry) {
+    switch (symmetry) {
+        case OutlineSymmetry::Unknown:
+            return "unknown";
+        case OutlineSymmetry::HalfTurn:
+            return "half turn";
+        case OutlineSymmetry::QuarterTurn:
+            return "quarter turn";
+        case OutlineSymmetry::Round:
+            return "round";
+    }
+    return "unknown";
+}
+
 }  // namespace vgr

@@ -28,6 +28,16 @@ const char* toString(TargetStatus status);
 // Index into TargetQuality::trusted, in the order of Vector6d.
 enum class PoseAxis { X = 0, Y, Z, Roll, Pitch, Yaw };
 
+// The turns that leave the target's outline unchanged, as its measured outline shows them: its
+// yaw is defined only modulo them.
+enum class OutlineSymmetry {
+    Unknown,      // not measured yet (or not from a whole view)
+    HalfTurn,     // elongated (a rectangle): yaw from the major axis, modulo 180 degrees
+    QuarterTurn,  // a square: yaw from its sides' directions, modulo 90 degrees
+    Round,        // a disc: no yaw at all; the yaw loop holds
+};
+const char* toString(OutlineSymmetry symmetry);
+
 struct TargetQuality {
     int validPoints = 0;           // valid points of the blob used for the measurement
     double planeResidualMm = 0.0;  // RMS distance of the inliers to the fitted plane
@@ -42,6 +52,8 @@ struct TargetQuality {
     // Measured in this frame, per axis (x, y, z, roll, pitch, yaw); an axis that is not holds the
     // filter's prediction (x, y, z) or the last measured value (roll, pitch, yaw).
     std::array<bool, 6> trusted{};
+    // The symmetry of the tracked outline, learnt from whole views; the yaw is modulo it.
+    OutlineSymmetry outline = OutlineSymmetry::Unknown;
     bool isTrusted(PoseAxis axis) const { return trusted[static_cast<int>(axis)]; }
     // x, y and z all measured in this frame: what "locked" means in the run report.
     bool positionMeasured() const { return trusted[0] && trusted[1] && trusted[2]; }

@@ -69,6 +69,7 @@ void TargetTracker::reset() {
     lastPose_ = Pose::Identity();
     lastRollRad_ = lastPitchRad_ = lastYawRad_ = 0.0;
     haveYaw_ = false;
+    outline_ = OutlineSymmetry::Unknown;
     yawRateRadS_ = 0.0;
     stepTimeS_ = stepDtS_ = 0.0;
     sizeMm_.setZero();
@@ -109,13 +110,6 @@ void TargetTracker::findCandidates(const Frame& frame, double bandCentreMm, doub
     }
 }
 
-double TargetTracker::continuousYaw(double axisRad) const {
-    if (!haveYaw_) return axisRad;
-    // An axis has no sign: of axis and axis + pi, take the one nearer the last yaw.
-    const double a = wrapAngle(axisRad), b = wrapAngle(axisRad + std::numbers::pi);
-    return std::abs(wrapAngle(a - lastYawRad_)) <= std::abs(wrapAngle(b - lastYawRad_)) ? a : b;
-}
-
 bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chosen, double areaRatio,
                                   TargetObservation& obs) {
     const auto m =
@@ -134,8 +128,8 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
     q.windowGrowthPx = m->windowGrowthPx;
 
     const bool positionTrusted = areaRatio >= t.minVisibleForPosition && m->windowGrowthPx >= 0;
-    const bool yawTrusted =
-        areaRatio >= t.minVisibleForYaw && b.elongation() >= t.minElongationForYaw;
+    const OutlineYaw outline = measureOutlineYaw(b, areaRatio);
+    const bool yawTrusted = outline.trusted;
     bool slantTrusted = m->slantValid && areaRatio >= t.minVisibleForOrientation;
     if (m->planeValid)
         slantTrusted = slantTrusted &&
@@ -144,9 +138,8 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
     else
         slantTrusted = false;
 
-    double yaw = haveYaw_ ? lastYawRad_ : b.majorAxisRad;
+    double yaw = outline.yawRad;
     if (yawTrusted) {
-        yaw = continuousYaw(b.majorAxisRad);
         if (haveYaw_ && state_ == TrackState::Tracking && stepDtS_ > 1e-3 &&
             areaRatio >= kMinVisibleForYawRate) {
             // lastYawRad_ is this frame's prediction: the innovation corrects the rate, so that
@@ -170,6 +163,7 @@ bool TargetTracker::measureChosen(const Frame& frame, const BlobCandidate& chose
         lastRollRad_ = roll;
     }
     q.trusted = {positionTrusted, positionTrusted, true, slantTrusted, slantTrusted, yawTrusted};
+    q.outline = outline_;
 
     obs.pose.linear() = orientationFrom(pitch, roll, yaw);
     obs.pose.translation() = m->positionMm;
@@ -205,6 +199,7 @@ void TargetTracker::fillPredicted(TargetObservation& obs, double timeS) const {
     obs.heightMm = filter_.position().z();
     obs.secondsSinceMeasured = std::max(timeS - lastMeasuredS_, 0.0);
     obs.quality.trusted = {};
+    obs.quality.outline = outline_;
 }
 
 void TargetTracker::distrustOutlier(TargetObservation& obs) const {
@@ -223,6 +218,9 @@ void TargetTracker::distrustOutlier(TargetObservation& obs) const {
 
 TargetObservation TargetTracker::finish(TargetObservation obs) const {
     obs.sizeMm = sizeMm_;
+    // A disc has no yaw to align with: its yaw is never trusted, and the reason says why.
+    if (obs.measured() && obs.quality.outline == OutlineSymmetry::Round)
+        obs.reason += "; a round outline: no yaw";
     const bool finite = isFinite(obs.pose) && obs.velocityMmS.allFinite() &&
                         obs.accelerationMmS2.allFinite() && std::isfinite(obs.rollRad) &&
                         std::isfinite(obs.pitchRad) && std::isfinite(obs.yawRad) &&
@@ -447,6 +445,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
     // What a measurement remembers (held angles) is kept only when it is the target's.
     const double heldRoll = lastRollRad_, heldPitch = lastPitchRad_, heldYaw = lastYawRad_;
     const bool heldHaveYaw = haveYaw_;
+    const OutlineSymmetry heldOutline = outline_;
     const double heldYawRate = yawRateRadS_;
     if (a.chosen >= 0 && measureChosen(frame, candidates_[a.chosen], a.areaRatio, obs)) {
         obs.quality.identityConfidence = a.identityConfidence;
@@ -456,6 +455,7 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
             lastPitchRad_ = heldPitch;
             lastYawRad_ = heldYaw;
             haveYaw_ = heldHaveYaw;
+            outline_ = heldOutline;
             yawRateRadS_ = heldYawRate;
             // A best guess, not fed to the filter: a wrong one would carry the track away.
             filter_.forgetAcceleration();

@@ -12,6 +12,7 @@
 #include "core/perception/ImageReacquirer.h"
 #include "core/perception/PartialViewLocator.h"
 #include "core/perception/PerceptionConfig.h"
+#include "core/perception/SquareOutline.h"
 #include "core/perception/SurfaceMeasurer.h"
 #include "core/perception/TargetAssociator.h"
 #include "core/perception/TargetMotionFilter.h"
@@ -69,7 +70,16 @@ class TargetTracker {
                        TargetObservation& obs);
     SurfaceMeasurement lastMeasurement_;
     void fillPredicted(TargetObservation& obs, double timeS) const;
+    // Of the turns of `axisRad` by the outline's period (180 or 90 degrees), the one nearest the
+    // tracked yaw: the yaw loop then turns the short way.
     double continuousYaw(double axisRad) const;
+    // The blob's yaw and whether it is trusted, by the outline's symmetry (TargetTrackerYaw.cpp).
+    struct OutlineYaw {
+        double yawRad = 0.0;
+        bool trusted = false;
+        OutlineSymmetry symmetry = OutlineSymmetry::Unknown;
+    };
+    OutlineYaw measureOutlineYaw(const Blob& blob, double areaRatio);
     void distrustOutlier(TargetObservation& obs) const;
     TargetObservation finish(TargetObservation obs) const;
     PartialViewInput partialViewInput(const Frame& frame, const BlobCandidate& chosen,
@@ -103,6 +113,7 @@ class TargetTracker {
     BlobAnalyzer blobAnalyzer_;
     SurfaceMeasurer measurer_;
     PartialViewLocator partialView_;
+    SquareOutline squareOutline_;
     ImageReacquirer imageReacquirer_;
     std::optional<Intrinsics> intrinsics_;
     TargetMotionFilter filter_;
@@ -118,6 +129,8 @@ class TargetTracker {
     Pose lastPose_ = Pose::Identity();  // camera frame of the last frame
     double lastRollRad_ = 0.0, lastPitchRad_ = 0.0, lastYawRad_ = 0.0;
     bool haveYaw_ = false;
+    // The outline's symmetry from the last whole view: the period of the yaw's ambiguity.
+    OutlineSymmetry outline_ = OutlineSymmetry::Unknown;
     // The yaw turns (a target on a curved path, on a turntable): its rate carries the yaw, and
     // with it the partial-view axes, through frames where it cannot be measured.
     double yawRateRadS_ = 0.0;

@@ -18,6 +18,7 @@ vgr_perception_test(preprocess_and_blobs unit vgr_perception_test_scene)
 vgr_perception_test(surface_and_filter unit vgr_perception_test_scene)
 vgr_perception_test(target_tracker unit vgr_perception_test_scene)
 vgr_perception_test(partial_view unit vgr_perception_test_scene)
+vgr_perception_test(outline_symmetry unit vgr_perception_test_scene)
 
 # On the simulated paper scene (needs the simulated cell from vgr::drivers).
 vgr_perception_test(paper_scene integration vgr::drivers opencv_imgcodecs)

@@ -1,7 +1,7 @@
 #pragma once
-// Organized clouds with known truth for the perception tests: flat rectangular plates with any
-// pose in the camera frame over a flat table, rendered by casting one ray per pixel through a
-// pinhole camera. Optionally: depth noise, holes (pixels without depth), outliers.
+// Organized clouds with known truth for the perception tests: flat rectangular plates or discs
+// with any pose in the camera frame over a flat table, rendered by casting one ray per pixel
+// through a pinhole camera. Optionally: depth noise, holes (pixels without depth), outliers.
 
 #include "core/camera/Frame.h"
 #include "core/geometry/Pose.h"
@@ -21,6 +21,7 @@ struct Plate {
     double yawRad = 0.0;
     double lengthMm = 140.0;
     double widthMm = 90.0;
+    bool disc = false;  // a disc of diameter lengthMm instead of the rectangle
 };
 
 struct Hole {
