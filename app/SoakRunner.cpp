@@ -21,8 +21,10 @@ namespace vgr::app {
 
 namespace {
 
-// The real-time priority the soak asks for: above ordinary work, below the kernel's own.
+// The real-time priorities the soak asks for: above ordinary work, below the kernel's own; the
+// tracker below the control thread, so that perception never delays a tick.
 constexpr int kControlThreadPriority = 50;
+constexpr int kTrackerThreadPriority = 40;
 
 // Resident memory from /proc/self/statm, in MB.
 double residentMb() {
@@ -91,9 +93,11 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
     const RuntimeSettings settings = runtimeSettings(cfg);
     RealtimeRuntime runtime(camera->frames(), camera->intrinsics(), port, settings);
     runtime.setControlThreadPriority(kControlThreadPriority);
+    runtime.setTrackerThreadPriority(kTrackerThreadPriority);
     runtime.start();
-    std::printf("soak: %s, %.0f s, control thread at %s\n", scene.name.c_str(), soakS,
-                runtime.schedulingNote().c_str());
+    std::printf("soak: %s, %.0f s, control thread at %s, tracker thread at %s\n",
+                scene.name.c_str(), soakS, runtime.schedulingNote().c_str(),
+                runtime.trackerSchedulingNote().c_str());
     std::fflush(stdout);
 
     // The operator clicks the target once it is in view, and again whenever the session has
@@ -144,8 +148,12 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
     for (const auto& x : memory)
         if (x.s <= firstMinuteS) afterFirstMinuteMb = x.mb;
     const double periodMs = 1000.0 / cfg.control.rateHz;
+    const std::uint64_t captured = m.framesCaptured();
     const std::uint64_t delivered = m.framesDelivered();
-    const std::uint64_t dropped = delivered > m.framesProcessed ? delivered - m.framesProcessed : 0;
+    const std::uint64_t lost = m.framesLost();
+    // Captures the simulated camera skipped because its rendering fell behind the frame rate: a
+    // starved camera thread, not the runtime, and so not counted as lost.
+    const std::uint64_t skipped = captured > delivered ? captured - delivered : 0;
     nlohmann::json report = {
         {"mode", "soak"},
         {"clock", "realtime"},
@@ -154,6 +162,7 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         {"duration_s", memory.back().s},
         {"control_rate_hz", cfg.control.rateHz},
         {"control_thread", runtime.schedulingNote()},
+        {"tracker_thread", runtime.trackerSchedulingNote()},
         {"memory",
          {{"rss_start_mb", memory.front().mb},
           {"rss_after_first_minute_mb", afterFirstMinuteMb},
@@ -161,7 +170,11 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
           {"growth_after_first_minute_mb", memory.back().mb - afterFirstMinuteMb},
           {"slope_mb_per_hour", slopeMbPerHour(memory, firstMinuteS)}}},
         {"frames",
-         {{"delivered", delivered}, {"processed", m.framesProcessed}, {"dropped", dropped}}},
+         {{"captured", captured},
+          {"skipped_by_camera", skipped},
+          {"delivered", delivered},
+          {"processed", m.framesProcessed},
+          {"lost_by_runtime", lost}}},
         {"control",
          {{"ticks", m.controlTicks},
           {"expected_ticks", static_cast<std::uint64_t>(memory.back().s * cfg.control.rateHz)},
@@ -170,7 +183,8 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
           {"jitter_ms", spread(m.tickLatenessMs)}}},
         {"latency_ms",
          {{"capture_to_first_command", spread(m.captureToCommandMs)},
-          {"capture_to_tracker", spread(m.deliveryMs)}}},
+          {"capture_to_tracker", spread(m.deliveryMs)},
+          {"processed_to_first_command", spread(m.processedToCommandMs)}}},
         {"perception_ms", spread(m.perceptionMs, false)},
         {"target_picks", picks},
         {"final_mode", toString(finalSnapshot->mode)},
@@ -179,27 +193,31 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
 
     const auto& mem = report["memory"];
     std::printf(
-        "soak: %.0f s on %s, control thread at %s\n"
+        "soak: %.0f s on %s, control thread at %s, tracker thread at %s\n"
         "  memory      rss start %.1f MB, after the first minute %.1f MB, end %.1f MB; "
         "growth after the first minute %+.2f MB; slope %+.2f MB/h\n"
-        "  frames      delivered %llu, processed %llu, dropped %llu\n"
+        "  frames      captured %llu (skipped by the camera %llu), delivered %llu, processed "
+        "%llu, lost by the runtime %llu\n"
         "  control     ticks %llu, late by more than %.1f ms %llu; jitter p50 %.3f ms, p99 "
         "%.3f ms, max %.3f ms\n"
         "  latency     capture to first command p50 %.2f ms, p99 %.2f ms, max %.2f ms "
-        "(capture to tracker p99 %.2f ms)\n"
+        "(capture to tracker p99 %.2f ms, tracker done to command p99 %.2f ms)\n"
         "  perception  p50 %.2f ms, p99 %.2f ms\n"
         "  operator    %d target pick(s); final mode %s\n",
         memory.back().s, scene.name.c_str(), runtime.schedulingNote().c_str(),
+        runtime.trackerSchedulingNote().c_str(),
         mem["rss_start_mb"].get<double>(), afterFirstMinuteMb, memory.back().mb,
         mem["growth_after_first_minute_mb"].get<double>(), mem["slope_mb_per_hour"].get<double>(),
+        static_cast<unsigned long long>(captured), static_cast<unsigned long long>(skipped),
         static_cast<unsigned long long>(delivered),
         static_cast<unsigned long long>(m.framesProcessed),
-        static_cast<unsigned long long>(dropped), static_cast<unsigned long long>(m.controlTicks),
+        static_cast<unsigned long long>(lost), static_cast<unsigned long long>(m.controlTicks),
         0.5 * periodMs, static_cast<unsigned long long>(m.lateTicks),
         m.tickLatenessMs.percentileMs(0.5), m.tickLatenessMs.percentileMs(0.99),
         m.tickLatenessMs.maxMs(), m.captureToCommandMs.percentileMs(0.5),
         m.captureToCommandMs.percentileMs(0.99), m.captureToCommandMs.maxMs(),
-        m.deliveryMs.percentileMs(0.99), m.perceptionMs.percentileMs(0.5),
+        m.deliveryMs.percentileMs(0.99), m.processedToCommandMs.percentileMs(0.99),
+        m.perceptionMs.percentileMs(0.5),
         m.perceptionMs.percentileMs(0.99), picks, toString(finalSnapshot->mode));
     const std::string text = report.dump(2);
     if (!options.reportPath.empty()) {

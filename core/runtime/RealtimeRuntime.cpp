@@ -43,6 +43,7 @@ void RealtimeRuntime::start() {
     trackerThread_ = std::thread([this] { trackerLoop(); });
     controlThread_ = std::thread([this] { controlLoop(); });
     schedulingNote_ = raiseToRealtimePriority(controlThread_, controlPriority_);
+    trackerSchedulingNote_ = raiseToRealtimePriority(trackerThread_, trackerPriority_);
 }
 
 void RealtimeRuntime::shutdown() {
@@ -64,10 +65,13 @@ void RealtimeRuntime::trackerLoop() {
         if (clock_) m.deliveryMs.record(1000.0 * (clock_() - frame->timestampS));
         if (m.firstFrameSequence == 0) m.firstFrameSequence = frame->sequence;
         m.lastFrameSequence = frame->sequence;
+        if (m.firstFrameVersion == 0) m.firstFrameVersion = version;
+        m.lastFrameVersion = version;
         ++m.framesProcessed;
         const TrackingResult result = processFrame(*frame);
         if (afterFrame_) afterFrame_(result);
         if (result.perceptionMs) m.perceptionMs.record(*result.perceptionMs);
+        if (clock_) newestProcessedAtS_ = clock_();
         newestProcessedCaptureS_ = frame->timestampS;
     }
 }
@@ -85,12 +89,15 @@ void RealtimeRuntime::controlLoop() {
         m.tickLatenessMs.record(lateMs);
         if (lateMs > 0.5 * periodMs) ++m.lateTicks;
         const double captureS = newestProcessedCaptureS_;
+        const double processedAtS = newestProcessedAtS_;
         const ControlOutput out = controlTick(sampleRobot());
         ++m.controlTicks;
         // The first command computed from a frame: capture to the command on its way.
         if (out.command && captureS > m.lastCommandedCaptureS && clock_) {
             m.lastCommandedCaptureS = captureS;
-            m.captureToCommandMs.record(1000.0 * (clock_() - captureS));
+            const double nowS = clock_();
+            m.captureToCommandMs.record(1000.0 * (nowS - captureS));
+            m.processedToCommandMs.record(1000.0 * (nowS - processedAtS));
         }
         next += period;
         const auto nowWall = Clock::now();

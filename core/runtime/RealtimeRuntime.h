@@ -22,6 +22,12 @@ struct RuntimeMeasurements {
     std::uint64_t framesProcessed = 0;
     std::uint64_t firstFrameSequence = 0;  // of the frames the tracker saw (0: none)
     std::uint64_t lastFrameSequence = 0;
+    // The mailbox's versions of the first and last frame the tracker took: the camera
+    // published every version between, so a gap is a frame the runtime lost (a newer one took
+    // its place before the tracker came for it). A gap in the sequence numbers alone may be the
+    // camera's own: a camera that falls behind its frame rate skips captures.
+    std::uint64_t firstFrameVersion = 0;
+    std::uint64_t lastFrameVersion = 0;
     LatencyHistogram deliveryMs;    // frame capture to the tracker taking it
     LatencyHistogram perceptionMs;  // the tracking stage's own time per frame
     // Control thread.
@@ -29,11 +35,22 @@ struct RuntimeMeasurements {
     std::uint64_t lateTicks = 0;          // started more than half a period after their deadline
     LatencyHistogram tickLatenessMs;      // tick start minus its deadline
     LatencyHistogram captureToCommandMs;  // frame capture to the first command computed from it
+    // The tracker finishing a frame to the first command computed from it: the wait for the
+    // next tick, the share of the latency that the control rate, not perception, sets.
+    LatencyHistogram processedToCommandMs;
     double lastCommandedCaptureS = -1.0;
 
-    // Frames the camera delivered between the first and the last the tracker saw.
-    std::uint64_t framesDelivered() const {
+    // Frames the camera captured (numbered) between the first and the last the tracker saw.
+    std::uint64_t framesCaptured() const {
         return firstFrameSequence ? lastFrameSequence - firstFrameSequence + 1 : 0;
+    }
+    // Frames the camera delivered into the mailbox over the same span.
+    std::uint64_t framesDelivered() const {
+        return firstFrameVersion ? lastFrameVersion - firstFrameVersion + 1 : 0;
+    }
+    // Delivered frames that the tracker never took.
+    std::uint64_t framesLost() const {
+        return framesDelivered() > framesProcessed ? framesDelivered() - framesProcessed : 0;
     }
 };
 
@@ -59,6 +76,11 @@ class RealtimeRuntime final : public CellLoop {
     // priority and schedulingNote() says so.
     void setControlThreadPriority(int priority) { controlPriority_ = priority; }
     const std::string& schedulingNote() const { return schedulingNote_; }
+    // The same for the tracker thread. Give it a priority below the control thread's: a frame
+    // takes milliseconds of perception, which must not delay a tick, but at normal priority a
+    // loaded machine starves the tracker and the camera's frames are lost.
+    void setTrackerThreadPriority(int priority) { trackerPriority_ = priority; }
+    const std::string& trackerSchedulingNote() const { return trackerSchedulingNote_; }
     const RuntimeMeasurements& measurements() const { return measured_; }
 
   private:
@@ -72,11 +94,16 @@ class RealtimeRuntime final : public CellLoop {
     std::thread trackerThread_;
     std::thread controlThread_;
     int controlPriority_ = 0;
+    int trackerPriority_ = 0;
     std::string schedulingNote_ = "normal priority";
+    std::string trackerSchedulingNote_ = "normal priority";
     RuntimeMeasurements measured_;  // each field written by one thread (see there)
     // The capture time of the newest frame the tracker finished: the control thread's latency
     // reference (a frame finishing during a tick is counted on the next one).
     std::atomic<double> newestProcessedCaptureS_{-1.0};
+    // When the tracker finished that frame, on the same clock. Stored before the capture time
+    // and read after it, so it is never older than the frame the control thread counts.
+    std::atomic<double> newestProcessedAtS_{-1.0};
 };
 
 }  // namespace vgr

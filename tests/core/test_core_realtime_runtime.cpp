@@ -1,6 +1,8 @@
 // The threaded runtime with a fake camera and a fake robot: selection by pixel starts tracking,
 // the robot converges on the plate, Stop reaches the robot at once, and shutdown joins quickly;
-// a calibration plan is visited pose by pose on the control thread, and Stop ends it mid-move.
+// a calibration plan is visited pose by pose on the control thread, and Stop ends it mid-move;
+// a frame replaced in the mailbox before the tracker took it is counted as lost, a capture the
+// camera skipped is not.
 // Run under the tsan preset too (label "threads").
 
 #include "core/control/PidGains.h"
@@ -244,6 +246,51 @@ class TestRealtimeRuntime : public QObject {
         }
         QVERIFY2(status.find("pick a start and an end point") != std::string::npos, status.c_str());
         QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
+    }
+
+    // The tracker is held inside its first frame while the camera delivers two more: the
+    // second is replaced by the third before the tracker comes back, so the runtime lost one.
+    // The third is numbered as if the camera had skipped two captures: those are the camera's,
+    // not the runtime's.
+    void aFrameReplacedBeforeTheTrackerTookItIsLost() {
+        FakeRobot robot;
+        Mailbox<Frame> frames;
+        const Intrinsics in = smallCamera();
+        RuntimeSettings settings;
+        settings.gains = loadBuiltinGainProfile("default").value();
+        RobotPort port{clockS,
+                       [&] { return robot.state(); },
+                       [&](const RobotCommand& c) { return robot.send(c); },
+                       [&] { robot.stopNow(); },
+                       {},
+                       {}};
+        RealtimeRuntime runtime(frames, in, port, settings);
+        std::atomic<int> entered{0};
+        std::atomic<bool> release{false};
+        runtime.setAfterFrameHook([&](const TrackingResult&) {
+            if (entered.fetch_add(1) == 0)
+                while (!release) std::this_thread::sleep_for(1ms);
+        });
+        runtime.start();
+        auto waitFor = [&](int n) {
+            for (int i = 0; i < 500 && entered < n; ++i) std::this_thread::sleep_for(2ms);
+            return entered >= n;
+        };
+        const Pose camera = robot.pose();
+        frames.publish(std::make_shared<const Frame>(render(camera, in, 1)));
+        QVERIFY(waitFor(1));
+        frames.publish(std::make_shared<const Frame>(render(camera, in, 2)));
+        frames.publish(std::make_shared<const Frame>(render(camera, in, 5)));
+        release = true;
+        QVERIFY(waitFor(2));
+        std::this_thread::sleep_for(50ms);  // nothing newer comes: the tracker stays at 2
+        runtime.shutdown();
+
+        const RuntimeMeasurements& m = runtime.measurements();
+        QCOMPARE(m.framesProcessed, std::uint64_t(2));
+        QCOMPARE(m.framesCaptured(), std::uint64_t(5));
+        QCOMPARE(m.framesDelivered(), std::uint64_t(3));
+        QCOMPARE(m.framesLost(), std::uint64_t(1));
     }
 
     // Calibration motion: the control thread moves to each pose, waits there for the sample,
