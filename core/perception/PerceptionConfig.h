@@ -43,7 +43,7 @@ struct TrustThresholds {
     // The major axis changes with the visible shape; below this, the yaw comes from the true
     // edges (PartialViewLocator) or is held.
     double minVisibleForYaw = 0.95;
-    double minElongationForYaw = 1.08;       // major/minor axis length; below: axis undefined
+    double minElongationForYaw = 1.08;  // major/minor axis length; below: axis undefined
     // An outline too round for an axis is a square when it fills at least this share of its
     // minimum-area rectangle (SquareOutline: a square 0.95 to 0.99, a disc pi/4 = 0.785); its
     // yaw is then measured modulo 90 degrees. Below it: a disc, no yaw.

@@ -11,9 +11,9 @@ std::optional<SquareOutlineMeasurement> SquareOutline::measure(const cv::Mat& la
                                                                const Blob& blob) {
     if (labels.empty() || labels.type() != CV_32SC1) return std::nullopt;
     // One pixel around the box: findContours treats the mask's border as background.
-    const cv::Rect roi = cv::Rect(blob.bbox.x - 1, blob.bbox.y - 1, blob.bbox.width + 2,
-                                  blob.bbox.height + 2) &
-                         cv::Rect(0, 0, labels.cols, labels.rows);
+    const cv::Rect roi =
+        cv::Rect(blob.bbox.x - 1, blob.bbox.y - 1, blob.bbox.width + 2, blob.bbox.height + 2) &
+        cv::Rect(0, 0, labels.cols, labels.rows);
     if (roi.area() <= 0) return std::nullopt;
     cv::compare(labels(roi), cv::Scalar(blob.label), mask_, cv::CMP_EQ);
     contours_.clear();

@@ -13,8 +13,8 @@ double TargetTracker::continuousYaw(double axisRad) const {
     if (!haveYaw_) return wrapAngle(axisRad);
     // An axis has no sign, and a square's four sides look alike: of the turns of the axis by the
     // outline's period, the one nearest the last yaw.
-    const double period = outline_ == OutlineSymmetry::QuarterTurn ? std::numbers::pi / 2
-                                                                   : std::numbers::pi;
+    const double period =
+        outline_ == OutlineSymmetry::QuarterTurn ? std::numbers::pi / 2 : std::numbers::pi;
     return wrapAngle(lastYawRad_ + std::remainder(axisRad - lastYawRad_, period));
 }
 

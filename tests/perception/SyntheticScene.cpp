@@ -75,10 +75,9 @@ RenderedScene render(const SyntheticScene& scene, std::uint64_t sequence, double
                     (best > 0.0 && out.plateIndex.at<int>(v, u) < 0 && t >= best))
                     continue;
                 const Eigen::Vector3d local = r.transpose() * (t * d - p.centreMm);
-                const bool inside =
-                    p.disc ? local.head<2>().norm() <= p.lengthMm / 2
-                           : std::abs(local.x()) <= p.lengthMm / 2 &&
-                                 std::abs(local.y()) <= p.widthMm / 2;
+                const bool inside = p.disc ? local.head<2>().norm() <= p.lengthMm / 2
+                                           : std::abs(local.x()) <= p.lengthMm / 2 &&
+                                                 std::abs(local.y()) <= p.widthMm / 2;
                 if (inside) {
                     best = t;
                     out.plateIndex.at<int>(v, u) = static_cast<int>(i);

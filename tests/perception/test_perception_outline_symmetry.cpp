@@ -164,7 +164,8 @@ class OutlineSymmetryTest : public QObject {
     // quarter turns to the camera's yaw, so the yaw loop turns at most 45 degrees.
     void squareYawIsTrustedModuloAQuarterTurn_data() {
         QTest::addColumn<double>("yawDeg");
-        for (const double yaw : {0.0, 30.0, -40.0, 80.0, 135.0}) QTest::addRow("yaw %g", yaw) << yaw;
+        for (const double yaw : {0.0, 30.0, -40.0, 80.0, 135.0})
+            QTest::addRow("yaw %g", yaw) << yaw;
     }
     void squareYawIsTrustedModuloAQuarterTurn() {
         QFETCH(double, yawDeg);
