@@ -22,6 +22,13 @@ int sgbmMode(MatcherAlgorithm a) {
 
 }  // namespace
 
+cv::Ptr<cv::StereoSGBM> createSgbm(const StereoMatcherSettings& s) {
+    return cv::StereoSGBM::create(s.minDisparity, s.numDisparities, s.blockSize, s.effectiveP1(),
+                                  s.effectiveP2(), s.disp12MaxDiff, s.preFilterCap,
+                                  s.uniquenessRatio, s.speckleWindowSize, s.speckleRange,
+                                  sgbmMode(s.algorithm));
+}
+
 DisparityMatcher::DisparityMatcher(const StereoMatcherSettings& s) : settings_(s) {
     if (s.algorithm == MatcherAlgorithm::Bm) {
         bm_ = cv::StereoBM::create(s.numDisparities, s.blockSize);
@@ -33,10 +40,7 @@ DisparityMatcher::DisparityMatcher(const StereoMatcherSettings& s) : settings_(s
         bm_->setDisp12MaxDiff(s.disp12MaxDiff);
         bm_->setPreFilterCap(s.preFilterCap);
     } else {
-        sgbm_ = cv::StereoSGBM::create(s.minDisparity, s.numDisparities, s.blockSize,
-                                       s.effectiveP1(), s.effectiveP2(), s.disp12MaxDiff,
-                                       s.preFilterCap, s.uniquenessRatio, s.speckleWindowSize,
-                                       s.speckleRange, sgbmMode(s.algorithm));
+        sgbm_ = createSgbm(s);
     }
 }
 

@@ -10,6 +10,10 @@
 
 namespace vgr::stereo {
 
+// OpenCV's StereoSGBM in the settings' mode (SGBM, HH or 3WAY) with every SGBM parameter of
+// the settings: the one place they are handed to OpenCV.
+cv::Ptr<cv::StereoSGBM> createSgbm(const StereoMatcherSettings& settings);
+
 class DisparityMatcher {
   public:
     // The settings must be valid (validate()).

@@ -1,5 +1,7 @@
 #include "tests/bench/ContribStereoSteps.h"
 
+#include "core/stereo/DisparityMatcher.h"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/stereo.hpp>
@@ -21,17 +23,6 @@ constexpr int kBinaryBmScale = 2;
 
 double msSince(Clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-int sgbmMode(MatcherAlgorithm a) {
-    switch (a) {
-        case MatcherAlgorithm::SgbmHH:
-            return cv::StereoSGBM::MODE_HH;
-        case MatcherAlgorithm::Sgbm3Way:
-            return cv::StereoSGBM::MODE_SGBM_3WAY;
-        default:
-            return cv::StereoSGBM::MODE_SGBM;
-    }
 }
 
 // Rectified pair -> disparity in pixels (CV_32F, 0 where unmatched) and validity (CV_8U).
@@ -96,10 +87,7 @@ StereoStep wlsFilteredSgbmStep(const StereoRectification& rectification,
         cv::Mat leftDisparity16, rightDisparity16, filtered16;
     };
     auto state = std::make_shared<State>();
-    state->left =
-        cv::StereoSGBM::create(s.minDisparity, s.numDisparities, s.blockSize, s.effectiveP1(),
-                               s.effectiveP2(), s.disp12MaxDiff, s.preFilterCap, s.uniquenessRatio,
-                               s.speckleWindowSize, s.speckleRange, sgbmMode(s.algorithm));
+    state->left = createSgbm(s);
     // In this order, as ximgproc's sample: the filter adjusts the left matcher, and the right
     // matcher copies the adjusted one.
     state->filter = cv::ximgproc::createDisparityWLSFilter(state->left);
