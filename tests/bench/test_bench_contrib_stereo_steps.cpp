@@ -50,43 +50,22 @@ StereoMatcherSettings bandSettings() {
     return s;
 }
 
-struct Figures {
-    double matchedShare = 0.0;  // of the judged pixels
-    double badShare = 0.0;      // of the matched ones, error > 1 px
-    double meanErrorPx = 0.0;
+struct Figures : test::TruthFigures {
     int outsideBand = 0;  // matched pixels whose disparity is not in the band searched
 };
 
 // Judged where the truth is defined: pixels both cameras see, right of the search range and
 // away from the depth edges and the image's border.
 Figures judge(const StereoResult& r, const test::SyntheticPair& p) {
-    cv::Mat dx, dy;
-    cv::Sobel(p.disparity, dx, CV_32F, 1, 0);
-    cv::Sobel(p.disparity, dy, CV_32F, 0, 1);
-    cv::Mat edges = (cv::abs(dx) + cv::abs(dy)) > 0.5;
-    cv::dilate(edges, edges, cv::Mat(), cv::Point(-1, -1), 6);
     Figures f;
-    double judged = 0, matched = 0, bad = 0, sum = 0;
+    static_cast<test::TruthFigures&>(f) = test::judgeAgainstTruth(
+        r.disparity, r.valid, p, kMinDisparity + kNumDisparities + 12, 12, 6);
     for (int v = 0; v < p.left.rows; ++v)
         for (int u = 0; u < p.left.cols; ++u) {
             if (!r.valid.at<std::uint8_t>(v, u)) continue;
             const float d = r.disparity.at<float>(v, u);
             if (d < kMinDisparity || d > kMinDisparity + kNumDisparities) ++f.outsideBand;
         }
-    const int leftBorder = kMinDisparity + kNumDisparities + 12;
-    for (int v = 12; v < p.left.rows - 12; ++v)
-        for (int u = leftBorder; u < p.left.cols - 12; ++u) {
-            if (!p.visible.at<std::uint8_t>(v, u) || edges.at<std::uint8_t>(v, u)) continue;
-            ++judged;
-            if (!r.valid.at<std::uint8_t>(v, u)) continue;
-            ++matched;
-            const double e = std::abs(r.disparity.at<float>(v, u) - p.disparity.at<float>(v, u));
-            sum += e;
-            if (e > 1.0) ++bad;
-        }
-    f.matchedShare = matched / std::max(judged, 1.0);
-    f.badShare = bad / std::max(matched, 1.0);
-    f.meanErrorPx = sum / std::max(matched, 1.0);
     return f;
 }
 

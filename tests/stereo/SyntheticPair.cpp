@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace vgr::stereo::test {
@@ -86,6 +87,32 @@ SyntheticPair makeLayeredPair(cv::Size size, double backgroundDisparityPx,
         }
     }
     return p;
+}
+
+TruthFigures judgeAgainstTruth(const cv::Mat& disparityPx, const cv::Mat& valid,
+                               const SyntheticPair& p, int leftBorderPx, int borderPx,
+                               int edgeMarginPx) {
+    cv::Mat dx, dy;
+    cv::Sobel(p.disparity, dx, CV_32F, 1, 0);
+    cv::Sobel(p.disparity, dy, CV_32F, 0, 1);
+    cv::Mat edges = (cv::abs(dx) + cv::abs(dy)) > 0.5;
+    cv::dilate(edges, edges, cv::Mat(), cv::Point(-1, -1), edgeMarginPx);
+    double judged = 0, matched = 0, bad = 0, sum = 0;
+    for (int v = borderPx; v < p.left.rows - borderPx; ++v)
+        for (int u = leftBorderPx; u < p.left.cols - borderPx; ++u) {
+            if (!p.visible.at<std::uint8_t>(v, u) || edges.at<std::uint8_t>(v, u)) continue;
+            ++judged;
+            if (!valid.at<std::uint8_t>(v, u)) continue;
+            ++matched;
+            const double e = std::abs(disparityPx.at<float>(v, u) - p.disparity.at<float>(v, u));
+            sum += e;
+            if (e > 1.0) ++bad;
+        }
+    TruthFigures f;
+    f.matchedShare = matched / std::max(judged, 1.0);
+    f.badShare = bad / std::max(matched, 1.0);
+    f.meanErrorPx = sum / std::max(matched, 1.0);
+    return f;
 }
 
 }  // namespace vgr::stereo::test

@@ -27,4 +27,17 @@ struct SyntheticPair {
 SyntheticPair makeLayeredPair(cv::Size size, double backgroundDisparityPx,
                               const std::vector<Layer>& layers, std::uint64_t seed);
 
+// A matcher's disparity (pixels, CV_32F) and validity (CV_8U) against the pair's truth, where the
+// truth is defined: pixels both cameras see, right of `leftBorderPx` (the search range), at
+// least `borderPx` inside the image, and beyond `edgeMarginPx` of a depth edge (a block
+// straddling one has no single true disparity).
+struct TruthFigures {
+    double matchedShare = 0.0;  // of the judged pixels
+    double badShare = 0.0;      // of the matched ones, error > 1 px
+    double meanErrorPx = 0.0;   // over the matched ones
+};
+TruthFigures judgeAgainstTruth(const cv::Mat& disparityPx, const cv::Mat& valid,
+                               const SyntheticPair& truth, int leftBorderPx, int borderPx,
+                               int edgeMarginPx);
+
 }  // namespace vgr::stereo::test

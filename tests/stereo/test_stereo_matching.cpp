@@ -31,37 +31,9 @@ Intrinsics pinhole() {
     return k;
 }
 
-struct Figures {
-    double validShare = 0.0;  // of the pixels both cameras see, away from the left border
-    double badShare = 0.0;    // of the matched ones, error > 1 px
-    double meanErrorPx = 0.0;
-};
-
-// Judged where the truth is defined: pixels both cameras see, right of the search range and
-// away from depth edges (a block straddling one has no single true disparity).
-Figures judge(const StereoResult& r, const test::SyntheticPair& p, int leftBorder) {
-    cv::Mat edges;
-    cv::Mat dx, dy;
-    cv::Sobel(p.disparity, dx, CV_32F, 1, 0);
-    cv::Sobel(p.disparity, dy, CV_32F, 0, 1);
-    edges = (cv::abs(dx) + cv::abs(dy)) > 0.5;
-    cv::dilate(edges, edges, cv::Mat(), cv::Point(-1, -1), 4);
-    Figures f;
-    double judged = 0, matched = 0, bad = 0, sum = 0;
-    for (int v = 8; v < p.left.rows - 8; ++v)
-        for (int u = leftBorder; u < p.left.cols - 8; ++u) {
-            if (!p.visible.at<std::uint8_t>(v, u) || edges.at<std::uint8_t>(v, u)) continue;
-            ++judged;
-            if (!r.valid.at<std::uint8_t>(v, u)) continue;
-            ++matched;
-            const double e = std::abs(r.disparity.at<float>(v, u) - p.disparity.at<float>(v, u));
-            sum += e;
-            if (e > 1.0) ++bad;
-        }
-    f.validShare = matched / std::max(judged, 1.0);
-    f.badShare = bad / std::max(matched, 1.0);
-    f.meanErrorPx = sum / std::max(matched, 1.0);
-    return f;
+// The matching tests' view of the truth: the image border and the depth edges kept 8 and 4 px away.
+test::TruthFigures judge(const StereoResult& r, const test::SyntheticPair& p, int leftBorder) {
+    return test::judgeAgainstTruth(r.disparity, r.valid, p, leftBorder, 8, 4);
 }
 
 test::SyntheticPair twoLayers() {
@@ -100,11 +72,11 @@ class StereoMatchingTest : public QObject {
         auto pipeline = pipelineFor(static_cast<MatcherAlgorithm>(algorithm));
         StereoResult r;
         QVERIFY(pipeline->process(pair.left, pair.right, r).ok());
-        const Figures f = judge(r, pair, 64 + 8);
+        const test::TruthFigures f = judge(r, pair, 64 + 8);
         std::printf("%s: valid %.4f, bad>1px %.4f, mean error %.3f px\n",
-                    toString(static_cast<MatcherAlgorithm>(algorithm)).c_str(), f.validShare,
+                    toString(static_cast<MatcherAlgorithm>(algorithm)).c_str(), f.matchedShare,
                     f.badShare, f.meanErrorPx);
-        QVERIFY2(f.validShare >= minValidShare, "too few pixels matched");
+        QVERIFY2(f.matchedShare >= minValidShare, "too few pixels matched");
         // Measured: 0.9993 to 0.9994 valid, no pixel off by more than 1 px, mean error 0.002 px
         // (SGBM) and 0.038 px (BM).
         QVERIFY2(f.badShare <= 0.001, "too many matches more than 1 px off");
@@ -149,8 +121,8 @@ class StereoMatchingTest : public QObject {
         cv::minMaxLoc(r.disparity, &lo, &hi, nullptr, nullptr, r.valid);
         std::printf("matched disparities %.2f to %.2f px, band 16 to 63\n", lo, hi);
         QVERIFY(lo >= 16.0);
-        const Figures f = judge(r, pair, 64 + 8);
-        QVERIFY(f.validShare > 0.97 && f.badShare < 0.01);
+        const test::TruthFigures f = judge(r, pair, 64 + 8);
+        QVERIFY(f.matchedShare > 0.97 && f.badShare < 0.01);
     }
 
     // z = f B / d, x = (u - cx) z / f, y = (v - cy) z / f, in mm.
@@ -242,21 +214,21 @@ class StereoMatchingTest : public QObject {
             cv::bitwise_and(pair.visible, mask, masked.visible = cv::Mat());
             return judge(r, masked, 64 + 8);
         };
-        const Figures fullIn = judgeIn(a, inRegion), focusedIn = judgeIn(b, inRegion);
-        const Figures focusedOut = judgeIn(b, outside);
+        const test::TruthFigures fullIn = judgeIn(a, inRegion), focusedIn = judgeIn(b, inRegion);
+        const test::TruthFigures focusedOut = judgeIn(b, outside);
         std::printf(
             "in the region: full valid %.4f bad %.4f err %.3f; focused valid %.4f bad "
             "%.4f err %.3f; outside (half resolution): valid %.4f bad>1px %.4f err "
             "%.3f; times %.1f ms against %.1f ms\n",
-            fullIn.validShare, fullIn.badShare, fullIn.meanErrorPx, focusedIn.validShare,
-            focusedIn.badShare, focusedIn.meanErrorPx, focusedOut.validShare, focusedOut.badShare,
+            fullIn.matchedShare, fullIn.badShare, fullIn.meanErrorPx, focusedIn.matchedShare,
+            focusedIn.badShare, focusedIn.meanErrorPx, focusedOut.matchedShare, focusedOut.badShare,
             focusedOut.meanErrorPx, b.timing.totalMs(), a.timing.totalMs());
         // In the region: the near layer (in the band) and the background around it (not in
         // it: kept from the half-resolution match).
-        QVERIFY(focusedIn.validShare >= fullIn.validShare - 0.01);
+        QVERIFY(focusedIn.matchedShare >= fullIn.matchedShare - 0.01);
         QVERIFY(focusedIn.badShare <= fullIn.badShare + 0.01);
         // Measured: 0.9995 valid, mean error 0.003 px (this pair's disparities are even).
-        QVERIFY(focusedOut.validShare > 0.99);
+        QVERIFY(focusedOut.matchedShare > 0.99);
         QVERIFY(focusedOut.meanErrorPx < 0.02);
     }
 
