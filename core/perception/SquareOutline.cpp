@@ -33,7 +33,6 @@ std::optional<SquareOutlineMeasurement> SquareOutline::measure(const cv::Mat& la
     if (std::min(rectangle.size.width, rectangle.size.height) < kMinSidePx) return std::nullopt;
 
     SquareOutlineMeasurement m;
-    m.rectanglePx = rectangle.size;
     m.rectangleFill = area / rectangle.size.area();
     // OpenCV's angle range differs between versions; modulo 90 degrees it is the same side.
     double side = std::remainder(rectangle.angle * std::numbers::pi / 180.0, std::numbers::pi / 2);

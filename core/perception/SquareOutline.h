@@ -27,7 +27,6 @@ struct SquareOutlineMeasurement {
     // The outline's area over its minimum-area rectangle's: near 1 for a square or a rectangle,
     // pi/4 for a disc.
     double rectangleFill = 0.0;
-    cv::Size2f rectanglePx;  // the rectangle's sides
 };
 
 class SquareOutline {
