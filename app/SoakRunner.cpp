@@ -25,6 +25,9 @@ namespace {
 // tracker below the control thread, so that perception never delays a tick.
 constexpr int kControlThreadPriority = 50;
 constexpr int kTrackerThreadPriority = 40;
+// The simulated camera and arm stand in for devices with processors of their own, which the
+// load on this computer does not starve; below the runtime's threads, which they feed.
+constexpr int kSimulatedDevicePriority = 30;
 
 // Resident memory from /proc/self/statm, in MB.
 double residentMb() {
@@ -79,7 +82,7 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
     if (cell.truthAt(0.0).find(targetName) == nullptr)
         return fail(kExitBadInput, "scene '" + scene.name + "' names no track_target to soak on");
 
-    if (Status s = cell.startRealtime(); !s)
+    if (Status s = cell.startRealtime(kSimulatedDevicePriority); !s)
         return fail(kExitDriverFailed, "simulated cell: " + s.message());
     std::shared_ptr<Robot> robot = cell.robot();
     if (cfg.cameraMount) robot = std::make_shared<CameraMountedRobot>(robot, *cfg.cameraMount);
@@ -95,9 +98,11 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
     runtime.setControlThreadPriority(kControlThreadPriority);
     runtime.setTrackerThreadPriority(kTrackerThreadPriority);
     runtime.start();
-    std::printf("soak: %s, %.0f s, control thread at %s, tracker thread at %s\n",
-                scene.name.c_str(), soakS, runtime.schedulingNote().c_str(),
-                runtime.trackerSchedulingNote().c_str());
+    std::printf(
+        "soak: %s, %.0f s, control thread at %s, tracker thread at %s, simulated camera and "
+        "arm at %s\n",
+        scene.name.c_str(), soakS, runtime.schedulingNote().c_str(),
+        runtime.trackerSchedulingNote().c_str(), cell.realtimeSchedulingNote().c_str());
     std::fflush(stdout);
 
     // The operator clicks the target once it is in view, and again whenever the session has
@@ -163,6 +168,7 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         {"control_rate_hz", cfg.control.rateHz},
         {"control_thread", runtime.schedulingNote()},
         {"tracker_thread", runtime.trackerSchedulingNote()},
+        {"simulated_devices", cell.realtimeSchedulingNote()},
         {"memory",
          {{"rss_start_mb", memory.front().mb},
           {"rss_after_first_minute_mb", afterFirstMinuteMb},
@@ -177,6 +183,8 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
           {"lost_by_runtime", lost}}},
         {"control",
          {{"ticks", m.controlTicks},
+          {"frame_ticks", m.frameTicks},
+          {"scheduled_ticks", m.controlTicks - m.frameTicks},
           {"expected_ticks", static_cast<std::uint64_t>(memory.back().s * cfg.control.rateHz)},
           {"late_ticks", m.lateTicks},
           {"late_means_ms", 0.5 * periodMs},
@@ -184,6 +192,7 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         {"latency_ms",
          {{"capture_to_first_command", spread(m.captureToCommandMs)},
           {"capture_to_tracker", spread(m.deliveryMs)},
+          {"delivered_to_first_command", spread(m.deliveredToCommandMs)},
           {"processed_to_first_command", spread(m.processedToCommandMs)}}},
         {"perception_ms", spread(m.perceptionMs, false)},
         {"target_picks", picks},
@@ -198,10 +207,11 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         "growth after the first minute %+.2f MB; slope %+.2f MB/h\n"
         "  frames      captured %llu (skipped by the camera %llu), delivered %llu, processed "
         "%llu, lost by the runtime %llu\n"
-        "  control     ticks %llu, late by more than %.1f ms %llu; jitter p50 %.3f ms, p99 "
-        "%.3f ms, max %.3f ms\n"
+        "  control     ticks %llu (%llu of them on a finished frame), scheduled ones late by more "
+        "than %.1f ms %llu; jitter p50 %.3f ms, p99 %.3f ms, max %.3f ms\n"
         "  latency     capture to first command p50 %.2f ms, p99 %.2f ms, max %.2f ms "
         "(capture to tracker p99 %.2f ms, tracker done to command p99 %.2f ms)\n"
+        "  pipeline    delivered to first command p50 %.2f ms, p99 %.2f ms, max %.2f ms\n"
         "  perception  p50 %.2f ms, p99 %.2f ms\n"
         "  operator    %d target pick(s); final mode %s\n",
         memory.back().s, scene.name.c_str(), runtime.schedulingNote().c_str(),
@@ -210,13 +220,16 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         mem["slope_mb_per_hour"].get<double>(), static_cast<unsigned long long>(captured),
         static_cast<unsigned long long>(skipped), static_cast<unsigned long long>(delivered),
         static_cast<unsigned long long>(m.framesProcessed), static_cast<unsigned long long>(lost),
-        static_cast<unsigned long long>(m.controlTicks), 0.5 * periodMs,
+        static_cast<unsigned long long>(m.controlTicks),
+        static_cast<unsigned long long>(m.frameTicks), 0.5 * periodMs,
         static_cast<unsigned long long>(m.lateTicks), m.tickLatenessMs.percentileMs(0.5),
         m.tickLatenessMs.percentileMs(0.99), m.tickLatenessMs.maxMs(),
         m.captureToCommandMs.percentileMs(0.5), m.captureToCommandMs.percentileMs(0.99),
         m.captureToCommandMs.maxMs(), m.deliveryMs.percentileMs(0.99),
-        m.processedToCommandMs.percentileMs(0.99), m.perceptionMs.percentileMs(0.5),
-        m.perceptionMs.percentileMs(0.99), picks, toString(finalSnapshot->mode));
+        m.processedToCommandMs.percentileMs(0.99), m.deliveredToCommandMs.percentileMs(0.5),
+        m.deliveredToCommandMs.percentileMs(0.99), m.deliveredToCommandMs.maxMs(),
+        m.perceptionMs.percentileMs(0.5), m.perceptionMs.percentileMs(0.99), picks,
+        toString(finalSnapshot->mode));
     const std::string text = report.dump(2);
     if (!options.reportPath.empty()) {
         if (Status s = writeFileAtomically(options.reportPath, text + "\n"); !s)

@@ -12,6 +12,7 @@ target_sources(vgr_core PRIVATE
   common/Status.h
   common/JsonReader.h common/JsonReader.cpp
   common/AtomicFile.h common/AtomicFile.cpp
+  common/RealtimePriority.h common/RealtimePriority.cpp
   camera/Frame.h
   geometry/Pose.h geometry/Pose.cpp
   geometry/SteadyTurn.h geometry/SteadyTurn.cpp

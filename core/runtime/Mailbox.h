@@ -16,12 +16,23 @@ template <class T>
 class Mailbox {
   public:
     using Ptr = std::shared_ptr<const T>;
+    using SteadyTime = std::chrono::steady_clock::time_point;
+
+    // A value as a consumer takes it: with its version and when it was published (the steady
+    // clock), so the consumer can tell how long it lay here.
+    struct Delivery {
+        Ptr value;
+        std::uint64_t version = 0;
+        SteadyTime publishedAt;
+    };
 
     void publish(Ptr value) {
+        const SteadyTime now = std::chrono::steady_clock::now();
         {
             std::lock_guard lock(mutex_);
             value_ = std::move(value);
             ++version_;
+            publishedAt_ = now;
         }
         changed_.notify_all();
     }
@@ -45,6 +56,13 @@ class Mailbox {
         return {value_, version_};
     }
 
+    // The same wait, with the time the value was published.
+    Delivery waitNewerDelivery(std::uint64_t seenVersion, std::chrono::milliseconds timeout) const {
+        std::unique_lock lock(mutex_);
+        changed_.wait_for(lock, timeout, [&] { return version_ > seenVersion || closed_; });
+        return {value_, version_, publishedAt_};
+    }
+
     // Wakes every waiter, for shutdown.
     void close() {
         {
@@ -65,6 +83,7 @@ class Mailbox {
     mutable std::condition_variable changed_;
     Ptr value_;
     std::uint64_t version_ = 0;
+    SteadyTime publishedAt_;
     bool closed_ = false;
 };
 

@@ -1,11 +1,8 @@
 #include "core/runtime/RealtimeRuntime.h"
 
-#include <pthread.h>
-#include <sched.h>
+#include "core/common/RealtimePriority.h"
 
-#include <algorithm>
 #include <chrono>
-#include <cstring>
 
 namespace vgr {
 
@@ -13,18 +10,8 @@ namespace {
 
 constexpr auto kWakeUp = std::chrono::milliseconds(50);
 
-// SCHED_FIFO at `priority` for `thread`, where the user has the right to it; the answer says
-// what the thread got, and how to grant the right when it was refused.
-std::string raiseToRealtimePriority(std::thread& thread, int priority) {
-    if (priority <= 0) return "normal priority";
-    sched_param param{};
-    param.sched_priority = std::clamp(priority, sched_get_priority_min(SCHED_FIFO),
-                                      sched_get_priority_max(SCHED_FIFO));
-    const int error = pthread_setschedparam(thread.native_handle(), SCHED_FIFO, &param);
-    if (error == 0) return "real-time priority " + std::to_string(param.sched_priority);
-    return "normal priority: real-time priority " + std::to_string(param.sched_priority) +
-           " refused (" + std::strerror(error) +
-           "); grant it with an 'rtprio' line in /etc/security/limits.conf (README)";
+std::int64_t steadyNs(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
 }
 
 }  // namespace
@@ -49,7 +36,11 @@ void RealtimeRuntime::start() {
 void RealtimeRuntime::shutdown() {
     if (!trackerThread_.joinable() && !controlThread_.joinable()) return;
     stopRobotNow();
-    quit_ = true;  // both loops wake within kWakeUp or one control period
+    {
+        std::lock_guard lock(tickMutex_);
+        quit_ = true;  // the tracker wakes within kWakeUp, the control thread now
+    }
+    tickWake_.notify_all();
     if (trackerThread_.joinable()) trackerThread_.join();
     if (controlThread_.joinable()) controlThread_.join();
 }
@@ -57,7 +48,7 @@ void RealtimeRuntime::shutdown() {
 void RealtimeRuntime::trackerLoop() {
     std::uint64_t seen = 0;
     while (!quit_) {
-        auto [frame, version] = frames_.waitNewer(seen, kWakeUp);
+        const auto [frame, version, publishedAt] = frames_.waitNewerDelivery(seen, kWakeUp);
         if (quit_) break;
         if (!frame || version == seen) continue;
         seen = version;
@@ -72,7 +63,13 @@ void RealtimeRuntime::trackerLoop() {
         if (afterFrame_) afterFrame_(result);
         if (result.perceptionMs) m.perceptionMs.record(*result.perceptionMs);
         if (clock_) newestProcessedAtS_ = clock_();
+        newestProcessedPublishedNs_ = steadyNs(publishedAt);
         newestProcessedCaptureS_ = frame->timestampS;
+        {
+            std::lock_guard lock(tickMutex_);
+            frameFinished_ = true;
+        }
+        tickWake_.notify_one();
     }
 }
 
@@ -84,12 +81,28 @@ void RealtimeRuntime::controlLoop() {
     const double periodMs = 1000.0 / settings().control.rateHz;
     RuntimeMeasurements& m = measured_;
     while (!quit_) {
-        const double lateMs =
-            std::chrono::duration<double, std::milli>(Clock::now() - next).count();
-        m.tickLatenessMs.record(lateMs);
-        if (lateMs > 0.5 * periodMs) ++m.lateTicks;
+        // Until the next tick is due or the tracker has finished a frame, whichever is first.
+        // The scheduled ticks keep their grid; a frame tick comes between them (the loops and
+        // the limits take every tick's own dt).
+        {
+            std::unique_lock lock(tickMutex_);
+            tickWake_.wait_until(lock, next, [&] { return frameFinished_ || quit_.load(); });
+            frameFinished_ = false;
+        }
+        if (quit_) break;
+        const auto startedAt = Clock::now();
+        const bool scheduled = startedAt >= next;
+        if (scheduled) {
+            const double lateMs =
+                std::chrono::duration<double, std::milli>(startedAt - next).count();
+            m.tickLatenessMs.record(lateMs);
+            if (lateMs > 0.5 * periodMs) ++m.lateTicks;
+        } else {
+            ++m.frameTicks;
+        }
         const double captureS = newestProcessedCaptureS_;
         const double processedAtS = newestProcessedAtS_;
+        const std::int64_t publishedNs = newestProcessedPublishedNs_;
         const ControlOutput out = controlTick(sampleRobot());
         ++m.controlTicks;
         // The first command computed from a frame: capture to the command on its way.
@@ -98,11 +111,13 @@ void RealtimeRuntime::controlLoop() {
             const double nowS = clock_();
             m.captureToCommandMs.record(1000.0 * (nowS - captureS));
             m.processedToCommandMs.record(1000.0 * (nowS - processedAtS));
+            m.deliveredToCommandMs.record(
+                1e-6 * static_cast<double>(steadyNs(Clock::now()) - publishedNs));
         }
-        next += period;
-        const auto nowWall = Clock::now();
-        if (next < nowWall - 5 * period) next = nowWall;  // fell far behind: do not burst
-        std::this_thread::sleep_until(next);
+        if (scheduled) {
+            next += period;
+            if (next < startedAt - 5 * period) next = startedAt;  // fell far behind: no burst
+        }
     }
 }
 

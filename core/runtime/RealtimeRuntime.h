@@ -1,14 +1,19 @@
 #pragma once
 // The real-time runtime (docs/architecture.md, "Threads"): the cell's loop (CellLoop) on two
 // threads, a tracker thread that waits for each new camera frame and runs perception, and a
-// control thread at a fixed rate that runs the six loops and sends one command per tick. They
-// talk through newest-value mailboxes; the GUI reads coalesced snapshots and sends operator
-// actions as messages, so no call here blocks the caller on a worker.
+// control thread that runs the six loops and sends one command per tick. The control thread
+// ticks at a fixed rate, and once more as soon as the tracker finishes a frame, so that a
+// frame's command does not wait up to a period for the next tick. They talk through
+// newest-value mailboxes; the GUI reads coalesced snapshots and sends operator actions as
+// messages, so no call here blocks the caller on a worker.
 
 #include "core/runtime/CellLoop.h"
 #include "core/runtime/LatencyHistogram.h"
 
 #include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -28,15 +33,22 @@ struct RuntimeMeasurements {
     // camera's own: a camera that falls behind its frame rate skips captures.
     std::uint64_t firstFrameVersion = 0;
     std::uint64_t lastFrameVersion = 0;
-    LatencyHistogram deliveryMs;    // frame capture to the tracker taking it
+    LatencyHistogram deliveryMs;    // frame capture to the tracker taking it (the camera's own
+                                    // delivery latency included)
     LatencyHistogram perceptionMs;  // the tracking stage's own time per frame
     // Control thread.
-    std::uint64_t controlTicks = 0;
+    std::uint64_t controlTicks = 0;  // all of them: scheduled ones and frame ticks
+    // Ticks started by a finished frame ahead of the schedule (they have no deadline, so they
+    // count in neither the lateness nor the late ticks).
+    std::uint64_t frameTicks = 0;
     std::uint64_t lateTicks = 0;          // started more than half a period after their deadline
-    LatencyHistogram tickLatenessMs;      // tick start minus its deadline
+    LatencyHistogram tickLatenessMs;      // scheduled tick start minus its deadline
     LatencyHistogram captureToCommandMs;  // frame capture to the first command computed from it
-    // The tracker finishing a frame to the first command computed from it: the wait for the
-    // next tick, the share of the latency that the control rate, not perception, sets.
+    // The pipeline's own share: the camera publishing a frame to the first command computed
+    // from it (the tracker's wake-up, perception, the control thread's wake-up and tick).
+    LatencyHistogram deliveredToCommandMs;
+    // The tracker finishing a frame to the first command computed from it: the control
+    // thread's wake-up and the tick (a frame finished during a tick waits for that tick).
     LatencyHistogram processedToCommandMs;
     double lastCommandedCaptureS = -1.0;
 
@@ -67,7 +79,7 @@ class RealtimeRuntime final : public CellLoop {
     }
 
     void start();
-    // Stops the robot, then joins both threads (each wakes at least every 50 ms).
+    // Stops the robot, then joins both threads (each wakes within 50 ms).
     void shutdown();
 
     // Real-time (SCHED_FIFO) priority of the control thread, 1..99, asked for by start(); 0
@@ -101,9 +113,15 @@ class RealtimeRuntime final : public CellLoop {
     // The capture time of the newest frame the tracker finished: the control thread's latency
     // reference (a frame finishing during a tick is counted on the next one).
     std::atomic<double> newestProcessedCaptureS_{-1.0};
-    // When the tracker finished that frame, on the same clock. Stored before the capture time
-    // and read after it, so it is never older than the frame the control thread counts.
+    // When the tracker finished that frame, on the same clock, and when the camera published
+    // it (steady clock, ns). Stored before the capture time and read after it, so they are
+    // never older than the frame the control thread counts.
     std::atomic<double> newestProcessedAtS_{-1.0};
+    std::atomic<std::int64_t> newestProcessedPublishedNs_{0};
+    // The tracker's "a frame is done" to the control thread, which then ticks at once.
+    std::mutex tickMutex_;
+    std::condition_variable tickWake_;
+    bool frameFinished_ = false;  // under tickMutex_
 };
 
 }  // namespace vgr

@@ -48,7 +48,10 @@ std::vector<std::shared_ptr<const Frame>> SimCell::advanceTo(double timeS) {
 }
 double SimCell::now() const { return impl_->core->now(); }
 
-Status SimCell::startRealtime() { return impl_->core->startRealtime(impl_->core); }
+Status SimCell::startRealtime(int threadPriority) {
+    return impl_->core->startRealtime(impl_->core, threadPriority);
+}
+std::string SimCell::realtimeSchedulingNote() const { return impl_->core->schedulingNote(); }
 void SimCell::stopRealtime() { impl_->core->stopRealtime(); }
 bool SimCell::realtimeRunning() const { return impl_->core->realtimeRunning(); }
 

@@ -63,8 +63,12 @@ class SimCell {
     std::vector<std::shared_ptr<const Frame>> advanceTo(double timeS);
     double now() const;
 
-    // Real time.
-    Status startRealtime();
+    // Real time. `threadPriority` > 0 asks for real-time (SCHED_FIFO) priority for the cell's
+    // camera and robot threads: they stand in for devices with their own processors, which the
+    // load on this computer does not slow down (soak and latency runs ask for it).
+    Status startRealtime(int threadPriority = 0);
+    // What the cell's threads got from the last startRealtime().
+    std::string realtimeSchedulingNote() const;
     void stopRealtime();
     bool realtimeRunning() const;
 

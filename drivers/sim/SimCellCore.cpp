@@ -1,5 +1,7 @@
 #include "drivers/sim/SimCellCore.h"
 
+#include "core/common/RealtimePriority.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -187,7 +189,7 @@ std::vector<std::shared_ptr<const Frame>> SimCellCore::advanceTo(double timeS) {
 
 // ---- real time ------------------------------------------------------------------------------
 
-Status SimCellCore::startRealtime(const std::shared_ptr<SimCellCore>& self) {
+Status SimCellCore::startRealtime(const std::shared_ptr<SimCellCore>& self, int threadPriority) {
     std::lock_guard lockstep(lockstepMutex_);
     if (realtime_.load()) return Status::failure("simulated cell: real time is already running");
     if (threadsRunning_.load() != 0) {
@@ -200,6 +202,9 @@ Status SimCellCore::startRealtime(const std::shared_ptr<SimCellCore>& self) {
     realtime_.store(true);
     robotThread_ = std::thread([self] { self->robotLoop(); });
     cameraThread_ = std::thread([self] { self->cameraLoop(); });
+    const std::string camera = raiseToRealtimePriority(cameraThread_, threadPriority);
+    const std::string robot = raiseToRealtimePriority(robotThread_, threadPriority);
+    schedulingNote_ = camera == robot ? camera : "camera at " + camera + ", robot at " + robot;
     return Status::success();
 }
 

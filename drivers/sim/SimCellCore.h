@@ -43,7 +43,11 @@ class SimCellCore {
     // Clock.
     double now() const;
     std::vector<std::shared_ptr<const Frame>> advanceTo(double timeS);
-    Status startRealtime(const std::shared_ptr<SimCellCore>& self);
+    Status startRealtime(const std::shared_ptr<SimCellCore>& self, int threadPriority);
+    std::string schedulingNote() const {
+        std::lock_guard lock(lockstepMutex_);
+        return schedulingNote_;
+    }
     void stopRealtime();
     bool realtimeRunning() const { return realtime_.load(); }
 
@@ -131,7 +135,8 @@ class SimCellCore {
     ErrorHandler cameraErrorHandler_;
 
     // Real time.
-    std::mutex lockstepMutex_;  // advanceTo and start/stop of real time exclude each other
+    mutable std::mutex lockstepMutex_;  // advanceTo and start/stop of real time exclude each other
+    std::string schedulingNote_ = "normal priority";  // under lockstepMutex_
     std::atomic<bool> realtime_{false};
     std::atomic<bool> stopRequested_{false};
     std::mutex wakeMutex_;

@@ -2,7 +2,7 @@
 // the robot converges on the plate, Stop reaches the robot at once, and shutdown joins quickly;
 // a calibration plan is visited pose by pose on the control thread, and Stop ends it mid-move;
 // a frame replaced in the mailbox before the tracker took it is counted as lost, a capture the
-// camera skipped is not.
+// camera skipped is not; a finished frame is commanded at once, not at the next tick.
 // Run under the tsan preset too (label "threads").
 
 #include "core/control/PidGains.h"
@@ -114,7 +114,7 @@ struct Rig {
     std::thread camera;
     std::unique_ptr<RealtimeRuntime> runtime;
 
-    Rig() {
+    explicit Rig(double controlRateHz = 100.0) {
         camera = std::thread([this] {
             std::uint64_t seq = 0;
             while (!quit) {
@@ -126,6 +126,7 @@ struct Rig {
         settings.gains = loadBuiltinGainProfile("default").value();
         settings.control.standoffMm = 600.0;
         settings.control.robotLatencyS = 0.0;
+        settings.control.rateHz = controlRateHz;
         RobotPort port{clockS,
                        [this] { return robot.state(); },
                        [this](const RobotCommand& c) { return robot.send(c); },
@@ -291,6 +292,40 @@ class TestRealtimeRuntime : public QObject {
         QCOMPARE(m.framesCaptured(), std::uint64_t(5));
         QCOMPARE(m.framesDelivered(), std::uint64_t(3));
         QCOMPARE(m.framesLost(), std::uint64_t(1));
+    }
+
+    // A finished frame starts a tick at once: at a 10 Hz control rate a frame's first command
+    // would otherwise wait for the next tick, 50 ms on average; with the frame tick it goes out
+    // within the tracker's and the control thread's wake-ups and one tick (well under 1 ms on
+    // an idle machine; the bounds leave room for a loaded one and for the sanitizers).
+    void aFinishedFrameIsCommandedWithoutWaitingForTheNextTick() {
+        const double startS = clockS();
+        Rig rig(10.0);
+        std::this_thread::sleep_for(150ms);
+        rig.runtime->selectTarget(rig.pixelOf(Eigen::Vector3d::Zero()));
+        bool tracking = false;
+        for (int i = 0; i < 100 && !tracking; ++i) {
+            std::this_thread::sleep_for(20ms);
+            tracking = rig.runtime->snapshot()->mode == OperatorMode::Tracking;
+        }
+        QVERIFY2(tracking, rig.runtime->snapshot()->statusText.c_str());
+        std::this_thread::sleep_for(1500ms);
+        rig.runtime->shutdown();
+        const double ranS = clockS() - startS;
+
+        const RuntimeMeasurements& m = rig.runtime->measurements();
+        const LatencyHistogram& pipeline = m.deliveredToCommandMs;
+        qInfo("%llu ticks, %llu on a frame; delivered to command p50 %.2f ms, max %.2f ms (%llu)",
+              static_cast<unsigned long long>(m.controlTicks),
+              static_cast<unsigned long long>(m.frameTicks), pipeline.percentileMs(0.5),
+              pipeline.maxMs(), static_cast<unsigned long long>(pipeline.count()));
+        QVERIFY(pipeline.count() >= 30);  // 30 frames/s for 1.5 s, each commanded
+        QVERIFY(m.frameTicks >= 30);
+        QVERIFY2(pipeline.percentileMs(0.5) < 15.0, "the frame waited for a scheduled tick");
+        QVERIFY(m.processedToCommandMs.percentileMs(0.5) < 10.0);
+        // The scheduled ticks kept their 10 Hz grid beside the frame ticks.
+        QVERIFY(static_cast<double>(m.controlTicks - m.frameTicks) <= 10.0 * ranS + 1.0);
+        QVERIFY(m.tickLatenessMs.count() == m.controlTicks - m.frameTicks);
     }
 
     // Calibration motion: the control thread moves to each pose, waits there for the sample,
