@@ -1,6 +1,25 @@
 # Test executables, one folder per area. Labels: unit, integration, gui, threads (run by the
 # tsan preset).
 set(CMAKE_AUTOMOC ON)
+
+# A sanitized build runs several times slower (the GUI tests 3 to 10 times): the asan and tsan
+# presets set VGR_TEST_TIMEOUT_SCALE, and each test folder ends with vgr_scale_test_timeouts(),
+# which multiplies the TIMEOUT of every test of that folder (a limit is for a hang, never a
+# figure a test judges). A test without its own TIMEOUT takes the preset's.
+set(VGR_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's TIMEOUT (sanitizer presets)")
+function(vgr_scale_test_timeouts)
+  if(VGR_TEST_TIMEOUT_SCALE EQUAL 1)
+    return()
+  endif()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test IN LISTS tests)
+    get_test_property(${test} TIMEOUT timeout)
+    if(timeout)
+      math(EXPR timeout "${timeout} * ${VGR_TEST_TIMEOUT_SCALE}")
+      set_tests_properties(${test} PROPERTIES TIMEOUT ${timeout})
+    endif()
+  endforeach()
+endfunction()
 include(VgrPcl)  # for the PCD interoperability test and vgr-bench; optional
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -1,5 +1,6 @@
 # GUI tests of the whole application: the real window on the real-time simulated cell (the app's
-# own CellSession), on Xvfb. Label gui.
+# own CellSession), on Xvfb. Labels gui and threads (the cell's runtime threads: the tsan preset
+# runs them).
 add_library(vgr_app_test_support STATIC CellWindowFixture.h CellWindowFixture.cpp)
 vgr_set_warnings(vgr_app_test_support)
 target_include_directories(vgr_app_test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests/ui)
@@ -15,7 +16,7 @@ function(vgr_add_app_test name)
   target_link_libraries(${name} PRIVATE vgr_app_test_support)
   add_test(NAME ${name}
     COMMAND ${VGR_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
-  set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 90
+  set_tests_properties(${name} PROPERTIES LABELS "gui;threads" TIMEOUT 90
     ENVIRONMENT "VGR_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
 endfunction()
 
@@ -38,7 +39,8 @@ vgr_add_app_test(test_app_operator_messages test_app_operator_messages.cpp)
 # The installed executable links and loads no Qt5 library (ldd, then a 1 s run with LD_DEBUG).
 add_test(NAME test_app_loads_no_qt5
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_loads_no_qt5.sh ${PROJECT_BINARY_DIR} ${VGR_XVFB_RUN})
-set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS unit TIMEOUT 60)
+# The 1 s run is the whole window on the real-time cell (its threads): label threads.
+set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS "unit;threads" TIMEOUT 60)
 vgr_add_app_test(test_app_step test_app_step.cpp)
 vgr_add_app_test(test_app_contour test_app_contour.cpp)
 
@@ -60,7 +62,8 @@ target_compile_definitions(test_app_cell_file PRIVATE
   VGR_GAINS_DIR="${PROJECT_SOURCE_DIR}/resources/gains")
 add_dependencies(test_app_cell_file vgr-operator)
 add_test(NAME test_app_cell_file COMMAND test_app_cell_file)
-set_tests_properties(test_app_cell_file PROPERTIES LABELS integration TIMEOUT 300)
+# Its contour-car runs start the renderer's helper thread: label threads.
+set_tests_properties(test_app_cell_file PROPERTIES LABELS "integration;threads" TIMEOUT 300)
 
 # Cell → Open, a gain changed in the tuning panel, Cell → Save, and the cell opened again.
 vgr_add_app_test(test_app_cell_menu test_app_cell_menu.cpp)
@@ -81,7 +84,9 @@ target_compile_definitions(test_app_headless_playback PRIVATE
   VGR_OPERATOR_EXE="$<TARGET_FILE:vgr-operator>")
 add_dependencies(test_app_headless_playback vgr-operator)
 add_test(NAME test_app_headless_playback COMMAND test_app_headless_playback)
-set_tests_properties(test_app_headless_playback PROPERTIES LABELS integration TIMEOUT 180)
+# The playback camera reads the recording on its own thread: label threads too.
+set_tests_properties(test_app_headless_playback PROPERTIES LABELS "integration;threads"
+  TIMEOUT 180)
 
 # Every saved file is atomic: a failed write (a file-size limit standing in for a full disk)
 # leaves the old file and reports the error.
@@ -110,3 +115,5 @@ set_tests_properties(test_app_stereo_tab PROPERTIES TIMEOUT 180)
 # the window and its dialogs in three languages (46 s at load 10). The timeout is for a hang.
 set_tests_properties(test_app_contour test_app_prediction_follow test_app_languages PROPERTIES
   TIMEOUT 300)
+
+vgr_scale_test_timeouts()

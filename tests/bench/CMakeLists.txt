@@ -35,3 +35,5 @@ vgr_set_warnings(vgr-bench)
 target_link_libraries(vgr-bench PRIVATE vgr::core vgr::drivers vgr_bench_contrib_stereo
   nlohmann_json::nlohmann_json pcl_common pcl_io pcl_filters pcl_segmentation pcl_search
   pcl_kdtree)
+
+vgr_scale_test_timeouts()

@@ -18,3 +18,5 @@ vgr_calibration_test(test_calibration_sim_cell)
 target_link_libraries(test_calibration_sim_cell PRIVATE vgr::drivers)
 set_tests_properties(test_calibration_sim_cell PROPERTIES LABELS integration)
 vgr_calibration_test(test_calibration_coverage)
+
+vgr_scale_test_timeouts()

@@ -24,5 +24,8 @@ add_test(NAME test_campaign_fixed_set
 # Two runs at a time use both cores: ctest must not run another test beside it. The limit is
 # for a hang: the set took 261 s of CPU (so about 2.5 minutes on two free cores) and 598 s of
 # wall on two cores shared with other builds and runs (load 8 to 13).
-set_tests_properties(test_campaign_fixed_set PROPERTIES LABELS "campaign;integration"
+# Label threads: a car scene starts the renderer's helper thread in its run.
+set_tests_properties(test_campaign_fixed_set PROPERTIES LABELS "campaign;integration;threads"
   TIMEOUT 2700 RUN_SERIAL TRUE)
+
+vgr_scale_test_timeouts()

@@ -29,3 +29,5 @@ vgr_control_test(test_control_closed_loop_step)
 add_executable(control_tune control_tune.cpp)
 vgr_set_warnings(control_tune)
 target_link_libraries(control_tune PRIVATE vgr_control_testplant vgr::core vgr::drivers)
+
+vgr_scale_test_timeouts()

@@ -17,3 +17,5 @@ vgr_core_test(test_core_loop_rate)
 vgr_core_test(test_core_control_stage)
 vgr_core_test(test_core_realtime_runtime)
 set_tests_properties(test_core_realtime_runtime PROPERTIES LABELS "unit;threads")
+
+vgr_scale_test_timeouts()

@@ -34,3 +34,5 @@ add_subdirectory(fuzz)
 add_executable(vgr-egm-bench EgmReplyBench.cpp)
 target_link_libraries(vgr-egm-bench PRIVATE egm_loopback_rig)
 vgr_set_warnings(vgr-egm-bench)
+
+vgr_scale_test_timeouts()

@@ -59,3 +59,5 @@ else()
     set_tests_properties(test_fuzz_corpus_replay_${target} PROPERTIES LABELS "fuzz;unit" TIMEOUT 60)
   endforeach()
 endif()
+
+vgr_scale_test_timeouts()

@@ -21,3 +21,5 @@ set_tests_properties(test_i18n_ts_up_to_date PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME test_i18n_language_choice
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_i18n_language_choice.sh $<TARGET_FILE:vgr-operator>)
 set_tests_properties(test_i18n_language_choice PROPERTIES LABELS unit TIMEOUT 60)
+
+vgr_scale_test_timeouts()

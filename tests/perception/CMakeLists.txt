@@ -26,3 +26,5 @@ vgr_perception_test(paper_scene integration vgr::drivers opencv_imgcodecs)
 # The run-based blob analysis against the straightforward whole-image path (OpenCV), on the
 # simulated paper scene, rendered synthetic clouds and random masks.
 vgr_perception_test(blob_path_equality unit vgr_perception_test_scene vgr::drivers)
+
+vgr_scale_test_timeouts()

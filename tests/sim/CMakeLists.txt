@@ -20,3 +20,5 @@ set_target_properties(test_sim_matched_depth PROPERTIES AUTOMOC ON)
 vgr_set_warnings(test_sim_matched_depth)
 add_test(NAME test_sim_matched_depth COMMAND test_sim_matched_depth)
 set_tests_properties(test_sim_matched_depth PROPERTIES LABELS unit TIMEOUT 120)
+
+vgr_scale_test_timeouts()

@@ -23,3 +23,5 @@ set_tests_properties(test_stereo_camera_driver PROPERTIES LABELS "integration;th
 vgr_stereo_test(test_stereo_camera_focus integration vgr::drivers opencv_imgcodecs)
 set_tests_properties(test_stereo_camera_focus PROPERTIES LABELS "integration;threads"
   ENVIRONMENT "OPENCV_LOG_LEVEL=ERROR" TIMEOUT 180)
+
+vgr_scale_test_timeouts()

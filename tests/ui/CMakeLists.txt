@@ -31,5 +31,9 @@ vgr_add_gui_test(test_ui_stereo_calibration test_ui_stereo_calibration.cpp)
 target_link_libraries(test_ui_stereo_calibration PRIVATE vgr_ui_sim_support)
 vgr_add_gui_test(test_ui_hand_eye_calibration test_ui_hand_eye_calibration.cpp)
 target_link_libraries(test_ui_hand_eye_calibration PRIVATE vgr_ui_sim_support)
-set_tests_properties(test_ui_stereo_calibration test_ui_hand_eye_calibration PROPERTIES TIMEOUT 240)
+# The dialogs detect boards and calibrate in Qt Concurrent workers: label threads too.
+set_tests_properties(test_ui_stereo_calibration test_ui_hand_eye_calibration PROPERTIES
+  TIMEOUT 240 LABELS "gui;threads")
 vgr_add_gui_test(test_ui_toolbar_icons test_ui_toolbar_icons.cpp)
+
+vgr_scale_test_timeouts()

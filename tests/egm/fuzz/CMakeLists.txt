@@ -19,3 +19,5 @@ target_link_libraries(test_egm_fuzz_corpus PRIVATE egm_fuzz_target)
 vgr_set_warnings(test_egm_fuzz_corpus)
 add_test(NAME test_egm_fuzz_corpus COMMAND test_egm_fuzz_corpus 200000 1)
 set_tests_properties(test_egm_fuzz_corpus PROPERTIES LABELS "fuzz;unit" TIMEOUT 120)
+
+vgr_scale_test_timeouts()
