@@ -115,8 +115,8 @@ Result<std::unique_ptr<CellSession>> CellSession::open(const CellFile& cellFile,
     // The window decides when tracking starts (its "Start on click" setting).
     settings.startTrackingOnSelect = false;
     if (lockstep) {
-        cell->lockstep_ = std::make_unique<PacedLockstepRuntime>(simulator, d.camera->intrinsics(),
-                                                                 port, settings);
+        cell->lockstep_ = std::make_unique<PacedLockstepRuntime>(
+            simulator, d.camera->intrinsics(), port, settings, options.simulatedClockSlowdown);
         cell->loop_ = cell->lockstep_.get();
         cell->lockstep_->start();
     } else {

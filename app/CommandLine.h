@@ -56,6 +56,8 @@ struct AppOptions {
     // The window's simulated cell on the simulated clock (PacedLockstepRuntime): in lockstep,
     // never ahead of the wall clock, slower instead of dropping frames on a busy machine.
     bool simulatedClock = false;
+    // On the simulated clock: wall seconds per simulated second (1: never ahead of real time).
+    double simulatedClockSlowdown = 1.0;
     std::optional<double> soakS;  // --soak: the threaded runtime for this long, measured
     RunMode mode = RunMode::Track;
     bool modeGiven = false;

@@ -3,7 +3,9 @@
 // simulator stepped in lockstep on one worker thread, frame then tick as the headless runner
 // does, and paced so that simulated time never runs ahead of the wall clock. On a busy machine
 // the simulated cell runs slower instead of dropping frames and ticks, so what a GUI test
-// measures in simulated seconds does not depend on the machine's load.
+// measures in simulated seconds does not depend on the machine's load. `slowdown` (wall seconds
+// per simulated second, at least 1) runs it slower than real time on purpose: under a sanitizer
+// the GUI thread is several times slower, and a cell at real time would outrun the operator.
 
 #include "core/runtime/CellLoop.h"
 #include "drivers/sim/SimCell.h"
@@ -18,7 +20,7 @@ class PacedLockstepRuntime final : public CellLoop {
   public:
     // `cell` must be in lockstep (not startRealtime()); `robot`'s clock is the cell's.
     PacedLockstepRuntime(std::shared_ptr<sim::SimCell> cell, Intrinsics intrinsics, RobotPort robot,
-                         RuntimeSettings settings);
+                         RuntimeSettings settings, double slowdown = 1.0);
     ~PacedLockstepRuntime() override;
 
     void start();
@@ -30,6 +32,7 @@ class PacedLockstepRuntime final : public CellLoop {
 
     std::shared_ptr<sim::SimCell> cell_;
     Intrinsics intrinsics_;
+    double slowdown_ = 1.0;
     std::atomic<bool> quit_{false};
     std::thread worker_;
 };

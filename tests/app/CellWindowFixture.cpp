@@ -8,6 +8,12 @@
 
 namespace vgr::test {
 
+double CellWindowFixture::simulatedClockSlowdown() {
+    bool ok = false;
+    const double s = qEnvironmentVariable("VGR_SIMULATED_CLOCK_SLOWDOWN").toDouble(&ok);
+    return ok && s >= 1.0 ? s : 1.0;
+}
+
 CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth, Clock clock)
     : clock_(clock) {
     wall_.start();
@@ -16,6 +22,7 @@ CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth, Cl
                                          QSettings::IniFormat);
     app::AppOptions options;
     options.simulatedClock = clock == Clock::Simulated;
+    options.simulatedClockSlowdown = simulatedClockSlowdown();
     auto opened = app::CellSession::open(uri, options);
     if (!opened) {
         error_ = opened.error();
@@ -67,7 +74,8 @@ std::shared_ptr<const SessionSnapshot> CellWindowFixture::waitFor(
     const std::function<bool(const SessionSnapshot&)>& done, double timeoutS) {
     QElapsedTimer wall;
     wall.start();
-    const double wallLimitS = kWallPerSimulatedSecond * timeoutS + kWallSlackS;
+    const double wallLimitS =
+        kWallPerSimulatedSecond * simulatedClockSlowdown() * timeoutS + kWallSlackS;
     const double until = now() + timeoutS;
     std::shared_ptr<const SessionSnapshot> last;
     while (now() < until && static_cast<double>(wall.elapsed()) < 1000.0 * wallLimitS) {
@@ -86,7 +94,8 @@ void CellWindowFixture::pump(double seconds) {
     }
     QElapsedTimer wall;
     wall.start();
-    const double wallLimitS = kWallPerSimulatedSecond * seconds + kWallSlackS;
+    const double wallLimitS =
+        kWallPerSimulatedSecond * simulatedClockSlowdown() * seconds + kWallSlackS;
     const double until = now() + seconds;
     while (now() < until && static_cast<double>(wall.elapsed()) < 1000.0 * wallLimitS)
         QTest::qWait(2);
