@@ -25,8 +25,11 @@ QList<QPointF> toPoints(const std::vector<ResponseSample>& samples, double scale
 
 }  // namespace
 
-StepChart::StepChart(QWidget* parent) : QChartView(parent) {
-    auto* chart = new QChart;
+// The chart is given to QChartView's constructor: QChartView(parent) makes a default chart of
+// its own, and setChart() releases the chart it replaces without deleting it (a whole QChart,
+// its legend and axes leaked per StepChart; LeakSanitizer found it).
+StepChart::StepChart(QWidget* parent) : QChartView(new QChart, parent) {
+    QChart* chart = this->chart();
     chart->setTheme(QChart::ChartThemeDark);
     chart->setBackgroundBrush(QColor(32, 34, 37));
     chart->setMargins(QMargins(4, 4, 4, 4));
@@ -39,7 +42,6 @@ StepChart::StepChart(QWidget* parent) : QChartView(parent) {
     value_->setLabelFormat("%.0f");
     chart->addAxis(time_, Qt::AlignBottom);
     chart->addAxis(value_, Qt::AlignLeft);
-    setChart(chart);
     rescale();
     setRenderHint(QPainter::Antialiasing);
     setToolTip(
