@@ -7,6 +7,17 @@ set(CMAKE_AUTOMOC ON)
 # which multiplies the TIMEOUT of every test of that folder (a limit is for a hang, never a
 # figure a test judges). A test without its own TIMEOUT takes the preset's.
 set(VGR_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's TIMEOUT (sanitizer presets)")
+# The asan preset keeps Mesa's DRI driver loaded in the GUI tests (VGR_GUI_TEST_PRELOAD, put in
+# LD_PRELOAD of the test inside xvfb-run, not of Xvfb): each VTK render window opens its own X
+# display, and closing it unloads the driver, which leaves 2 blocks of 56 bytes per load behind
+# in memory it never frees; once unloaded, LeakSanitizer cannot name the module, so no
+# suppression can match them. Loaded once for the whole process, the driver is never unloaded.
+set(VGR_GUI_TEST_PRELOAD "" CACHE STRING "Libraries preloaded into each GUI test (asan preset)")
+set(VGR_GUI_TEST_LAUNCHER "")
+if(VGR_GUI_TEST_PRELOAD)
+  set(VGR_GUI_TEST_LAUNCHER env LD_PRELOAD=${VGR_GUI_TEST_PRELOAD})
+endif()
+
 function(vgr_scale_test_timeouts)
   if(VGR_TEST_TIMEOUT_SCALE EQUAL 1)
     return()

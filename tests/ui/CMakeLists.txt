@@ -12,7 +12,8 @@ function(vgr_add_gui_test name)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE vgr::ui vgr_ui_test_support Qt6::Test)
   add_test(NAME ${name}
-    COMMAND ${VGR_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${name}>)
+    COMMAND ${VGR_XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${VGR_GUI_TEST_LAUNCHER}
+            $<TARGET_FILE:${name}>)
   set_tests_properties(${name} PROPERTIES LABELS gui TIMEOUT 60
     ENVIRONMENT "VGR_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
 endfunction()
