@@ -16,6 +16,9 @@ case "$which" in
   *) echo "run-sanitizers.sh: expected asan, tsan or both, not '$which'" >&2; exit 2 ;;
 esac
 jobs=${VGR_JOBS:-2}
+# On a machine with sched_autogroup, nice acts only inside this session's group: lower the
+# group's weight too (the whole session's, as other engineers' builds on this machine do).
+if [ -w /proc/$$/autogroup ]; then echo 10 > /proc/$$/autogroup; fi
 status=0
 summary=()
 for preset in "${presets[@]}"; do
