@@ -41,7 +41,8 @@ vgr_add_app_test(test_app_operator_messages test_app_operator_messages.cpp)
 add_test(NAME test_app_loads_no_qt5
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_app_loads_no_qt5.sh ${PROJECT_BINARY_DIR} ${VGR_XVFB_RUN})
 # The 1 s run is the whole window on the real-time cell (its threads): label threads.
-set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS "unit;threads" TIMEOUT 60)
+set_tests_properties(test_app_loads_no_qt5 PROPERTIES LABELS "unit;threads" TIMEOUT 60
+  ENVIRONMENT "VGR_GUI_TEST_PRELOAD=${VGR_GUI_TEST_PRELOAD}")
 vgr_add_app_test(test_app_step test_app_step.cpp)
 vgr_add_app_test(test_app_contour test_app_contour.cpp)
 

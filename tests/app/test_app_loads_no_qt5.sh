@@ -27,8 +27,12 @@ fi
 
 # A private settings directory, so no remembered cell or window state is involved.
 export XDG_CONFIG_HOME="$prefix/config"
+# Under the asan preset the window runs with Mesa's DRI driver preloaded, as the GUI tests do
+# (VGR_GUI_TEST_PRELOAD, tests/CMakeLists.txt); the window's process only, not Xvfb's.
+set --
+if [ -n "${VGR_GUI_TEST_PRELOAD:-}" ]; then set -- env "LD_PRELOAD=$VGR_GUI_TEST_PRELOAD"; fi
 LD_DEBUG=libs LD_DEBUG_OUTPUT="$prefix/ld" \
-  "$xvfb" -a -s "-screen 0 1600x1000x24" "$exe" --scenario paper-tracking --quit-after 1 \
+  "$xvfb" -a -s "-screen 0 1600x1000x24" "$@" "$exe" --scenario paper-tracking --quit-after 1 \
   > "$prefix/run.log" 2>&1 ||
   { cat "$prefix/run.log"; echo "FAIL: the window did not run for 1 s"; exit 1; }
 # LD_DEBUG_OUTPUT writes one file per process (xvfb-run's helpers too): look at all of them.
