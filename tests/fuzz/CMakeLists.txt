@@ -16,6 +16,7 @@ if(VGR_FUZZ_ONLY)
       ${PROJECT_SOURCE_DIR}/resources/cells/contour-car.json)
   add_library(vgr_fuzz_app_parsers STATIC
     ${PROJECT_SOURCE_DIR}/app/CellFile.cpp ${PROJECT_SOURCE_DIR}/app/CommandLine.cpp
+    ${PROJECT_SOURCE_DIR}/app/CommandLineOptions.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/BuiltinCellTexts.cpp)
   target_compile_definitions(vgr_fuzz_app_parsers PUBLIC VGR_VERSION="${PROJECT_VERSION}")
   target_link_libraries(vgr_fuzz_app_parsers
