@@ -88,14 +88,16 @@ Result<Pose> readMount(const std::function<void(cv::FileStorage&)>& open, const 
 
 }  // namespace
 
+// The file is read whole and parsed from memory, through the same checks as the fuzzed text.
 Result<Pose> readCameraMount(const std::string& path) {
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        return Result<Pose>::failure(path + ": cannot be opened (no such file)");
-    return readMount([&path](cv::FileStorage& fs) { fs.open(path, cv::FileStorage::READ); }, path);
+    auto text = readCalibrationText(path);
+    if (!text) return Result<Pose>::failure(text.error());
+    return parseCameraMount(text.value(), path);
 }
 
 Result<Pose> parseCameraMount(const std::string& text, const std::string& sourceName) {
+    if (const std::string problem = opencvTextProblem(text); !problem.empty())
+        return Result<Pose>::failure(sourceName + ": " + problem);
     return readMount(
         [&text](cv::FileStorage& fs) {
             fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);

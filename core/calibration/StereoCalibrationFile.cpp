@@ -6,10 +6,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string_view>
 
 namespace vgr::calib {
 
@@ -178,6 +183,78 @@ std::string opencvMatrixProblem(const cv::FileNode& node, int maxElements) {
     return {};
 }
 
+namespace {
+
+// A calibration file is a few KB; the per-view errors of a thousand views are about 100 KB.
+constexpr std::size_t kMaxCalibrationBytes = 1u << 20;
+// OpenCV's YAML parser reads a line into a buffer of at least 9 KB, and a string is at most
+// 4096 characters (CV_FS_MAX_LEN): a longer line is no calibration file's.
+constexpr std::size_t kMaxLineLength = 4096;
+
+bool blankOrComment(std::string_view rest) {
+    const std::size_t first = rest.find_first_not_of(' ');
+    return first == std::string_view::npos || rest[first] == '#' || rest[first] == '\r';
+}
+
+}  // namespace
+
+std::string opencvTextProblem(const std::string& text) {
+    if (text.size() > kMaxCalibrationBytes)
+        return std::to_string(text.size()) +
+               " bytes is more than a calibration file holds (at most 1 MiB)";
+    if (text.find('\0') != std::string::npos) return "holds a NUL byte (not a text file)";
+    std::string_view body = text;
+    if (body.starts_with("\xEF\xBB\xBF")) body.remove_prefix(3);  // UTF-8 byte order mark
+    // OpenCV tells the format from the first bytes: %YAML, <?xml or {.
+    if (!body.starts_with("%YAML")) return {};
+    bool inDocument = false, marker = false;
+    std::size_t lineNumber = 0;
+    for (std::size_t start = 0; start < body.size();) {
+        std::size_t end = body.find('\n', start);
+        if (end == std::string_view::npos) end = body.size();
+        const std::string_view line = body.substr(start, end - start);
+        start = end + 1;
+        const std::string where = "line " + std::to_string(++lineNumber) + ": ";
+        if (line.size() > kMaxLineLength)
+            return where + "longer than " + std::to_string(kMaxLineLength) + " characters";
+        if (line.starts_with("..."))
+            return where + "'...' ends the YAML document, and a calibration file is one document";
+        if (inDocument || lineNumber == 1) continue;  // line 1: the %YAML directive
+        const std::size_t first = line.find_first_not_of(' ');
+        if (blankOrComment(line) || line[first] == '%') continue;  // a directive
+        if (!marker && line.substr(first).starts_with("---")) {
+            if (!blankOrComment(line.substr(first + 3)))
+                return where + "the document starts on the line after '---', not on it";
+            marker = true;
+            continue;
+        }
+        const char c = line[0];
+        if (first != 0 || !(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+            return where +
+                   "the top level of a calibration file is a map whose keys start at the first "
+                   "column";
+        inDocument = true;
+    }
+    return {};
+}
+
+Result<std::string> readCalibrationText(const std::string& path) {
+    using R = Result<std::string>;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+        return R::failure(path + ": cannot be opened (no such file)");
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (!error && size > kMaxCalibrationBytes)
+        return R::failure(path + ": " + std::to_string(size) +
+                          " bytes is more than a calibration file holds (at most 1 MiB)");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return R::failure(path + ": cannot be opened: " + std::strerror(errno));
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) return R::failure(path + ": cannot be read");
+    return text.str();
+}
+
 Status writeYamlAtomically(const std::string& path,
                            const std::function<void(cv::FileStorage&)>& write) {
     // Written in memory, then through the syncing helper: FileStorage itself does not report a
@@ -320,25 +397,19 @@ Result<StereoCalibration> readStereoStorage(cv::FileStorage& fs, const std::stri
 
 }  // namespace
 
+// The file is read whole and parsed from memory, through the same checks as the fuzzed text.
 Result<StereoCalibration> readStereoCalibration(const std::string& path) {
     using R = Result<StereoCalibration>;
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        return R::failure(path + ": cannot be opened (no such file)");
-    cv::FileStorage fs;
-    try {
-        fs.open(path, cv::FileStorage::READ);
-    } catch (const cv::Exception& e) {
-        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.err);
-    } catch (const std::exception& e) {
-        return R::failure(path + ": not an OpenCV YAML/XML file: " + e.what());
-    }
-    return readStereoStorage(fs, path);
+    auto text = readCalibrationText(path);
+    if (!text) return R::failure(text.error());
+    return parseStereoCalibration(text.value(), path);
 }
 
 Result<StereoCalibration> parseStereoCalibration(const std::string& text,
                                                  const std::string& sourceName) {
     using R = Result<StereoCalibration>;
+    if (const std::string problem = opencvTextProblem(text); !problem.empty())
+        return R::failure(sourceName + ": " + problem);
     cv::FileStorage fs;
     try {
         fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
