@@ -190,6 +190,9 @@ constexpr std::size_t kMaxCalibrationBytes = 1u << 20;
 // OpenCV's YAML parser reads a line into a buffer of at least 9 KB, and a string is at most
 // 4096 characters (CV_FS_MAX_LEN): a longer line is no calibration file's.
 constexpr std::size_t kMaxLineLength = 4096;
+// Nesting levels a text may open: far below the depth at which OpenCV's parsers overflow an
+// 8 MB stack (20,000 levels still parse, with or without AddressSanitizer; 50,000 crash).
+constexpr long kMaxOpeners = 4096;
 
 bool blankOrComment(std::string_view rest) {
     const std::size_t first = rest.find_first_not_of(' ');
@@ -203,6 +206,13 @@ std::string opencvTextProblem(const std::string& text) {
         return std::to_string(text.size()) +
                " bytes is more than a calibration file holds (at most 1 MiB)";
     if (text.find('\0') != std::string::npos) return "holds a NUL byte (not a text file)";
+    // OpenCV's YAML, JSON and XML parsers recurse once per nesting level, and overflow the stack
+    // at some 50,000 levels (a 50 KB file of '['). Every '[', '{' and '<' may open a level.
+    const auto openers = std::count_if(text.begin(), text.end(),
+                                       [](char c) { return c == '[' || c == '{' || c == '<'; });
+    if (openers > kMaxOpeners)
+        return "holds " + std::to_string(openers) + " '[', '{' and '<' (at most " +
+               std::to_string(kMaxOpeners) + ": a calibration file has a few dozen)";
     std::string_view body = text;
     if (body.starts_with("\xEF\xBB\xBF")) body.remove_prefix(3);  // UTF-8 byte order mark
     // OpenCV tells the format from the first bytes: %YAML, <?xml or {.
@@ -214,23 +224,24 @@ std::string opencvTextProblem(const std::string& text) {
         if (end == std::string_view::npos) end = body.size();
         const std::string_view line = body.substr(start, end - start);
         start = end + 1;
-        const std::string where = "line " + std::to_string(++lineNumber) + ": ";
+        ++lineNumber;
+        const auto where = [lineNumber] { return "line " + std::to_string(lineNumber) + ": "; };
         if (line.size() > kMaxLineLength)
-            return where + "longer than " + std::to_string(kMaxLineLength) + " characters";
+            return where() + "longer than " + std::to_string(kMaxLineLength) + " characters";
         if (line.starts_with("..."))
-            return where + "'...' ends the YAML document, and a calibration file is one document";
+            return where() + "'...' ends the YAML document, and a calibration file is one document";
         if (inDocument || lineNumber == 1) continue;  // line 1: the %YAML directive
         const std::size_t first = line.find_first_not_of(' ');
         if (blankOrComment(line) || line[first] == '%') continue;  // a directive
         if (!marker && line.substr(first).starts_with("---")) {
             if (!blankOrComment(line.substr(first + 3)))
-                return where + "the document starts on the line after '---', not on it";
+                return where() + "the document starts on the line after '---', not on it";
             marker = true;
             continue;
         }
         const char c = line[0];
         if (first != 0 || !(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
-            return where +
+            return where() +
                    "the top level of a calibration file is a map whose keys start at the first "
                    "column";
         inDocument = true;

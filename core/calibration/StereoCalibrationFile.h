@@ -26,11 +26,13 @@ Status writeYamlAtomically(const std::string& path,
 // known dt, and as many data values as they say. Empty when it is fine.
 std::string opencvMatrixProblem(const cv::FileNode& node, int maxElements);
 // What is wrong with `text` as a calibration file, checked before OpenCV parses it: at most
-// 1 MiB, no NUL byte, and a YAML file (one that starts with %YAML) one document whose top level
-// is a map starting at the first column, with no line over 4096 characters. OpenCV 4.6's YAML
-// parser loops forever on some texts where a second document follows the first (a '...' line,
-// or a top level that starts indented and ends before the file does, then a line starting with
-// '-'); this refuses every such text, which no calibration file is. Empty when it is fine.
+// 1 MiB, no NUL byte, at most 4096 '[', '{' and '<' (each may open a nesting level, and
+// OpenCV's parsers recurse per level), and a YAML file (one that starts with %YAML) one
+// document whose top level is a map starting at the first column, with no line over 4096
+// characters. OpenCV 4.6's YAML parser loops forever on some texts where a second document
+// follows the first (a '...' line, or a top level that starts indented and ends before the file
+// does, then a line starting with '-'); this refuses every such text, which no calibration file
+// is. Empty when it is fine.
 std::string opencvTextProblem(const std::string& text);
 // A calibration file's text, read whole (at most 1 MiB), for the parse functions below.
 Result<std::string> readCalibrationText(const std::string& path);
