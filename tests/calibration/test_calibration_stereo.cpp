@@ -278,6 +278,22 @@ class StereoCalibrationTest : public QObject {
                  missing.error().c_str());
     }
 
+    // OpenCV 4.6's YAML parser loops forever on a '-' line after a document end ('...'), found
+    // by fuzzing: the reader refuses such a text before OpenCV parses it.
+    void aSecondYamlDocumentIsRefusedBeforeOpenCvParsesIt() {
+        QVERIFY(!result_.K1.empty());
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("stereo.yaml").toStdString();
+        QVERIFY(writeStereoCalibration(result_, path).ok());
+        const std::string bad = dir.filePath("two-documents.yaml").toStdString();
+        writeText(bad, readText(path) + "...\n- x\n");
+        const auto read = readStereoCalibration(bad);
+        QVERIFY(!read.ok());
+        QVERIFY2(read.error().rfind(bad + ": line ", 0) == 0 &&
+                     read.error().find("'...' ends the YAML document") != std::string::npos,
+                 read.error().c_str());
+    }
+
     void aDisturbedViewIsRejectedAsAnOutlier() {
         std::vector<StereoSample> samples = samples_;
         cv::RNG rng(7);
