@@ -3,8 +3,9 @@
 # time on one job, each from a scratch copy of its seed corpus (the repository's corpus is not
 # touched); VGR_FUZZ_SECONDS caps each fuzzer's time (0, the default: no cap). Prints a table
 # of executions, time, findings and the 1-minute load average at each fuzzer's start and end;
-# exits non-zero when any fuzzer found a crash, a hang (-timeout) or a broken verdict. Findings are written into
-# build/fuzz/findings/TARGET/; copy a fixed one into tests/fuzz/corpus/TARGET/ as a regression.
+# exits non-zero when any fuzzer found a crash, a hang (-timeout) or a broken verdict. Findings
+# are written into build/fuzz/findings/TARGET/; copy a fixed one into tests/fuzz/corpus/TARGET/
+# as a regression.
 #   tools/reliability/run-fuzzers.sh [RUNS] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
