@@ -8,9 +8,9 @@
 
 namespace vgr::test {
 
-double CellWindowFixture::simulatedClockSlowdown() {
+double CellWindowFixture::scaleFromEnvironment(const char* name) {
     bool ok = false;
-    const double s = qEnvironmentVariable("VGR_SIMULATED_CLOCK_SLOWDOWN").toDouble(&ok);
+    const double s = qEnvironmentVariable(name).toDouble(&ok);
     return ok && s >= 1.0 ? s : 1.0;
 }
 

@@ -28,9 +28,14 @@ class CellWindowFixture {
     // cell's own threads on the steady clock, as the app runs by default; for tests of the
     // real-time behaviour itself (rates, recording), which measure their own rate.
     enum class Clock { Simulated, RealTime };
+    // A factor of at least 1 from the environment variable `name`, else 1: the sanitizer
+    // presets set these, as a sanitized build runs several times slower.
+    static double scaleFromEnvironment(const char* name);
     // Wall seconds per simulated second on the simulated clock: VGR_SIMULATED_CLOCK_SLOWDOWN
     // (the tsan preset sets it; a sanitized GUI thread is several times slower), else 1.
-    static double simulatedClockSlowdown();
+    static double simulatedClockSlowdown() {
+        return scaleFromEnvironment("VGR_SIMULATED_CLOCK_SLOWDOWN");
+    }
 
     // Opens `uri` and shows the window; check ok() and error() afterwards.
     // `needsTruth`: refuse a cell without the simulator's ground truth (a playback has none).

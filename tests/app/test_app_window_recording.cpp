@@ -52,17 +52,11 @@ QString playsBack(const QString& dir) {
     return {};
 }
 
-// A wait's upper bound on the real-time clock (never a figure the test judges), times
-// VGR_REAL_TIME_WAIT_SCALE: the sanitizer presets set it, a sanitized cell renders several times
-// slower.
-double realTimeWaitScale() {
-    bool ok = false;
-    const double scale = qEnvironmentVariable("VGR_REAL_TIME_WAIT_SCALE").toDouble(&ok);
-    return ok && scale >= 1.0 ? scale : 1.0;
-}
-
 bool waitUntil(test::CellWindowFixture& app, const std::function<bool()>& done, double s) {
-    app.waitFor([&](const SessionSnapshot&) { return done(); }, s * realTimeWaitScale());
+    // A wait's upper bound on the real-time clock (never a figure the test judges), times
+    // VGR_REAL_TIME_WAIT_SCALE: a sanitized cell renders several times slower.
+    const double scale = test::CellWindowFixture::scaleFromEnvironment("VGR_REAL_TIME_WAIT_SCALE");
+    app.waitFor([&](const SessionSnapshot&) { return done(); }, s * scale);
     return done();
 }
 
