@@ -199,6 +199,15 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         {"final_mode", toString(finalSnapshot->mode)},
         {"final_status", finalSnapshot->statusText}};
     if (!lastStatus.empty()) report["last_fault"] = lastStatus;
+    // Each loss with what tells its cause (RealtimeRuntime.h, FrameLossEvent).
+    nlohmann::json losses = nlohmann::json::array();
+    for (const FrameLossEvent& e : m.lossEvents)
+        losses.push_back({{"at_s", e.atS},
+                          {"frames", e.frames},
+                          {"previous_frame_ms", e.previousFrameMs},
+                          {"idle_before_take_ms", e.idleBeforeTakeMs},
+                          {"taken_frame_waited_ms", e.takenFrameWaitedMs}});
+    report["frames"]["loss_events"] = losses;
 
     const auto& mem = report["memory"];
     std::printf(
@@ -230,6 +239,12 @@ int runSoak(const AppOptions& options, const sim::Scene& scene, const CellFile& 
         m.deliveredToCommandMs.percentileMs(0.99), m.deliveredToCommandMs.maxMs(),
         m.perceptionMs.percentileMs(0.5), m.perceptionMs.percentileMs(0.99), picks,
         toString(finalSnapshot->mode));
+    for (const FrameLossEvent& e : m.lossEvents)
+        std::printf(
+            "  lost        %llu frame(s) at %.1f s: the frame before took %.1f ms, then "
+            "the tracker was idle %.1f ms; the frame it took had waited %.1f ms\n",
+            static_cast<unsigned long long>(e.frames), e.atS, e.previousFrameMs, e.idleBeforeTakeMs,
+            e.takenFrameWaitedMs);
     const std::string text = report.dump(2);
     if (!options.reportPath.empty()) {
         if (Status s = writeFileAtomically(options.reportPath, text + "\n"); !s)

@@ -202,7 +202,7 @@ void CellLoop::apply(const Action& action, const RobotState& robot, double nowS)
                action);
 }
 
-ControlOutput CellLoop::controlTick(const RobotSample& sample) {
+ControlOutput CellLoop::controlTick(const RobotSample& sample, TickKind kind) {
     const double nowS = sample.nowS;
     const RobotState& robot = sample.state;
     if (stopRequested_.exchange(false)) control_.operatorStop();
@@ -221,8 +221,9 @@ ControlOutput CellLoop::controlTick(const RobotSample& sample) {
         if (observation)
             latencyMs_ = 0.9 * latencyMs_ + 0.1 * 1000.0 * (nowS - observation->timestampS);
     }
-    loopRate_.tick(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallEpoch_).count());
+    if (kind == TickKind::Scheduled)
+        loopRate_.tick(
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wallEpoch_).count());
 
     // After the command: the snapshot for the GUI, at its rate.
     // (A microsecond early counts: at the control rate a snapshot is due every tick.)

@@ -63,8 +63,11 @@ class CellLoop : public OperatorSession {
     // Control side, each tick in this order: sampleRobot() reads the robot and records the
     // camera's pose for the tracker; controlTick() applies the operator's actions, runs the
     // loops, sends the command (or stops the robot) and publishes the snapshot at its rate.
+    // A tick is scheduled (on the control rate's grid) or started by a finished frame between
+    // them; only scheduled ticks count in the control rate the status bar shows.
+    enum class TickKind { Scheduled, OnFrame };
     RobotSample sampleRobot();
-    ControlOutput controlTick(const RobotSample& sample);
+    ControlOutput controlTick(const RobotSample& sample, TickKind kind = TickKind::Scheduled);
 
     // The control stage, for runners that measure a run; read it on the ticking thread only.
     const ControlStage& controlStage() const { return control_; }

@@ -20,7 +20,9 @@ RealtimeRuntime::RealtimeRuntime(Mailbox<Frame>& frames, Intrinsics intrinsics, 
                                  RuntimeSettings settings)
     : CellLoop(frames, intrinsics, robot, std::move(settings)),
       frames_(frames),
-      clock_(std::move(robot.clock)) {}
+      clock_(std::move(robot.clock)) {
+    measured_.lossEvents.reserve(RuntimeMeasurements::kMaxLossEvents);
+}
 
 RealtimeRuntime::~RealtimeRuntime() { shutdown(); }
 
@@ -46,13 +48,24 @@ void RealtimeRuntime::shutdown() {
 }
 
 void RealtimeRuntime::trackerLoop() {
+    using Steady = std::chrono::steady_clock;
     std::uint64_t seen = 0;
+    Steady::time_point previousStart, previousEnd;
     while (!quit_) {
         const auto [frame, version, publishedAt] = frames_.waitNewerDelivery(seen, kWakeUp);
         if (quit_) break;
         if (!frame || version == seen) continue;
-        seen = version;
+        const auto takenAt = Steady::now();
         RuntimeMeasurements& m = measured_;
+        if (seen != 0 && version > seen + 1 && m.lossEvents.size() < m.kMaxLossEvents) {
+            using Ms = std::chrono::duration<double, std::milli>;
+            m.lossEvents.push_back({clock_ ? clock_() : 0.0, version - seen - 1,
+                                    Ms(previousEnd - previousStart).count(),
+                                    Ms(takenAt - previousEnd).count(),
+                                    Ms(takenAt - publishedAt).count()});
+        }
+        seen = version;
+        previousStart = takenAt;
         if (clock_) m.deliveryMs.record(1000.0 * (clock_() - frame->timestampS));
         if (m.firstFrameSequence == 0) m.firstFrameSequence = frame->sequence;
         m.lastFrameSequence = frame->sequence;
@@ -65,6 +78,7 @@ void RealtimeRuntime::trackerLoop() {
         if (clock_) newestProcessedAtS_ = clock_();
         newestProcessedPublishedNs_ = steadyNs(publishedAt);
         newestProcessedCaptureS_ = frame->timestampS;
+        previousEnd = Steady::now();
         {
             std::lock_guard lock(tickMutex_);
             frameFinished_ = true;
@@ -103,7 +117,8 @@ void RealtimeRuntime::controlLoop() {
         const double captureS = newestProcessedCaptureS_;
         const double processedAtS = newestProcessedAtS_;
         const std::int64_t publishedNs = newestProcessedPublishedNs_;
-        const ControlOutput out = controlTick(sampleRobot());
+        const ControlOutput out =
+            controlTick(sampleRobot(), scheduled ? TickKind::Scheduled : TickKind::OnFrame);
         ++m.controlTicks;
         // The first command computed from a frame: capture to the command on its way.
         if (out.command && captureS > m.lastCommandedCaptureS && clock_) {

@@ -16,8 +16,21 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace vgr {
+
+// A frame the runtime lost, as the tracker found it (a version gap at its next take), with what
+// tells the causes apart: a slow previous frame (busy longer than a frame period), a tracker
+// that woke late (idle long while the frame it took lay waiting), or two deliveries close
+// together (both short).
+struct FrameLossEvent {
+    double atS = 0.0;                 // the robot port's clock, at the take after the gap
+    std::uint64_t frames = 0;         // frames lost in this gap
+    double previousFrameMs = 0.0;     // the tracker's time on the frame before the gap
+    double idleBeforeTakeMs = 0.0;    // from finishing that frame to taking the next
+    double takenFrameWaitedMs = 0.0;  // how long the taken frame lay in the mailbox
+};
 
 // What the runtime measured since it was made, for soak and latency runs: read it after
 // shutdown(), never while the threads run. Each thread writes its own fields, into histograms
@@ -36,6 +49,9 @@ struct RuntimeMeasurements {
     LatencyHistogram deliveryMs;    // frame capture to the tracker taking it (the camera's own
                                     // delivery latency included)
     LatencyHistogram perceptionMs;  // the tracking stage's own time per frame
+    // The first kMaxLossEvents gaps (reserved up front: no allocation on the tracker thread).
+    static constexpr std::size_t kMaxLossEvents = 64;
+    std::vector<FrameLossEvent> lossEvents;
     // Control thread.
     std::uint64_t controlTicks = 0;  // all of them: scheduled ones and frame ticks
     // Ticks started by a finished frame ahead of the schedule (they have no deadline, so they

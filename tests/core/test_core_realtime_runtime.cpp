@@ -292,6 +292,14 @@ class TestRealtimeRuntime : public QObject {
         QCOMPARE(m.framesCaptured(), std::uint64_t(5));
         QCOMPARE(m.framesDelivered(), std::uint64_t(3));
         QCOMPARE(m.framesLost(), std::uint64_t(1));
+        // The loss is recorded with its cause: the frame before it held the tracker (for the
+        // 2 ms waits and the three publishes, at least) while the taken frame had just come.
+        QCOMPARE(m.lossEvents.size(), std::size_t(1));
+        const FrameLossEvent& loss = m.lossEvents.front();
+        QCOMPARE(loss.frames, std::uint64_t(1));
+        QVERIFY2(loss.previousFrameMs > 1.0, qPrintable(QString::number(loss.previousFrameMs)));
+        QVERIFY(loss.idleBeforeTakeMs >= 0.0 && loss.idleBeforeTakeMs < loss.previousFrameMs);
+        QVERIFY(loss.takenFrameWaitedMs < loss.previousFrameMs);
     }
 
     // A finished frame starts a tick at once: at a 10 Hz control rate a frame's first command
@@ -310,7 +318,10 @@ class TestRealtimeRuntime : public QObject {
         }
         QVERIFY2(tracking, rig.runtime->snapshot()->statusText.c_str());
         std::this_thread::sleep_for(1500ms);
+        // The status bar's control rate is the schedule's, not the schedule's and the frames'.
+        const double shownHz = rig.runtime->snapshot()->stats.controlRateHz;
         rig.runtime->shutdown();
+        QVERIFY2(shownHz > 7.0 && shownHz < 12.0, qPrintable(QString("shown %1 Hz").arg(shownHz)));
         const double ranS = clockS() - startS;
 
         const RuntimeMeasurements& m = rig.runtime->measurements();
