@@ -52,7 +52,8 @@ void RealtimeRuntime::trackerLoop() {
     std::uint64_t seen = 0;
     Steady::time_point previousStart, previousEnd;
     while (!quit_) {
-        const auto [frame, version, publishedAt] = frames_.waitNewerDelivery(seen, kWakeUp);
+        // Each frame in turn: after a stall the ones the mailbox kept are caught up on.
+        const auto [frame, version, publishedAt] = frames_.waitNext(seen, kWakeUp);
         if (quit_) break;
         if (!frame || version == seen) continue;
         const auto takenAt = Steady::now();

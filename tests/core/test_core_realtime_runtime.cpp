@@ -249,13 +249,22 @@ class TestRealtimeRuntime : public QObject {
         QVERIFY((rig.robot.pose().translation() - before).norm() < 1e-6);
     }
 
-    // The tracker is held inside its first frame while the camera delivers two more: the
-    // second is replaced by the third before the tracker comes back, so the runtime lost one.
-    // The third is numbered as if the camera had skipped two captures: those are the camera's,
-    // not the runtime's.
+    // The tracker is held inside its first frame while the camera delivers two more. In a
+    // mailbox that keeps one, the second is replaced by the third before the tracker comes
+    // back, so the runtime lost one; a camera's mailbox (FrameMailbox) keeps a few, and the
+    // tracker catches up on both. The third is numbered as if the camera had skipped two
+    // captures: those are the camera's, not the runtime's.
+    void aFrameReplacedBeforeTheTrackerTookItIsLost_data() {
+        QTest::addColumn<int>("kept");
+        QTest::addColumn<int>("processed");
+        QTest::newRow("one kept") << 1 << 2;
+        QTest::newRow("five kept, as a camera's") << 5 << 3;  // drivers/Camera.h, kKeptFrames
+    }
     void aFrameReplacedBeforeTheTrackerTookItIsLost() {
+        QFETCH(int, kept);
+        QFETCH(int, processed);
         FakeRobot robot;
-        Mailbox<Frame> frames;
+        Mailbox<Frame> frames(static_cast<std::size_t>(kept));
         const Intrinsics in = smallCamera();
         RuntimeSettings settings;
         settings.gains = loadBuiltinGainProfile("default").value();
@@ -283,15 +292,19 @@ class TestRealtimeRuntime : public QObject {
         frames.publish(std::make_shared<const Frame>(render(camera, in, 2)));
         frames.publish(std::make_shared<const Frame>(render(camera, in, 5)));
         release = true;
-        QVERIFY(waitFor(2));
-        std::this_thread::sleep_for(50ms);  // nothing newer comes: the tracker stays at 2
+        QVERIFY(waitFor(processed));
+        std::this_thread::sleep_for(50ms);  // nothing newer comes: the tracker stays there
         runtime.shutdown();
 
         const RuntimeMeasurements& m = runtime.measurements();
-        QCOMPARE(m.framesProcessed, std::uint64_t(2));
+        QCOMPARE(m.framesProcessed, std::uint64_t(processed));
         QCOMPARE(m.framesCaptured(), std::uint64_t(5));
         QCOMPARE(m.framesDelivered(), std::uint64_t(3));
-        QCOMPARE(m.framesLost(), std::uint64_t(1));
+        QCOMPARE(m.framesLost(), std::uint64_t(3 - processed));
+        if (processed == 3) {
+            QVERIFY(m.lossEvents.empty());
+            return;
+        }
         // The loss is recorded with its cause: the frame before it held the tracker (for the
         // 2 ms waits and the three publishes, at least) while the taken frame had just come.
         QCOMPARE(m.lossEvents.size(), std::size_t(1));

@@ -20,6 +20,32 @@ class TestRuntimePieces : public QObject {
         QCOMPARE(*v, 2);
         QCOMPARE(version, std::uint64_t(2));
     }
+    // A mailbox that keeps 3: a consumer 2 behind takes each in turn; one 4 behind takes the
+    // oldest kept and sees the gap; latest() is the newest all along.
+    void mailboxKeepingSeveralHandsThemOverInTurn() {
+        Mailbox<int> box(3);
+        for (int i = 1; i <= 5; ++i) box.publish(std::make_shared<const int>(10 * i));
+        QCOMPARE(*box.latest(), 50);
+        auto next = box.waitNext(3, std::chrono::milliseconds(0));
+        QCOMPARE(*next.value, 40);
+        QCOMPARE(next.version, std::uint64_t(4));
+        next = box.waitNext(4, std::chrono::milliseconds(0));
+        QCOMPARE(next.version, std::uint64_t(5));
+        next = box.waitNext(1, std::chrono::milliseconds(0));  // 2 fell out: 3 is the oldest kept
+        QCOMPARE(*next.value, 30);
+        QCOMPARE(next.version, std::uint64_t(3));
+        next = box.waitNext(5, std::chrono::milliseconds(1));  // nothing newer: the newest
+        QCOMPARE(next.version, std::uint64_t(5));
+        // A mailbox that keeps one hands over the newest, as waitNewer does.
+        Mailbox<int> one;
+        for (int i = 1; i <= 3; ++i) one.publish(std::make_shared<const int>(i));
+        QCOMPARE(one.waitNext(0, std::chrono::milliseconds(0)).version, std::uint64_t(3));
+        // reset() lets go of every kept value and keeps the count.
+        box.reset();
+        QVERIFY(box.latest() == nullptr);
+        QVERIFY(!box.waitNext(3, std::chrono::milliseconds(0)).value);
+        QCOMPARE(box.latestWithVersion().second, std::uint64_t(5));
+    }
     void mailboxWaitWakesOnPublish() {
         Mailbox<int> box;
         std::thread producer([&] {
