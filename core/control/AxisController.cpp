@@ -66,6 +66,11 @@ void AxisController::rejectLastIntegration() {
     lastIntegration_ = 0.0;
 }
 
+void AxisController::handOverToFeedForward(double feedForward) {
+    if (!std::isfinite(feedForward) || integral_ * feedForward <= 0.0) return;
+    integral_ -= std::copysign(std::min(std::abs(integral_), std::abs(feedForward)), feedForward);
+}
+
 double AxisController::compute(double setpoint, double measurement, double dt) {
     const PidGains& g = gains_;
     double reference = setpoint;

@@ -41,6 +41,10 @@ class AxisController {
     // limiter's speed or acceleration): the integration of this tick is taken back, as the
     // loop's own limits do, so the integrator does not wind up behind a clamp it cannot see.
     void rejectLastIntegration();
+    // A feed-forward of `feedForward` starts to drive this axis beside the loop: the share of it
+    // that the integrator carried until now (of the same sign, up to its size) leaves the
+    // integrator, so that the command does not count it twice.
+    void handOverToFeedForward(double feedForward);
     void enable(double currentOutput);
     void reset();
 

@@ -64,6 +64,7 @@ void PoseServo::reset() {
     overrides_.fill(std::nullopt);
     loopOutput_.setZero();
     feedForward_.setZero();
+    angularFeedForwardOn_.fill(false);
 }
 
 void PoseServo::enable(const Vector6d& currentToolTwist) {
@@ -204,8 +205,17 @@ RobotCommand PoseServo::update(const ServoInput& in, double dt) {
         ffTool << rc.transpose() * ffBase.head<3>(), rc.transpose() * ffBase.tail<3>();
         for (int i = 0; i < kAxisCount; ++i)
             if (!in.trusted[i] || overrides_[i]) ffTool[i] = 0.0;
+        // A turning target's rate drives the angular axes from the moment it is known; until
+        // then their integrators carried the turn, and they hand it over (a bumpless switch).
+        for (int i = 3; i < kAxisCount; ++i) {
+            const bool on = ffTool[i] != 0.0;
+            if (on && !angularFeedForwardOn_[i]) loops_[i].handOverToFeedForward(ffTool[i]);
+            angularFeedForwardOn_[i] = on;
+        }
         feedForward_ << rc * ffTool.head<3>(), rc * ffTool.tail<3>();
         twistInBase += feedForward_;
+    } else {
+        angularFeedForwardOn_.fill(false);
     }
 
     cmd.targetToolInBase.translation() = commanded.translation() + twistInBase.head<3>() * dt;

@@ -112,6 +112,8 @@ class PoseServo {
     Vector6d measured_ = Vector6d::Zero();
     Vector6d loopOutput_ = Vector6d::Zero();
     Vector6d feedForward_ = Vector6d::Zero();
+    // The angular axes a feed-forward drove on the last update (a turning target's rate).
+    std::array<bool, kAxisCount> angularFeedForwardOn_{};
     bool compensated_ = false;
 };
 

@@ -15,4 +15,5 @@ target_sources(vgr_core PRIVATE
   SquareOutline.h SquareOutline.cpp
   ImageReacquirer.h ImageReacquirer.cpp
   TargetTracker.h TargetTracker.cpp TargetTrackerInImage.cpp
-  TargetTrackerYaw.cpp)
+  TargetTrackerYaw.cpp
+  YawRateFit.h YawRateFit.cpp)

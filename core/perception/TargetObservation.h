@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,9 @@ struct TargetObservation {
     double yawRad = 0.0;
     Eigen::Vector3d velocityMmS = Eigen::Vector3d::Zero();       // camera frame, from the filter
     Eigen::Vector3d accelerationMmS2 = Eigen::Vector3d::Zero();  // camera frame, from the filter
+    // Locked: the target's own yaw rate about the camera's optical axis (rad/s, positive as the
+    // yaw), fitted over its last clean views; nothing when they do not tell a turn from noise.
+    std::optional<double> yawRateRadS;
     double heightMm = 0.0;  // camera z of the target: the band-pass centre for the next frame
     // The target's outline lengths along its major and minor axes (mm), learnt from whole
     // views; zero until it was seen whole.

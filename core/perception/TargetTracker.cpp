@@ -17,6 +17,10 @@ namespace {
 
 // The yaw rate learns only from a (nearly) full view: a partly hidden blob's axis is biased.
 constexpr double kMinVisibleForYawRate = 0.99;
+// The yaw-rate fit (for control) takes views a little less whole: the area ratio of a whole
+// target varies by a few percent as perspective and tilt change, and the fit's significance
+// test, not this gate, keeps a biased yaw's false turn out.
+constexpr double kMinVisibleForYawFit = 0.97;
 
 std::string frameName(const Frame& frame) { return "frame " + std::to_string(frame.sequence); }
 
@@ -71,6 +75,7 @@ void TargetTracker::reset() {
     haveYaw_ = false;
     outline_ = OutlineSymmetry::Unknown;
     yawRateRadS_ = 0.0;
+    yawFit_.reset();
     stepTimeS_ = stepDtS_ = 0.0;
     sizeMm_.setZero();
     fullViewsSinceSpan_ = 0;
@@ -249,7 +254,11 @@ void TargetTracker::advanceYaw(double timeS, const Pose* cameraMotion) {
         const Eigen::Vector3d axis =
             cameraMotion->linear().transpose() *
             Eigen::Vector3d(std::cos(lastYawRad_), std::sin(lastYawRad_), 0.0);
-        if (axis.head<2>().norm() > 1e-6) lastYawRad_ = std::atan2(axis.y(), axis.x());
+        if (axis.head<2>().norm() > 1e-6) {
+            const double turned = std::atan2(axis.y(), axis.x());
+            yawFit_.cameraTurned(wrapAngle(turned - lastYawRad_));
+            lastYawRad_ = turned;
+        }
     }
     lastYawRad_ = wrapAngle(lastYawRad_ + yawRateRadS_ * stepDtS_);
 }
@@ -503,6 +512,9 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         obs.velocityMmS = filter_.velocity();
         obs.accelerationMmS2 = filter_.acceleration();
         obs.status = TargetStatus::Locked;
+        if (obs.quality.isTrusted(PoseAxis::Yaw) && a.areaRatio >= kMinVisibleForYawFit)
+            yawFit_.add(obs.timestampS, obs.yawRad);
+        obs.yawRateRadS = yawFit_.rateRadS(obs.timestampS);
         const double maxRatio = 1.0 / config_.sizeGateRatio;
         if (a.areaRatio >= 0.9 && a.areaRatio <= maxRatio && !filter_.lastUpdateGated()) {
             // Follow slow changes of the visible size (tilt, a new reference after a partial view).

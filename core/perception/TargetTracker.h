@@ -17,6 +17,7 @@
 #include "core/perception/TargetAssociator.h"
 #include "core/perception/TargetMotionFilter.h"
 #include "core/perception/TargetObservation.h"
+#include "core/perception/YawRateFit.h"
 
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
@@ -134,6 +135,8 @@ class TargetTracker {
     // The yaw turns (a target on a curved path, on a turntable): its rate carries the yaw, and
     // with it the partial-view axes, through frames where it cannot be measured.
     double yawRateRadS_ = 0.0;
+    // The same rate fitted over the last clean views, given to control only when significant.
+    YawRateFit yawFit_;
     double stepTimeS_ = 0.0;                            // of the previous frame
     double stepDtS_ = 0.0;                              // since the previous frame
     Eigen::Vector2d sizeMm_ = Eigen::Vector2d::Zero();  // full length along major, minor axis

@@ -239,6 +239,12 @@ bool ControlStage::buildServoInput(double nowS, const RobotState& robot,
     in.targetAccelerationInCamera = obs.accelerationMmS2;
     in.velocityValid =
         (obs.status == TargetStatus::Locked || following_) && obs.velocityMmS.allFinite();
+    // A turning target (a turntable, a part turning with its path): its yaw rate is fed forward
+    // and predicted with like its linear velocity, where the tracker could tell it from noise.
+    // Following a prediction the angles hold, and so does this.
+    if (obs.status == TargetStatus::Locked && !following_ && obs.yawRateRadS &&
+        obs.quality.isTrusted(PoseAxis::Yaw))
+        in.targetVelocityInCamera[5] = *obs.yawRateRadS;
     for (int i = 0; i < kAxisCount; ++i) in.trusted[i] = obs.quality.trusted[i];
     // Following a prediction: the position is the track's; the angles hold where they are.
     if (following_) in.trusted[0] = in.trusted[1] = in.trusted[2] = true;

@@ -19,6 +19,7 @@ vgr_perception_test(surface_and_filter unit vgr_perception_test_scene)
 vgr_perception_test(target_tracker unit vgr_perception_test_scene)
 vgr_perception_test(partial_view unit vgr_perception_test_scene)
 vgr_perception_test(outline_symmetry unit vgr_perception_test_scene)
+vgr_perception_test(yaw_rate_fit unit)
 
 # On the simulated paper scene (needs the simulated cell from vgr::drivers).
 vgr_perception_test(paper_scene integration vgr::drivers opencv_imgcodecs)
