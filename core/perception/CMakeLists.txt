@@ -11,9 +11,11 @@ target_sources(vgr_core PRIVATE
   SurfaceMeasurer.h SurfaceMeasurer.cpp
   TargetMotionFilter.h TargetMotionFilter.cpp
   TargetAssociator.h TargetAssociator.cpp
+  OutlineWholeness.h OutlineWholeness.cpp
   PartialViewLocator.h PartialViewLocator.cpp
   SquareOutline.h SquareOutline.cpp
   ImageReacquirer.h ImageReacquirer.cpp
   TargetTracker.h TargetTracker.cpp TargetTrackerInImage.cpp
+  TargetTrackerPartialView.cpp
   TargetTrackerYaw.cpp
   YawRateFit.h YawRateFit.cpp)

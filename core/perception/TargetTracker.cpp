@@ -17,10 +17,11 @@ namespace {
 
 // The yaw rate learns only from a (nearly) full view: a partly hidden blob's axis is biased.
 constexpr double kMinVisibleForYawRate = 0.99;
-// The yaw-rate fit (for control) takes views a little less whole: the area ratio of a whole
-// target varies by a few percent as perspective and tilt change, and the fit's significance
-// test, not this gate, keeps a biased yaw's false turn out.
-constexpr double kMinVisibleForYawFit = 0.97;
+// The yaw-rate fit (for control) takes views whose outline nothing hides (outlineIsWhole): the
+// area ratio of a whole target varies by a few percent as perspective and tilt change, so the
+// ratio gate is loose, and the outline's surroundings tell a cut one (whose axis turns as the
+// cut moves) from a whole one.
+constexpr double kMinVisibleForYawFit = 0.95;
 
 std::string frameName(const Frame& frame) { return "frame " + std::to_string(frame.sequence); }
 
@@ -30,8 +31,16 @@ std::string secondsText(double s) {
     return buf;
 }
 
+bool touchesImageBorder(const Blob& blob, const Frame& frame) {
+    const cv::Rect& b = blob.bbox;
+    return b.x <= 0 || b.y <= 0 || b.x + b.width >= frame.cloud.cols ||
+           b.y + b.height >= frame.cloud.rows;
+}
+
+}  // namespace
+
 // Target frame from its surface normal (toward the camera) and the image angle of its major axis.
-Eigen::Matrix3d orientationFrom(double pitchRad, double rollRad, double yawRad) {
+Eigen::Matrix3d TargetTracker::orientationFrom(double pitchRad, double rollRad, double yawRad) {
     const double sx = std::tan(pitchRad), sy = std::tan(rollRad);
     const Eigen::Vector3d z = Eigen::Vector3d(sx, sy, -1.0).normalized();
     // The major axis on the surface: along (cos, sin) in the image, rising with the slant.
@@ -45,14 +54,6 @@ Eigen::Matrix3d orientationFrom(double pitchRad, double rollRad, double yawRad) 
     r.col(2) = z;
     return r;
 }
-
-bool touchesImageBorder(const Blob& blob, const Frame& frame) {
-    const cv::Rect& b = blob.bbox;
-    return b.x <= 0 || b.y <= 0 || b.x + b.width >= frame.cloud.cols ||
-           b.y + b.height >= frame.cloud.rows;
-}
-
-}  // namespace
 
 TargetTracker::TargetTracker(const PerceptionConfig& config) {
     if (!configure(config)) configure(PerceptionConfig{});
@@ -245,99 +246,6 @@ TargetObservation TargetTracker::finish(TargetObservation obs) const {
     return obs;
 }
 
-void TargetTracker::advanceYaw(double timeS, const Pose* cameraMotion) {
-    stepDtS_ = std::clamp(timeS - stepTimeS_, 0.0, 1.0);
-    stepTimeS_ = timeS;
-    if (!haveYaw_) return;
-    if (cameraMotion != nullptr && isFinite(*cameraMotion)) {
-        // The camera turned under the target: its image axis turns the other way.
-        const Eigen::Vector3d axis =
-            cameraMotion->linear().transpose() *
-            Eigen::Vector3d(std::cos(lastYawRad_), std::sin(lastYawRad_), 0.0);
-        if (axis.head<2>().norm() > 1e-6) {
-            const double turned = std::atan2(axis.y(), axis.x());
-            yawFit_.cameraTurned(wrapAngle(turned - lastYawRad_));
-            lastYawRad_ = turned;
-        }
-    }
-    lastYawRad_ = wrapAngle(lastYawRad_ + yawRateRadS_ * stepDtS_);
-}
-
-PartialViewInput TargetTracker::partialViewInput(const Frame& frame, const BlobCandidate& chosen,
-                                                 const TargetObservation& obs) const {
-    PartialViewInput in;
-    in.cloud = &frame.cloud;
-    in.bandMask = &mask_;
-    in.labels = &blobAnalyzer_.labels();
-    if (!frame.left.empty()) in.left = &frame.left;
-    in.blob = chosen.blob;
-    in.bandCentreMm = obs.explanation.bandCentreMm;
-    in.bandHalfWidthMm = obs.explanation.bandHalfWidthMm;
-    in.zMaxMm = config_.zMaxMm;
-    in.axes = obs.pose.linear();
-    in.imageAxisRad = obs.yawRad;
-    in.sizeMm = sizeMm_;
-    in.predictedMm = reference_.positionMm;
-    return in;
-}
-
-void TargetTracker::rememberSpan(const Frame& frame, const BlobCandidate& chosen,
-                                 const TargetObservation& obs, bool first) {
-    const auto span =
-        partialView_.visibleSpanMm(partialViewInput(frame, chosen, obs), config_.partialView);
-    if (!span || !span->allFinite() || span->minCoeff() <= 0.0) return;
-    sizeMm_ = first || sizeMm_.minCoeff() <= 0.0
-                  ? span.value()
-                  : Eigen::Vector2d(0.9 * sizeMm_ + 0.1 * span.value());
-}
-
-bool TargetTracker::measurePartlyHidden(const Frame& frame, const BlobCandidate& chosen,
-                                        TargetObservation& obs) {
-    if (sizeMm_.minCoeff() <= 0.0) return false;
-    const auto est = partialView_.locate(partialViewInput(frame, chosen, obs), config_.partialView);
-    if (!est) {
-        obs.reason += "; partly hidden, not located: " + est.error();
-        return false;
-    }
-    if (!est->majorConstrained && !est->minorConstrained) {
-        obs.reason += "; partly hidden, no true edge: " + est->summary;
-        return false;
-    }
-    if (!filter_.update(est->centreMm, est->covarianceMm2)) return false;
-    if (filter_.lastUpdateGated()) {
-        distrustOutlier(obs);
-        return true;
-    }
-    TargetQuality& q = obs.quality;
-    q.positionFromEdges = true;
-    q.trueEdges =
-        static_cast<int>(std::count(est->edges.begin(), est->edges.end(), EdgeKind::True));
-    const bool both = est->majorConstrained && est->minorConstrained;
-    if (both) {
-        obs.pose.translation() = est->centreMm;
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> xy(
-            est->covarianceMm2.topLeftCorner<2, 2>());
-        q.positionSigmaMm = std::sqrt(std::max(xy.eigenvalues().maxCoeff(), 0.0));
-    } else {
-        // One axis is fixed by an edge, the other is the filter's: report the fused estimate.
-        obs.pose.translation().head<2>() = filter_.position().head<2>();
-        obs.pose.translation().z() = est->centreMm.z();
-        q.positionSigmaMm = filter_.positionSigmaMm();
-    }
-    q.trusted[static_cast<int>(PoseAxis::X)] = both;
-    q.trusted[static_cast<int>(PoseAxis::Y)] = both;
-    if (est->axisFromEdges) {
-        // The true edges' directions are the target's, however much of it is hidden: a yaw.
-        const double yaw = continuousYaw(est->imageAxisRad);
-        lastYawRad_ = obs.yawRad = yaw;
-        haveYaw_ = true;
-        obs.pose.linear() = orientationFrom(obs.pitchRad, obs.rollRad, yaw);
-        q.trusted[static_cast<int>(PoseAxis::Yaw)] = true;
-    }
-    obs.reason += "; partly hidden, centre from its edges: " + est->summary;
-    return true;
-}
-
 TargetObservation TargetTracker::select(const Frame& frame, cv::Point2i click) {
     reset();
     TargetObservation obs = baseObservation(frame);
@@ -512,7 +420,8 @@ TargetObservation TargetTracker::step(const Frame& frame, const Pose* cameraMoti
         obs.velocityMmS = filter_.velocity();
         obs.accelerationMmS2 = filter_.acceleration();
         obs.status = TargetStatus::Locked;
-        if (obs.quality.isTrusted(PoseAxis::Yaw) && a.areaRatio >= kMinVisibleForYawFit)
+        if (obs.quality.isTrusted(PoseAxis::Yaw) && a.areaRatio >= kMinVisibleForYawFit &&
+            outlineIsWhole(frame, candidates_[a.chosen], obs))
             yawFit_.add(obs.timestampS, obs.yawRad);
         obs.yawRateRadS = yawFit_.rateRadS(obs.timestampS);
         const double maxRatio = 1.0 / config_.sizeGateRatio;

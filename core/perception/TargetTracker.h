@@ -85,6 +85,12 @@ class TargetTracker {
     TargetObservation finish(TargetObservation obs) const;
     PartialViewInput partialViewInput(const Frame& frame, const BlobCandidate& chosen,
                                       const TargetObservation& obs) const;
+    // The target frame from its surface normal (toward the camera) and the image angle of its
+    // major axis.
+    static Eigen::Matrix3d orientationFrom(double pitchRad, double rollRad, double yawRad);
+    // Nothing beside the chosen blob hides a part of its outline (OutlineWholeness).
+    bool outlineIsWhole(const Frame& frame, const BlobCandidate& chosen,
+                        const TargetObservation& obs) const;
     void rememberSpan(const Frame& frame, const BlobCandidate& chosen, const TargetObservation& obs,
                       bool first);
     // Feeds a partly hidden target's edge-based centre to the filter; false when it could not

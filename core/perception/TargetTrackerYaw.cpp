@@ -1,9 +1,10 @@
 // TargetTracker, the yaw by the outline's symmetry: an elongated outline's from its major axis
 // (modulo 180 degrees), a square's from its sides' directions (modulo 90, SquareOutline), a
-// disc's not at all.
+// disc's not at all; and its advance between frames by the camera's turn and the yaw rate.
 
 #include "core/perception/TargetTracker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -39,6 +40,24 @@ TargetTracker::OutlineYaw TargetTracker::measureOutlineYaw(const Blob& blob, dou
                           r.symmetry == OutlineSymmetry::QuarterTurn);
     if (r.trusted) r.yawRad = continuousYaw(sideRad);
     return r;
+}
+
+void TargetTracker::advanceYaw(double timeS, const Pose* cameraMotion) {
+    stepDtS_ = std::clamp(timeS - stepTimeS_, 0.0, 1.0);
+    stepTimeS_ = timeS;
+    if (!haveYaw_) return;
+    if (cameraMotion != nullptr && isFinite(*cameraMotion)) {
+        // The camera turned under the target: its image axis turns the other way.
+        const Eigen::Vector3d axis =
+            cameraMotion->linear().transpose() *
+            Eigen::Vector3d(std::cos(lastYawRad_), std::sin(lastYawRad_), 0.0);
+        if (axis.head<2>().norm() > 1e-6) {
+            const double turned = std::atan2(axis.y(), axis.x());
+            yawFit_.cameraTurned(wrapAngle(turned - lastYawRad_));
+            lastYawRad_ = turned;
+        }
+    }
+    lastYawRad_ = wrapAngle(lastYawRad_ + yawRateRadS_ * stepDtS_);
 }
 
 }  // namespace vgr

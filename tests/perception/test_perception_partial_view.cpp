@@ -5,6 +5,7 @@
 
 #include "core/perception/BlobAnalyzer.h"
 #include "core/perception/CloudPreprocessor.h"
+#include "core/perception/OutlineWholeness.h"
 #include "core/perception/PartialViewLocator.h"
 
 #include <QtTest>
@@ -193,6 +194,60 @@ class PartialViewTest : public QObject {
                 QString("axis error %1 deg").arg(axisErrorDeg(est->imageAxisRad, target.yawRad))));
         if (est->majorConstrained && est->minorConstrained)
             QVERIFY((est->centreMm - target.centreMm).head<2>().norm() < 2.0);
+    }
+
+    // OutlineWholeness: an outline is whole when only background and twins at its height lie
+    // beside it; a nearer occluder touching it, the stereo shadow's textured band without depth,
+    // or the image border cut it. The ring is 10 mm at 600 mm with f = 1000 px: 17 px.
+    void wholeOutlineAmongTwinsAndAClearOccluder() {
+        const Plate target = targetPlate(0.0);
+        Plate twin = targetPlate(0.0), occluder = targetPlate(0.0);
+        twin.centreMm = {0.0, 105.0, 600.0};      // 5 mm beside it, at the target's height
+        occluder.centreMm = {126.0, 0.0, 450.0};  // nearer, 46 px clear of it in the image
+        Prepared p;
+        renderPrinted(p, {target, twin, occluder});
+        const auto around = surroundingsOf(inputFor(p, target, 0.0), PartialViewSettings{}, 17);
+        qInfo("nearer %d, textured without depth %d", around.nearerPx, around.texturedNoDepthPx);
+        QVERIFY(around.whole());
+        QCOMPARE(around.nearerPx, 0);
+    }
+
+    void outlineCutByANearerOccluderIsNotWhole() {
+        const Plate target = targetPlate(0.0);
+        Plate occluder = targetPlate(0.0);
+        occluder.centreMm = {103.0, 0.0, 450.0};  // covers the high-x 2 % of the target
+        Prepared p;
+        renderPrinted(p, {target, occluder});
+        const auto around = surroundingsOf(inputFor(p, target, 0.0), PartialViewSettings{}, 17);
+        qInfo("nearer %d", around.nearerPx);
+        QVERIFY(!around.whole());
+        QVERIFY(around.nearerPx > 50);
+    }
+
+    void outlineCutByTheStereoShadowIsNotWhole() {
+        const Plate target = targetPlate(0.0);
+        Prepared p;
+        // No depth over the low-x 5 mm of the plate (u < 228 at z = 600), printed there.
+        renderPrinted(p, {target},
+                      [](cv::Mat& cloud) { cloud.colRange(0, 228).setTo(cv::Scalar::all(0)); });
+        const auto around = surroundingsOf(inputFor(p, target, 0.0), PartialViewSettings{}, 17);
+        qInfo("textured without depth %d", around.texturedNoDepthPx);
+        QVERIFY(!around.whole());
+        QCOMPARE(around.nearerPx, 0);
+        // Without the left image there is no cue: the band reads as background.
+        PartialViewInput blind = inputFor(p, target, 0.0);
+        blind.left = nullptr;
+        QVERIFY(surroundingsOf(blind, PartialViewSettings{}, 17).whole());
+    }
+
+    void outlineAtTheImageBorderIsNotWhole() {
+        Plate target = targetPlate(0.0);
+        target.centreMm = {-129.0, 0.0, 600.0};  // its low-x edge 4 px inside the image
+        Prepared p;
+        renderPrinted(p, {target});
+        const auto around = surroundingsOf(inputFor(p, target, 0.0), PartialViewSettings{}, 17);
+        QVERIFY(around.touchesBorder);
+        QVERIFY(!around.whole());
     }
 
     void inconsistentInputIsRefused() {
