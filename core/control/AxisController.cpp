@@ -21,6 +21,8 @@ void AxisController::reset() {
     filtered_ = 0.0;
     referenceLowPass_ = 0.0;
     referencePrimed_ = false;
+    switchOnPending_ = true;
+    switchOnOffset_ = 0.0;
     output_ = 0.0;
     primed_ = false;
     bumplessPending_ = false;
@@ -85,6 +87,19 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
         reference = b * setpoint + (1.0 - b) * referenceLowPass_;
     }
     const double error = reference - measurement;
+    // The error at switch-on (a target picked off centre, turned, nearer) is removed by the
+    // proportional term at its own pace, exp(-kp t) on an integrating axis. The integrator sees
+    // only the departure from that pace, so it gathers nothing on the way and gives nothing
+    // back after it: on the whole offset it had overshot a 56 degree yaw offset by 12 %, and
+    // needed seconds to give back what it had gathered. A disturbance (a moving, a turning
+    // target) departs from the pace and is integrated as before.
+    if (switchOnPending_) {
+        switchOnOffset_ = g.kp > 0.0 ? -error : 0.0;
+        switchOnPending_ = false;
+    } else {
+        switchOnOffset_ *= std::exp(-std::max(g.kp, 0.0) * dt);
+    }
+    const double integrated = error + switchOnOffset_;
 
     double derivative = 0.0;
     if (!primed_) {
@@ -102,13 +117,13 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
 
     if (bumplessPending_) {
         // Choose the integrator so that this output equals the one the axis already had.
-        integral_ = output_ - p - d - g.ki * error * dt;
+        integral_ = output_ - p - d - g.ki * integrated * dt;
         bumplessPending_ = false;
     } else if (g.ki == 0.0) {
         integral_ *= std::exp(-dt / kBumplessBleedS);
     }
 
-    const double candidate = integral_ + g.ki * error * dt;
+    const double candidate = integral_ + g.ki * integrated * dt;
     const double unlimited = p + candidate + d;
     double limitedOutput = unlimited;
     if (g.outputLimit > 0.0)
@@ -123,7 +138,7 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
     // same way as the excess.
     const double excess = unlimited - limitedOutput;
     const double before = integral_;
-    if (!limited_ || excess * error < 0.0) integral_ = candidate;
+    if (!limited_ || excess * integrated < 0.0) integral_ = candidate;
     if (g.outputLimit > 0.0) integral_ = std::clamp(integral_, -g.outputLimit, g.outputLimit);
     lastIntegration_ = integral_ - before;
 

@@ -14,6 +14,9 @@
 //   kp (b r - y) + ki integral(r - y), but without its steady-state pull toward b r, which on an
 //   integrating axis with a non-zero operating point (the standoff) would move the tool. With
 //   ki = 0 there is nothing to restore the level, so b is ignored.
+// - The error at switch-on (after reset or enable) is left to the proportional term: the
+//   integrator integrates the error less what is left of the switch-on error on the
+//   proportional loop's own pace, exp(-kp t).
 // - hold(): output zero, integrator frozen (an axis whose measurement is not trusted).
 // - An optional compute rate makes the loop compute only every 1/rate seconds and hold its
 //   output in between, as a sampled loop at that rate (used for per-sample gain profiles).
@@ -66,6 +69,8 @@ class AxisController {
     double filtered_ = 0.0;
     double referenceLowPass_ = 0.0;
     bool referencePrimed_ = false;
+    bool switchOnPending_ = true;  // the next compute takes the switch-on error
+    double switchOnOffset_ = 0.0;  // what is left of it on the proportional term's pace
     double output_ = 0.0;
     bool primed_ = false;           // filtered_ holds a measurement
     bool bumplessPending_ = false;  // next compute aligns the output to output_

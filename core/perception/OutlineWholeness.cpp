@@ -35,6 +35,7 @@ OutlineSurroundings surroundingsOf(const PartialViewInput& in, const PartialView
                                    int ringPx) {
     OutlineSurroundings out;
     out.ringPx = std::max(ringPx, 1);
+    out.blobAreaPx = in.blob.areaPx;
     if (!in.cloud || !in.labels || in.labels->empty()) return out;
     const cv::Rect image(0, 0, in.labels->cols, in.labels->rows);
     const cv::Rect grown(in.blob.bbox.x - out.ringPx, in.blob.bbox.y - out.ringPx,

@@ -9,19 +9,25 @@
 
 #include "core/perception/PartialViewLocator.h"
 
+#include <algorithm>
+
 namespace vgr {
 
 // Pixels of each kind in the ring of `ringPx` around the blob (PartialViewInput's cloud,
 // labels, left image and band).
 struct OutlineSurroundings {
     int ringPx = 0;
+    double blobAreaPx = 0.0;
     int nearerPx = 0;            // valid depth nearer than the band: an occluder
     int texturedNoDepthPx = 0;   // the target continuing out of depth's sight
     bool touchesBorder = false;  // the ring leaves the image
-    // Hidden beside the outline: at least a ring's width of hiding pixels (a few stray ones at a
-    // corner hide nothing that moves the axis).
+    // Hidden beside the outline: hiding pixels over 1.5 % of the blob's area (a cut 5 mm deep
+    // along a whole side of a 100 mm target is 3 %). A whole target has a few dozen beside it
+    // (0.1-0.2 % of its area), where the stereo edge leaves some of the print without depth; a
+    // cut that small does not move the axis.
     bool whole() const {
-        return !touchesBorder && nearerPx + texturedNoDepthPx < std::max(4, ringPx);
+        return !touchesBorder &&
+               nearerPx + texturedNoDepthPx < std::max<double>(ringPx, 0.015 * blobAreaPx);
     }
 };
 

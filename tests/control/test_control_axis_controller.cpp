@@ -119,6 +119,7 @@ class TestAxisController : public QObject {
         g.kd = 1.0;
         g.derivativeFilterS = 0.0;
         AxisController c(g);
+        c.update(0.0, 0.0, 0.01);  // switched on without an error: all of the step integrates
         for (int i = 0; i < 100; ++i) c.update(1.0, 0.0, 0.01);
         const double frozen = c.integral();
         QCOMPARE(c.hold(), 0.0);
@@ -126,6 +127,29 @@ class TestAxisController : public QObject {
         // The measurement jumped while held: no derivative kick on return.
         const double u = c.update(1.0, 50.0, 0.01);
         QVERIFY(std::abs(u - (1.0 - 50.0 + frozen + 1.0 * (1.0 - 50.0) * 0.01)) < 1e-9);
+    }
+
+    // An error present at switch-on is the proportional term's: on an integrating plant the
+    // integrator gathers nothing while it decays at the P loop's pace, so there is no overshoot;
+    // a constant disturbance after it is still integrated away.
+    void anErrorAtSwitchOnIsLeftToTheProportionalTerm() {
+        PidGains g;
+        g.kp = 3.0;
+        g.ki = 3.0;
+        AxisController c(g);
+        double y = 10.0, overshoot = 0.0;
+        const double dt = 0.001;
+        for (int i = 0; i < 3000; ++i) {
+            y += c.update(0.0, y, dt) * dt;  // the plant integrates the command
+            overshoot = std::max(overshoot, -y);
+        }
+        QVERIFY2(overshoot < 1e-3, qPrintable(QString("overshoot %1").arg(overshoot)));
+        QVERIFY(std::abs(y) < 10.0 * std::exp(-8.5));  // 3 s = 9 P time constants
+        QVERIFY(std::abs(c.integral()) < 1e-3);
+        // A constant drift of the plant (a moving target) afterwards: integrated away.
+        for (int i = 0; i < 10000; ++i) y += (c.update(0.0, y, dt) + 1.0) * dt;
+        QVERIFY2(std::abs(y) < 0.01, qPrintable(QString("left %1").arg(y)));
+        QVERIFY(std::abs(c.integral() + 1.0) < 0.01);
     }
 
     void setpointWeightActsOnChangesOnly() {
