@@ -14,6 +14,9 @@
 //   kp (b r - y) + ki integral(r - y), but without its steady-state pull toward b r, which on an
 //   integrating axis with a non-zero operating point (the standoff) would move the tool. With
 //   ki = 0 there is nothing to restore the level, so b is ignored.
+// - The error at switch-on (after reset or enable) is left to the proportional term: the
+//   integrator integrates the error less what is left of the switch-on error on the
+//   proportional loop's own pace, exp(-kp t).
 // - hold(): output zero, integrator frozen (an axis whose measurement is not trusted).
 // - An optional compute rate makes the loop compute only every 1/rate seconds and hold its
 //   output in between, as a sampled loop at that rate (used for per-sample gain profiles).
@@ -41,6 +44,10 @@ class AxisController {
     // limiter's speed or acceleration): the integration of this tick is taken back, as the
     // loop's own limits do, so the integrator does not wind up behind a clamp it cannot see.
     void rejectLastIntegration();
+    // A feed-forward of `feedForward` starts to drive this axis beside the loop: the share of it
+    // that the integrator carried until now (of the same sign, up to its size) leaves the
+    // integrator, so that the command does not count it twice.
+    void handOverToFeedForward(double feedForward);
     void enable(double currentOutput);
     void reset();
 
@@ -62,6 +69,8 @@ class AxisController {
     double filtered_ = 0.0;
     double referenceLowPass_ = 0.0;
     bool referencePrimed_ = false;
+    bool switchOnPending_ = true;  // the next compute takes the switch-on error
+    double switchOnOffset_ = 0.0;  // what is left of it on the proportional term's pace
     double output_ = 0.0;
     bool primed_ = false;           // filtered_ holds a measurement
     bool bumplessPending_ = false;  // next compute aligns the output to output_
