@@ -4,14 +4,14 @@
 #include <QElapsedTimer>
 #include <QTest>
 
+#include "tests/SanitizerScale.h"
+
 #include <cmath>
 
 namespace vgr::test {
 
 double CellWindowFixture::scaleFromEnvironment(const char* name) {
-    bool ok = false;
-    const double s = qEnvironmentVariable(name).toDouble(&ok);
-    return ok && s >= 1.0 ? s : 1.0;
+    return test::scaleFromEnvironment(name);
 }
 
 CellWindowFixture::CellWindowFixture(const std::string& uri, bool needsTruth, Clock clock)

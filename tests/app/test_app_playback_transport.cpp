@@ -21,6 +21,7 @@
 
 #include "CellWindowFixture.h"
 #include "ScreenshotDir.h"
+#include "tests/SanitizerScale.h"
 
 using namespace vgr;
 
@@ -31,7 +32,8 @@ PlaybackState stateOf(test::CellWindowFixture& app) {
 }
 
 bool waitUntil(test::CellWindowFixture& app, const std::function<bool()>& done, double s) {
-    app.waitFor([&](const SessionSnapshot&) { return done(); }, s);
+    // An upper bound on the real-time clock, times the sanitizer's factor: never a figure.
+    app.waitFor([&](const SessionSnapshot&) { return done(); }, s * test::realTimeScale());
     return done();
 }
 
@@ -127,7 +129,10 @@ class PlaybackTransportTest : public QObject {
         const double quarter = playedRate(app, 0, 2.0);
         const double fastest = playedRate(app, 5, 2.0);
         qInfo("0.25x: %.1f frames/s, as fast as possible: %.1f frames/s", quarter, fastest);
-        QVERIFY(quarter > 5.0 && quarter < 9.0);  // 7.5 asked
+        // 7.5 asked: never faster (the pacing), and not much slower where frames are read fast
+        // enough; how fast they are read is a wall-clock speed, so that bound is divided by the
+        // sanitizer's factor (a sanitized build reads and decodes several times slower).
+        QVERIFY(quarter > 5.0 / test::realTimeScale() && quarter < 9.0);
         QVERIFY(fastest > 1.3 * quarter);
     }
 

@@ -13,12 +13,14 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
 
 #include "CellWindowFixture.h"
 #include "ScreenshotDir.h"
+#include "tests/SanitizerScale.h"
 #include <sys/resource.h>
 
 #include <csignal>
@@ -55,9 +57,15 @@ QString playsBack(const QString& dir) {
 bool waitUntil(test::CellWindowFixture& app, const std::function<bool()>& done, double s) {
     // A wait's upper bound on the real-time clock (never a figure the test judges), times
     // VGR_REAL_TIME_WAIT_SCALE: a sanitized cell renders several times slower.
-    const double scale = test::CellWindowFixture::scaleFromEnvironment("VGR_REAL_TIME_WAIT_SCALE");
-    app.waitFor([&](const SessionSnapshot&) { return done(); }, s * scale);
+    app.waitFor([&](const SessionSnapshot&) { return done(); }, s * test::realTimeScale());
     return done();
+}
+
+// The seconds of a status that starts "REC mm:ss", else -1.
+int recordedSeconds(const QString& status) {
+    const QRegularExpressionMatch m =
+        QRegularExpression(QStringLiteral("^REC (\\d\\d):(\\d\\d)")).match(status);
+    return m.hasMatch() ? 60 * m.captured(1).toInt() + m.captured(2).toInt() : -1;
 }
 
 }  // namespace
@@ -96,7 +104,10 @@ class WindowRecordingTest : public QObject {
         const QString shown = record->statusText();
         qInfo("while recording: %s", qPrintable(shown));
         app.window().grab().save(test::screenshotPath("app_recording.png"));
-        QVERIFY2(shown.startsWith("REC 00:0"), qPrintable(shown));
+        // 20 frames of a 30 frames/s camera take under 10 s (REC 00:0x): a wall-clock speed,
+        // so the bound is times the sanitizer's factor (a sanitized cell renders slower).
+        const int shownS = recordedSeconds(shown);
+        QVERIFY2(shownS >= 0 && shownS < 10 * test::realTimeScale(), qPrintable(shown));
         QVERIFY2(shown.contains(" · frames: ") && shown.contains("MiB"), qPrintable(shown));
 
         QTest::mouseClick(app.window().modeBar()->stopButton(), Qt::LeftButton);
@@ -113,7 +124,9 @@ class WindowRecordingTest : public QObject {
         QCOMPARE(closed.value("frames").toInt(), done.frames);
         QCOMPARE(pcdCount(dir), done.frames);
         QVERIFY(done.stoppedBecause.empty());
-        QVERIFY(closed.value("camera").toObject().value("fps").toDouble() > 5.0);
+        // The rate the frames were captured at (30 frames/s asked): a wall-clock speed.
+        QVERIFY(closed.value("camera").toObject().value("fps").toDouble() >
+                5.0 / test::realTimeScale());
         QCOMPARE(playsBack(dir), QString());
         app.window().refresh();
         QVERIFY2(record->statusText().startsWith("Recorded "), qPrintable(record->statusText()));

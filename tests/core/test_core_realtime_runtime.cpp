@@ -11,6 +11,8 @@
 
 #include <QtTest>
 
+#include "tests/SanitizerScale.h"
+
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -309,16 +311,21 @@ class TestRealtimeRuntime : public QObject {
             tracking = rig.runtime->snapshot()->mode == OperatorMode::Tracking;
         }
         QVERIFY2(tracking, rig.runtime->snapshot()->statusText.c_str());
-        std::this_thread::sleep_for(1500ms);
+        // 1.5 s of frames, times the sanitizer's factor: a sanitized camera thread renders
+        // fewer than its 30 frames/s, and every frame it gives must still be commanded.
+        std::this_thread::sleep_for(1500ms * test::realTimeScale());
         rig.runtime->shutdown();
         const double ranS = clockS() - startS;
 
         const RuntimeMeasurements& m = rig.runtime->measurements();
         const LatencyHistogram& pipeline = m.deliveredToCommandMs;
-        qInfo("%llu ticks, %llu on a frame; delivered to command p50 %.2f ms, max %.2f ms (%llu)",
-              static_cast<unsigned long long>(m.controlTicks),
-              static_cast<unsigned long long>(m.frameTicks), pipeline.percentileMs(0.5),
-              pipeline.maxMs(), static_cast<unsigned long long>(pipeline.count()));
+        qInfo(
+            "%llu ticks, %llu on a frame; delivered to command p50 %.2f ms, max %.2f ms (%llu); "
+            "processed to command p50 %.2f ms; perception p50 %.2f ms",
+            static_cast<unsigned long long>(m.controlTicks),
+            static_cast<unsigned long long>(m.frameTicks), pipeline.percentileMs(0.5),
+            pipeline.maxMs(), static_cast<unsigned long long>(pipeline.count()),
+            m.processedToCommandMs.percentileMs(0.5), m.perceptionMs.percentileMs(0.5));
         QVERIFY(pipeline.count() >= 30);  // 30 frames/s for 1.5 s, each commanded
         QVERIFY(m.frameTicks >= 30);
         QVERIFY2(pipeline.percentileMs(0.5) < 15.0, "the frame waited for a scheduled tick");

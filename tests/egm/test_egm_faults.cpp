@@ -34,9 +34,13 @@ double percentile(std::vector<double> v, double p) {
 class LinkWatcher {
   public:
     explicit LinkWatcher(LoopbackRig& rig) : rig_(rig), thread_([this] { run(); }) {}
-    ~LinkWatcher() {
+    ~LinkWatcher() { stop(); }
+    // Ends the watch. The figures below are the watching thread's own until then: read them
+    // only after stop() (the join makes its writes visible; a vector read while the thread
+    // appends to it may be reallocated under the reader).
+    void stop() {
         quit_ = true;
-        thread_.join();
+        if (thread_.joinable()) thread_.join();
     }
     // Detection: the oldest newest-message a healthy state was read with (the read began that
     // long after the message), and for each loss the youngest it was declared at (the read
@@ -188,6 +192,7 @@ class EgmFaultTest : public QObject {
         const Pose b = rig.controller().snapshot().pose;
         const double staleMotionMm = (a.translation() - b.translation()).norm();
 
+        watcher.stop();  // before its figures are read
         const auto c = rig.driver().counters();
         const auto v = rig.controller().snapshot();
         const auto lat = rig.driver().replyLatenciesMs();

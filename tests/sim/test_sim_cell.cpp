@@ -7,6 +7,8 @@
 
 #include <QtTest>
 
+#include "tests/SanitizerScale.h"
+
 #include <chrono>
 #include <cstring>
 #include <numbers>
@@ -330,8 +332,11 @@ class SimCellTest : public QObject {
         });
         std::uint64_t seen = 0;
         int received = 0;
+        // 2 s of frames, times the sanitizer's factor: at a sanitized build's 1 or 2 frames/s,
+        // 2 s holds too few frames for the rate to be told from one frame more or less.
+        const double windowS = 2.0 * test::realTimeScale();
         const auto t0 = std::chrono::steady_clock::now();
-        while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2)) {
+        while (std::chrono::steady_clock::now() - t0 < std::chrono::duration<double>(windowS)) {
             const auto [frame, version] =
                 cell.camera()->frames().waitNewer(seen, std::chrono::milliseconds(200));
             if (version > seen && frame) {
@@ -342,7 +347,7 @@ class SimCellTest : public QObject {
         }
         stop.store(true);
         control.join();
-        const double fps = received / 2.0;
+        const double fps = received / windowS;
         QVERIFY(robot->state().toolInBase.translation().x() >
                 cell.scene().robot.initialToolInBase.translation().x() + 10.0);
 
@@ -368,9 +373,9 @@ class SimCellTest : public QObject {
         const double renderFps = std::min(renderFpsBefore, lockstepRenderFps(0.5));
         const double floorFps = 0.75 * std::min(sceneFps, renderFps);
         qInfo(
-            "real time: %d frames in 2 s (%.1f fps); lockstep renders %.1f fps here; floor "
+            "real time: %d frames in %.0f s (%.1f fps); lockstep renders %.1f fps here; floor "
             "%.1f fps, ceiling %.0f fps",
-            received, fps, renderFps, floorFps, sceneFps);
+            received, windowS, fps, renderFps, floorFps, sceneFps);
         QVERIFY(fps >= floorFps);
         QVERIFY(fps <= sceneFps + 0.5);
     }
