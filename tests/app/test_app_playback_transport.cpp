@@ -133,7 +133,10 @@ class PlaybackTransportTest : public QObject {
         // enough; how fast they are read is a wall-clock speed, so that bound is divided by the
         // sanitizer's factor (a sanitized build reads and decodes several times slower).
         QVERIFY(quarter > 5.0 / test::realTimeScale() && quarter < 9.0);
-        QVERIFY(fastest > 1.3 * quarter);
+        // Unpaced, it plays faster than the paced quarter speed where frames are read faster
+        // than that: the same wall-clock speed, so divided by the factor too (a sanitized build
+        // reads fewer frames a second than the quarter speed asks, and then plays both alike).
+        QVERIFY(fastest > 1.3 * quarter / test::realTimeScale());
     }
 
     void perceptionRunsOnThePlayedFrames() {
