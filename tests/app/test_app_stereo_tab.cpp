@@ -22,6 +22,7 @@
 
 #include "CellWindowFixture.h"
 #include "ScreenshotDir.h"
+#include "tests/SanitizerScale.h"
 
 #include <cmath>
 #include <functional>
@@ -52,7 +53,8 @@ ui::StereoTab& showStereoTab(test::CellWindowFixture& app) {
 
 // Refreshes the window until the tab has shown a view that satisfies `done`.
 bool waitForTab(test::CellWindowFixture& app, const std::function<bool()>& done, double s) {
-    const auto deadline = QDeadlineTimer(static_cast<qint64>(s * 1000.0));
+    // An upper bound on the real-time clock, times the sanitizer's factor: never a figure.
+    const auto deadline = QDeadlineTimer(static_cast<qint64>(s * 1000.0 * test::realTimeScale()));
     while (!deadline.hasExpired()) {
         app.pump(0.05);
         app.window().refresh();
