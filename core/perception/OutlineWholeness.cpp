@@ -8,29 +8,6 @@
 
 namespace vgr {
 
-namespace {
-
-// Grey-level standard deviation of the 5x5 neighbourhood of (u, v) above `minStd` (the same test
-// as PartialViewLocator's beyond an edge).
-bool texturedAt(const cv::Mat& left, int u, int v, double minStd) {
-    const int u0 = std::max(u - 2, 0), u1 = std::min(u + 2, left.cols - 1);
-    const int v0 = std::max(v - 2, 0), v1 = std::min(v + 2, left.rows - 1);
-    double sum = 0.0, sumSq = 0.0;
-    int n = 0;
-    for (int y = v0; y <= v1; ++y) {
-        const std::uint8_t* row = left.ptr<std::uint8_t>(y);
-        for (int x = u0; x <= u1; ++x) {
-            sum += row[x];
-            sumSq += double(row[x]) * row[x];
-            ++n;
-        }
-    }
-    const double mean = sum / n;
-    return sumSq / n - mean * mean > minStd * minStd;
-}
-
-}  // namespace
-
 OutlineSurroundings surroundingsOf(const PartialViewInput& in, const PartialViewSettings& settings,
                                    int ringPx) {
     OutlineSurroundings out;
@@ -70,7 +47,7 @@ OutlineSurroundings surroundingsOf(const PartialViewInput& in, const PartialView
             if (valid[x]) {
                 if (points[x][2] < nearLimit) ++out.nearerPx;
             } else if (in.left && !byAnEdge[x] &&
-                       texturedAt(*in.left, roi.x + x, roi.y + y, settings.minTextureStdGrey)) {
+                       isTextured(*in.left, roi.x + x, roi.y + y, settings.minTextureStdGrey)) {
                 ++out.texturedNoDepthPx;
             }
         }

@@ -25,18 +25,6 @@ const char* toString(EdgeKind kind) {
     return "unknown";
 }
 
-namespace {
-
-constexpr double kUnconstrainedVarianceMm2 = 1e10;
-constexpr int kMinPoints = 30;
-constexpr int kMaxEdgeSamples = 64;
-constexpr std::size_t kMaxBoundarySamples = 240;
-constexpr int kMinTrueBoundarySamples = 24;
-// A visible span within this fraction of the known length is the whole length (the extremes'
-// own noise is a few mm on a 100 mm target).
-constexpr double kFullSpanTolerance = 0.03;
-
-// Grey-level standard deviation of the 5x5 neighbourhood of (u, v) above `minStd`.
 bool isTextured(const cv::Mat& left, int u, int v, double minStd) {
     const int u0 = std::max(u - 2, 0), u1 = std::min(u + 2, left.cols - 1);
     const int v0 = std::max(v - 2, 0), v1 = std::min(v + 2, left.rows - 1);
@@ -53,6 +41,17 @@ bool isTextured(const cv::Mat& left, int u, int v, double minStd) {
     const double mean = sum / n;
     return sumSq / n - mean * mean > minStd * minStd;
 }
+
+namespace {
+
+constexpr double kUnconstrainedVarianceMm2 = 1e10;
+constexpr int kMinPoints = 30;
+constexpr int kMaxEdgeSamples = 64;
+constexpr std::size_t kMaxBoundarySamples = 240;
+constexpr int kMinTrueBoundarySamples = 24;
+// A visible span within this fraction of the known length is the whole length (the extremes'
+// own noise is a few mm on a 100 mm target).
+constexpr double kFullSpanTolerance = 0.03;
 
 }  // namespace
 

@@ -30,6 +30,10 @@ namespace vgr {
 enum class EdgeKind { True, Occluded, ImageBorder };
 const char* toString(EdgeKind kind);
 
+// The left image is textured at (u, v): the grey-level standard deviation of its 5x5
+// neighbourhood is above `minStd` (the printed target is; the plain table is not).
+bool isTextured(const cv::Mat& left, int u, int v, double minStd);
+
 struct PartialViewInput {
     const cv::Mat* cloud = nullptr;     // CV_32FC3, mm
     const cv::Mat* bandMask = nullptr;  // CV_8UC1, the band-pass mask
