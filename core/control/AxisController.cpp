@@ -94,7 +94,7 @@ double AxisController::compute(double setpoint, double measurement, double dt) {
     // needed seconds to give back what it had gathered. A disturbance (a moving, a turning
     // target) departs from the pace and is integrated as before.
     if (switchOnPending_) {
-        switchOnOffset_ = g.kp > 0.0 ? -error : 0.0;
+        switchOnOffset_ = switchOnToProportional_ && g.kp > 0.0 ? -error : 0.0;
         switchOnPending_ = false;
     } else {
         switchOnOffset_ *= std::exp(-std::max(g.kp, 0.0) * dt);

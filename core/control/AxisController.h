@@ -14,7 +14,8 @@
 //   kp (b r - y) + ki integral(r - y), but without its steady-state pull toward b r, which on an
 //   integrating axis with a non-zero operating point (the standoff) would move the tool. With
 //   ki = 0 there is nothing to restore the level, so b is ignored.
-// - The error at switch-on (after reset or enable) is left to the proportional term: the
+// - When asked, the error at switch-on (after reset or enable) is left to the proportional term:
+// the
 //   integrator integrates the error less what is left of the switch-on error on the
 //   proportional loop's own pace, exp(-kp t).
 // - hold(): output zero, integrator frozen (an axis whose measurement is not trusted).
@@ -49,6 +50,10 @@ class AxisController {
     // integrator, so that the command does not count it twice.
     void handOverToFeedForward(double feedForward);
     void enable(double currentOutput);
+    // Whether the error at switch-on is left to the proportional term (see above). On for
+    // tracking, where a target is picked off centre or turned; off for step tests, auto-tune and
+    // contours, whose figures are the loop's own response to a step.
+    void setSwitchOnToProportional(bool on) { switchOnToProportional_ = on; }
     void reset();
 
     double output() const { return output_; }
@@ -69,6 +74,7 @@ class AxisController {
     double filtered_ = 0.0;
     double referenceLowPass_ = 0.0;
     bool referencePrimed_ = false;
+    bool switchOnToProportional_ = false;
     bool switchOnPending_ = true;  // the next compute takes the switch-on error
     double switchOnOffset_ = 0.0;  // what is left of it on the proportional term's pace
     double output_ = 0.0;

@@ -79,6 +79,10 @@ class PoseServo {
 
     void reset();
     void enable(const Vector6d& currentToolTwist);
+    // AxisController::setSwitchOnToProportional on every axis.
+    void setSwitchOnToProportional(bool on) {
+        for (AxisController& loop : loops_) loop.setSwitchOnToProportional(on);
+    }
 
     // Relay tuning drives one axis directly (tool-twist component, loop sign convention: a
     // positive value raises the loop's measurement, i.e. lowers `measured`).

@@ -55,6 +55,9 @@ void ControlStage::begin(OperatorMode mode, const RobotState& robot, double nowS
     lastTickS_ = nowS;
     approachGoodSinceS_ = -1.0;
     contourEndSinceS_ = -1.0;
+    // A tracked target's offset at the pick is the proportional term's to remove; a step test's
+    // or a contour's response is the loop's own (AxisController::setSwitchOnToProportional).
+    servo_.setSwitchOnToProportional(mode == OperatorMode::Tracking);
     servo_.reset();
     servo_.setSetpoints(defaultSetpoints());
     // Bumpless: the limiter continues from where the robot is and how it moves.

@@ -137,6 +137,7 @@ class TestAxisController : public QObject {
         g.kp = 3.0;
         g.ki = 3.0;
         AxisController c(g);
+        c.setSwitchOnToProportional(true);
         double y = 10.0, overshoot = 0.0;
         const double dt = 0.001;
         for (int i = 0; i < 3000; ++i) {
