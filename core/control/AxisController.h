@@ -14,10 +14,9 @@
 //   kp (b r - y) + ki integral(r - y), but without its steady-state pull toward b r, which on an
 //   integrating axis with a non-zero operating point (the standoff) would move the tool. With
 //   ki = 0 there is nothing to restore the level, so b is ignored.
-// - When asked, the error at switch-on (after reset or enable) is left to the proportional term:
-// the
-//   integrator integrates the error less what is left of the switch-on error on the
-//   proportional loop's own pace, exp(-kp t).
+// - When asked (setSwitchOnToProportional), the error at switch-on (after reset or enable) is
+//   left to the proportional term: the integrator integrates the error less what is left of
+//   the switch-on error on the proportional loop's own pace, exp(-kp t).
 // - hold(): output zero, integrator frozen (an axis whose measurement is not trusted).
 // - An optional compute rate makes the loop compute only every 1/rate seconds and hold its
 //   output in between, as a sampled loop at that rate (used for per-sample gain profiles).

@@ -3,8 +3,6 @@
 #include "core/perception/CloudPreprocessor.h"
 #include "core/perception/SurfaceSampler.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

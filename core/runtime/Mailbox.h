@@ -60,15 +60,9 @@ class Mailbox {
     // Waits until a value newer than `seenVersion` is published, or the timeout passes.
     std::pair<Ptr, std::uint64_t> waitNewer(std::uint64_t seenVersion,
                                             std::chrono::milliseconds timeout) const {
-        Delivery d = waitNewerDelivery(seenVersion, timeout);
-        return {std::move(d.value), d.version};
-    }
-
-    // The same wait, with the time the value was published.
-    Delivery waitNewerDelivery(std::uint64_t seenVersion, std::chrono::milliseconds timeout) const {
         std::unique_lock lock(mutex_);
         changed_.wait_for(lock, timeout, [&] { return version_ > seenVersion || closed_; });
-        return newest();
+        return {newest().value, version_};
     }
 
     // Waits for the value after `seenVersion`: the oldest kept one newer than it (the newest
